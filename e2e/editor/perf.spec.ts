@@ -90,7 +90,7 @@ interface PanFigures {
   drawMean: number;
   drawP95: number;
   drawWorst: number;
-  /** Frames copied from the pan cache (draw/PanCache.ts) instead of drawn. */
+  /** Frames copied from the pan cache (draw/PanLayer.ts) instead of drawn. */
   copied: number;
 }
 
@@ -105,7 +105,7 @@ async function panFor(page: Page, ms: number): Promise<PanFigures> {
   await page.evaluate(() => {
     const w = window as any;
     const ed = w.__texgraph.editor;
-    w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panCache?.hits ?? 0 };
+    w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panLayer?.hits ?? 0 };
     let last = performance.now(), drawn = ed.canvas.frames;
     const tick = (t: number) => {
       if (!w.__pan.on) return;
@@ -133,7 +133,7 @@ async function panFor(page: Page, ms: number): Promise<PanFigures> {
   const r = await page.evaluate(() => {
     const w = window as any;
     w.__pan.on = false;
-    return { deltas: w.__pan.deltas.slice(1) as number[], draws: w.__pan.draws as number[], copied: (w.__texgraph.editor.panCache?.hits ?? 0) - w.__pan.hits };
+    return { deltas: w.__pan.deltas.slice(1) as number[], draws: w.__pan.draws as number[], copied: (w.__texgraph.editor.panLayer?.hits ?? 0) - w.__pan.hits };
   });
   const sorted = (v: number[]) => [...v].sort((a, b) => a - b);
   const q = (v: number[], p: number) => (v.length ? sorted(v)[Math.min(v.length - 1, Math.floor(p * v.length))] : NaN);
@@ -166,10 +166,10 @@ test('panning a 500-node graph by mouse drags: frame rate against an empty-graph
   const empty = await panFor(page, 3000);
   await bigGraph(page, 500);
   const lines: string[] = [];
-  // the pan cache (draw/PanCache.ts) off and on, interleaved so the machine's load hits both alike
+  // the pan cache (draw/PanLayer.ts) off and on, interleaved so the machine's load hits both alike
   const both = async (label: string) => {
     for (const on of [false, true, false, true]) {
-      await page.evaluate((on) => ((window as any).__texgraph.editor.panCache.enabled = on), on);
+      await page.evaluate((on) => ((window as any).__texgraph.editor.panLayer.enabled = on), on);
       lines.push(panLine(`${label}, ${on ? 'copying' : 'drawing'} frames`, await panFor(page, 2500)));
     }
   };

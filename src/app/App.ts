@@ -10,6 +10,7 @@ import { Inspector } from '../editor/Inspector';
 import { MainPreview } from '../render/preview/MainPreview';
 import { PreviewService } from '../render/preview/PreviewService';
 import { WebGL2Device } from '../render/webgl2/WebGL2Device';
+import { canvasRasterFor, type CanvasRaster } from '../render/canvasRaster';
 import { Autosave, type AutosaveStatus } from './autosave';
 import { AutosaveRecovery, RECOVER_LABEL } from './AutosaveRecovery';
 import { CodeGate } from './CodeGate';
@@ -48,6 +49,8 @@ export class App {
   readonly root: HTMLElement;
   readonly editor: Editor;
   readonly device: WebGL2Device | null;
+  /** Where the graph canvas rasterizes: on the CPU when the GPU is software (render/canvasRaster.ts). */
+  readonly raster: CanvasRaster;
   readonly previews: PreviewService | null;
   readonly main: MainPreview | null;
   readonly autosave: Autosave;
@@ -104,7 +107,10 @@ export class App {
       this.status(e instanceof Error ? e.message : String(e), 'error');
     }
     this.device = device;
-    this.previews = device ? new PreviewService(device, { compiler: this.gate.compiler }) : null;
+    // ?raster=cpu|gpu overrides the choice (benchmarks compare both in one run)
+    const asked = new URLSearchParams(location.search).get('raster');
+    this.raster = asked === 'cpu' || asked === 'gpu' ? asked : canvasRasterFor(device?.info.renderer);
+    this.previews = device ? new PreviewService(device, { compiler: this.gate.compiler, cpuImages: this.raster === 'cpu' }) : null;
     const mainCanvas = root.querySelector<HTMLCanvasElement>('.tg-main-canvas')!;
     this.main = device ? new MainPreview(mainCanvas, device, { compiler: this.gate.compiler }) : null;
     this.notices = new Notices(root.querySelector('.tg-graph')!);
@@ -126,6 +132,7 @@ export class App {
       onSelection: (_ids, active, path) => this.inspector?.show(active, path),
       onView: () => this.save(),
       beforePaste: (data) => this.checkPaste(data),
+      raster: this.raster,
     });
     this.inspector = new Inspector(root.querySelector('.tg-inspector-panel')!, this.editor);
     this.inspector.saved = { save: (def) => void this.saveGroup(def), savedFor: (def) => (def.origin ? this.myNodes.get(def.origin.id) : undefined) };

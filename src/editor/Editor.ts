@@ -15,7 +15,8 @@ import { cameraFromView, frameRect, lerpCamera, screenToWorld, viewOf, visibleWo
 import { copyNodes, instantiate, parseClipboard, type ClipboardData } from './clipboard';
 import { CodeOverlay, codeKey } from './CodeOverlay';
 import { drawScene, type ShownNode } from './draw/drawScene';
-import { PanCache } from './draw/PanCache';
+import { PanLayer } from './draw/PanLayer';
+import type { CanvasRaster } from '../render/canvasRaster';
 import { PanTool } from './tools/PanTool';
 import { editorActions } from './editorActions';
 import { EditorStore } from './EditorStore';
@@ -60,6 +61,8 @@ export interface EditorOptions {
   readonly onView?: (view: { x: number; y: number; zoom: number; path?: readonly string[] }) => void;
   /** Called with clipboard nodes about to be pasted, before they reach the previews (the app holds back code from elsewhere). */
   readonly beforePaste?: (data: ClipboardData) => void;
+  /** Where the graph canvas rasterizes (render/canvasRaster.ts); 'gpu' (the browser's default) when absent. */
+  readonly raster?: CanvasRaster;
 }
 
 export class Editor {
@@ -88,8 +91,8 @@ export class Editor {
   private readonly code: CodeOverlay;
   private readonly readout: HoverReadout;
   private readonly menu = new NodeMenu();
-  /** Pans copy the last picture (draw/PanCache.ts); `contentVersion` bumps whenever what is drawn changes. */
-  readonly panCache = new PanCache();
+  /** Pans move a picture on the compositor (draw/PanLayer.ts); `contentVersion` bumps whenever what is drawn changes. */
+  readonly panLayer: PanLayer;
   private contentVersion = 0;
   private panRest: ReturnType<typeof setTimeout> | null = null;
   private exactFrame = false;
@@ -144,7 +147,8 @@ export class Editor {
       pointerLeave: () => this.readout.hide(),
       draw: (c2d, dpr) => this.draw(c2d, dpr),
       cursor: () => this.tools.cursor,
-    });
+    }, options.raster ?? 'gpu');
+    this.panLayer = new PanLayer(this.canvas.element, options.raster ?? 'gpu');
     this.palette = new Palette(this.element);
     this.popups = new WidgetPopups(this.element, this.store, () => this.scopeOf(this.popupPath));
     this.readout = new HoverReadout(this.element);
@@ -260,7 +264,7 @@ export class Editor {
   setCamera(c: Camera): void {
     this.cam = (this.scene as Scene | undefined)?.normalize(c) ?? c;
     this.breadcrumb?.show(this.store.doc, this.viewPath);
-    // a new camera alone is a new frame, not new content: a pan can copy the last picture (PanCache)
+    // a new camera alone is a new frame, not new content: a pan can copy the last picture (PanLayer)
     (this.canvas as GraphCanvas | undefined)?.requestFrame();
     if (this.panRest) this.armPanRest();
     if (this.viewTimer) clearTimeout(this.viewTimer);
@@ -360,7 +364,7 @@ export class Editor {
     const tool = this.tools.active;
     const toolPath = this.toolPath;
     const empty = new Set<string>();
-    const frame = this.panCache.frame(ctx, this.cam, dpr, this.contentVersion, (c2d, camera) => drawScene(c2d, {
+    const frame = this.panLayer.frame(ctx, this.cam, dpr, this.contentVersion, (c2d, camera) => drawScene(c2d, {
       camera,
       dpr,
       scene: this.scene,
@@ -880,7 +884,7 @@ export class Editor {
     if (this.viewTimer) clearTimeout(this.viewTimer);
     if (this.errorsTimer) clearTimeout(this.errorsTimer);
     if (this.panRest) clearTimeout(this.panRest);
-    this.panCache.clear();
+    this.panLayer.dispose();
     this.menu.close();
     this.popups.dispose();
     this.palette.dispose();

@@ -3,6 +3,7 @@
  * turned into camera moves and tool events, and frames drawn on demand (one
  * requestAnimationFrame per burst of changes, nothing when idle).
  */
+import { context2dSettings, type CanvasRaster } from '../render/canvasRaster';
 import { panBy, screenToWorld, zoomAt, type Camera } from './camera';
 import type { Point } from './geometry';
 import type { ToolPointer } from './tools/Tool';
@@ -39,12 +40,14 @@ export class GraphCanvas {
   constructor(
     private readonly container: HTMLElement,
     private readonly host: GraphCanvasHost,
+    /** Where the canvas rasterizes (render/canvasRaster.ts). */
+    readonly raster: CanvasRaster = 'gpu',
   ) {
     this.element = document.createElement('canvas');
     this.element.className = 'tg-graph-canvas';
     this.element.tabIndex = 0;
     container.appendChild(this.element);
-    const ctx = this.element.getContext('2d', { alpha: false });
+    const ctx = this.element.getContext('2d', context2dSettings(raster, false));
     if (!ctx) throw new Error('Canvas 2D is not available in this browser');
     this.ctx = ctx;
     this.resizeObserver = new ResizeObserver(() => this.resize());

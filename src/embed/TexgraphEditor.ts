@@ -25,6 +25,7 @@ import { DEFAULT_CODE } from '../editor/paletteEntries';
 import { MainPreview, type MainShape } from '../render/preview/MainPreview';
 import { PreviewService } from '../render/preview/PreviewService';
 import { WebGL2Device } from '../render/webgl2/WebGL2Device';
+import { canvasRasterFor } from '../render/canvasRaster';
 import { defaultGraph } from '../app/defaultGraph';
 import { readDocument } from '../app/readDocument';
 import { renderPng } from '../app/renderPng';
@@ -145,10 +146,12 @@ export class TexgraphEditor {
       // No WebGL2: the graph still edits, without pictures (the app does the same).
     }
     this.device = device;
-    this.previews = device ? new PreviewService(device) : null;
+    const raster = canvasRasterFor(device?.info.renderer);
+    this.previews = device ? new PreviewService(device, { cpuImages: raster === 'cpu' }) : null;
     this.main = device && panels.preview ? new MainPreview(this.element.querySelector<HTMLCanvasElement>('.tg-main-canvas')!, device) : null;
     this.editor = new Editor(this.element.querySelector<HTMLElement>('.tg-graph')!, initial.doc, {
       previews: this.previews,
+      raster,
       onSelection: (ids, active, path) => {
         this.inspector?.show(active, path);
         this.emit('selection', { nodes: [...ids], active, path: [...path] });

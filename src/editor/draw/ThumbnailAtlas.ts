@@ -4,6 +4,8 @@
  * when it changes lets the browser batch the far-zoom frame into a few draws from one
  * texture (this is what keeps panning a 500-node graph smooth).
  */
+import { context2dSettings, type CanvasRaster } from '../../render/canvasRaster';
+
 const SLOT = 48;
 const SIDE = 32; // slots per row: a 1536 x 1536 canvas
 
@@ -19,10 +21,10 @@ export class ThumbnailAtlas {
   private readonly slots = new Map<string, { index: number; version: number | undefined; source: CanvasImageSource }>();
   private next = 0;
 
-  constructor() {
+  constructor(raster: CanvasRaster = 'gpu') {
     this.canvas = document.createElement('canvas');
     this.canvas.width = this.canvas.height = SLOT * SIDE;
-    this.ctx = this.canvas.getContext('2d')!;
+    this.ctx = this.canvas.getContext('2d', context2dSettings(raster))!;
   }
 
   /** Draws `pic` (known by `key`) into the world rectangle, through its atlas slot. */
@@ -47,4 +49,22 @@ export class ThumbnailAtlas {
     }
     ctx.drawImage(this.canvas, sx, sy, SLOT, SLOT, x, y, w, h);
   }
+}
+
+const atlases = new Map<CanvasRaster, ThumbnailAtlas>();
+const rasterOf = new WeakMap<CanvasRenderingContext2D, CanvasRaster>();
+
+/**
+ * The atlas for the canvases of `ctx`'s raster (one per raster, shared by every editor on
+ * the page): a GPU atlas drawn into a CPU canvas would move that canvas to the GPU.
+ */
+export function atlasFor(ctx: CanvasRenderingContext2D): ThumbnailAtlas {
+  let raster = rasterOf.get(ctx);
+  if (!raster) {
+    raster = ctx.getContextAttributes?.().willReadFrequently ? 'cpu' : 'gpu';
+    rasterOf.set(ctx, raster);
+  }
+  let atlas = atlases.get(raster);
+  if (!atlas) atlases.set(raster, (atlas = new ThumbnailAtlas(raster)));
+  return atlas;
 }

@@ -10,7 +10,7 @@ import { COLORS, FONT_SANS, SOCKET_COLORS } from '../theme';
 import { fitText, roundRect, shade } from './canvasUtil';
 import { drawCode } from './drawCode';
 import { shownPreviewRect } from '../shownPreviewRect';
-import { ThumbnailAtlas } from './ThumbnailAtlas';
+import { atlasFor } from './ThumbnailAtlas';
 import { drawWidget, setWidgetTextZoom } from './drawWidgets';
 import { drawPlaceholder } from './drawPlaceholder';
 
@@ -23,8 +23,6 @@ export interface PreviewPicture {
   /** Bumps when the pixels change (PreviewImage has it); lets far-away previews be cached in an atlas. */
   readonly version?: number;
 }
-
-const atlas: { value: ThumbnailAtlas | null } = { value: null };
 
 /** Per-node state the drawing needs besides the layout. */
 export interface NodeDrawState {
@@ -48,7 +46,7 @@ function drawTinyCard(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number
   ctx.fillStyle = l.color;
   ctx.fillRect(x, y, w, h);
   const r = l.preview;
-  if (r && s.preview) (atlas.value ??= new ThumbnailAtlas()).draw(ctx, l.node.id, s.preview, x + 4, r.y, w - 8, w - 8);
+  if (r && s.preview) atlasFor(ctx).draw(ctx, l.node.id, s.preview, x + 4, r.y, w - 8, w - 8);
   if (s.selected || s.errors.length) {
     ctx.lineWidth = 2 / zoom;
     ctx.strokeStyle = s.errors.some((d) => d.severity === 'error') ? COLORS.error : s.active ? COLORS.nodeActive : COLORS.nodeSelected;

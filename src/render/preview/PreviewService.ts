@@ -86,6 +86,11 @@ export interface PreviewServiceOptions {
   readonly compiler?: PreviewCompiler;
   /** Where images are kept; 2D canvases by default. */
   readonly surface?: SurfaceFactory;
+  /**
+   * Images as CPU pixels (read back into CPU canvases) instead of GPU snapshots: for an
+   * editor whose canvas rasterizes on the CPU (render/canvasRaster.ts); default false.
+   */
+  readonly cpuImages?: boolean;
   /** Runs a callback before the next frame; requestAnimationFrame by default. */
   readonly schedule?: (callback: () => void) => void;
   /** Milliseconds clock; performance.now by default. */
@@ -147,6 +152,7 @@ export class PreviewService {
   private readonly maxSize: number;
   private readonly maxEntries: number;
   private readonly makeSurface: SurfaceFactory;
+  private readonly cpuImages: boolean;
   private readonly schedule: (callback: () => void) => void;
   private readonly now: () => number;
   private readonly entries = new Map<PreviewKey, Entry>();
@@ -176,7 +182,8 @@ export class PreviewService {
     this.minSize = options.minSize ?? 12;
     this.maxSize = options.maxSize ?? 256;
     this.maxEntries = options.maxEntries ?? 512;
-    this.makeSurface = options.surface ?? createCanvasSurface;
+    this.cpuImages = options.cpuImages ?? false;
+    this.makeSurface = options.surface ?? (() => createCanvasSurface({ cpu: this.cpuImages }));
     this.schedule = options.schedule ?? ((cb) => (typeof requestAnimationFrame === 'function' ? requestAnimationFrame(() => cb()) : setTimeout(cb, 16)));
     this.now = options.now ?? (() => performance.now());
     this.unsubscribe = device.onContextEvent?.((event) => this.onContextEvent(event)) ?? null;
@@ -613,7 +620,7 @@ export class PreviewService {
       const read = this.device.readPixels(target);
       const values = read instanceof Float32Array ? read : Float32Array.from(read, (x) => x / 255);
       pixels = plotPixels(values, state.channels, size, size);
-    } else if (this.device.canvasIsScratch && this.device.snapshot && this.device.ensureCanvasSize) {
+    } else if (!this.cpuImages && this.device.canvasIsScratch && this.device.snapshot && this.device.ensureCanvasSize) {
       // Draw into the scratch drawing buffer and snapshot it on the GPU: no read-back, so
       // this frame never waits for the GPU (or for the page's compositing queued before us).
       this.device.ensureCanvasSize(this.maxSize, this.maxSize);

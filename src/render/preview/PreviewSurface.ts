@@ -19,8 +19,12 @@ export interface PreviewSurface {
 /** Makes a surface. */
 export type SurfaceFactory = () => PreviewSurface;
 
-/** The browser surface: an ImageBitmap when given one, else a 2D canvas filled with putImageData. */
-export function createCanvasSurface(): PreviewSurface {
+/**
+ * The browser surface: an ImageBitmap when given one, else a 2D canvas filled with
+ * putImageData (`cpu`: a canvas kept in CPU memory, for an editor that rasterizes on the
+ * CPU; see render/canvasRaster.ts).
+ */
+export function createCanvasSurface(options: { readonly cpu?: boolean } = {}): PreviewSurface {
   let canvas: OffscreenCanvas | HTMLCanvasElement | null = null;
   let context: OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D | null = null;
   let bitmap: ImageBitmap | null = null;
@@ -36,7 +40,7 @@ export function createCanvasSurface(): PreviewSurface {
       if (c.width !== width || c.height !== height || !context) {
         c.width = width;
         c.height = height;
-        context = c.getContext('2d') as OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D | null;
+        context = c.getContext('2d', options.cpu ? { willReadFrequently: true } : {}) as OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D | null;
       }
       if (!context) return;
       context.putImageData(new ImageData(new Uint8ClampedArray(pixels.buffer as ArrayBuffer, pixels.byteOffset, pixels.byteLength), width, height), 0, 0);
