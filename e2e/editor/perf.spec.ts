@@ -74,7 +74,23 @@ test('slider drag on a 200-node graph: 0 program links, canvas frames well under
   const frames: number[] = await page.evaluate(() => (window as any).__frames);
   const worst = Math.max(...frames);
   const mean = frames.reduce((a, b) => a + b, 0) / frames.length;
-  console.log(`200 nodes, slider drag: program links +${after.programLinks - before.programLinks}, compiles +${after.shaderCompiles - before.shaderCompiles}; canvas frame mean ${mean.toFixed(2)} ms, worst ${worst.toFixed(2)} ms`);
+  // lastFrameMs is the script that issues the drawing; a read-back of one pixel waits for
+  // the canvas's raster too (on the CPU here: render/canvasRaster.ts), so this is a frame's whole work
+  const rastered = await page.evaluate(() => {
+    const ed = (window as any).__texgraph.editor;
+    const ctx = ed.canvas.element.getContext('2d');
+    const times: number[] = [];
+    for (let i = 0; i < 30; i++) {
+      ctx.getImageData(0, 0, 1, 1);
+      const t = performance.now();
+      ed.redraw();
+      ed.canvas.drawNow();
+      ctx.getImageData(0, 0, 1, 1);
+      times.push(performance.now() - t);
+    }
+    return { mean: times.reduce((a, b) => a + b, 0) / times.length, worst: Math.max(...times), raster: (window as any).__texgraph.app.raster as string };
+  });
+  console.log(`200 nodes, slider drag: program links +${after.programLinks - before.programLinks}, compiles +${after.shaderCompiles - before.shaderCompiles}; canvas frame (script) mean ${mean.toFixed(2)} ms, worst ${worst.toFixed(2)} ms; a whole frame with its ${rastered.raster} raster, mean ${rastered.mean.toFixed(2)} ms, worst ${rastered.worst.toFixed(2)} ms`);
   expect(after.programLinks).toBe(before.programLinks);
   expect(after.shaderCompiles).toBe(before.shaderCompiles);
   expect(mean).toBeLessThan(16);
@@ -90,7 +106,7 @@ interface PanFigures {
   drawMean: number;
   drawP95: number;
   drawWorst: number;
-  /** Frames copied from the pan cache (draw/PanLayer.ts) instead of drawn. */
+  /** Frames shown by moving the pan layer (draw/PanLayer.ts) instead of drawing. */
   copied: number;
 }
 
@@ -99,12 +115,13 @@ interface PanFigures {
  * a hand would), recording every requestAnimationFrame delta and the canvas's lastFrameMs of
  * each frame it drew.
  */
-async function panFor(page: Page, ms: number): Promise<PanFigures> {
-  const box = (await page.locator('.tg-graph-canvas').boundingBox())!;
+async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Promise<PanFigures> {
+  const box = (await page.locator(target).boundingBox())!;
   const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
   await page.evaluate(() => {
     const w = window as any;
-    const ed = w.__texgraph.editor;
+    // a blank page has no editor: its rAF rate is what the browser and machine allow
+    const ed = w.__texgraph?.editor ?? { canvas: { frames: 0 } };
     w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panLayer?.hits ?? 0 };
     let last = performance.now(), drawn = ed.canvas.frames;
     const tick = (t: number) => {
@@ -133,7 +150,7 @@ async function panFor(page: Page, ms: number): Promise<PanFigures> {
   const r = await page.evaluate(() => {
     const w = window as any;
     w.__pan.on = false;
-    return { deltas: w.__pan.deltas.slice(1) as number[], draws: w.__pan.draws as number[], copied: (w.__texgraph.editor.panLayer?.hits ?? 0) - w.__pan.hits };
+    return { deltas: w.__pan.deltas.slice(1) as number[], draws: w.__pan.draws as number[], copied: (w.__texgraph?.editor.panLayer?.hits ?? 0) - w.__pan.hits };
   });
   const sorted = (v: number[]) => [...v].sort((a, b) => a - b);
   const q = (v: number[], p: number) => (v.length ? sorted(v)[Math.min(v.length - 1, Math.floor(p * v.length))] : NaN);
@@ -155,9 +172,17 @@ function panLine(label: string, f: PanFigures): string {
   return `${label.padEnd(46)} ${f.fps.toFixed(1).padStart(5)} frames/s (rAF), delta median ${f.deltaMedian.toFixed(1)} p95 ${f.deltaP95.toFixed(1)} worst ${f.deltaWorst.toFixed(1)} ms; canvas work per frame (${f.frames} frames, ${f.copied} copied) mean ${f.drawMean.toFixed(2)} p95 ${f.drawP95.toFixed(2)} worst ${f.drawWorst.toFixed(2)} ms`;
 }
 
-test('panning a 500-node graph by mouse drags: frame rate against an empty-graph baseline', async ({ page }) => {
+/** A page with a canvas-sized box and nothing else: the frame rate the browser and this machine give the same drags. */
+async function blankPage(page: Page): Promise<void> {
+  await page.setContent('<html><body style="margin:0;background:#141416"><div id="box" style="position:absolute;left:0;top:40px;width:1110px;height:820px"></div></body></html>');
+}
+
+test('panning a 500-node graph by mouse drags: frame rate against an empty-graph baseline', async ({ page, context }) => {
   test.setTimeout(600_000);
   page.on('crash', () => console.log('the page crashed'));
+  const blank = await context.newPage();
+  await blankPage(blank);
+  const ceiling = await panFor(blank, 3000, '#box');
   await page.goto('/');
   await settle(page);
   // the baseline: the same drags over an empty graph (what this machine's load allows)
@@ -166,23 +191,26 @@ test('panning a 500-node graph by mouse drags: frame rate against an empty-graph
   const empty = await panFor(page, 3000);
   await bigGraph(page, 500);
   const lines: string[] = [];
-  // the pan cache (draw/PanLayer.ts) off and on, interleaved so the machine's load hits both alike
-  const both = async (label: string) => {
-    for (const on of [false, true, false, true]) {
-      await page.evaluate((on) => ((window as any).__texgraph.editor.panLayer.enabled = on), on);
-      lines.push(panLine(`${label}, ${on ? 'copying' : 'drawing'} frames`, await panFor(page, 2500)));
+  const moved: number[] = [];
+  // the pan layer (draw/PanLayer.ts) off and on, interleaved so the machine's load hits both alike
+  const both = async (on: Page, label: string, ms = 2500) => {
+    for (const layer of [false, true, false, true]) {
+      await on.evaluate((layer) => ((window as any).__texgraph.editor.panLayer.enabled = layer), layer);
+      const f = await panFor(on, ms);
+      if (layer) moved.push(f.copied);
+      lines.push(panLine(`${label}, ${layer ? 'moving the layer' : 'drawing frames'}`, f));
     }
   };
   await page.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
   await settle(page);
-  await both('500 nodes, all on screen');
+  await both(page, '500 nodes, all on screen');
   // closer: about a tenth of the graph on screen, previews and widgets drawn
   await page.evaluate(() => {
     const ed = (window as any).__texgraph.editor;
     ed.setCamera({ ...ed.camera, zoom: 0.5, x: 2000, y: 2500 });
   });
   await settle(page);
-  await both('500 nodes, zoom 0.5');
+  await both(page, '500 nodes, zoom 0.5');
   const synchronous = await page.evaluate(() => {
     const ed = (window as any).__texgraph.editor;
     const t1 = performance.now();
@@ -192,6 +220,23 @@ test('panning a 500-node graph by mouse drags: frame rate against an empty-graph
     }
     return (performance.now() - t1) / 60;
   });
-  console.log(['panning by middle-button drags (3 s empty, 2.5 s each other):', panLine('empty graph (baseline)', empty), ...lines, `synchronous draw at zoom 0.5 (a pan of the last frame): ${synchronous.toFixed(2)} ms/frame`].join('\n'));
+  // the browser's default raster (the GPU, here SwiftShader) for comparison: render/canvasRaster.ts
+  const gpu = await context.newPage();
+  await gpu.goto('/?raster=gpu');
+  await settle(gpu);
+  await bigGraph(gpu, 500);
+  await gpu.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
+  await settle(gpu);
+  await both(gpu, '500 nodes, all on screen, GPU raster', 2000);
+  const raster = await page.evaluate(() => (window as any).__texgraph.app.raster);
+  console.log([
+    `panning by middle-button drags (3 s blank and empty, 2.5 s each other; raster: ${raster}):`,
+    panLine('blank page (what the browser allows)', ceiling),
+    panLine('empty graph (baseline)', empty),
+    ...lines,
+    `synchronous draw at zoom 0.5 (a pan of the last frame): ${synchronous.toFixed(2)} ms/frame`,
+  ].join('\n'));
   expect(empty.frames).toBeGreaterThan(0);
+  // every pan with the layer on moved it rather than drawing every frame
+  for (const n of moved) expect(n).toBeGreaterThan(0);
 });

@@ -22,8 +22,28 @@ const ALL = ['noise', 'mix', 'side', 'sideSink', 'out'].map((id) => request(id))
 class RecordingSurface implements PreviewSurface {
   readonly source = {} as CanvasImageSource;
   puts = 0;
+  bitmaps = 0;
   put(): void {
     this.puts++;
+  }
+  putBitmap(): void {
+    this.bitmaps++;
+  }
+}
+
+/** A device whose drawing buffer can be snapshotted (as WebGL2Device's can in a browser). */
+class SnapshotDevice extends FakeDevice {
+  readonly canvasIsScratch = true;
+  snapshots = 0;
+  reads = 0;
+  ensureCanvasSize(): void {}
+  snapshot(): Promise<ImageBitmap> {
+    this.snapshots++;
+    return Promise.resolve({ close() {} } as ImageBitmap);
+  }
+  override readPixels(t: Parameters<FakeDevice['readPixels']>[0]): Uint8Array | Float32Array {
+    this.reads++;
+    return super.readPixels(t);
   }
 }
 
@@ -53,6 +73,37 @@ function setUp(options: { budget?: number; costMs?: number } = {}) {
   };
   return { device, compiler, service, runFrames, frames };
 }
+
+describe('PreviewService images', () => {
+  const render = async (cpuImages: boolean) => {
+    const device = new SnapshotDevice();
+    const surfaces: RecordingSurface[] = [];
+    const frames: (() => void)[] = [];
+    const service = new PreviewService(device, { compiler: new FakeCompiler(), cpuImages, surface: () => (surfaces.push(new RecordingSurface()), surfaces.at(-1)!), schedule: (cb) => frames.push(cb) });
+    service.setDocument(doc0);
+    service.setVisible([request('noise'), request('mix')]);
+    while (frames.length > 0) frames.shift()!();
+    await service.whenIdle();
+    return { device, surfaces, service };
+  };
+
+  it('keeps GPU snapshots by default: no read-back', async () => {
+    const { device, surfaces, service } = await render(false);
+    expect(device.snapshots).toBe(2);
+    expect(device.reads).toBe(0);
+    expect(surfaces.reduce((n, s) => n + s.bitmaps, 0)).toBe(2);
+    expect(service.get(previewKey([], 'noise'))?.version).toBe(1);
+  });
+
+  it('reads pixels back into CPU surfaces for a CPU-rasterized editor (cpuImages)', async () => {
+    const { device, surfaces, service } = await render(true);
+    expect(device.snapshots).toBe(0);
+    expect(device.reads).toBe(2);
+    expect(surfaces.reduce((n, s) => n + s.puts, 0)).toBe(2);
+    expect(surfaces.reduce((n, s) => n + s.bitmaps, 0)).toBe(0);
+    expect(service.get(previewKey([], 'mix'))?.version).toBe(1);
+  });
+});
 
 describe('PreviewService', () => {
   it('renders every visible preview once, one program per target', () => {
