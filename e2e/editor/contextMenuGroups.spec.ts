@@ -82,6 +82,11 @@ test('context menu: group, enter, leave, save to My nodes and ungroup, each only
   await page.screenshot({ path: test.info().outputPath('menu-group-node.png') });
   await page.locator('.tg-node-menu [data-command=save-group]').click();
   await expect.poll(() => page.evaluate(() => (window as any).__texgraph.app.myNodes.all.length)).toBe(1);
+  // the group records where it was saved once the save has finished (My nodes lists it a moment before)
+  await expect.poll(() => page.evaluate((g) => {
+    const d = (window as any).__texgraph.editor.doc;
+    return Boolean(d.groups[d.nodes.find((n: any) => n.id === g).group].origin);
+  }, group)).toBe(true);
   // saved once: the entry now offers to save again
   expect((await openMenu(page, [], group)).find((e) => e.command === 'save-group')?.label).toBe('Save group again to My nodes');
   await page.locator('.tg-node-menu [data-command=enter-group]').click();
