@@ -120,7 +120,7 @@ async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Prom
   const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
   await page.evaluate(() => {
     const w = window as any;
-    // a blank page has no editor: its rAF rate is what the browser and machine allow
+    // the ceiling page has no editor: its rAF rate is what the browser and machine allow
     const ed = w.__texgraph?.editor ?? { canvas: { frames: 0 } };
     w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panLayer?.hits ?? 0 };
     let last = performance.now(), drawn = ed.canvas.frames;
@@ -172,17 +172,32 @@ function panLine(label: string, f: PanFigures): string {
   return `${label.padEnd(46)} ${f.fps.toFixed(1).padStart(5)} frames/s (rAF), delta median ${f.deltaMedian.toFixed(1)} p95 ${f.deltaP95.toFixed(1)} worst ${f.deltaWorst.toFixed(1)} ms; canvas work per frame (${f.frames} frames, ${f.copied} copied) mean ${f.drawMean.toFixed(2)} p95 ${f.drawP95.toFixed(2)} worst ${f.drawWorst.toFixed(2)} ms`;
 }
 
-/** A page with a canvas-sized box and nothing else: the frame rate the browser and this machine give the same drags. */
-async function blankPage(page: Page): Promise<void> {
-  await page.setContent('<html><body style="margin:0;background:#141416"><div id="box" style="position:absolute;left:0;top:40px;width:1110px;height:820px"></div></body></html>');
+/**
+ * The least a pan can cost in this browser: a page that moves one opaque canvas, the size
+ * of the graph canvas, by its CSS transform on each mouse move (no drawing at all).
+ */
+async function ceilingPage(page: Page): Promise<void> {
+  await page.setContent(`<html><body style="margin:0;background:#141416;overflow:hidden">
+    <canvas id="box" width="1110" height="820" style="position:absolute;left:0;top:40px;will-change:transform"></canvas>
+    <script>
+      const c = document.getElementById('box'), g = c.getContext('2d', { alpha: false });
+      for (let i = 0; i < 400; i++) { g.fillStyle = 'hsl(' + (i * 37) % 360 + ',40%,30%)'; g.fillRect((i % 20) * 56, Math.floor(i / 20) * 41, 50, 36); }
+      let from = null;
+      c.addEventListener('pointerdown', (e) => (from = { x: e.clientX, y: e.clientY }));
+      addEventListener('pointermove', (e) => { if (from) c.style.transform = 'translate(' + (e.clientX - from.x) + 'px,' + (e.clientY - from.y) + 'px)'; });
+      addEventListener('pointerup', () => (from = null));
+    </script></body></html>`);
 }
 
 test('panning a 500-node graph by mouse drags: frame rate against an empty-graph baseline', async ({ page, context }) => {
   test.setTimeout(600_000);
   page.on('crash', () => console.log('the page crashed'));
   const blank = await context.newPage();
-  await blankPage(blank);
+  await ceilingPage(blank);
   const ceiling = await panFor(blank, 3000, '#box');
+  // one page open at a time: a page behind another may be throttled
+  await blank.close();
+  await page.bringToFront();
   await page.goto('/');
   await settle(page);
   // the baseline: the same drags over an empty graph (what this machine's load allows)
@@ -221,6 +236,8 @@ test('panning a 500-node graph by mouse drags: frame rate against an empty-graph
     return (performance.now() - t1) / 60;
   });
   // the browser's default raster (the GPU, here SwiftShader) for comparison: render/canvasRaster.ts
+  const raster = await page.evaluate(() => (window as any).__texgraph.app.raster);
+  await page.close();
   const gpu = await context.newPage();
   await gpu.goto('/?raster=gpu');
   await settle(gpu);
@@ -228,10 +245,10 @@ test('panning a 500-node graph by mouse drags: frame rate against an empty-graph
   await gpu.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
   await settle(gpu);
   await both(gpu, '500 nodes, all on screen, GPU raster', 2000);
-  const raster = await page.evaluate(() => (window as any).__texgraph.app.raster);
+  await gpu.close();
   console.log([
-    `panning by middle-button drags (3 s blank and empty, 2.5 s each other; raster: ${raster}):`,
-    panLine('blank page (what the browser allows)', ceiling),
+    `panning by middle-button drags (3 s ceiling and empty, 2.5 s each other; raster: ${raster}):`,
+    panLine('one canvas moved by CSS (the ceiling)', ceiling),
     panLine('empty graph (baseline)', empty),
     ...lines,
     `synchronous draw at zoom 0.5 (a pan of the last frame): ${synchronous.toFixed(2)} ms/frame`,

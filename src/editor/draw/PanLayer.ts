@@ -87,7 +87,11 @@ export class PanLayer {
     const oy = Math.round(((c.y - camera.y) * camera.zoom - c.margin) * dpr) / dpr;
     const style = this.canvas!.style;
     style.transform = `translate(${ox}px, ${oy}px)`;
-    style.display = 'block';
+    if (style.display !== 'block') {
+      style.display = 'block';
+      // the compositor would still draw the covered canvas every frame (on a software GPU, fill rate is what a frame costs)
+      this.under.style.visibility = 'hidden';
+    }
     this.hits++;
     return { shown: c.shown.map((s) => ({ ...s, transform: { zoom: s.transform.zoom, x: s.transform.x + ox, y: s.transform.y + oy } })), cached: true };
   }
@@ -106,7 +110,9 @@ export class PanLayer {
   }
 
   private hide(): void {
-    if (this.canvas && this.canvas.style.display !== 'none') this.canvas.style.display = 'none';
+    if (!this.canvas || this.canvas.style.display === 'none') return;
+    this.canvas.style.display = 'none';
+    this.under.style.visibility = '';
   }
 
   /** Draws the layer around the camera, reaching further the way the camera moves (`motion`, world units). */
