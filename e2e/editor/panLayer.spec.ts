@@ -90,10 +90,12 @@ test('mid-pan, the layer shows the picture a full draw makes at that camera', as
     ed.setCamera({ ...ed.camera, zoom: 1 });
   });
   await settle(page);
-  // far enough to leave the layer's margin once: the layer is drawn again, ahead of the pan
+  // far enough to leave the layer's margin: the layer is drawn again, ahead of the pan
   await dragPan(page, 30, -11, 4);
-  const draws = await page.evaluate(() => (window as any).__texgraph.editor.panLayer.draws as number);
-  expect(draws).toBeGreaterThan(1);
+  const layerDraws = await page.evaluate(() => ({ draws: (window as any).__texgraph.editor.panLayer.draws as number, shifted: (window as any).__texgraph.editor.panLayer.shifted as number }));
+  expect(layerDraws.draws).toBeGreaterThan(1);
+  // and drawn again by moving its pixels and drawing only the strips the move uncovered
+  expect(layerDraws.shifted).toBeGreaterThan(0);
   const layer = await layerPixels(page);
   expect(layer.showing).toBe(true);
   const exact = await exactPixels(page);

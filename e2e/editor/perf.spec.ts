@@ -122,15 +122,16 @@ async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Prom
     const w = window as any;
     // the ceiling page has no editor: its rAF rate is what the browser and machine allow
     const ed = w.__texgraph?.editor ?? { canvas: { frames: 0 } };
-    w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panLayer?.hits ?? 0 };
+    // this run's record: the loop of an earlier run stops on its own record, not on this one
+    const pan = (w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panLayer?.hits ?? 0 });
     let last = performance.now(), drawn = ed.canvas.frames;
     const tick = (t: number) => {
-      if (!w.__pan.on) return;
-      w.__pan.deltas.push(t - last);
+      if (!pan.on) return;
+      pan.deltas.push(t - last);
       last = t;
       if (ed.canvas.frames !== drawn) {
         drawn = ed.canvas.frames;
-        w.__pan.draws.push(ed.canvas.lastFrameMs);
+        pan.draws.push(ed.canvas.lastFrameMs);
       }
       requestAnimationFrame(tick);
     };

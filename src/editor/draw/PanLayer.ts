@@ -4,10 +4,11 @@
  * of a pan draws the scene once into a layer canvas larger than the view by a margin,
  * shows it over the graph canvas, and every following frame only sets the layer's CSS
  * transform: the browser's compositor moves a texture it already has, with no raster and
- * no upload (what map libraries do while a map is dragged). The layer is drawn again when
- * the pan leaves its margin or anything else changes (the content version, the zoom, the
- * size, the graph the view is in); when the pan rests, the editor draws the exact picture
- * into the graph canvas and the layer hides.
+ * no upload (what map libraries do while a map is dragged). When the pan leaves the
+ * margin, the layer moves its own pixels and draws only the strips that uncovers; it is
+ * drawn whole when anything else changes (the content version, the zoom, the size, the
+ * graph the view is in). When the pan rests, the editor draws the exact picture into the
+ * graph canvas and the layer hides.
  */
 import type { CanvasRaster } from '../../render/canvasRaster';
 import { context2dSettings } from '../../render/canvasRaster';
@@ -40,8 +41,9 @@ export class PanLayer {
   private last: { key: FrameKey; x: number; y: number } | null = null;
   /** Frames shown by moving the layer (the debug overlay and the benchmarks read it). */
   hits = 0;
-  /** Times the layer was drawn. */
+  /** Times the layer was drawn, and how many of those moved its pixels and drew only the uncovered strips. */
   draws = 0;
+  shifted = 0;
   /** Off: every frame is drawn into the graph canvas (benchmarks compare both). */
   enabled = true;
 
@@ -118,9 +120,10 @@ export class PanLayer {
   /** Draws the layer around the camera, reaching further the way the camera moves (`motion`, world units). */
   private render(camera: Camera, dpr: number, key: FrameKey, draw: SceneDraw, motion: { x: number; y: number }): PanLayer['cached'] {
     // a quarter of the view's mean side: a few redraws per sweep across the screen, on a
-    // canvas about twice the view's area (its raster is what such a frame costs)
+    // canvas about twice the view's area
     const margin = Math.round((camera.width + camera.height) / 8);
-    const w = Math.round((camera.width + 2 * margin) * dpr), h = Math.round((camera.height + 2 * margin) * dpr);
+    const cssW = camera.width + 2 * margin, cssH = camera.height + 2 * margin;
+    const w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
     if (!this.canvas) {
       const canvas = document.createElement('canvas');
       canvas.className = 'tg-pan-layer';
@@ -130,19 +133,45 @@ export class PanLayer {
       this.under.after(canvas);
       this.canvas = canvas;
     }
-    if (!this.ctx) return null;
+    const ctx = this.ctx;
+    if (!ctx) return null;
+    const old = this.cached;
     if (this.canvas.width !== w || this.canvas.height !== h) {
       this.canvas.width = w;
       this.canvas.height = h;
-      this.canvas.style.width = `${w / dpr}px`;
-      this.canvas.style.height = `${h / dpr}px`;
+      this.canvas.style.width = `${cssW}px`;
+      this.canvas.style.height = `${cssH}px`;
+      this.cached = null;
     }
-    // half the margin ahead of the camera in the direction it moves: the next redraw comes later
-    // (whole CSS pixels, so at rest the layer lines up with the exact picture)
+    // half the margin ahead of the camera in the direction it moves (whole CSS pixels): the next redraw comes later
     const ahead = (d: number) => (Math.sign(d) * Math.round(margin / 2)) / camera.zoom;
-    const centre = { x: camera.x + ahead(motion.x), y: camera.y + ahead(motion.y) };
-    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
-    const shown = draw(this.ctx, { ...camera, ...centre, width: camera.width + 2 * margin, height: camera.height + 2 * margin });
+    let centre = { x: camera.x + ahead(motion.x), y: camera.y + ahead(motion.y) };
+    const layerCamera = (x: number, y: number): Camera => ({ ...camera, x, y, width: cssW, height: cssH });
+    const k = camera.zoom * dpr;
+    let strips: [number, number, number, number][] | null = null;
+    if (old && this.cached === old && sameKey(old.key, key) && old.margin === margin) {
+      // the same picture further on: move the pixels the layer has and rasterize only the strips
+      // that uncovers (the scene is issued whole, clipped to them: its script costs little, its raster a lot)
+      const sx = Math.round((old.x - centre.x) * k), sy = Math.round((old.y - centre.y) * k);
+      if (Math.abs(sx) < w / 2 && Math.abs(sy) < h / 2) {
+        centre = { x: old.x - sx / k, y: old.y - sy / k };
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.drawImage(this.canvas, sx, sy);
+        strips = [];
+        if (sx !== 0) strips.push([sx > 0 ? 0 : w + sx, 0, Math.abs(sx), h]);
+        if (sy !== 0) strips.push([Math.max(0, sx), sy > 0 ? 0 : h + sy, w - Math.abs(sx), Math.abs(sy)]);
+      }
+    }
+    ctx.save();
+    if (strips) {
+      ctx.beginPath();
+      for (const [x0, y0, sw, sh] of strips) ctx.rect(x0, y0, sw, sh);
+      ctx.clip();
+      this.shifted++;
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    const shown = draw(ctx, layerCamera(centre.x, centre.y));
+    ctx.restore();
     this.draws++;
     this.cached = { key, ...centre, margin, shown };
     return this.cached;
