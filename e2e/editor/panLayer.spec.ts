@@ -66,8 +66,12 @@ test('a pan moves the layer, leaves the graph canvas alone, and rests on the exa
   const moved = await page.evaluate(() => ({ hits: (window as any).__texgraph.editor.panLayer.hits as number, transform: getComputedStyle(document.querySelector('.tg-pan-layer')!).transform }));
   expect(moved.hits - hits0).toBeGreaterThan(5);
   expect(moved.transform).not.toBe('none');
-  // the graph canvas was not drawn while the layer moved
+  // the graph canvas was not drawn while the layer moved, and still gets the pointer (hover readouts, the next drag)
   expect(differing(await canvasPixels(page), before)).toBe(0);
+  expect(await page.evaluate(() => {
+    const c = (window as any).__texgraph.editor.canvas.element as HTMLCanvasElement, r = c.getBoundingClientRect();
+    return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2) === c;
+  })).toBe(true);
   // rest without releasing: the exact frame comes by itself, and the layer hides
   await page.waitForTimeout(400);
   await settle(page);

@@ -29,6 +29,14 @@ function sameKey(a: FrameKey | null, b: FrameKey): boolean {
   return a !== null && a.version === b.version && a.zoom === b.zoom && a.path === b.path && a.width === b.width && a.height === b.height && a.dpr === b.dpr;
 }
 
+/**
+ * The layer's margin around the view (CSS px): a quarter of the view's mean side, so a
+ * sweep across the screen redraws a few strips, on a canvas about twice the view's area.
+ */
+function marginOf(camera: Camera): number {
+  return Math.round((camera.width + camera.height) / 8);
+}
+
 /** Draws the scene through a camera (of any size) into a context; returns what it drew. */
 export type SceneDraw = (ctx: CanvasRenderingContext2D, camera: Camera) => ShownNode[];
 
@@ -68,7 +76,9 @@ export class PanLayer {
   frame(ctx: CanvasRenderingContext2D, camera: Camera, dpr: number, version: number, draw: SceneDraw, exact = false): { shown: ShownNode[]; cached: boolean } {
     const key: FrameKey = { version, zoom: camera.zoom, path: (camera.path ?? []).join('/'), width: camera.width, height: camera.height, dpr };
     const last = this.last;
-    const panning = sameKey(last?.key ?? null, key) && (last!.x !== camera.x || last!.y !== camera.y);
+    // a move of more than the layer's margin in one frame is a jump (frame selection, a script), not a drag: drawn directly
+    const step = last ? Math.max(Math.abs(last.x - camera.x), Math.abs(last.y - camera.y)) * camera.zoom : 0;
+    const panning = sameKey(last?.key ?? null, key) && step > 0 && step <= marginOf(camera);
     this.last = { key, x: camera.x, y: camera.y };
     if (exact || !panning || !this.enabled) {
       if (!exact || !this.enabled) this.cached = null;
@@ -91,8 +101,9 @@ export class PanLayer {
     style.transform = `translate(${ox}px, ${oy}px)`;
     if (style.display !== 'block') {
       style.display = 'block';
-      // the compositor would still draw the covered canvas every frame (on a software GPU, fill rate is what a frame costs)
-      this.under.style.visibility = 'hidden';
+      // the compositor would still draw the covered canvas every frame (on a software GPU,
+      // fill rate is what a frame costs); transparent, not hidden, so it keeps its pointer events
+      this.under.style.opacity = '0';
     }
     this.hits++;
     return { shown: c.shown.map((s) => ({ ...s, transform: { zoom: s.transform.zoom, x: s.transform.x + ox, y: s.transform.y + oy } })), cached: true };
@@ -114,14 +125,12 @@ export class PanLayer {
   private hide(): void {
     if (!this.canvas || this.canvas.style.display === 'none') return;
     this.canvas.style.display = 'none';
-    this.under.style.visibility = '';
+    this.under.style.opacity = '';
   }
 
   /** Draws the layer around the camera, reaching further the way the camera moves (`motion`, world units). */
   private render(camera: Camera, dpr: number, key: FrameKey, draw: SceneDraw, motion: { x: number; y: number }): PanLayer['cached'] {
-    // a quarter of the view's mean side: a few redraws per sweep across the screen, on a
-    // canvas about twice the view's area
-    const margin = Math.round((camera.width + camera.height) / 8);
+    const margin = marginOf(camera);
     const cssW = camera.width + 2 * margin, cssH = camera.height + 2 * margin;
     const w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
     if (!this.canvas) {
