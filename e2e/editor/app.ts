@@ -1,5 +1,5 @@
 /** Page-side helpers for the editor e2e tests: read the app's state through window.__texgraph. */
-import { expect, type BrowserContext, type Page } from '@playwright/test';
+import { expect, type BrowserContext, type FileChooser, type Page } from '@playwright/test';
 
 /** Waits for the app, then for every preview to finish rendering. */
 export async function settle(page: Page): Promise<void> {
@@ -105,4 +105,16 @@ export function contrast(img: { data: number[] }): number {
     s2 += l * l;
   }
   return Math.sqrt(Math.max(0, s2 / n - (s / n) ** 2));
+}
+
+/**
+ * The file chooser `open` shows. Waiting for it turns on the page's file-chooser
+ * interception, which takes a round trip of its own: one evaluate after it makes sure it
+ * is on before `open` runs (else, on a loaded machine, the chooser can open unseen).
+ */
+export async function fileChooser(page: Page, open: () => Promise<unknown>): Promise<FileChooser> {
+  const chooser = page.waitForEvent('filechooser');
+  await page.evaluate(() => 0);
+  await open();
+  return chooser;
 }

@@ -8,7 +8,7 @@
 import { readFileSync } from 'node:fs';
 import { deflateRawSync } from 'node:zlib';
 import { expect, test, type Page } from '@playwright/test';
-import { contrast, differing, docJson, mainPixels, settle } from './app';
+import { contrast, differing, docJson, fileChooser, mainPixels, settle } from './app';
 
 test.use({ viewport: { width: 1440, height: 900 } });
 
@@ -216,7 +216,7 @@ const FUTURE_DOC = {
 /** Opens a file through File > Open…. */
 async function openFile(page: Page, name: string, text: string): Promise<void> {
   await page.locator('.tg-menu-title', { hasText: 'File' }).dispatchEvent('pointerdown');
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.locator('.tg-dropdown-item', { hasText: 'Open…' }).click()]);
+  const chooser = await fileChooser(page, () => page.locator('.tg-dropdown-item', { hasText: 'Open…' }).click());
   await chooser.setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
 }
 

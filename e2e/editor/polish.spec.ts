@@ -10,7 +10,7 @@ import { compile } from '../../src/compiler/compile';
 import type { GraphDocument } from '../../src/graph/types';
 import { turbulence } from '../../test/reference/fractal';
 import { improvedNoise } from '../../test/reference/improvedNoise';
-import { differing, docJson, mainPixels, nodePart, settle } from './app';
+import { differing, docJson, fileChooser, mainPixels, nodePart, settle } from './app';
 
 test.use({ viewport: { width: 1440, height: 900 }, screenshot: 'only-on-failure' });
 
@@ -301,7 +301,7 @@ test('open a graph file by dropping it or with Ctrl+O; a broken drop shows why a
   // Ctrl+O opens a file chooser; the chosen file replaces the graph
   const marble = readFileSync('public/examples/marble.json');
   await page.locator('.tg-graph-canvas').focus();
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.keyboard.press('Control+O')]);
+  const chooser = await fileChooser(page, () => page.keyboard.press('Control+O'));
   await chooser.setFiles({ name: 'marble.json', mimeType: 'application/json', buffer: marble });
   await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.name)).toBe('Marble');
   expect(await docJson(page)).toBe(start);
