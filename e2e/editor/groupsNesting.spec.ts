@@ -125,8 +125,10 @@ test('inside a group: copy/paste, undo/redo, promote a parameter, edit the inter
   await page.keyboard.press('Control+Z');
   await expect.poll(innerCount).toBe(n0);
 
-  // promote the second octave's weight: a parameter of the group, per group node
-  await page.mouse.click(header.x, header.y);
+  // promote the second octave's weight: a parameter of the group, per group node (selected by
+  // a click elsewhere on its header: at the same spot within 350 ms it would be a double-click, a rename)
+  const again = await partAt(page, inside, 'weight2', 'header', 0.7, 0.5);
+  await page.mouse.click(again.x, again.y);
   await page.locator('.tg-inspector [data-promote=b]').click();
   await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.inputs.map((p: any) => p.name))).toEqual(['p', 'b']);
   // out with Tab: the group node shows it as a widget; setting it is a uniform, no link
