@@ -148,7 +148,7 @@ export class Editor {
       draw: (c2d, dpr) => this.draw(c2d, dpr),
       cursor: () => this.tools.cursor,
     }, options.raster ?? 'gpu');
-    this.panLayer = new PanLayer(this.canvas.element, options.raster ?? 'gpu');
+    this.panLayer = new PanLayer(this.canvas.element, this.canvas.raster);
     this.palette = new Palette(this.element);
     this.popups = new WidgetPopups(this.element, this.store, () => this.scopeOf(this.popupPath));
     this.readout = new HoverReadout(this.element);

@@ -37,6 +37,11 @@ function marginOf(camera: Camera): number {
   return Math.round((camera.width + camera.height) / 8);
 }
 
+/** How far apart two camera centres are on screen (CSS px, the larger axis). */
+function apart(a: { x: number; y: number }, camera: Camera): number {
+  return Math.max(Math.abs(a.x - camera.x), Math.abs(a.y - camera.y)) * camera.zoom;
+}
+
 /** Draws the scene through a camera (of any size) into a context; returns what it drew. */
 export type SceneDraw = (ctx: CanvasRenderingContext2D, camera: Camera) => ShownNode[];
 
@@ -61,11 +66,6 @@ export class PanLayer {
     private readonly raster: CanvasRaster,
   ) {}
 
-  /** Whether the layer is on screen (a pan is going on). */
-  get showing(): boolean {
-    return this.canvas !== null && this.canvas.style.display !== 'none';
-  }
-
   /**
    * Draws a frame: by moving the layer when this is a pan of the last frame, else into
    * `ctx` (`exact`: into `ctx`, keeping the layer's picture for the pan going on).
@@ -77,7 +77,7 @@ export class PanLayer {
     const key: FrameKey = { version, zoom: camera.zoom, path: (camera.path ?? []).join('/'), width: camera.width, height: camera.height, dpr };
     const last = this.last;
     // a move of more than the layer's margin in one frame is a jump (frame selection, a script), not a drag: drawn directly
-    const step = last ? Math.max(Math.abs(last.x - camera.x), Math.abs(last.y - camera.y)) * camera.zoom : 0;
+    const step = last ? apart(last, camera) : 0;
     const panning = sameKey(last?.key ?? null, key) && step > 0 && step <= marginOf(camera);
     this.last = { key, x: camera.x, y: camera.y };
     if (exact || !panning || !this.enabled) {
@@ -88,8 +88,7 @@ export class PanLayer {
       return { shown, cached: false };
     }
     let c = this.cached;
-    const reach = (p: { x: number; y: number; margin: number }) => Math.max(Math.abs(p.x - camera.x), Math.abs(p.y - camera.y)) * camera.zoom <= p.margin;
-    if (!c || !sameKey(c.key, key) || !reach(c)) c = this.render(camera, dpr, key, draw, { x: camera.x - last!.x, y: camera.y - last!.y });
+    if (!c || !sameKey(c.key, key) || apart(c, camera) > c.margin) c = this.render(camera, dpr, key, draw, { x: camera.x - last!.x, y: camera.y - last!.y });
     if (!c) {
       this.hide();
       return { shown: draw(ctx, camera), cached: false };
@@ -109,15 +108,9 @@ export class PanLayer {
     return { shown: c.shown.map((s) => ({ ...s, transform: { zoom: s.transform.zoom, x: s.transform.x + ox, y: s.transform.y + oy } })), cached: true };
   }
 
-  /** Forgets the layer's picture and hides it (its canvas is kept for the next pan). */
-  clear(): void {
-    this.cached = null;
-    this.last = null;
-    this.hide();
-  }
-
   dispose(): void {
-    this.clear();
+    this.cached = this.last = null;
+    this.hide();
     this.canvas?.remove();
     this.canvas = this.ctx = null;
   }

@@ -4,6 +4,8 @@
  * small 2D canvas filled from read-back pixels where snapshots are not possible.
  */
 
+import { context2dSettings } from '../canvasRaster';
+
 /** A cached image the editor draws with ctx.drawImage. */
 export interface PreviewSurface {
   /** The current image; a new object after each update, so read it when drawing. */
@@ -40,7 +42,7 @@ export function createCanvasSurface(options: { readonly cpu?: boolean } = {}): P
       if (c.width !== width || c.height !== height || !context) {
         c.width = width;
         c.height = height;
-        context = c.getContext('2d', options.cpu ? { willReadFrequently: true } : {}) as OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D | null;
+        context = c.getContext('2d', context2dSettings(options.cpu ? 'cpu' : 'gpu')) as OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D | null;
       }
       if (!context) return;
       context.putImageData(new ImageData(new Uint8ClampedArray(pixels.buffer as ArrayBuffer, pixels.byteOffset, pixels.byteLength), width, height), 0, 0);
