@@ -364,9 +364,10 @@ export class Editor {
     const tool = this.tools.active;
     const toolPath = this.toolPath;
     const empty = new Set<string>();
-    const frame = this.panLayer.frame(ctx, this.cam, dpr, this.contentVersion, (c2d, camera) => drawScene(c2d, {
+    const frame = this.panLayer.frame(ctx, this.cam, dpr, this.contentVersion, (c2d, camera, damage) => drawScene(c2d, {
       camera,
       dpr,
+      damage,
       scene: this.scene,
       graph: (path) => {
         const g = graphAtPath(doc, path);

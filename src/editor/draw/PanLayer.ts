@@ -9,10 +9,18 @@
  * drawn whole when anything else changes (the content version, the zoom, the size, the
  * graph the view is in). When the pan rests, the editor draws the exact picture into the
  * graph canvas and the layer hides.
+ *
+ * On a CPU raster (render/canvasRaster.ts) the scene is drawn in a canvas outside the page
+ * and uploaded into the shown canvas, which keeps the browser's default (accelerated)
+ * context: Chromium composites a CPU canvas as a tiled picture that it rasterizes again as
+ * tiles come into view and at every change (on a software GPU, a quarter of each pan
+ * frame), while an accelerated canvas is one texture that it only moves. A strip redraw
+ * then moves the shown pixels on the GPU and uploads only the strips.
  */
 import type { CanvasRaster } from '../../render/canvasRaster';
 import { context2dSettings } from '../../render/canvasRaster';
 import type { Camera } from '../camera';
+import type { Rect } from '../geometry';
 import type { ShownNode } from './drawScene';
 
 /** What makes two frames the same picture apart from the camera's centre. */
@@ -42,12 +50,19 @@ function apart(a: { x: number; y: number }, camera: Camera): number {
   return Math.max(Math.abs(a.x - camera.x), Math.abs(a.y - camera.y)) * camera.zoom;
 }
 
-/** Draws the scene through a camera (of any size) into a context; returns what it drew. */
-export type SceneDraw = (ctx: CanvasRenderingContext2D, camera: Camera) => ShownNode[];
+/**
+ * Draws the scene through a camera (of any size) into a context; returns the nodes in view.
+ * `damage` (CSS px of that camera): the context is clipped to these, so only what touches
+ * them needs drawing.
+ */
+export type SceneDraw = (ctx: CanvasRenderingContext2D, camera: Camera, damage?: readonly Rect[]) => ShownNode[];
 
 export class PanLayer {
+  /** The canvas shown over the graph canvas. */
   private canvas: HTMLCanvasElement | null = null;
+  /** Where the scene is drawn: the shown canvas's context, or (CPU raster) one outside the page, uploaded into `shownCtx`. */
   private ctx: CanvasRenderingContext2D | null = null;
+  private shownCtx: CanvasRenderingContext2D | null = null;
   /** The layer's picture: its key, camera centre, margin (CSS px) and the nodes it holds. */
   private cached: { key: FrameKey; x: number; y: number; margin: number; shown: ShownNode[] } | null = null;
   /** The last frame, on the layer or not: a frame with its key and another centre is a pan. */
@@ -112,7 +127,8 @@ export class PanLayer {
     this.cached = this.last = null;
     this.hide();
     this.canvas?.remove();
-    this.canvas = this.ctx = null;
+    this.canvas = null;
+    this.ctx = this.shownCtx = null;
   }
 
   private hide(): void {
@@ -131,16 +147,17 @@ export class PanLayer {
       canvas.className = 'tg-pan-layer';
       canvas.setAttribute('aria-hidden', 'true');
       Object.assign(canvas.style, { position: 'absolute', left: '0', top: '0', pointerEvents: 'none', display: 'none', willChange: 'transform' });
-      this.ctx = canvas.getContext('2d', context2dSettings(this.raster, false));
+      this.shownCtx = canvas.getContext('2d', { alpha: false });
+      this.ctx = this.raster === 'cpu' ? document.createElement('canvas').getContext('2d', context2dSettings('cpu', false)) : this.shownCtx;
       this.under.after(canvas);
       this.canvas = canvas;
     }
-    const ctx = this.ctx;
-    if (!ctx) return null;
+    const ctx = this.ctx, shownCtx = this.shownCtx;
+    if (!ctx || !shownCtx) return null;
     const old = this.cached;
     if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
+      this.canvas.width = ctx.canvas.width = w;
+      this.canvas.height = ctx.canvas.height = h;
       this.canvas.style.width = `${cssW}px`;
       this.canvas.style.height = `${cssH}px`;
       this.cached = null;
@@ -150,15 +167,15 @@ export class PanLayer {
     let centre = { x: camera.x + ahead(motion.x), y: camera.y + ahead(motion.y) };
     const layerCamera = (x: number, y: number): Camera => ({ ...camera, x, y, width: cssW, height: cssH });
     const k = camera.zoom * dpr;
+    /** Device-pixel rectangles [x, y, w, h] uncovered by moving the picture; null: draw it whole. */
     let strips: [number, number, number, number][] | null = null;
     if (old && this.cached === old && sameKey(old.key, key) && old.margin === margin) {
-      // the same picture further on: move the pixels the layer has and rasterize only the strips
-      // that uncovers (the scene is issued whole, clipped to them: its script costs little, its raster a lot)
+      // the same picture further on: move the pixels the layer shows and draw only the strips that uncovers
       const sx = Math.round((old.x - centre.x) * k), sy = Math.round((old.y - centre.y) * k);
       if (Math.abs(sx) < w / 2 && Math.abs(sy) < h / 2) {
         centre = { x: old.x - sx / k, y: old.y - sy / k };
-        ctx.setTransform(1, 0, 0, 1, 0, 0);
-        ctx.drawImage(this.canvas, sx, sy);
+        shownCtx.setTransform(1, 0, 0, 1, 0, 0);
+        shownCtx.drawImage(this.canvas, sx, sy);
         strips = [];
         if (sx !== 0) strips.push([sx > 0 ? 0 : w + sx, 0, Math.abs(sx), h]);
         if (sy !== 0) strips.push([Math.max(0, sx), sy > 0 ? 0 : h + sy, w - Math.abs(sx), Math.abs(sy)]);
@@ -172,8 +189,14 @@ export class PanLayer {
       this.shifted++;
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    const shown = draw(ctx, layerCamera(centre.x, centre.y));
+    const damage = strips?.map(([x0, y0, sw, sh]) => ({ x: x0 / dpr, y: y0 / dpr, w: sw / dpr, h: sh / dpr }));
+    const shown = draw(ctx, layerCamera(centre.x, centre.y), damage);
     ctx.restore();
+    if (ctx !== shownCtx) {
+      // one upload of what was drawn: the strips, or the whole picture
+      if (!strips) shownCtx.drawImage(ctx.canvas, 0, 0);
+      else for (const [x0, y0, sw, sh] of strips) shownCtx.putImageData(ctx.getImageData(x0, y0, sw, sh), x0, y0);
+    }
     this.draws++;
     this.cached = { key, ...centre, margin, shown };
     return this.cached;

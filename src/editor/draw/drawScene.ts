@@ -10,7 +10,7 @@ import type { Diagnostic } from '../../graph/diagnostic';
 import type { Edge } from '../../graph/types';
 import { GROUP_TYPE } from '../../graph/types';
 import type { Camera } from '../camera';
-import { intersects, smoothstep, type Rect } from '../geometry';
+import { inflate, intersects, smoothstep, type Rect } from '../geometry';
 import type { NodeLayout } from '../layout';
 import { detailAlpha, textAlpha } from '../semanticZoom';
 import type { ToolOverlay } from '../tools/Tool';
@@ -45,6 +45,12 @@ export interface SceneFrame {
   preview(path: ScopePath, node: string): PreviewPicture | null;
   errors(path: ScopePath, node: string): readonly Diagnostic[];
   codeMounted(path: ScopePath, node: string): boolean;
+  /**
+   * Screen rectangles (CSS px) the context is clipped to, when only they need drawing (a
+   * pan's uncovered strips, draw/PanLayer.ts): nodes and wires elsewhere are skipped, though
+   * every node in view is still returned.
+   */
+  readonly damage?: readonly Rect[];
 }
 
 /** A node that was drawn, where, and at what zoom (previews and code editors follow these). */
@@ -121,16 +127,25 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
   const layouts = f.scene.layouts(path);
   setTransform(ctx, t, f.dpr);
   const z = t.zoom;
-  // the grid of the part on screen: a camera over the clip rectangle
-  const view = { x: (clip.x - t.x) / z, y: (clip.y - t.y) / z, w: clip.w / z, h: clip.h / z };
-  drawGrid(ctx, { x: view.x + view.w / 2, y: view.y + view.h / 2, zoom: z, width: clip.w, height: clip.h });
+  const world = (r: Rect, pad = 0): Rect => inflate({ x: (r.x - t.x) / z, y: (r.y - t.y) / z, w: r.w / z, h: r.h / z }, pad);
+  const view = world(clip);
+  const damage = f.damage?.map((d) => intersection(d, clip)).filter((d): d is Rect => d !== null) ?? null;
+  // the grid of the part on screen (or of its damaged parts): a camera over each rectangle
+  for (const r of damage ?? [clip]) {
+    const v = world(r);
+    drawGrid(ctx, { x: v.x + v.w / 2, y: v.y + v.h / 2, zoom: z, width: r.w, height: r.h });
+  }
+  // what a node draws beyond its rectangle (labels above far cards, outlines, badges) stays within this
   const margin = 60 / z + 40;
-  const cull = { x: view.x - margin, y: view.y - margin, w: view.w + 2 * margin, h: view.h + 2 * margin };
-  if (wires > 0.01) drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires);
+  const cull = world(clip, margin);
+  const near = damage?.map((d) => world(d, margin)) ?? null;
+  if (wires > 0.01) drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined);
   for (const id of g.order) {
     const l = layouts.get(id);
     if (!l || !intersects(l.rect, cull)) continue;
     shown.push({ path, id, layout: l, transform: t });
+    // a group's frame is drawn whatever the damage: the nodes inside it are found by drawing it
+    if (near && !l.inner && !near.some((r) => intersects(l.rect, r))) continue;
     if (l.node.type === GROUP_TYPE) drawStack(ctx, l, z);
     drawNode(ctx, l, z, {
       selected: g.selection.has(id),

@@ -1,6 +1,6 @@
 /** Wires between sockets, coloured by the output type, with the implicit conversion named on the wire. */
 import type { Edge } from '../../graph/types';
-import type { Point } from '../geometry';
+import { inflate, intersects, union, type Point, type Rect } from '../geometry';
 import { socketOf, type NodeLayout, type ShownType } from '../layout';
 import { wireConversion } from '../portCompat';
 import { textAlpha } from '../semanticZoom';
@@ -68,6 +68,8 @@ export function drawWires(
   hidden: string | null,
   /** Opacity of every wire (inner graphs fade their wires in). */
   opacity = 1,
+  /** World rectangles: only wires that may touch one of these are drawn (the context is clipped to them). */
+  near?: readonly Rect[],
 ): void {
   const labels: [Point, Point, string][] = [];
   const groups = new Map<string, { style: WireStyle; path: Path2D }>();
@@ -88,6 +90,8 @@ export function drawWires(
     let g = groups.get(key);
     if (!g) groups.set(key, (g = { style, path: new Path2D() }));
     const [p0, p1, p2, p3] = wireControls(a.socket, b.socket);
+    // a Bézier curve lies within its control points' hull; the pad holds the casing and a conversion's label
+    if (near && !near.some((r) => intersects(r, inflate(union([p0, p1, p2, p3].map((p) => ({ ...p, w: 0, h: 0 })))!, 40 / zoom)))) continue;
     for (const path of [g.path, casing]) {
       path.moveTo(p0.x, p0.y);
       path.bezierCurveTo(p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);

@@ -3,7 +3,7 @@
  * inner graph's units to the units of the graph around it, p_outer = p_inner * s + (x, y).
  * Nesting composes them; the camera and hit-testing invert them. Pure maths.
  */
-import type { Point, Rect } from '../geometry';
+import { inflate, type Point, type Rect } from '../geometry';
 
 /** p_outer = p_inner * s + (x, y). */
 export interface ScopeTransform {
@@ -42,8 +42,7 @@ export function framePadding(bounds: Rect): number {
 
 /** The inner graph's bounds with the frame's padding. */
 export function paddedBounds(bounds: Rect): Rect {
-  const pad = framePadding(bounds);
-  return { x: bounds.x - pad, y: bounds.y - pad, w: bounds.w + 2 * pad, h: bounds.h + 2 * pad };
+  return inflate(bounds, framePadding(bounds));
 }
 
 /** The transform that fits `bounds` (padded) into `box`, centred: inner units -> outer units. */
