@@ -1,6 +1,6 @@
 /**
  * The pan layer (src/editor/draw/PanLayer.ts) changes how a pan is shown, not what: while a
- * middle-button drag pans, the graph canvas is not drawn and the layer, moved by its CSS
+ * middle-button drag pans, the graph canvas is not drawn and the layer of tiles, moved by its CSS
  * transform, holds the picture a full draw makes at that camera; once the pan rests, the
  * layer hides and the graph canvas holds exactly that picture.
  */
@@ -17,20 +17,37 @@ async function canvasPixels(page: Page): Promise<number[]> {
   });
 }
 
-/** What the layer shows in the view: its pixels under the graph canvas, read at its transform's offset. */
-async function layerPixels(page: Page): Promise<{ showing: boolean; data: number[] }> {
+/**
+ * What the layer shows in the view: its tiles put together where they are on screen, over
+ * the graph canvas's area (a pixel no tile covers stays transparent, and differs).
+ */
+async function layerPixels(page: Page): Promise<{ showing: boolean; tiles: number; data: number[] }> {
   return page.evaluate(() => {
     const under = (window as any).__texgraph.editor.canvas.element as HTMLCanvasElement;
-    const layer = document.querySelector<HTMLCanvasElement>('.tg-pan-layer')!;
-    const m = new DOMMatrix(getComputedStyle(layer).transform);
-    const data = layer.getContext('2d')!.getImageData(-m.e, -m.f, under.width, under.height).data;
-    return { showing: getComputedStyle(layer).display !== 'none', data: Array.from(data) };
+    const layer = document.querySelector<HTMLElement>('.tg-pan-layer')!;
+    const dpr = under.width / under.getBoundingClientRect().width;
+    const out = document.createElement('canvas');
+    out.width = under.width;
+    out.height = under.height;
+    const ctx = out.getContext('2d')!;
+    const u = under.getBoundingClientRect();
+    const tiles = [...layer.querySelectorAll('canvas')].filter((c) => c.style.display !== 'none');
+    for (const t of tiles) {
+      const r = t.getBoundingClientRect();
+      ctx.drawImage(t, Math.round((r.left - u.left) * dpr), Math.round((r.top - u.top) * dpr));
+    }
+    return { showing: getComputedStyle(layer).display !== 'none', tiles: tiles.length, data: Array.from(ctx.getImageData(0, 0, out.width, out.height).data) };
   });
 }
 
-function differing(a: number[], b: number[]): number {
+/**
+ * The share of pixels that differ by more than `levels` in a channel. Mid-pan the layer's
+ * tiles are drawn through their own clips: Skia's anti-aliasing of a 1 px grid line or a
+ * wire then comes out a level or three apart from a whole-view draw, along a tile's length.
+ */
+function differing(a: number[], b: number[], levels = 2): number {
   let n = 0;
-  for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i] - b[i]) > 2 || Math.abs(a[i + 1] - b[i + 1]) > 2 || Math.abs(a[i + 2] - b[i + 2]) > 2) n++;
+  for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i] - b[i]) > levels || Math.abs(a[i + 1] - b[i + 1]) > levels || Math.abs(a[i + 2] - b[i + 2]) > levels) n++;
   return n / (a.length / 4);
 }
 
@@ -94,18 +111,61 @@ test('mid-pan, the layer shows the picture a full draw makes at that camera', as
     ed.setCamera({ ...ed.camera, zoom: 1 });
   });
   await settle(page);
-  // far enough to leave the layer's margin: the layer is drawn again, ahead of the pan
+  // far enough to need tiles beyond the first view's: they were drawn ahead of the pan, before it reached them
   await dragPan(page, 30, -11, 4);
-  const layerDraws = await page.evaluate(() => ({ draws: (window as any).__texgraph.editor.panLayer.draws as number, shifted: (window as any).__texgraph.editor.panLayer.shifted as number }));
-  expect(layerDraws.draws).toBeGreaterThan(1);
-  // and drawn again by moving its pixels and drawing only the strips the move uncovered
-  expect(layerDraws.shifted).toBeGreaterThan(0);
+  const counts = await page.evaluate(() => {
+    const l = (window as any).__texgraph.editor.panLayer;
+    return { draws: l.draws as number, tiles: l.tilesDrawn as number, ahead: l.ahead as number };
+  });
+  expect(counts.draws).toBeGreaterThan(1);
+  expect(counts.ahead).toBeGreaterThan(0);
+  expect(counts.tiles).toBeGreaterThan(counts.ahead);
   const layer = await layerPixels(page);
   expect(layer.showing).toBe(true);
+  expect(layer.tiles).toBeGreaterThan(4);
   const exact = await exactPixels(page);
-  // the same picture but for anti-aliasing along a long wire (a few hundred of 750,000
-  // pixels): the layer's canvas is larger, and curves are clipped against its bounds
-  expect(differing(layer.data, exact)).toBeLessThan(0.001);
+  // the same picture but for anti-aliasing (a few hundred of 750,000 pixels)
+  expect(differing(layer.data, exact, 4)).toBeLessThan(0.001);
   await page.mouse.up({ button: 'middle' });
   await page.screenshot({ path: test.info().outputPath('mid-pan.png') });
+});
+
+test('previews that land mid-pan are drawn again in their tiles; the layer goes on', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  // another example, opened just before the pan: its previews compile and land while the pan goes on
+  await page.evaluate(async () => {
+    const ed = (window as any).__texgraph.editor;
+    ed.load(await (await fetch('/examples/fire.json')).json());
+    // zoom 1 about a whole-pixel centre: the layer's offsets are exact, so the pictures match pixel for pixel
+    ed.setCamera({ ...ed.camera, zoom: 1, x: Math.round(ed.camera.x), y: Math.round(ed.camera.y) });
+    await new Promise((r) => requestAnimationFrame(() => r(null)));
+  });
+  await dragPan(page, 3, -3, 1);
+  const before = await page.evaluate(() => {
+    const w = window as any, l = w.__texgraph.editor.panLayer;
+    w.__previewsIdle = false;
+    void w.__texgraph.app.previews.whenIdle().then(() => (w.__previewsIdle = true));
+    return { starts: l.starts as number, tiles: l.tilesDrawn as number, busy: w.__texgraph.app.previews.busy as boolean };
+  });
+  expect(before.busy).toBe(true);
+  const box = (await page.locator('.tg-graph-canvas').boundingBox())!;
+  let x = box.x + box.width * 0.5 - 9, idle = false;
+  for (let i = 0; i < 600 && !idle; i++) {
+    await page.mouse.move((x -= 1), box.y + box.height * 0.85 + 3);
+    idle = await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r((window as any).__previewsIdle as boolean))));
+  }
+  expect(idle).toBe(true);
+  // a few more frames: tiles under the last preview to land are drawn at the next pan frame
+  for (let i = 0; i < 3; i++) {
+    await page.mouse.move((x -= 1), box.y + box.height * 0.85 + 3);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
+  }
+  const after = await page.evaluate(() => ({ starts: (window as any).__texgraph.editor.panLayer.starts as number, tiles: (window as any).__texgraph.editor.panLayer.tilesDrawn as number }));
+  expect(after.starts).toBe(before.starts);
+  expect(after.tiles).toBeGreaterThan(before.tiles);
+  const layer = await layerPixels(page);
+  expect(layer.showing).toBe(true);
+  expect(differing(layer.data, await exactPixels(page), 4)).toBeLessThan(0.001);
+  await page.mouse.up({ button: 'middle' });
 });

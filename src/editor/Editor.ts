@@ -162,9 +162,13 @@ export class Editor {
     });
     this.store.subscribe((next, prev, origin) => this.onDocument(next, prev, origin));
     this.previews?.setDocument(doc);
-    this.unsubscribePreviews = this.previews?.onChange(() => {
+    this.unsubscribePreviews = this.previews?.onChange((keys) => {
       this.collectPreviewErrors();
-      this.redraw();
+      // mid-pan, a preview that lands is drawn again in the pan layer's tiles under its node, not
+      // the whole layer; while the pan rests, the graph canvas is drawn exactly, keeping the layer
+      const landed = new Set(keys);
+      if (!this.panLayer.invalidate((s) => landed.has(previewKey(s.path, s.id)))) this.redraw();
+      else if (!this.panLayer.showing) this.drawExact();
     }) ?? null;
     this.breadcrumb = new Breadcrumb(this.element, (path) => this.groups.goTo(path));
     this.scheduleStaticErrors();
@@ -331,7 +335,10 @@ export class Editor {
         list.push(d);
         map.set(key, list);
       }
+      // most edits leave the errors as they were: then nothing is drawn again (a pan's layer goes on)
+      const same = sameDiagnostics(this.staticErrors, map);
       this.staticErrors = map;
+      if (same) return;
       this.code.setDiagnostics((key) => this.errorsByKey(key));
       this.redraw();
     }, 60);
@@ -396,8 +403,10 @@ export class Editor {
     if (!frame.cached) this.requestPreviews(dpr);
     const mounted = this.code.mountedCount;
     this.code.update(this.cam, this.shownNodes.map((n) => ({ key: codeKey(n.path, n.id), path: n.path, layout: n.layout, transform: n.transform })), (key) => this.errorsByKey(key));
-    // a copied picture is offset by whole device pixels and drawn before code editors came or went: draw it exactly once the pan rests
-    if (this.code.mountedCount !== mounted) this.redraw();
+    // code editors that came mid-pan change their nodes' pictures: the pan layer draws those
+    // tiles again; a moved picture is offset by whole device pixels: draw it exactly once the pan rests
+    const editorsCame = this.code.mountedCount !== mounted;
+    if (editorsCame && !(frame.cached && this.panLayer.invalidate((s) => this.code.isMounted(codeKey(s.path, s.id))))) this.redraw();
     else if (frame.cached) this.armPanRest();
   }
 
@@ -406,9 +415,14 @@ export class Editor {
     if (this.panRest) clearTimeout(this.panRest);
     this.panRest = setTimeout(() => {
       this.panRest = null;
-      this.exactFrame = true;
-      this.canvas.requestFrame();
+      this.drawExact();
     }, PAN_REST_MS);
+  }
+
+  /** The exact picture in the graph canvas at the next frame, keeping the pan layer for a pan that goes on. */
+  private drawExact(): void {
+    this.exactFrame = true;
+    this.canvas.requestFrame();
   }
 
   /** Selected nodes draw on top, so a dragged node is never hidden under others. */
@@ -979,4 +993,14 @@ function structureChanged(a: GraphDocument, b: GraphDocument): boolean {
     if (x.id !== y.id || x.type !== y.type || x.code !== y.code || x.settings !== y.settings || x.group !== y.group) return true;
   }
   return false;
+}
+
+/** Whether two maps of diagnostics per node say the same. */
+function sameDiagnostics(a: ReadonlyMap<string, readonly Diagnostic[]>, b: ReadonlyMap<string, readonly Diagnostic[]>): boolean {
+  if (a.size !== b.size) return false;
+  for (const [key, list] of a) {
+    const other = b.get(key);
+    if (!other || other.length !== list.length || list.some((d, i) => JSON.stringify(d) !== JSON.stringify(other[i]))) return false;
+  }
+  return true;
 }

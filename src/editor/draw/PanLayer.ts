@@ -1,27 +1,34 @@
 /**
- * Panning moves a picture on the compositor; it does not redraw the graph. While only the
- * camera's centre moves, nothing in the picture changes but its offset, so the first frame
- * of a pan draws the scene once into a layer canvas larger than the view by a margin,
- * shows it over the graph canvas, and every following frame only sets the layer's CSS
- * transform: the browser's compositor moves a texture it already has, with no raster and
- * no upload (what map libraries do while a map is dragged). When the pan leaves the
- * margin, the layer moves its own pixels and draws only the strips that uncovers; it is
- * drawn whole when anything else changes (the content version, the zoom, the size, the
- * graph the view is in). When the pan rests, the editor draws the exact picture into the
- * graph canvas and the layer hides.
+ * Panning moves pictures on the compositor; it does not redraw the graph. While only the
+ * camera's centre moves, nothing in the picture changes but its offset, so a pan shows a
+ * layer of tiles (canvases of 256 CSS px, what map libraries do while a map is dragged)
+ * over the graph canvas, and every frame only sets the layer's CSS transform: the browser's
+ * compositor moves textures it already has. The tiles under the view are drawn when they
+ * are first needed; the ring of tiles around it is drawn a few tiles a frame, ahead of the
+ * pan's direction, so that a steady pan rarely waits for one. The layer starts again when
+ * anything else changes (the content version, the zoom, the size, the graph the view is
+ * in). When the pan rests, the editor draws the exact picture into the graph canvas and
+ * the layer hides.
  *
- * On a CPU raster (render/canvasRaster.ts) the scene is drawn in a canvas outside the page
- * and uploaded into the shown canvas, which keeps the browser's default (accelerated)
- * context: Chromium composites a CPU canvas as a tiled picture that it rasterizes again as
- * tiles come into view and at every change (on a software GPU, a quarter of each pan
- * frame), while an accelerated canvas is one texture that it only moves. A strip redraw
- * then moves the shown pixels on the GPU and uploads only the strips.
+ * Tiles keep the browser's default (accelerated) context. On a CPU raster
+ * (render/canvasRaster.ts) the scene is drawn in a canvas outside the page and each tile's
+ * pixels are uploaded into it: Chromium composites a CPU canvas as a tiled picture that it
+ * rasterizes again as it comes into view and at every change, which on a software GPU cost
+ * a quarter of each pan frame, while an accelerated canvas is one texture it only moves.
  */
 import type { CanvasRaster } from '../../render/canvasRaster';
 import { context2dSettings } from '../../render/canvasRaster';
 import type { Camera } from '../camera';
-import type { Rect } from '../geometry';
+import { intersects, type Rect } from '../geometry';
 import type { ShownNode } from './drawScene';
+
+/** A tile's side in CSS px. */
+const TILE_CSS = 256;
+/** Tiles drawn ahead of the view in one frame at most, and the time they may take (ms). */
+const AHEAD_PER_FRAME = 3;
+const AHEAD_BUDGET_MS = 4;
+/** Tiles further than this (in tiles) from the view are put back in the spare pool. */
+const KEEP_RING = 2;
 
 /** What makes two frames the same picture apart from the camera's centre. */
 interface FrameKey {
@@ -37,11 +44,8 @@ function sameKey(a: FrameKey | null, b: FrameKey): boolean {
   return a !== null && a.version === b.version && a.zoom === b.zoom && a.path === b.path && a.width === b.width && a.height === b.height && a.dpr === b.dpr;
 }
 
-/**
- * The layer's margin around the view (CSS px): a quarter of the view's mean side, so a
- * sweep across the screen redraws a few strips, on a canvas about twice the view's area.
- */
-function marginOf(camera: Camera): number {
+/** A camera move of more than this in one frame (CSS px) is a jump (frame selection, a script), not a drag. */
+function jumpOf(camera: Camera): number {
   return Math.round((camera.width + camera.height) / 8);
 }
 
@@ -57,21 +61,43 @@ function apart(a: { x: number; y: number }, camera: Camera): number {
  */
 export type SceneDraw = (ctx: CanvasRenderingContext2D, camera: Camera, damage?: readonly Rect[]) => ShownNode[];
 
+interface Tile {
+  readonly canvas: HTMLCanvasElement;
+  readonly ctx: CanvasRenderingContext2D;
+  i: number;
+  j: number;
+}
+
+/** The picture a pan shows: tiles around the camera where the pan started. */
+interface Layer {
+  readonly key: FrameKey;
+  /** The camera centre where the layer's device pixel (0, 0) is the view's top-left corner. */
+  readonly x: number;
+  readonly y: number;
+  readonly tiles: Map<string, Tile>;
+  /** Every node the drawn tiles hold, with its transform to layer CSS px. */
+  readonly nodes: Map<string, ShownNode>;
+}
+
+const tileKey = (i: number, j: number) => `${i},${j}`;
+
 export class PanLayer {
-  /** The canvas shown over the graph canvas. */
-  private canvas: HTMLCanvasElement | null = null;
-  /** Where the scene is drawn: the shown canvas's context, or (CPU raster) one outside the page, uploaded into `shownCtx`. */
-  private ctx: CanvasRenderingContext2D | null = null;
-  private shownCtx: CanvasRenderingContext2D | null = null;
-  /** The layer's picture: its key, camera centre, margin (CSS px) and the nodes it holds. */
-  private cached: { key: FrameKey; x: number; y: number; margin: number; shown: ShownNode[] } | null = null;
+  /** The element moved by the pan (class tg-pan-layer); it holds the tiles. */
+  private element: HTMLDivElement | null = null;
+  /** Where the scene is drawn before its pixels go to tiles (outside the page). */
+  private scratch: CanvasRenderingContext2D | null = null;
+  private tileScratch: CanvasRenderingContext2D | null = null;
+  private layer: Layer | null = null;
+  private readonly spare: Tile[] = [];
   /** The last frame, on the layer or not: a frame with its key and another centre is a pan. */
   private last: { key: FrameKey; x: number; y: number } | null = null;
   /** Frames shown by moving the layer (the debug overlay and the benchmarks read it). */
   hits = 0;
-  /** Times the layer was drawn, and how many of those moved its pixels and drew only the uncovered strips. */
+  /** Layers started (a pan, or a change of content mid-pan), times the scene was drawn for tiles, tiles drawn, and tiles drawn before the view reached them. */
+  starts = 0;
   draws = 0;
-  shifted = 0;
+  tilesDrawn = 0;
+  ahead = 0;
   /** Off: every frame is drawn into the graph canvas (benchmarks compare both). */
   enabled = true;
 
@@ -83,36 +109,38 @@ export class PanLayer {
 
   /**
    * Draws a frame: by moving the layer when this is a pan of the last frame, else into
-   * `ctx` (`exact`: into `ctx`, keeping the layer's picture for the pan going on).
-   * Returns the nodes on screen and whether the layer shows them, in which case the
-   * caller draws the exact picture once the pan rests (the layer's offset is rounded to
-   * whole device pixels).
+   * `ctx` (`exact`: into `ctx`, keeping the layer for the pan going on). Returns the nodes
+   * on screen and whether the layer shows them, in which case the caller draws the exact
+   * picture once the pan rests (the layer's offset is rounded to whole device pixels).
    */
   frame(ctx: CanvasRenderingContext2D, camera: Camera, dpr: number, version: number, draw: SceneDraw, exact = false): { shown: ShownNode[]; cached: boolean } {
     const key: FrameKey = { version, zoom: camera.zoom, path: (camera.path ?? []).join('/'), width: camera.width, height: camera.height, dpr };
     const last = this.last;
-    // a move of more than the layer's margin in one frame is a jump (frame selection, a script), not a drag: drawn directly
     const step = last ? apart(last, camera) : 0;
-    const panning = sameKey(last?.key ?? null, key) && step > 0 && step <= marginOf(camera);
+    const panning = sameKey(last?.key ?? null, key) && step > 0 && step <= jumpOf(camera);
     this.last = { key, x: camera.x, y: camera.y };
-    if (exact || !panning || !this.enabled) {
-      if (!exact || !this.enabled) this.cached = null;
+    if (exact || !panning || !this.enabled || !this.ready()) {
+      if (!exact || !this.enabled) this.drop();
       const shown = draw(ctx, camera);
       // the graph canvas holds the picture now; hiding the layer in the same task puts both changes in one compositor frame
       this.hide();
       return { shown, cached: false };
     }
-    let c = this.cached;
-    if (!c || !sameKey(c.key, key) || apart(c, camera) > c.margin) c = this.render(camera, dpr, key, draw, { x: camera.x - last!.x, y: camera.y - last!.y });
-    if (!c) {
-      this.hide();
-      return { shown: draw(ctx, camera), cached: false };
-    }
-    // screen = layer + offset, in whole device pixels so the compositor does not resample it
-    const ox = Math.round(((c.x - camera.x) * camera.zoom - c.margin) * dpr) / dpr;
-    const oy = Math.round(((c.y - camera.y) * camera.zoom - c.margin) * dpr) / dpr;
-    const style = this.canvas!.style;
-    style.transform = `translate(${ox}px, ${oy}px)`;
+    if (!this.layer || !sameKey(this.layer.key, key)) this.start(key, camera);
+    const layer = this.layer!;
+    const td = Math.round(TILE_CSS * dpr);
+    const k = camera.zoom * dpr;
+    // the view in layer device px, offset by whole device pixels so the compositor does not resample the tiles
+    const vx = Math.round((camera.x - layer.x) * k), vy = Math.round((camera.y - layer.y) * k);
+    const vw = Math.round(camera.width * dpr), vh = Math.round(camera.height * dpr);
+    const span = { i0: Math.floor(vx / td), i1: Math.floor((vx + vw - 1) / td), j0: Math.floor(vy / td), j1: Math.floor((vy + vh - 1) / td) };
+    const missing: [number, number][] = [];
+    for (let j = span.j0; j <= span.j1; j++) for (let i = span.i0; i <= span.i1; i++) if (!layer.tiles.has(tileKey(i, j))) missing.push([i, j]);
+    if (missing.length) this.drawTiles(layer, missing, camera, dpr, draw);
+    this.drawAhead(layer, span, { x: camera.x - last!.x, y: camera.y - last!.y }, camera, dpr, draw);
+    this.recycle(layer, span);
+    const style = this.element!.style;
+    style.transform = `translate(${-vx / dpr}px, ${-vy / dpr}px)`;
     if (style.display !== 'block') {
       style.display = 'block';
       // the compositor would still draw the covered canvas every frame (on a software GPU,
@@ -120,85 +148,192 @@ export class PanLayer {
       this.under.style.opacity = '0';
     }
     this.hits++;
-    return { shown: c.shown.map((s) => ({ ...s, transform: { zoom: s.transform.zoom, x: s.transform.x + ox, y: s.transform.y + oy } })), cached: true };
+    return { shown: this.shownIn(layer, vx / dpr, vy / dpr, camera), cached: true };
+  }
+
+  /** Whether a pan shows the layer now. */
+  get showing(): boolean {
+    return this.layer !== null && this.element?.style.display === 'block';
+  }
+
+  /**
+   * Mid-pan (the layer showing, or kept while the pan rests), nodes whose picture changed
+   * (a preview that landed) are drawn again in the tiles under them at the next pan frame,
+   * instead of the whole layer starting again. False when there is no layer: the caller
+   * redraws as usual.
+   */
+  invalidate(changed: (node: ShownNode) => boolean): boolean {
+    const layer = this.layer;
+    if (!layer) return false;
+    const dpr = layer.key.dpr, td = Math.round(TILE_CSS * dpr);
+    for (const s of layer.nodes.values()) {
+      if (!changed(s)) continue;
+      const r = s.layout.rect, t = s.transform;
+      // what a node draws beyond its rectangle, as drawScene culls it
+      const pad = 60 + 40 * t.zoom;
+      const i0 = Math.floor(((r.x * t.zoom + t.x - pad) * dpr) / td), i1 = Math.floor((((r.x + r.w) * t.zoom + t.x + pad) * dpr) / td);
+      const j0 = Math.floor(((r.y * t.zoom + t.y - pad) * dpr) / td), j1 = Math.floor((((r.y + r.h) * t.zoom + t.y + pad) * dpr) / td);
+      for (let j = j0; j <= j1; j++) {
+        for (let i = i0; i <= i1; i++) {
+          const tile = layer.tiles.get(tileKey(i, j));
+          if (!tile) continue;
+          layer.tiles.delete(tileKey(i, j));
+          this.putBack(tile);
+        }
+      }
+    }
+    return true;
   }
 
   dispose(): void {
-    this.cached = this.last = null;
+    this.layer = this.last = null;
     this.hide();
-    this.canvas?.remove();
-    this.canvas = null;
-    this.ctx = this.shownCtx = null;
+    this.element?.remove();
+    this.element = this.scratch = this.tileScratch = null;
+    this.spare.length = 0;
   }
 
   private hide(): void {
-    if (!this.canvas || this.canvas.style.display === 'none') return;
-    this.canvas.style.display = 'none';
+    if (!this.element || this.element.style.display === 'none') return;
+    this.element.style.display = 'none';
     this.under.style.opacity = '';
   }
 
-  /** Draws the layer around the camera, reaching further the way the camera moves (`motion`, world units). */
-  private render(camera: Camera, dpr: number, key: FrameKey, draw: SceneDraw, motion: { x: number; y: number }): PanLayer['cached'] {
-    const margin = marginOf(camera);
-    const cssW = camera.width + 2 * margin, cssH = camera.height + 2 * margin;
-    const w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
-    if (!this.canvas) {
-      const canvas = document.createElement('canvas');
-      canvas.className = 'tg-pan-layer';
-      canvas.setAttribute('aria-hidden', 'true');
-      Object.assign(canvas.style, { position: 'absolute', left: '0', top: '0', pointerEvents: 'none', display: 'none', willChange: 'transform' });
-      this.shownCtx = canvas.getContext('2d', { alpha: false });
-      this.ctx = this.raster === 'cpu' ? document.createElement('canvas').getContext('2d', context2dSettings('cpu', false)) : this.shownCtx;
-      this.under.after(canvas);
-      this.canvas = canvas;
+  /** Creates the layer's element and scratch canvas; false where the browser gives no 2D context. */
+  private ready(): boolean {
+    if (this.element) return this.scratch !== null && this.tileScratch !== null;
+    const el = document.createElement('div');
+    el.className = 'tg-pan-layer';
+    el.setAttribute('aria-hidden', 'true');
+    Object.assign(el.style, { position: 'absolute', left: '0', top: '0', width: '0', height: '0', pointerEvents: 'none', display: 'none', willChange: 'transform' });
+    this.under.after(el);
+    this.element = el;
+    this.scratch = document.createElement('canvas').getContext('2d', context2dSettings(this.raster, false));
+    this.tileScratch = document.createElement('canvas').getContext('2d', context2dSettings(this.raster, false));
+    return this.scratch !== null && this.tileScratch !== null;
+  }
+
+  /** A new layer around the camera. */
+  private start(key: FrameKey, camera: Camera): void {
+    this.drop();
+    this.layer = { key, x: camera.x, y: camera.y, tiles: new Map(), nodes: new Map() };
+    this.starts++;
+  }
+
+  /**
+   * Draws tiles: the scene once over the rectangle that holds them all (clipped to them),
+   * then each tile's pixels into its canvas.
+   */
+  private drawTiles(layer: Layer, which: readonly [number, number][], camera: Camera, dpr: number, draw: SceneDraw): void {
+    const td = Math.round(TILE_CSS * dpr);
+    // one tile is drawn in a canvas of its size: what goes to the GPU is the whole scratch canvas
+    const ctx = which.length === 1 ? this.tileScratch! : this.scratch!;
+    const i0 = Math.min(...which.map((t) => t[0])), j0 = Math.min(...which.map((t) => t[1]));
+    const cols = Math.max(...which.map((t) => t[0])) - i0 + 1, rows = Math.max(...which.map((t) => t[1])) - j0 + 1;
+    const w = cols * td, h = rows * td;
+    if (ctx.canvas.width < w || ctx.canvas.height < h) {
+      ctx.canvas.width = Math.max(ctx.canvas.width, w);
+      ctx.canvas.height = Math.max(ctx.canvas.height, h);
     }
-    const ctx = this.ctx, shownCtx = this.shownCtx;
-    if (!ctx || !shownCtx) return null;
-    const old = this.cached;
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = ctx.canvas.width = w;
-      this.canvas.height = ctx.canvas.height = h;
-      this.canvas.style.width = `${cssW}px`;
-      this.canvas.style.height = `${cssH}px`;
-      this.cached = null;
-    }
-    // half the margin ahead of the camera in the direction it moves (whole CSS pixels): the next redraw comes later
-    const ahead = (d: number) => (Math.sign(d) * Math.round(margin / 2)) / camera.zoom;
-    let centre = { x: camera.x + ahead(motion.x), y: camera.y + ahead(motion.y) };
-    const layerCamera = (x: number, y: number): Camera => ({ ...camera, x, y, width: cssW, height: cssH });
+    // the layer's device pixel (X, Y) shows the world point at layer + (X - view width / 2) / (zoom * dpr)
     const k = camera.zoom * dpr;
-    /** Device-pixel rectangles [x, y, w, h] uncovered by moving the picture; null: draw it whole. */
-    let strips: [number, number, number, number][] | null = null;
-    if (old && this.cached === old && sameKey(old.key, key) && old.margin === margin) {
-      // the same picture further on: move the pixels the layer shows and draw only the strips that uncovers
-      const sx = Math.round((old.x - centre.x) * k), sy = Math.round((old.y - centre.y) * k);
-      if (Math.abs(sx) < w / 2 && Math.abs(sy) < h / 2) {
-        centre = { x: old.x - sx / k, y: old.y - sy / k };
-        shownCtx.setTransform(1, 0, 0, 1, 0, 0);
-        shownCtx.drawImage(this.canvas, sx, sy);
-        strips = [];
-        if (sx !== 0) strips.push([sx > 0 ? 0 : w + sx, 0, Math.abs(sx), h]);
-        if (sy !== 0) strips.push([Math.max(0, sx), sy > 0 ? 0 : h + sy, w - Math.abs(sx), Math.abs(sy)]);
+    const cam: Camera = { ...camera, x: layer.x + (i0 * td + w / 2 - camera.width * dpr / 2) / k, y: layer.y + (j0 * td + h / 2 - camera.height * dpr / 2) / k, width: w / dpr, height: h / dpr };
+    const whole = which.length === cols * rows;
+    const damage = whole ? undefined : which.map(([i, j]) => ({ x: ((i - i0) * td) / dpr, y: ((j - j0) * td) / dpr, w: td / dpr, h: td / dpr }));
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.beginPath();
+    if (damage) for (const d of damage) ctx.rect(d.x * dpr, d.y * dpr, td, td);
+    else ctx.rect(0, 0, w, h);
+    ctx.clip();
+    const shown = draw(ctx, cam, damage);
+    ctx.restore();
+    this.draws++;
+    // the nodes found, moved to layer CSS px
+    const ox = (i0 * td) / dpr, oy = (j0 * td) / dpr;
+    for (const s of shown) layer.nodes.set(`${s.path.join('/')}|${s.id}`, { ...s, transform: { zoom: s.transform.zoom, x: s.transform.x + ox, y: s.transform.y + oy } });
+    for (const [i, j] of which) {
+      const tile = this.tileAt(layer, i, j, td, dpr);
+      const sx = (i - i0) * td, sy = (j - j0) * td;
+      tile.ctx.drawImage(ctx.canvas, sx, sy, td, td, 0, 0, td, td);
+      this.tilesDrawn++;
+    }
+  }
+
+  /** Draws a few of the missing tiles in the ring around the view, those the pan heads for first. */
+  private drawAhead(layer: Layer, span: { i0: number; i1: number; j0: number; j1: number }, motion: { x: number; y: number }, camera: Camera, dpr: number, draw: SceneDraw): void {
+    const ring: [number, number][] = [];
+    for (let j = span.j0 - 1; j <= span.j1 + 1; j++) {
+      for (let i = span.i0 - 1; i <= span.i1 + 1; i++) if (!layer.tiles.has(tileKey(i, j))) ring.push([i, j]);
+    }
+    if (!ring.length) return;
+    // the view's centre a few frames on, in tiles
+    const ahead = 12 * camera.zoom / TILE_CSS;
+    const cx = (span.i0 + span.i1 + 1) / 2 + motion.x * ahead, cy = (span.j0 + span.j1 + 1) / 2 + motion.y * ahead;
+    ring.sort((a, b) => Math.hypot(a[0] + 0.5 - cx, a[1] + 0.5 - cy) - Math.hypot(b[0] + 0.5 - cx, b[1] + 0.5 - cy));
+    const t0 = performance.now();
+    for (const t of ring.slice(0, AHEAD_PER_FRAME)) {
+      if (performance.now() - t0 > AHEAD_BUDGET_MS) break;
+      this.drawTiles(layer, [t], camera, dpr, draw);
+      this.ahead++;
+    }
+  }
+
+  /** Tiles far from the view go back to the pool. */
+  private recycle(layer: Layer, span: { i0: number; i1: number; j0: number; j1: number }): void {
+    for (const [key, t] of layer.tiles) {
+      if (t.i < span.i0 - KEEP_RING || t.i > span.i1 + KEEP_RING || t.j < span.j0 - KEEP_RING || t.j > span.j1 + KEEP_RING) {
+        layer.tiles.delete(key);
+        this.putBack(t);
       }
     }
-    ctx.save();
-    if (strips) {
-      ctx.beginPath();
-      for (const [x0, y0, sw, sh] of strips) ctx.rect(x0, y0, sw, sh);
-      ctx.clip();
-      this.shifted++;
+  }
+
+  /** Forgets the layer: its tiles go back to the pool. */
+  private drop(): void {
+    if (this.layer) for (const t of this.layer.tiles.values()) this.putBack(t);
+    this.layer = null;
+  }
+
+  private putBack(t: Tile): void {
+    t.canvas.style.display = 'none';
+    this.spare.push(t);
+  }
+
+  /** The canvas of tile (i, j), from the pool or new, placed in the layer. */
+  private tileAt(layer: Layer, i: number, j: number, td: number, dpr: number): Tile {
+    const key = tileKey(i, j);
+    let t = layer.tiles.get(key) ?? this.spare.pop();
+    if (!t) {
+      const canvas = document.createElement('canvas');
+      Object.assign(canvas.style, { position: 'absolute', display: 'none' });
+      const ctx = canvas.getContext('2d', { alpha: false })!;
+      // whole-pixel copies: no filtering, whatever the browser's default
+      ctx.imageSmoothingEnabled = false;
+      t = { canvas, ctx, i, j };
+      this.element!.append(canvas);
     }
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    const damage = strips?.map(([x0, y0, sw, sh]) => ({ x: x0 / dpr, y: y0 / dpr, w: sw / dpr, h: sh / dpr }));
-    const shown = draw(ctx, layerCamera(centre.x, centre.y), damage);
-    ctx.restore();
-    if (ctx !== shownCtx) {
-      // one upload of what was drawn: the strips, or the whole picture
-      if (!strips) shownCtx.drawImage(ctx.canvas, 0, 0);
-      else for (const [x0, y0, sw, sh] of strips) shownCtx.putImageData(ctx.getImageData(x0, y0, sw, sh), x0, y0);
+    if (t.canvas.width !== td || t.canvas.height !== td) {
+      t.canvas.width = t.canvas.height = td;
+      t.canvas.style.width = t.canvas.style.height = `${td / dpr}px`;
     }
-    this.draws++;
-    this.cached = { key, ...centre, margin, shown };
-    return this.cached;
+    t.i = i;
+    t.j = j;
+    Object.assign(t.canvas.style, { left: `${(i * td) / dpr}px`, top: `${(j * td) / dpr}px`, display: 'block' });
+    layer.tiles.set(key, t);
+    return t;
+  }
+
+  /** The nodes the drawn tiles hold that are in view (as a frame drawn at the camera finds them), in screen px. */
+  private shownIn(layer: Layer, ox: number, oy: number, camera: Camera): ShownNode[] {
+    const pad = 60 + 40 * camera.zoom;
+    const view = { x: -pad, y: -pad, w: camera.width + 2 * pad, h: camera.height + 2 * pad };
+    const shown: ShownNode[] = [];
+    for (const s of layer.nodes.values()) {
+      const t = { zoom: s.transform.zoom, x: s.transform.x - ox, y: s.transform.y - oy };
+      const r = s.layout.rect;
+      if (intersects({ x: r.x * t.zoom + t.x, y: r.y * t.zoom + t.y, w: r.w * t.zoom, h: r.h * t.zoom }, view)) shown.push({ ...s, transform: t });
+    }
+    return shown;
   }
 }

@@ -1,6 +1,6 @@
 /** Wires between sockets, coloured by the output type, with the implicit conversion named on the wire. */
 import type { Edge } from '../../graph/types';
-import { inflate, intersects, union, type Point, type Rect } from '../geometry';
+import { inflate, intersects, type Point, type Rect } from '../geometry';
 import { socketOf, type NodeLayout, type ShownType } from '../layout';
 import { wireConversion } from '../portCompat';
 import { textAlpha } from '../semanticZoom';
@@ -79,6 +79,9 @@ export function drawWires(
     const a = socketOf(layouts, e.from.node, e.from.port, 'out');
     const b = socketOf(layouts, e.to.node, e.to.port, 'in');
     if (!a || !b) continue;
+    const [p0, p1, p2, p3] = wireControls(a.socket, b.socket);
+    // a Bézier curve lies within its control points' hull; the pad holds the casing and a conversion's label
+    if (near && !near.some((r) => intersects(r, inflate(hull(p0, p1, p2, p3), 40 / zoom)))) continue;
     const lit = selection.has(e.from.node) || selection.has(e.to.node);
     const conv = wireConversion(a.type, b.type);
     const style: WireStyle = {
@@ -89,9 +92,6 @@ export function drawWires(
     const key = `${style.color}|${style.width}|${style.dashed ? 1 : 0}`;
     let g = groups.get(key);
     if (!g) groups.set(key, (g = { style, path: new Path2D() }));
-    const [p0, p1, p2, p3] = wireControls(a.socket, b.socket);
-    // a Bézier curve lies within its control points' hull; the pad holds the casing and a conversion's label
-    if (near && !near.some((r) => intersects(r, inflate(union([p0, p1, p2, p3].map((p) => ({ ...p, w: 0, h: 0 })))!, 40 / zoom)))) continue;
     for (const path of [g.path, casing]) {
       path.moveTo(p0.x, p0.y);
       path.bezierCurveTo(p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);
@@ -115,6 +115,12 @@ export function drawWires(
   const alpha = textAlpha(9, zoom) * opacity;
   if (alpha > 0.02) for (const [a, b, label] of labels) drawConversion(ctx, a, b, label, zoom, alpha);
   ctx.globalAlpha = before;
+}
+
+/** The bounding box of four points. */
+function hull(a: Point, b: Point, c: Point, d: Point): Rect {
+  const x = Math.min(a.x, b.x, c.x, d.x), y = Math.min(a.y, b.y, c.y, d.y);
+  return { x, y, w: Math.max(a.x, b.x, c.x, d.x) - x, h: Math.max(a.y, b.y, c.y, d.y) - y };
 }
 
 /** A wire's colour: its output type's socket colour, a little muted. */
