@@ -106,8 +106,10 @@ interface PanFigures {
   drawMean: number;
   drawP95: number;
   drawWorst: number;
-  /** Frames shown by moving the pan layer (draw/PanLayer.ts) instead of drawing. */
-  copied: number;
+  /** Frames shown by moving the pan layer (draw/PanLayer.ts) instead of drawing, its tiles drawn, and the layers it started. */
+  moved: number;
+  tiles: number;
+  starts: number;
 }
 
 /**
@@ -123,7 +125,7 @@ async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Prom
     // the ceiling page has no editor: its rAF rate is what the browser and machine allow
     const ed = w.__texgraph?.editor ?? { canvas: { frames: 0 } };
     // this run's record: the loop of an earlier run stops on its own record, not on this one
-    const pan = (w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panLayer?.hits ?? 0 });
+    const pan = (w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panLayer?.hits ?? 0, tiles: ed.panLayer?.tilesDrawn ?? 0, starts: ed.panLayer?.starts ?? 0 });
     let last = performance.now(), drawn = ed.canvas.frames;
     const tick = (t: number) => {
       if (!pan.on) return;
@@ -151,7 +153,8 @@ async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Prom
   const r = await page.evaluate(() => {
     const w = window as any;
     w.__pan.on = false;
-    return { deltas: w.__pan.deltas.slice(1) as number[], draws: w.__pan.draws as number[], copied: (w.__texgraph?.editor.panLayer?.hits ?? 0) - w.__pan.hits };
+    const l = w.__texgraph?.editor.panLayer;
+    return { deltas: w.__pan.deltas.slice(1) as number[], draws: w.__pan.draws as number[], moved: (l?.hits ?? 0) - w.__pan.hits, tiles: (l?.tilesDrawn ?? 0) - w.__pan.tiles, starts: (l?.starts ?? 0) - w.__pan.starts };
   });
   const sorted = (v: number[]) => [...v].sort((a, b) => a - b);
   const q = (v: number[], p: number) => (v.length ? sorted(v)[Math.min(v.length - 1, Math.floor(p * v.length))] : NaN);
@@ -165,12 +168,14 @@ async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Prom
     drawMean: r.draws.reduce((a, b) => a + b, 0) / Math.max(1, r.draws.length),
     drawP95: q(r.draws, 0.95),
     drawWorst: Math.max(0, ...r.draws),
-    copied: r.copied,
+    moved: r.moved,
+    tiles: r.tiles,
+    starts: r.starts,
   };
 }
 
 function panLine(label: string, f: PanFigures): string {
-  return `${label.padEnd(46)} ${f.fps.toFixed(1).padStart(5)} frames/s (rAF), delta median ${f.deltaMedian.toFixed(1)} p95 ${f.deltaP95.toFixed(1)} worst ${f.deltaWorst.toFixed(1)} ms; canvas work per frame (${f.frames} frames, ${f.copied} copied) mean ${f.drawMean.toFixed(2)} p95 ${f.drawP95.toFixed(2)} worst ${f.drawWorst.toFixed(2)} ms`;
+  return `${label.padEnd(46)} ${f.fps.toFixed(1).padStart(5)} frames/s (rAF), delta median ${f.deltaMedian.toFixed(1)} p95 ${f.deltaP95.toFixed(1)} worst ${f.deltaWorst.toFixed(1)} ms; canvas work per frame (${f.frames} frames, ${f.moved} moved, ${f.tiles} tiles drawn, ${f.starts} layers) mean ${f.drawMean.toFixed(2)} p95 ${f.drawP95.toFixed(2)} worst ${f.drawWorst.toFixed(2)} ms`;
 }
 
 /**
@@ -213,7 +218,7 @@ test('panning a 500-node graph by mouse drags: frame rate against an empty-graph
     for (const layer of [false, true, false, true]) {
       await on.evaluate((layer) => ((window as any).__texgraph.editor.panLayer.enabled = layer), layer);
       const f = await panFor(on, ms);
-      if (layer) moved.push(f.copied);
+      if (layer) moved.push(f.moved);
       lines.push(panLine(`${label}, ${layer ? 'moving the layer' : 'drawing frames'}`, f));
     }
   };

@@ -1,13 +1,14 @@
 /**
  * Panning moves pictures on the compositor; it does not redraw the graph. While only the
  * camera's centre moves, nothing in the picture changes but its offset, so a pan shows a
- * layer of tiles (canvases of 256 CSS px, what map libraries do while a map is dragged)
+ * layer of tiles (canvases of 512 CSS px, what map libraries do while a map is dragged)
  * over the graph canvas, and every frame only sets the layer's CSS transform: the browser's
  * compositor moves textures it already has. The tiles under the view are drawn when they
  * are first needed; the ring of tiles around it is drawn a few tiles a frame, ahead of the
- * pan's direction, so that a steady pan rarely waits for one. The layer starts again when
- * anything else changes (the content version, the zoom, the size, the graph the view is
- * in). When the pan rests, the editor draws the exact picture into the graph canvas and
+ * pan's direction, so that a steady pan rarely waits for one. A node whose picture changes
+ * mid-pan (a preview that lands) has only the tiles under it drawn again; the layer starts
+ * again when anything else changes (the content version, the zoom, the size, the graph the
+ * view is in). When the pan rests, the editor draws the exact picture into the graph canvas and
  * the layer hides.
  *
  * Tiles keep the browser's default (accelerated) context. On a CPU raster
@@ -22,8 +23,12 @@ import type { Camera } from '../camera';
 import { intersects, type Rect } from '../geometry';
 import type { ShownNode } from './drawScene';
 
-/** A tile's side in CSS px. */
-const TILE_CSS = 256;
+/**
+ * A tile's side in CSS px. Each tile is a composited layer, and every pan frame commits
+ * them all: 512 px tiles panned 500 nodes faster than 256 px ones (about 51 against 45
+ * frames/s on SwiftShader), at the cost of bigger draws ahead of the pan.
+ */
+const TILE_CSS = 512;
 /** Tiles drawn ahead of the view in one frame at most, and the time they may take (ms). */
 const AHEAD_PER_FRAME = 3;
 const AHEAD_BUDGET_MS = 4;
