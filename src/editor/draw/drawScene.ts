@@ -46,9 +46,9 @@ export interface SceneFrame {
   errors(path: ScopePath, node: string): readonly Diagnostic[];
   codeMounted(path: ScopePath, node: string): boolean;
   /**
-   * Screen rectangles (CSS px) the context is clipped to, when only they need drawing (a
-   * pan's uncovered strips, draw/PanLayer.ts): nodes and wires elsewhere are skipped, though
-   * every node in view is still returned.
+   * Screen rectangles (CSS px) the context is clipped to, when only they need drawing (the
+   * pan layer's tiles, draw/PanLayer.ts): nodes and wires elsewhere are skipped, though every
+   * node in view is still returned.
    */
   readonly damage?: readonly Rect[];
 }
