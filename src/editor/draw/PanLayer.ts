@@ -32,7 +32,11 @@ const TILE_CSS = 512;
 /** Tiles drawn ahead of the view in one frame at most, and the time they may take (ms). */
 const AHEAD_PER_FRAME = 3;
 const AHEAD_BUDGET_MS = 4;
-/** Tiles further than this (in tiles) from the view are put back in the spare pool. */
+/**
+ * Tiles further than this (in tiles) from the view go back to the pool. One ring beyond the
+ * ring drawn ahead: a pan that turns back finds its tiles (keeping only the ahead ring drew
+ * twice the tiles in the benchmark's back-and-forth pans, and halved the frame rate at zoom 0.5).
+ */
 const KEEP_RING = 2;
 
 /** What makes two frames the same picture apart from the camera's centre. */
