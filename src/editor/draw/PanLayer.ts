@@ -20,8 +20,8 @@
 import type { CanvasRaster } from '../../render/canvasRaster';
 import { context2dSettings } from '../../render/canvasRaster';
 import type { Camera } from '../camera';
-import { intersects, type Rect } from '../geometry';
-import type { ShownNode } from './drawScene';
+import { inflate, intersects, type Rect } from '../geometry';
+import { nodeReach, type ShownNode } from './drawScene';
 
 /**
  * A tile's side in CSS px. Each tile is a composited layer, and every pan frame commits
@@ -80,6 +80,8 @@ interface Tile {
 /** The picture a pan shows: tiles around the camera where the pan started. */
 interface Layer {
   readonly key: FrameKey;
+  /** A tile's side in device px. */
+  readonly td: number;
   /** The camera centre where the layer's device pixel (0, 0) is the view's top-left corner. */
   readonly x: number;
   readonly y: number;
@@ -137,7 +139,7 @@ export class PanLayer {
     }
     if (!this.layer || !sameKey(this.layer.key, key)) this.start(key, camera);
     const layer = this.layer!;
-    const td = Math.round(TILE_CSS * dpr);
+    const td = layer.td;
     const k = camera.zoom * dpr;
     // the view in layer device px, offset by whole device pixels so the compositor does not resample the tiles
     const vx = Math.round((camera.x - layer.x) * k), vy = Math.round((camera.y - layer.y) * k);
@@ -174,21 +176,13 @@ export class PanLayer {
   invalidate(changed: (node: ShownNode) => boolean): boolean {
     const layer = this.layer;
     if (!layer) return false;
-    const dpr = layer.key.dpr, td = Math.round(TILE_CSS * dpr);
+    const cell = layer.td / layer.key.dpr;
     for (const s of layer.nodes.values()) {
       if (!changed(s)) continue;
-      const r = s.layout.rect, t = s.transform;
-      // what a node draws beyond its rectangle, as drawScene culls it
-      const pad = 60 + 40 * t.zoom;
-      const i0 = Math.floor(((r.x * t.zoom + t.x - pad) * dpr) / td), i1 = Math.floor((((r.x + r.w) * t.zoom + t.x + pad) * dpr) / td);
-      const j0 = Math.floor(((r.y * t.zoom + t.y - pad) * dpr) / td), j1 = Math.floor((((r.y + r.h) * t.zoom + t.y + pad) * dpr) / td);
-      for (let j = j0; j <= j1; j++) {
-        for (let i = i0; i <= i1; i++) {
-          const tile = layer.tiles.get(tileKey(i, j));
-          if (!tile) continue;
-          layer.tiles.delete(tileKey(i, j));
-          this.putBack(tile);
-        }
+      // the node and what it draws beyond its rectangle, as drawScene culls it
+      const r = inflate(screenRect(s, 0, 0), nodeReach(s.transform.zoom) * s.transform.zoom);
+      for (let j = Math.floor(r.y / cell); j <= Math.floor((r.y + r.h) / cell); j++) {
+        for (let i = Math.floor(r.x / cell); i <= Math.floor((r.x + r.w) / cell); i++) this.evict(layer, tileKey(i, j));
       }
     }
     return true;
@@ -225,7 +219,7 @@ export class PanLayer {
   /** A new layer around the camera. */
   private start(key: FrameKey, camera: Camera): void {
     this.drop();
-    this.layer = { key, x: camera.x, y: camera.y, tiles: new Map(), nodes: new Map() };
+    this.layer = { key, td: Math.round(TILE_CSS * key.dpr), x: camera.x, y: camera.y, tiles: new Map(), nodes: new Map() };
     this.starts++;
   }
 
@@ -234,7 +228,7 @@ export class PanLayer {
    * then each tile's pixels into its canvas.
    */
   private drawTiles(layer: Layer, which: readonly [number, number][], camera: Camera, dpr: number, draw: SceneDraw): void {
-    const td = Math.round(TILE_CSS * dpr);
+    const td = layer.td;
     // one tile is drawn in a canvas of its size: what goes to the GPU is the whole scratch canvas
     const ctx = which.length === 1 ? this.tileScratch! : this.scratch!;
     const i0 = Math.min(...which.map((t) => t[0])), j0 = Math.min(...which.map((t) => t[1]));
@@ -262,7 +256,7 @@ export class PanLayer {
     const ox = (i0 * td) / dpr, oy = (j0 * td) / dpr;
     for (const s of shown) layer.nodes.set(`${s.path.join('/')}|${s.id}`, { ...s, transform: { zoom: s.transform.zoom, x: s.transform.x + ox, y: s.transform.y + oy } });
     for (const [i, j] of which) {
-      const tile = this.tileAt(layer, i, j, td, dpr);
+      const tile = this.tileAt(layer, i, j, dpr);
       const sx = (i - i0) * td, sy = (j - j0) * td;
       tile.ctx.drawImage(ctx.canvas, sx, sy, td, td, 0, 0, td, td);
       this.tilesDrawn++;
@@ -291,10 +285,7 @@ export class PanLayer {
   /** Tiles far from the view go back to the pool. */
   private recycle(layer: Layer, span: { i0: number; i1: number; j0: number; j1: number }): void {
     for (const [key, t] of layer.tiles) {
-      if (t.i < span.i0 - KEEP_RING || t.i > span.i1 + KEEP_RING || t.j < span.j0 - KEEP_RING || t.j > span.j1 + KEEP_RING) {
-        layer.tiles.delete(key);
-        this.putBack(t);
-      }
+      if (t.i < span.i0 - KEEP_RING || t.i > span.i1 + KEEP_RING || t.j < span.j0 - KEEP_RING || t.j > span.j1 + KEEP_RING) this.evict(layer, key);
     }
   }
 
@@ -304,13 +295,22 @@ export class PanLayer {
     this.layer = null;
   }
 
+  /** Takes a tile out of the layer (if it is there) and back to the pool. */
+  private evict(layer: Layer, key: string): void {
+    const t = layer.tiles.get(key);
+    if (!t) return;
+    layer.tiles.delete(key);
+    this.putBack(t);
+  }
+
   private putBack(t: Tile): void {
     t.canvas.style.display = 'none';
     this.spare.push(t);
   }
 
   /** The canvas of tile (i, j), from the pool or new, placed in the layer. */
-  private tileAt(layer: Layer, i: number, j: number, td: number, dpr: number): Tile {
+  private tileAt(layer: Layer, i: number, j: number, dpr: number): Tile {
+    const td = layer.td;
     const key = tileKey(i, j);
     let t = layer.tiles.get(key) ?? this.spare.pop();
     if (!t) {
@@ -335,14 +335,17 @@ export class PanLayer {
 
   /** The nodes the drawn tiles hold that are in view (as a frame drawn at the camera finds them), in screen px. */
   private shownIn(layer: Layer, ox: number, oy: number, camera: Camera): ShownNode[] {
-    const pad = 60 + 40 * camera.zoom;
-    const view = { x: -pad, y: -pad, w: camera.width + 2 * pad, h: camera.height + 2 * pad };
+    const view = inflate({ x: 0, y: 0, w: camera.width, h: camera.height }, nodeReach(camera.zoom) * camera.zoom);
     const shown: ShownNode[] = [];
     for (const s of layer.nodes.values()) {
-      const t = { zoom: s.transform.zoom, x: s.transform.x - ox, y: s.transform.y - oy };
-      const r = s.layout.rect;
-      if (intersects({ x: r.x * t.zoom + t.x, y: r.y * t.zoom + t.y, w: r.w * t.zoom, h: r.h * t.zoom }, view)) shown.push({ ...s, transform: t });
+      if (intersects(screenRect(s, ox, oy), view)) shown.push({ ...s, transform: { zoom: s.transform.zoom, x: s.transform.x - ox, y: s.transform.y - oy } });
     }
     return shown;
   }
+}
+
+/** A node's rectangle in layer CSS px, less (ox, oy). */
+function screenRect(s: ShownNode, ox: number, oy: number): Rect {
+  const r = s.layout.rect, t = s.transform;
+  return { x: r.x * t.zoom + t.x - ox, y: r.y * t.zoom + t.y - oy, w: r.w * t.zoom, h: r.h * t.zoom };
 }

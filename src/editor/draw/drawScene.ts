@@ -67,6 +67,15 @@ export const MIN_FRAME_PX = 22;
 export const INTERACTIVE_ZOOM = 0.2;
 const FRAME_RADIUS = 4;
 
+/**
+ * How far beyond its rectangle a node may draw (labels above far cards, outlines, badges),
+ * in its graph's units at `zoom` screen px per unit: nodes are culled, and their pictures
+ * redrawn, with this margin.
+ */
+export function nodeReach(zoom: number): number {
+  return 60 / zoom + 40;
+}
+
 /** The background of a group's inner graph: the canvas colour, a little darker and tinted by the group's colour. */
 export function innerBackground(color: string): string {
   const [r, g, b] = parseHex(color);
@@ -128,15 +137,13 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
   setTransform(ctx, t, f.dpr);
   const z = t.zoom;
   const world = (r: Rect, pad = 0): Rect => inflate({ x: (r.x - t.x) / z, y: (r.y - t.y) / z, w: r.w / z, h: r.h / z }, pad);
-  const view = world(clip);
   const damage = f.damage?.map((d) => intersection(d, clip)).filter((d): d is Rect => d !== null) ?? null;
   // the grid of the part on screen (or of its damaged parts): a camera over each rectangle
   for (const r of damage ?? [clip]) {
     const v = world(r);
     drawGrid(ctx, { x: v.x + v.w / 2, y: v.y + v.h / 2, zoom: z, width: r.w, height: r.h });
   }
-  // what a node draws beyond its rectangle (labels above far cards, outlines, badges) stays within this
-  const margin = 60 / z + 40;
+  const margin = nodeReach(z);
   const cull = world(clip, margin);
   const near = damage?.map((d) => world(d, margin)) ?? null;
   if (wires > 0.01) drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined);
