@@ -21,6 +21,8 @@ const RUNS = fuzzRuns(1000);
 /** Every case compiles and validates; every RENDER_EVERY-th renders (half by default: a render is an LLVM compile, ~0.1 s on llvmpipe; FUZZ_RENDER_EVERY=1 renders all). */
 const RENDER_EVERY = Number(process.env.FUZZ_RENDER_EVERY ?? 2);
 const SUITE = 'wellformed';
+/** Plans built for the coverage check: three times what a default run draws, for margin when the library grows. */
+const COVERAGE_PLANS = 3000;
 const SHRINK_SECONDS = Number(process.env.FUZZ_SHRINK_SECONDS ?? 60);
 
 afterAll(() => closeSharedDevice());
@@ -39,8 +41,8 @@ function checkCodePorts(built: BuiltGraph): void {
   }
 }
 
-function compilePlan(plan: GraphPlan, coverage = newCoverage()): { built: BuiltGraph; shaders: CompiledShader[] } {
-  const built = buildGraph(plan, PLAIN_STRINGS, coverage);
+function compilePlan(plan: GraphPlan): { built: BuiltGraph; shaders: CompiledShader[] } {
+  const built = buildGraph(plan);
   checkCodePorts(built);
   return { built, shaders: compileChecked(built.doc) };
 }
@@ -77,14 +79,13 @@ function save(plan: GraphPlan, seed: number, path: string, failure: string): str
 describe('random well-formed graphs', () => {
   it(`${RUNS} graphs compile without errors, pass glslangValidator and render through Mesa`, async () => {
     const seed = fuzzSeed();
-    const coverage = newCoverage();
     // Documents are kept only for the cases that render (10,000 runs hold 40,000 sources already).
     const cases: { doc: GraphDocument | null; shaders: CompiledShader[] }[] = [];
     const t0 = performance.now();
     let collecting = true;
     const compiled = fc.check(
       fc.property(graphPlanArb(), (plan) => {
-        const { built, shaders } = compilePlan(plan, coverage);
+        const { built, shaders } = compilePlan(plan);
         if (collecting) cases.push({ doc: cases.length % RENDER_EVERY === 0 ? built.doc : null, shaders });
       }),
       { seed, numRuns: RUNS },
@@ -114,19 +115,26 @@ describe('random well-formed graphs', () => {
         `glslangValidator ${((t2 - t1) / 1000).toFixed(1)} s, ${rendered} renders ${((t3 - t2) / 1000).toFixed(1)} s`,
     );
 
-    // The generator reaches what it promises (checked on full-size runs only).
-    if (RUNS >= 1000) {
-      const missing = libraryNodes.map((d) => d.type).filter((t) => !coverage.types.has(t));
-      expect(missing, 'library types never drawn').toEqual([]);
-      for (const t of ['code', 'group']) expect(coverage.types.has(t), t).toBe(true);
-      const options = libraryNodes.flatMap((d) => (d.settings ?? []).flatMap((s) => s.options.map((o) => `${d.type}:${s.name}=${o.value}`)));
-      expect(options.filter((o) => !coverage.settings.has(o)), 'setting options never drawn').toEqual([]);
-      const types: PortType[] = ['float', 'vec2', 'vec3', 'vec4', 'int', 'bool'];
-      const allowed = types.flatMap((a) => types.filter((b) => canConvert(a, b)).map((b) => `${a}->${b}`));
-      expect(allowed.filter((c) => !coverage.conversions.has(c)), 'conversions never wired').toEqual([]);
-      expect(coverage.maxDepth).toBe(3);
-    }
   }, fuzzTimeout(200_000));
+});
+
+// What the generator reaches is a property of the generator, not of one run: a random
+// seed misses a rare setting option now and then, so coverage is checked on a fixed seed
+// (building is cheap; nothing is compiled).
+describe('the well-formed generator', () => {
+  it('reaches every library type, setting option and conversion, code nodes, groups and nesting depth 3', () => {
+    const coverage = newCoverage();
+    for (const plan of fc.sample(graphPlanArb(), { seed: 20261212, numRuns: COVERAGE_PLANS })) buildGraph(plan, PLAIN_STRINGS, coverage);
+    const missing = libraryNodes.map((d) => d.type).filter((t) => !coverage.types.has(t));
+    expect(missing, 'library types never drawn').toEqual([]);
+    for (const t of ['code', 'group']) expect(coverage.types.has(t), t).toBe(true);
+    const options = libraryNodes.flatMap((d) => (d.settings ?? []).flatMap((s) => s.options.map((o) => `${d.type}:${s.name}=${o.value}`)));
+    expect(options.filter((o) => !coverage.settings.has(o)), 'setting options never drawn').toEqual([]);
+    const types: PortType[] = ['float', 'vec2', 'vec3', 'vec4', 'int', 'bool'];
+    const allowed = types.flatMap((a) => types.filter((b) => canConvert(a, b)).map((b) => `${a}->${b}`));
+    expect(allowed.filter((c) => !coverage.conversions.has(c)), 'conversions never wired').toEqual([]);
+    expect(coverage.maxDepth).toBe(3);
+  });
 });
 
 describe('well-formed regression fixtures', () => {
