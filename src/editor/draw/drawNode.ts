@@ -13,6 +13,7 @@ import { shownPreviewRect } from '../shownPreviewRect';
 import { atlasFor } from './ThumbnailAtlas';
 import { drawWidget, setWidgetTextZoom } from './drawWidgets';
 import { drawPlaceholder } from './drawPlaceholder';
+import { CARD_LABEL_PX } from './cardLabels';
 
 /** A node preview image as the canvas draws it (PreviewService's PreviewImage fits). */
 export interface PreviewPicture {
@@ -34,6 +35,8 @@ export interface NodeDrawState {
   readonly codeMounted: boolean;
   /** The widget under the pointer. */
   readonly hotWidget: string | null;
+  /** The most world units the far-away label may take (cardLabels.ts); 1.5 card widths without it. */
+  readonly labelWidth?: number;
 }
 
 const RADIUS = 6;
@@ -140,7 +143,7 @@ export function drawNode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
     ctx.stroke();
   }
   if (hasError) drawErrorBadge(ctx, l, s.errors, zoom);
-  drawCardLabel(ctx, l, zoom);
+  drawCardLabel(ctx, l, zoom, s.labelWidth ?? l.rect.w * 1.5);
 }
 
 function drawPreview(ctx: CanvasRenderingContext2D, l: NodeLayout, pic: PreviewPicture | null, zoom: number, detail: number): void {
@@ -249,18 +252,22 @@ function wrap(ctx: CanvasRenderingContext2D, text: string, width: number): strin
   return out;
 }
 
+/** The card label's font in world units at `zoom`. */
+export function cardLabelFont(zoom: number): string {
+  return `600 ${CARD_LABEL_PX / zoom}px ${FONT_SANS}`;
+}
+
 /** Far away: the label at a constant, readable screen size above the card. */
-function drawCardLabel(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number): void {
+function drawCardLabel(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number, maxWidth: number): void {
   const a = cardLabelAlpha(zoom);
   const cardPx = l.rect.w * zoom;
   if (a < 0.02 || cardPx < 36) return;
-  const px = 11;
   ctx.save();
   ctx.globalAlpha = a * Math.min(1, (cardPx - 36) / 20);
-  ctx.font = `600 ${px / zoom}px ${FONT_SANS}`;
+  ctx.font = cardLabelFont(zoom);
   ctx.textAlign = 'center';
   ctx.textBaseline = 'bottom';
-  const label = fitText(ctx, l.title, (l.rect.w * 1.5));
+  const label = fitText(ctx, l.title, maxWidth);
   ctx.fillStyle = COLORS.text;
   ctx.fillText(label, l.rect.x + l.rect.w / 2, l.rect.y - 4 / zoom);
   ctx.restore();

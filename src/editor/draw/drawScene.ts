@@ -12,14 +12,15 @@ import { GROUP_TYPE } from '../../graph/types';
 import type { Camera } from '../camera';
 import { inflate, intersects, smoothstep, type Rect } from '../geometry';
 import type { NodeLayout } from '../layout';
-import { detailAlpha, textAlpha } from '../semanticZoom';
+import { cardLabelAlpha, detailAlpha, textAlpha } from '../semanticZoom';
 import type { ToolOverlay } from '../tools/Tool';
 import { COLORS, FONT_SANS } from '../theme';
 import type { Scene, ScreenTransform } from '../scopes/Scene';
 import type { ScopePath } from '../scopes/scopePath';
 import { fitText, parseHex, roundRect } from './canvasUtil';
 import { drawGrid } from './drawGrid';
-import { drawNode, type PreviewPicture } from './drawNode';
+import { cardLabelFont, drawNode, type PreviewPicture } from './drawNode';
+import { cardLabelWidths } from './cardLabels';
 import { drawOverlay } from './drawGraph';
 import { drawWires } from './drawWires';
 
@@ -147,6 +148,8 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
   const cull = world(clip, margin);
   const near = damage?.map((d) => world(d, margin)) ?? null;
   if (wires > 0.01) drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined);
+  // from every node of the graph, not those in view: a tile of the pan layer shortens a label as the next one does
+  const labels = cardLabelAlpha(z) >= 0.02 ? cardLabelWidths(layouts.values(), z, (title) => titleWidth(ctx, title)) : null;
   for (const id of g.order) {
     const l = layouts.get(id);
     if (!l || !intersects(l.rect, cull)) continue;
@@ -161,10 +164,27 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
       errors: f.errors(path, id),
       codeMounted: f.codeMounted(path, id),
       hotWidget: g.hot?.node === id ? g.hot.widget : null,
+      labelWidth: labels?.get(l),
     });
     if (l.inner) drawFrame(ctx, f, path, l, t, clip, shown);
   }
   drawOverlay(ctx, g.overlay, z);
+}
+
+const titleWidths = new Map<string, number>();
+
+/** A card label's width on screen (px). */
+function titleWidth(ctx: CanvasRenderingContext2D, title: string): number {
+  let w = titleWidths.get(title);
+  if (w === undefined) {
+    ctx.save();
+    ctx.font = cardLabelFont(1);
+    w = ctx.measureText(title).width;
+    ctx.restore();
+    if (titleWidths.size > 4000) titleWidths.clear();
+    titleWidths.set(title, w);
+  }
+  return w;
 }
 
 /** Two cards peeking out behind a group node: it holds more than one node. */
