@@ -6,6 +6,6 @@ export type { CompileOptions, CompileResult, CompileStage, CompileTarget, NodeLi
 export type { ParseResult, Placeholder } from './graph/parseDocument';
 export type { Diagnostic, DiagnosticSeverity } from './graph/diagnostic';
 export { FORMAT } from './graph/types';
-export type { Edge, GraphDocument, GroupDefinition, InterfacePort, NodeInstance, ParamValue, PortRef, PortType, RampInterpolation, RampStop, RampValue, ViewState } from './graph/types';
+export type { Edge, GraphDocument, GroupDefinition, GroupOrigin, InterfacePort, NodeInstance, ParamValue, PortRef, PortType, RampInterpolation, RampStop, RampValue, Scope, ViewState } from './graph/types';
 export { libraryNodes } from './nodes/library';
 export type { InputSpec, NodeCategory, NodeDefinition, SettingSpec, Widget } from './nodes/types';

@@ -120,6 +120,7 @@ export class TexgraphEditor {
   private lastErrors = '[]';
   private checkTimer: ReturnType<typeof setTimeout> | null = null;
   private destroyed = false;
+  private opened: readonly Diagnostic[];
 
   constructor(container: HTMLElement, options: EditorOptions = {}) {
     const doc = container.ownerDocument;
@@ -129,6 +130,7 @@ export class TexgraphEditor {
     if (!initial.ok) {
       throw new Error(`createEditor: the graph does not open: ${initial.diagnostics.slice(0, 3).map((d) => `${d.jsonPath?.join('.') ?? 'document'}: ${d.message}`).join('; ')}`);
     }
+    this.opened = initial.diagnostics;
     this.cleanups.push(useEditorStyles(doc));
     const panels = { preview: options.panels?.preview ?? true, inspector: options.panels?.inspector ?? true };
     this.element = doc.createElement('div');
@@ -175,6 +177,15 @@ export class TexgraphEditor {
     this.scheduleCheck();
   }
 
+  /**
+   * What opening the graph said, for options.graph and then each setGraph that opened:
+   * warnings that did not stop it, such as a file migrated from an older format or nodes
+   * of unknown types opened as placeholders (an empty list when there was nothing to say).
+   */
+  get openDiagnostics(): readonly Diagnostic[] {
+    return this.opened;
+  }
+
   /** The current graph. */
   getGraph(): GraphDocument {
     return this.editor.doc;
@@ -188,6 +199,7 @@ export class TexgraphEditor {
     if (!parsed.ok) return { ok: false, diagnostics: parsed.diagnostics };
     this.editor.load(parsed.doc);
     this.main?.setDocument(parsed.doc);
+    this.opened = parsed.diagnostics;
     return { ok: true, diagnostics: parsed.diagnostics };
   }
 

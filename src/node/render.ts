@@ -33,8 +33,8 @@ export interface RenderOptions {
   readonly sliceRect?: readonly [number, number, number, number];
   /** Behind solids; transparent when absent. */
   readonly background?: readonly [number, number, number, number];
-  /** Called as tiles finish. */
-  readonly onProgress?: StripOptions['onProgress'];
+  /** Called as tiles finish, with the pixels done so far and the image's pixel count. */
+  readonly onProgress?: (done: number, total: number) => void;
   readonly tileSize?: number;
 }
 

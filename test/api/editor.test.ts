@@ -162,6 +162,35 @@ describe('createEditor (Chromium)', () => {
     expect(errors).toEqual(['error:bad', 'error:']);
   });
 
+  it('says what opening its graph warned about: options.graph, then each setGraph', async () => {
+    const r = await session.page.evaluate(() => {
+      const { createEditor } = window.texgraph;
+      const graph = window.eds.a.getGraph();
+      const plugin = { id: 'fromPlugin', type: 'plugin/sparkle', position: [0, 700] as [number, number], params: { glow: 2 } };
+      const host = document.createElement('div');
+      host.style.cssText = 'width: 400px; height: 300px';
+      document.body.appendChild(host);
+      const ed = createEditor(host, { graph: { ...graph, nodes: [...graph.nodes, plugin] } });
+      const atOpen = ed.openDiagnostics.map((d) => ({ severity: d.severity, code: d.code, node: d.node, path: d.jsonPath }));
+      const refused = ed.setGraph('{"format": "texgraph/1"}');
+      const afterRefused = ed.openDiagnostics.length;
+      ed.setGraph(graph);
+      const afterClean = ed.openDiagnostics.length;
+      const fresh = createEditor(host);
+      const defaults = fresh.openDiagnostics.length;
+      fresh.destroy();
+      ed.destroy();
+      host.remove();
+      return { atOpen, refused: refused.ok, afterRefused, afterClean, defaults };
+    });
+    expect(r.atOpen).toEqual([{ severity: 'warning', code: 'unknown-node-type', node: 'fromPlugin', path: ['nodes', r.atOpen[0]?.path?.[1], 'type'] }]);
+    // a refused setGraph leaves the graph, and what opening it said, as they were
+    expect(r.refused).toBe(false);
+    expect(r.afterRefused).toBe(1);
+    expect(r.afterClean).toBe(0);
+    expect(r.defaults).toBe(0);
+  });
+
   it('exports a PNG of the requested size', async () => {
     const r = await session.page.evaluate(async () => {
       const blob = await window.eds.a.exportPNG({ width: 40, height: 30 });
