@@ -9,46 +9,65 @@ import { settle } from './app';
 
 test.use({ viewport: { width: 1280, height: 800 } });
 
-/** The graph canvas's pixels. */
-async function canvasPixels(page: Page): Promise<number[]> {
-  return page.evaluate(() => {
-    const c = (window as any).__texgraph.editor.canvas.element as HTMLCanvasElement;
-    return Array.from(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data);
-  });
-}
+// Pictures are kept and compared in the page: sending millions of channel values out of
+// the browser cost most of this file's time (seconds a picture at 2x device pixels).
 
 /**
- * What the layer shows in the view: its tiles put together where they are on screen, over
- * the graph canvas's area (a pixel no tile covers stays transparent, and differs).
+ * Keeps a picture in the page as `name`: 'canvas', the graph canvas's pixels; 'layer', what
+ * the layer shows in the view (its tiles put together where they are on screen, over the
+ * graph canvas's area: a pixel no tile covers stays transparent, and differs); 'exact', the
+ * exact picture at the current camera, drawn into the graph canvas with the layer off.
+ * Returns whether the layer shows and how many tiles it shows.
  */
-async function layerPixels(page: Page): Promise<{ showing: boolean; tiles: number; data: number[] }> {
-  return page.evaluate(() => {
-    const under = (window as any).__texgraph.editor.canvas.element as HTMLCanvasElement;
-    const layer = document.querySelector<HTMLElement>('.tg-pan-layer')!;
-    const dpr = under.width / under.getBoundingClientRect().width;
-    const out = document.createElement('canvas');
-    out.width = under.width;
-    out.height = under.height;
-    const ctx = out.getContext('2d')!;
-    const u = under.getBoundingClientRect();
-    const tiles = [...layer.querySelectorAll('canvas')].filter((c) => c.style.display !== 'none');
-    for (const t of tiles) {
-      const r = t.getBoundingClientRect();
-      ctx.drawImage(t, Math.round((r.left - u.left) * dpr), Math.round((r.top - u.top) * dpr));
+async function keep(page: Page, name: string, what: 'canvas' | 'layer' | 'exact'): Promise<{ showing: boolean; tiles: number }> {
+  return page.evaluate(([name, what]) => {
+    const w = window as any;
+    const ed = w.__texgraph.editor;
+    const under = ed.canvas.element as HTMLCanvasElement;
+    const layer = document.querySelector<HTMLElement>('.tg-pan-layer');
+    const tiles = layer ? [...layer.querySelectorAll('canvas')].filter((c) => c.style.display !== 'none') : [];
+    const showing = layer !== null && getComputedStyle(layer).display !== 'none';
+    let data: Uint8ClampedArray;
+    if (what === 'layer') {
+      const dpr = under.width / under.getBoundingClientRect().width;
+      const out = document.createElement('canvas');
+      out.width = under.width;
+      out.height = under.height;
+      const ctx = out.getContext('2d')!;
+      const u = under.getBoundingClientRect();
+      for (const t of tiles) {
+        const r = t.getBoundingClientRect();
+        ctx.drawImage(t, Math.round((r.left - u.left) * dpr), Math.round((r.top - u.top) * dpr));
+      }
+      data = ctx.getImageData(0, 0, out.width, out.height).data;
+    } else {
+      if (what === 'exact') {
+        ed.panLayer.enabled = false;
+        ed.redraw();
+        ed.canvas.drawNow();
+      }
+      data = under.getContext('2d')!.getImageData(0, 0, under.width, under.height).data;
     }
-    return { showing: getComputedStyle(layer).display !== 'none', tiles: tiles.length, data: Array.from(ctx.getImageData(0, 0, out.width, out.height).data) };
-  });
+    (w.__kept ??= {})[name] = data;
+    return { showing, tiles: tiles.length };
+  }, [name, what] as const);
 }
 
 /**
- * The share of pixels that differ by more than `levels` in a channel. Mid-pan the layer's
- * tiles are drawn through their own clips: Skia's anti-aliasing of a 1 px grid line or a
- * wire then comes out a level or three apart from a whole-view draw, along a tile's length.
+ * The share of pixels of two kept pictures that differ by more than `levels` in a channel.
+ * Mid-pan the layer's tiles are drawn through their own clips: Skia's anti-aliasing of a
+ * 1 px grid line or a wire then comes out a level or three apart from a whole-view draw,
+ * along a tile's length.
  */
-function differing(a: number[], b: number[], levels = 2): number {
-  let n = 0;
-  for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i] - b[i]) > levels || Math.abs(a[i + 1] - b[i + 1]) > levels || Math.abs(a[i + 2] - b[i + 2]) > levels) n++;
-  return n / (a.length / 4);
+async function differing(page: Page, a: string, b: string, levels = 2): Promise<number> {
+  return page.evaluate(([a, b, levels]) => {
+    const kept = (window as any).__kept as Record<string, Uint8ClampedArray>;
+    const x = kept[a], y = kept[b];
+    if (x.length !== y.length) return 1;
+    let n = 0;
+    for (let i = 0; i < x.length; i += 4) if (Math.abs(x[i] - y[i]) > levels || Math.abs(x[i + 1] - y[i + 1]) > levels || Math.abs(x[i + 2] - y[i + 2]) > levels) n++;
+    return n / (x.length / 4);
+  }, [a, b, levels] as const);
 }
 
 /** Presses the middle button at the lower middle of the graph and drags by `steps` moves of (dx, dy), a frame each. */
@@ -63,28 +82,18 @@ async function dragPan(page: Page, steps: number, dx: number, dy: number): Promi
   }
 }
 
-/** The exact picture at the current camera, drawn into the graph canvas with the layer off. */
-async function exactPixels(page: Page): Promise<number[]> {
-  await page.evaluate(() => {
-    const ed = (window as any).__texgraph.editor;
-    ed.panLayer.enabled = false;
-    ed.redraw();
-    ed.canvas.drawNow();
-  });
-  return canvasPixels(page);
-}
-
 test('a pan moves the layer, leaves the graph canvas alone, and rests on the exact picture', async ({ page }) => {
   await page.goto('/');
   await settle(page);
-  const before = await canvasPixels(page);
+  await keep(page, 'before', 'canvas');
   const hits0 = await page.evaluate(() => (window as any).__texgraph.editor.panLayer.hits as number);
   await dragPan(page, 20, 6.37, -3.13);
   const moved = await page.evaluate(() => ({ hits: (window as any).__texgraph.editor.panLayer.hits as number, transform: getComputedStyle(document.querySelector('.tg-pan-layer')!).transform }));
   expect(moved.hits - hits0).toBeGreaterThan(5);
   expect(moved.transform).not.toBe('none');
   // the graph canvas was not drawn while the layer moved, and still gets the pointer (hover readouts, the next drag)
-  expect(differing(await canvasPixels(page), before)).toBe(0);
+  await keep(page, 'during', 'canvas');
+  expect(await differing(page, 'during', 'before')).toBe(0);
   expect(await page.evaluate(() => {
     const c = (window as any).__texgraph.editor.canvas.element as HTMLCanvasElement, r = c.getBoundingClientRect();
     return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2) === c;
@@ -92,10 +101,11 @@ test('a pan moves the layer, leaves the graph canvas alone, and rests on the exa
   // rest without releasing: the exact frame comes by itself, and the layer hides
   await page.waitForTimeout(400);
   await settle(page);
-  expect((await layerPixels(page)).showing).toBe(false);
-  const rested = await canvasPixels(page);
-  expect(differing(rested, before)).toBeGreaterThan(0.05);
-  expect(differing(rested, await exactPixels(page))).toBe(0);
+  expect((await keep(page, 'layer', 'layer')).showing).toBe(false);
+  await keep(page, 'rested', 'canvas');
+  expect(await differing(page, 'rested', 'before')).toBeGreaterThan(0.05);
+  await keep(page, 'exact', 'exact');
+  expect(await differing(page, 'rested', 'exact')).toBe(0);
   await page.mouse.up({ button: 'middle' });
   await page.evaluate(() => ((window as any).__texgraph.editor.panLayer.enabled = true));
   await settle(page);
@@ -120,12 +130,12 @@ test('mid-pan, the layer shows the picture a full draw makes at that camera', as
   expect(counts.draws).toBeGreaterThan(1);
   expect(counts.ahead).toBeGreaterThan(0);
   expect(counts.tiles).toBeGreaterThan(counts.ahead);
-  const layer = await layerPixels(page);
+  const layer = await keep(page, 'layer', 'layer');
   expect(layer.showing).toBe(true);
   expect(layer.tiles).toBeGreaterThan(1);
-  const exact = await exactPixels(page);
+  await keep(page, 'exact', 'exact');
   // the same picture but for anti-aliasing (a few hundred of 750,000 pixels)
-  expect(differing(layer.data, exact, 4)).toBeLessThan(0.001);
+  expect(await differing(page, 'layer', 'exact', 4)).toBeLessThan(0.001);
   await page.mouse.up({ button: 'middle' });
   await page.screenshot({ path: test.info().outputPath('mid-pan.png') });
 });
@@ -164,8 +174,50 @@ test('previews that land mid-pan are drawn again in their tiles; the layer goes 
   const after = await page.evaluate(() => ({ starts: (window as any).__texgraph.editor.panLayer.starts as number, tiles: (window as any).__texgraph.editor.panLayer.tilesDrawn as number }));
   expect(after.starts).toBe(before.starts);
   expect(after.tiles).toBeGreaterThan(before.tiles);
-  const layer = await layerPixels(page);
-  expect(layer.showing).toBe(true);
-  expect(differing(layer.data, await exactPixels(page), 4)).toBeLessThan(0.001);
+  expect((await keep(page, 'layer', 'layer')).showing).toBe(true);
+  await keep(page, 'exact', 'exact');
+  expect(await differing(page, 'layer', 'exact', 4)).toBeLessThan(0.001);
   await page.mouse.up({ button: 'middle' });
+});
+
+test.describe('at 2x device pixels', () => {
+  test.use({ deviceScaleFactor: 2 });
+
+  test('a long pan there and back keeps its tiles to a byte budget, and still shows the exact picture', async ({ page }) => {
+    await page.goto('/');
+    await settle(page);
+    await page.evaluate(() => {
+      const ed = (window as any).__texgraph.editor;
+      ed.setCamera({ ...ed.camera, zoom: 1 });
+    });
+    await settle(page);
+    const sample = () => page.evaluate(() => {
+      const ed = (window as any).__texgraph.editor;
+      const c = ed.canvas.element as HTMLCanvasElement;
+      const td = 1024;
+      // the view's tiles and the ring drawn ahead: kept whatever the budget
+      const ring = (Math.ceil(c.width / td) + 3) * (Math.ceil(c.height / td) + 3) * td * td * 4;
+      return { bytes: ed.panLayer.tileBytes as number, bound: Math.max(64 * 2 ** 20, ring), tiles: ed.panLayer.tilesDrawn as number };
+    });
+    const seen: { bytes: number; bound: number; tiles: number }[] = [];
+    const box = (await page.locator('.tg-graph-canvas').boundingBox())!;
+    const from = { x: box.x + box.width * 0.5, y: box.y + box.height * 0.5 };
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down({ button: 'middle' });
+    // 2,400 CSS px right and back: ten tiles' width of layer at 1024 device px a tile
+    const path = [...Array.from({ length: 30 }, (_, i) => -(i + 1) * 80), ...Array.from({ length: 30 }, (_, i) => -2400 + (i + 1) * 80)];
+    for (const [k, dx] of path.entries()) {
+      await page.mouse.move(from.x + dx, from.y + (k % 2));
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
+      if (k % 3 === 2) seen.push(await sample());
+    }
+    const last = seen.at(-1)!;
+    // the pan drew far more tiles than the budget holds, so tiles were freed as it went
+    expect(last.tiles * 1024 * 1024 * 4).toBeGreaterThan(2 * last.bound);
+    for (const s of seen) expect(s.bytes, `tile bytes ${s.bytes} against ${s.bound}`).toBeLessThanOrEqual(s.bound);
+    expect((await keep(page, 'layer', 'layer')).showing).toBe(true);
+    await keep(page, 'exact', 'exact');
+    expect(await differing(page, 'layer', 'exact', 4)).toBeLessThan(0.001);
+    await page.mouse.up({ button: 'middle' });
+  });
 });

@@ -1,9 +1,11 @@
 /**
  * Where the time to the first preview goes, from navigation start: module loading, the
  * document, the app's construction, the first compile, program link and draw of a node
- * preview and of the main preview (User Timing marks, markOnce.ts). Loads the page a few
- * times in fresh browser contexts after a warm-up load (the dev server transforms modules
- * on first request) and prints the median of each milestone.
+ * preview and of the main preview (User Timing marks, markOnce.ts). Loads the page in fresh
+ * browser contexts after a warm-up load (the dev server transforms modules on first request)
+ * and prints the median of each milestone. In the test suite each target loads once (it
+ * checks that the previews come, and the figures are a glance); STARTUP_RUNS=5 gives figures
+ * worth comparing.
  */
 import { spawn } from 'node:child_process';
 import { expect, test, type Browser } from '@playwright/test';
@@ -58,12 +60,12 @@ function median(rs: Record<string, number>[], k: string): number {
 /**
  * STARTUP_URLS="before=http://...,after=http://..." compares builds served by `vite preview`,
  * loads interleaved so a change in the machine's load hits every build alike; STARTUP_RUNS
- * sets the loads per build (default 3). Without them: the dev server the test runner starts.
+ * sets the loads per build (default 1). Without them: the dev server the test runner starts.
  */
 test('first preview after load: where the time goes', async ({ browser, baseURL }) => {
   test.setTimeout(600_000);
   const targets = (process.env.STARTUP_URLS ?? `dev=${baseURL}`).split(',').map((t) => t.split('=') as [string, string]);
-  const runs = await compare(browser, targets, Number(process.env.STARTUP_RUNS ?? 3));
+  const runs = await compare(browser, targets, Number(process.env.STARTUP_RUNS ?? 1));
   for (const rs of runs.values()) expect(median(rs, 'first preview (app)')).toBeGreaterThan(0);
 });
 
@@ -71,7 +73,7 @@ test('first preview after load: where the time goes', async ({ browser, baseURL 
  * What `npm start` serves (scripts/start.mjs: the production build, rebuilt only when its
  * inputs changed, through `vite preview`) against the dev server (`npm run dev`): the
  * first main preview and the first node preview on screen, medians of STARTUP_RUNS loads
- * (default 5). Prints figures; asserts only that both previews appear.
+ * (default 1). Prints figures; asserts only that both previews appear.
  */
 test('first preview after load: npm start (the build) against the dev server', async ({ browser, baseURL }) => {
   test.setTimeout(600_000);
@@ -85,7 +87,7 @@ test('first preview after load: npm start (the build) against the dev server', a
     const t0 = Date.now();
     await expect.poll(async () => fetch(url).then((r) => r.ok, () => false), { timeout: 300_000, message: `scripts/start.mjs did not serve ${url}:\n${log}` }).toBe(true);
     console.log(`npm start served the app after ${((Date.now() - t0) / 1000).toFixed(1)} s (${log.includes('up to date') ? 'build reused' : 'built first'})`);
-    const runs = await compare(browser, [['npm start (build)', url], ['dev server', baseURL!]], Number(process.env.STARTUP_RUNS ?? 5));
+    const runs = await compare(browser, [['npm start (build)', url], ['dev server', baseURL!]], Number(process.env.STARTUP_RUNS ?? 1));
     console.log([...runs].map(([label, rs]) => `${label}: first main preview ${median(rs, 'main preview (app)').toFixed(0)} ms, first node preview ${median(rs, 'node preview (app)').toFixed(0)} ms (medians)`).join('\n'));
     for (const rs of runs.values()) {
       expect(median(rs, 'main preview (app)')).toBeGreaterThan(0);

@@ -38,6 +38,13 @@ const AHEAD_BUDGET_MS = 4;
  * twice the tiles in the benchmark's back-and-forth pans, and halved the frame rate at zoom 0.5).
  */
 const KEEP_RING = 2;
+/**
+ * Tile pixels kept at most, in the layer and the pool (bytes of RGBA texture): the view and
+ * the ring drawn ahead are kept whatever it says, then farther tiles go, the farthest first.
+ * At 1x device pixels it holds the two rings of a full-screen view; at 2x, where a tile is
+ * 4 MiB, the second ring goes first (without a cap a pan held about ten views' area of tiles).
+ */
+const MAX_TILE_BYTES = 64 * 2 ** 20;
 
 /** What makes two frames the same picture apart from the camera's centre. */
 interface FrameKey {
@@ -282,11 +289,27 @@ export class PanLayer {
     }
   }
 
-  /** Tiles far from the view go back to the pool. */
+  /** Tiles far from the view go back to the pool; over the byte budget, the farthest beyond the ring drawn ahead are freed. */
   private recycle(layer: Layer, span: { i0: number; i1: number; j0: number; j1: number }): void {
-    for (const [key, t] of layer.tiles) {
-      if (t.i < span.i0 - KEEP_RING || t.i > span.i1 + KEEP_RING || t.j < span.j0 - KEEP_RING || t.j > span.j1 + KEEP_RING) this.evict(layer, key);
+    // how many tiles (i, j) is out of the view, along the farther axis
+    const away = (t: Tile) => Math.max(span.i0 - t.i, t.i - span.i1, span.j0 - t.j, t.j - span.j1, 0);
+    for (const [key, t] of layer.tiles) if (away(t) > KEEP_RING) this.evict(layer, key);
+    // the pool's tiles show nothing: they go first
+    while (this.tileBytes > MAX_TILE_BYTES && this.spare.length) free(this.spare.pop()!);
+    if (this.tileBytes <= MAX_TILE_BYTES) return;
+    const far = [...layer.tiles].filter(([, t]) => away(t) > 1).sort((a, b) => away(b[1]) - away(a[1]));
+    for (const [key] of far) {
+      if (this.tileBytes <= MAX_TILE_BYTES) break;
+      this.evict(layer, key);
     }
+  }
+
+  /** The bytes of texture the tiles hold, in the layer and the pool. */
+  get tileBytes(): number {
+    let n = 0;
+    for (const t of this.layer?.tiles.values() ?? []) n += t.canvas.width * t.canvas.height * 4;
+    for (const t of this.spare) n += t.canvas.width * t.canvas.height * 4;
+    return n;
   }
 
   /** Forgets the layer: its tiles go back to the pool. */
@@ -303,9 +326,14 @@ export class PanLayer {
     this.putBack(t);
   }
 
+  /** A tile out of the layer goes to the pool, or is freed when the tiles already hold the byte budget. */
   private putBack(t: Tile): void {
     t.canvas.style.display = 'none';
-    this.spare.push(t);
+    if (this.tileBytes + t.canvas.width * t.canvas.height * 4 <= MAX_TILE_BYTES) {
+      this.spare.push(t);
+      return;
+    }
+    free(t);
   }
 
   /** The canvas of tile (i, j), from the pool or new, placed in the layer. */
@@ -342,6 +370,12 @@ export class PanLayer {
     }
     return shown;
   }
+}
+
+/** Gives a tile's canvas up: a zero-sized canvas gives its backing store back at once. */
+function free(t: Tile): void {
+  t.canvas.width = t.canvas.height = 0;
+  t.canvas.remove();
 }
 
 /** A node's rectangle in layer CSS px, less (ox, oy). */
