@@ -7,4 +7,8 @@ export default defineConfig({
   server: { host: '127.0.0.1', port: 5173 },
   // `npm start` serves the build (scripts/start.mjs) where `npm run dev` serves the sources
   preview: { host: '127.0.0.1', port: 5173 },
+  // The pages whose imports Vite pre-bundles at start: examples/three is a project of its own
+  // (it imports the built package), and scanning it failed the whole scan, so dependencies
+  // were found one request at a time instead.
+  optimizeDeps: { entries: ['index.html', 'e2e/**/*.html', 'test/**/*.html'] },
 });
