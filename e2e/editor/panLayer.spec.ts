@@ -82,6 +82,17 @@ async function dragPan(page: Page, steps: number, dx: number, dy: number): Promi
   }
 }
 
+/** Opens the app at zoom 1: whole-pixel moves there leave the layer's offset exact, so the pictures match pixel for pixel. */
+async function openAtZoom1(page: Page): Promise<void> {
+  await page.goto('/');
+  await settle(page);
+  await page.evaluate(() => {
+    const ed = (window as any).__texgraph.editor;
+    ed.setCamera({ ...ed.camera, zoom: 1 });
+  });
+  await settle(page);
+}
+
 test('a pan moves the layer, leaves the graph canvas alone, and rests on the exact picture', async ({ page }) => {
   await page.goto('/');
   await settle(page);
@@ -113,14 +124,7 @@ test('a pan moves the layer, leaves the graph canvas alone, and rests on the exa
 });
 
 test('mid-pan, the layer shows the picture a full draw makes at that camera', async ({ page }) => {
-  await page.goto('/');
-  await settle(page);
-  // whole-pixel moves at zoom 1: the layer's offset is exact, so the pictures match pixel for pixel
-  await page.evaluate(() => {
-    const ed = (window as any).__texgraph.editor;
-    ed.setCamera({ ...ed.camera, zoom: 1 });
-  });
-  await settle(page);
+  await openAtZoom1(page);
   // far enough to need tiles beyond the first view's: they were drawn ahead of the pan, before it reached them
   await dragPan(page, 30, -11, 4);
   const counts = await page.evaluate(() => {
@@ -184,13 +188,7 @@ test.describe('at 2x device pixels', () => {
   test.use({ deviceScaleFactor: 2 });
 
   test('a long pan there and back keeps its tiles to a byte budget, and still shows the exact picture', async ({ page }) => {
-    await page.goto('/');
-    await settle(page);
-    await page.evaluate(() => {
-      const ed = (window as any).__texgraph.editor;
-      ed.setCamera({ ...ed.camera, zoom: 1 });
-    });
-    await settle(page);
+    await openAtZoom1(page);
     const sample = () => page.evaluate(() => {
       const ed = (window as any).__texgraph.editor;
       const c = ed.canvas.element as HTMLCanvasElement;

@@ -1,11 +1,13 @@
 // Builds stand-alone GLSL ES 3.00 fragment shaders around library functions and checks
 // them with glslangValidator, independently of the compiler: a function, every library
 // function it calls (found by name, as the compiler resolves them), genType expanded to
-// all four types, settings bound.
+// all four types, settings bound (a function that others call gets its node's default
+// options, as in the compiler).
 import { spawnSync } from 'node:child_process';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { libraryNodes } from '../../src/nodes/library';
 
 /** The shaders/ folder of this checkout. */
 export const SHADER_DIR = fileURLToPath(new URL('../../shaders', import.meta.url));
@@ -56,6 +58,16 @@ function substitute(text: string, bind: Readonly<Record<string, string>>): strin
   return words.length ? text.replace(new RegExp(`\\b(?:${words.join('|')})\\b`, 'g'), (w) => bind[w]) : text;
 }
 
+/** The identifiers a shader's node binds by default (its settings' default options), by shader path. */
+function defaultBinds(): Map<string, Record<string, string>> {
+  const out = new Map<string, Record<string, string>>();
+  for (const def of libraryNodes) {
+    if (!def.settings?.length || out.has(def.shader)) continue;
+    out.set(def.shader, Object.assign({}, ...def.settings.map((s) => s.options.find((o) => o.value === s.default)?.bind ?? {})));
+  }
+  return out;
+}
+
 /** What surrounds the library functions in a unit: extra declarations and main's body. */
 export interface UnitFrame {
   readonly declarations?: string;
@@ -77,18 +89,19 @@ export function libraryUnit(
   for (const p of tree.keys()) byName.set(p.slice(p.lastIndexOf('/') + 1), p);
   const emitted = new Set<string>();
   const parts: string[] = [];
+  const defaults = defaultBinds();
   const visit = (p: string, binding: Readonly<Record<string, string>>, stack: readonly string[]): void => {
     if (emitted.has(p) || stack.includes(p)) return;
     const text = substitute(tree.get(p) ?? '', binding);
     const own = p.slice(p.lastIndexOf('/') + 1);
     for (const word of new Set(stripComments(text).match(/\b[A-Za-z_]\w*\b/g) ?? [])) {
       const dep = byName.get(word);
-      if (dep !== undefined && word !== own) visit(dep, {}, [...stack, p]);
+      if (dep !== undefined && word !== own) visit(dep, defaults.get(dep) ?? {}, [...stack, p]);
     }
     emitted.add(p);
     parts.push(/\bgenType\b/.test(text) ? GEN_TYPES.map((t) => text.replace(/\bgenType\b/g, t)).join('\n') : text);
   };
-  for (const p of typeof paths === 'string' ? [paths] : paths) visit(p, bind, []);
+  for (const p of typeof paths === 'string' ? [paths] : paths) visit(p, { ...defaults.get(p), ...bind }, []);
   const main = frame.main ?? 'tg_fragColor = vec4(0.0);';
   return `${PRELUDE}${frame.declarations ?? ''}\n${parts.join('\n')}\nvoid main() {\n${main}\n}\n`;
 }

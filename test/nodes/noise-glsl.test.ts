@@ -175,6 +175,16 @@ describe('noise GLSL against the reference ports', () => {
       }
     }
   });
+
+  it.each(['euclidean', 'manhattan', 'chebyshev'] as const)('cellular3 with the %s distance equals the reference', async (metric) => {
+    for (const jitter of [1, 0.6]) {
+      const node = { type: 'noise/cellular3', params: { jitter }, settings: { distance: metric } };
+      for (const [k, port] of ['f1', 'f2', 'f2_minus_f1'].entries()) {
+        const r = compare(pts, await sample(node, pts, port), (p) => cellular3(p[0], p[1], p[2], jitter, metric)[k]);
+        expect(r.worst, `${metric} jitter ${jitter} ${port} at ${r.where}`).toBeLessThan(TOL);
+      }
+    }
+  });
 });
 
 describe('fractal GLSL against the reference ports', () => {

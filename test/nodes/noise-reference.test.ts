@@ -249,6 +249,23 @@ describe('cellular noise port', () => {
     }
   });
 
+  it.each(['manhattan', 'chebyshev'] as const)('%s: finds the same F1 and F2 as a search one ring of cells wider', (metric) => {
+    for (let i = 0; i < 3000; i++) {
+      const p = [uniform(-100, 100), uniform(-100, 100), uniform(-100, 100)];
+      const jitter = uniform(0, 1);
+      expect(cellular3(p[0], p[1], p[2], jitter, metric)).toEqual(cellularBruteForce(p[0], p[1], p[2], jitter, metric));
+    }
+  });
+
+  it('orders the metrics: Chebyshev <= Euclidean <= Manhattan for F1', () => {
+    for (let i = 0; i < 2000; i++) {
+      const p = [uniform(-100, 100), uniform(-100, 100), uniform(-100, 100)];
+      const [c, e, m] = (['chebyshev', 'euclidean', 'manhattan'] as const).map((metric) => cellular3(p[0], p[1], p[2], 1, metric)[0]);
+      expect(c).toBeLessThanOrEqual(e + 1e-12);
+      expect(e).toBeLessThanOrEqual(m + 1e-12);
+    }
+  });
+
   it('has 0 <= F1 <= F2', () => {
     for (let i = 0; i < 2000; i++) {
       const [f1, f2, d] = cellular3(uniform(-100, 100), uniform(-100, 100), uniform(-100, 100), 1);

@@ -2,10 +2,10 @@
  * Cellular (Worley) noise in 3D: Steven Worley, "A Cellular Texture Basis Function"
  * (SIGGRAPH 1996). One feature point per integer cell, at the cell centre plus
  * jitter * (h - 0.5) where h in [0, 1)^3 is the pcg3d hash of the cell; F1 and F2 are
- * the Euclidean distances to the nearest and second-nearest feature points among the
- * 3x3x3 cells around the point's cell (what the GLSL searches). `cellularBruteForce`
- * searches 5x5x5 cells, which is exact for any jitter in [0, 1], to measure what the
- * 3x3x3 search misses.
+ * the distances (Euclidean, Manhattan or Chebyshev) to the nearest and second-nearest
+ * feature points among the cells the GLSL searches: 3x3x3 around the point's cell, 5x5x5
+ * for Manhattan. `cellularBruteForce` searches 5x5x5 cells (7x7x7 for Manhattan), which is
+ * exact for any jitter in [0, 1], to measure what the smaller search misses.
  */
 import { pcg3dUnit } from './pcg3d';
 
@@ -15,15 +15,28 @@ export function featurePoint(X: number, Y: number, Z: number, jitter: number): [
   return [X + 0.5 + jitter * (hx - 0.5), Y + 0.5 + jitter * (hy - 0.5), Z + 0.5 + jitter * (hz - 0.5)];
 }
 
+/** How cellular noise measures the offset from a point to a feature point. */
+export type CellularMetric = 'euclidean' | 'manhattan' | 'chebyshev';
+
+const LENGTH: Record<CellularMetric, (x: number, y: number, z: number) => number> = {
+  euclidean: (x, y, z) => Math.hypot(x, y, z),
+  manhattan: (x, y, z) => Math.abs(x) + Math.abs(y) + Math.abs(z),
+  chebyshev: (x, y, z) => Math.max(Math.abs(x), Math.abs(y), Math.abs(z)),
+};
+
+/** Cells the GLSL searches around the point's cell on each axis, per metric. */
+const REACH: Record<CellularMetric, number> = { euclidean: 1, manhattan: 2, chebyshev: 1 };
+
 /** F1, F2 and F2 - F1 of the search over cells within `reach` of the point's cell on each axis. */
-function cellularSearch(x: number, y: number, z: number, jitter: number, reach: number): [number, number, number] {
+function cellularSearch(x: number, y: number, z: number, jitter: number, reach: number, metric: CellularMetric): [number, number, number] {
+  const length = LENGTH[metric];
   const X = Math.floor(x), Y = Math.floor(y), Z = Math.floor(z);
   let f1 = Infinity, f2 = Infinity;
   for (let i = -reach; i <= reach; i++)
     for (let j = -reach; j <= reach; j++)
       for (let k = -reach; k <= reach; k++) {
         const [fx, fy, fz] = featurePoint(X + i, Y + j, Z + k, jitter);
-        const d = Math.hypot(fx - x, fy - y, fz - z);
+        const d = length(fx - x, fy - y, fz - z);
         if (d < f1) {
           f2 = f1;
           f1 = d;
@@ -32,16 +45,16 @@ function cellularSearch(x: number, y: number, z: number, jitter: number, reach: 
   return [f1, f2, f2 - f1];
 }
 
-/** Cellular noise as the GLSL computes it: [F1, F2, F2 - F1] over the 27 neighbouring cells. */
-export function cellular3(x: number, y: number, z: number, jitter: number): [number, number, number] {
-  return cellularSearch(x, y, z, jitter, 1);
+/** Cellular noise as the GLSL computes it: [F1, F2, F2 - F1] over the 27 neighbouring cells (125 for Manhattan). */
+export function cellular3(x: number, y: number, z: number, jitter: number, metric: CellularMetric = 'euclidean'): [number, number, number] {
+  return cellularSearch(x, y, z, jitter, REACH[metric], metric);
 }
 
 /**
- * F1, F2, F2 - F1 over 125 cells. Feature points of cells 3 away are at least 2 away, and
- * F2 < 2 holds unless almost all of the 27 neighbouring points are far, so this is the
- * exact answer for every point a test will meet.
+ * F1, F2, F2 - F1 over one more ring of cells than the GLSL searches. Feature points of
+ * cells 3 away are at least 2 away in every metric, and F2 < 2 holds unless almost all the
+ * neighbouring points are far, so this is the exact answer for every point a test will meet.
  */
-export function cellularBruteForce(x: number, y: number, z: number, jitter: number): [number, number, number] {
-  return cellularSearch(x, y, z, jitter, 2);
+export function cellularBruteForce(x: number, y: number, z: number, jitter: number, metric: CellularMetric = 'euclidean'): [number, number, number] {
+  return cellularSearch(x, y, z, jitter, REACH[metric] + 1, metric);
 }
