@@ -1,7 +1,8 @@
 /**
  * The editor's finishing touches, driven through the page: the value under the cursor on
  * a node preview, per-node preview modes (persisted), PNG and GLSL export, opening files
- * by drag and drop and Ctrl+O, trackpad pinch and two-finger scroll.
+ * by drag and drop and Ctrl+O, trackpad pinch and two-finger scroll, conversion pills
+ * that stay visible between close cards.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
@@ -367,4 +368,36 @@ test('code boxes: a placeholder until the code is readable, real text from 9 px,
     await settle(page);
     await page.screenshot({ path: test.info().outputPath(`mid-zoom-${zoom}.png`) });
   }
+});
+
+test('a conversion pill between two cards close side by side is drawn over them, not hidden under the card', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  /** The graph canvas's pixel inside the Output card, level with the middle of the wire into its colour, with and without that wire. */
+  const pixelBesideWire = (wired: boolean) => page.evaluate(async (wired) => {
+    const ed = (window as any).__texgraph.editor;
+    const nodes = [
+      { id: 'cell', type: 'noise/cellular3', position: [0, 0], params: {} },
+      { id: 'out', type: 'output/surface', position: [0, 0], params: {} },
+    ];
+    ed.load({ format: 'texgraph/1', nodes, edges: [], groups: {} });
+    // the Output card 10 units right of the cellular card: less than the float-to-vec4 pill is wide
+    const w = ed.layouts.get('cell').rect.w;
+    nodes[1].position = [w + 10, 0];
+    const edges = wired ? [{ id: 'e', from: { node: 'cell', port: 'f2_minus_f1' }, to: { node: 'out', port: 'color' } }] : [];
+    ed.load({ format: 'texgraph/1', nodes, edges, groups: {} });
+    const a = ed.layouts.get('cell').outputs.find((p: any) => p.name === 'f2_minus_f1').socket;
+    const b = ed.layouts.get('out').inputs.find((p: any) => p.name === 'color').socket;
+    ed.setCamera({ ...ed.camera, zoom: 1.6, x: b.x, y: (a.y + b.y) / 2 });
+    for (let i = 0; i < 3; i++) await new Promise((r) => requestAnimationFrame(() => r(null)));
+    ed.canvas.drawNow();
+    const c = ed.canvas.element as HTMLCanvasElement;
+    const dpr = c.width / c.getBoundingClientRect().width;
+    // 4 world units into the card, at the wire's middle (a symmetric cubic's midpoint is its ends' midpoint)
+    const x = Math.round((ed.camera.width / 2 + 4 * ed.camera.zoom) * dpr), y = Math.round((ed.camera.height / 2) * dpr);
+    return Array.from(c.getContext('2d')!.getImageData(x, y, 1, 1).data);
+  }, wired);
+  const bare = await pixelBesideWire(false);
+  const wired = await pixelBesideWire(true);
+  expect(wired, `card ${bare}, with the wire ${wired}`).not.toEqual(bare);
 });

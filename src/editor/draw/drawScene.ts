@@ -21,8 +21,8 @@ import { fitText, parseHex, roundRect } from './canvasUtil';
 import { drawGrid } from './drawGrid';
 import { cardLabelFont, drawNode, type PreviewPicture } from './drawNode';
 import { cardLabelWidths } from './cardLabels';
-import { drawOverlay } from './drawGraph';
-import { drawWires } from './drawWires';
+import { drawOverlay } from './drawOverlay';
+import { drawWireLabels, drawWires } from './drawWires';
 
 /** What one graph of the scene shows besides its layouts. */
 export interface SceneGraph {
@@ -147,7 +147,7 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
   const margin = nodeReach(z);
   const cull = world(clip, margin);
   const near = damage?.map((d) => world(d, margin)) ?? null;
-  if (wires > 0.01) drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined);
+  const above = wires > 0.01 ? drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined) : [];
   // from every node of the graph, not those in view: a tile of the pan layer shortens a label as the next one does
   const labels = cardLabelAlpha(z) >= 0.02 ? cardLabelWidths(layouts.values(), z, (title) => titleWidth(ctx, title)) : null;
   for (const id of g.order) {
@@ -168,6 +168,7 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
     });
     if (l.inner) drawFrame(ctx, f, path, l, t, clip, shown);
   }
+  drawWireLabels(ctx, above, z);
   drawOverlay(ctx, g.overlay, z);
 }
 

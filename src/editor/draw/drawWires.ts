@@ -36,16 +36,36 @@ export function strokeWire(ctx: CanvasRenderingContext2D, a: Point, b: Point, zo
   ctx.globalAlpha = 1;
 }
 
-/** Draws a small pill naming the conversion at the wire's middle. */
-function drawConversion(ctx: CanvasRenderingContext2D, a: Point, b: Point, label: string, zoom: number, alpha: number): void {
-  const m = wirePoint(a, b, 0.5);
-  const font = 9;
-  ctx.globalAlpha = alpha;
-  ctx.font = `500 ${font}px ${FONT_SANS}`;
-  const w = ctx.measureText(label).width + 8;
-  const h = font + 5;
+/** A pill naming a wire's conversion, at the wire's middle (world units). */
+export interface WireLabel {
+  readonly at: Point;
+  readonly text: string;
+  readonly alpha: number;
+}
+
+const LABEL_FONT = 9;
+
+/** The pill's rectangle (world units: the pill scales with the graph). */
+function labelRect(ctx: CanvasRenderingContext2D, l: WireLabel): Rect {
+  ctx.font = `500 ${LABEL_FONT}px ${FONT_SANS}`;
+  const w = ctx.measureText(l.text).width + 8, h = LABEL_FONT + 5;
+  return { x: l.at.x - w / 2, y: l.at.y - h / 2, w, h };
+}
+
+/** Draws wire labels (those drawWires returned: the pills their own wire's cards would hide, drawn once the nodes are). */
+export function drawWireLabels(ctx: CanvasRenderingContext2D, labels: readonly WireLabel[], zoom: number): void {
+  for (const l of labels) drawConversion(ctx, l, labelRect(ctx, l), zoom);
+}
+
+/** Draws a small pill naming the conversion. */
+function drawConversion(ctx: CanvasRenderingContext2D, l: WireLabel, r: Rect, zoom: number): void {
+  const { at: m, text: label } = l;
+  const before = ctx.globalAlpha;
+  ctx.globalAlpha = before * l.alpha;
+  ctx.font = `500 ${LABEL_FONT}px ${FONT_SANS}`;
+  const { x, y, w, h } = r;
   ctx.beginPath();
-  roundRect(ctx, m.x - w / 2, m.y - h / 2, w, h, h / 2);
+  roundRect(ctx, x, y, w, h, h / 2);
   ctx.fillStyle = label === 'invalid' ? COLORS.errorBg : '#1b1b1e';
   ctx.fill();
   ctx.lineWidth = 1 / zoom;
@@ -55,10 +75,15 @@ function drawConversion(ctx: CanvasRenderingContext2D, a: Point, b: Point, label
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
   ctx.fillText(label, m.x, m.y + 0.5);
-  ctx.globalAlpha = 1;
+  ctx.globalAlpha = before;
 }
 
-/** Draws every edge whose ends are laid out; `hidden` skips the edge being re-dragged. Wires of one style share one path (hundreds of wires, a few strokes). */
+/**
+ * Draws every edge whose ends are laid out; `hidden` skips the edge being re-dragged. Wires
+ * of one style share one path (hundreds of wires, a few strokes). Returns the conversion
+ * pills that its wire's own cards would cover (two cards close side by side): the caller
+ * draws them over the nodes (drawWireLabels).
+ */
 export function drawWires(
   ctx: CanvasRenderingContext2D,
   layouts: ReadonlyMap<string, NodeLayout>,
@@ -70,8 +95,8 @@ export function drawWires(
   opacity = 1,
   /** World rectangles: only wires that may touch one of these are drawn (the context is clipped to them). */
   near?: readonly Rect[],
-): void {
-  const labels: [Point, Point, string][] = [];
+): WireLabel[] {
+  const labels: { label: WireLabel; ends: Rect[] }[] = [];
   const groups = new Map<string, { style: WireStyle; path: Path2D }>();
   const casing = new Path2D();
   for (const e of edges) {
@@ -96,7 +121,7 @@ export function drawWires(
       path.moveTo(p0.x, p0.y);
       path.bezierCurveTo(p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);
     }
-    if (conv !== '') labels.push([a.socket, b.socket, conv]);
+    if (conv !== '') labels.push({ label: { at: wirePoint(a.socket, b.socket, 0.5), text: conv, alpha: 0 }, ends: [layouts.get(e.from.node)!.rect, layouts.get(e.to.node)!.rect] });
   }
   const before = ctx.globalAlpha;
   ctx.globalAlpha = before * opacity;
@@ -112,9 +137,16 @@ export function drawWires(
   }
   ctx.setLineDash([]);
   ctx.globalAlpha = before;
-  const alpha = textAlpha(9, zoom) * opacity;
-  if (alpha > 0.02) for (const [a, b, label] of labels) drawConversion(ctx, a, b, label, zoom, alpha);
-  ctx.globalAlpha = before;
+  const alpha = textAlpha(LABEL_FONT, zoom) * opacity;
+  const above: WireLabel[] = [];
+  if (alpha <= 0.02) return above;
+  for (const { label, ends } of labels) {
+    const l = { ...label, alpha };
+    const r = labelRect(ctx, l);
+    if (ends.some((e) => intersects(e, r))) above.push(l);
+    else drawConversion(ctx, l, r, zoom);
+  }
+  return above;
 }
 
 /** The bounding box of four points. */
