@@ -11,8 +11,15 @@ const PORT = Number(process.env.E2E_PORT ?? 5179);
 export default defineConfig({
   testDir: 'e2e',
   testMatch: '**/*.spec.ts',
-  // Two shared cores: one browser at a time keeps SwiftShader timings sane.
-  workers: 1,
+  // Two browsers at a time: a test waits on frames, previews and the dev server as much as
+  // it computes (on two cores the suite took 9.9 min against 12.1 with one). The figures of
+  // perf.spec.ts need the machine to themselves: `npm test` runs that project on its own,
+  // after the others (`--project=e2e`, then `--project=perf`).
+  workers: 2,
+  projects: [
+    { name: 'e2e', testIgnore: '**/perf.spec.ts' },
+    { name: 'perf', testMatch: '**/perf.spec.ts', workers: 1 },
+  ],
   timeout: 120_000,
   expect: { timeout: 30_000 },
   outputDir: 'test-results/e2e',
