@@ -18,7 +18,7 @@ const BROKEN_VIEW = { x: 12, y: 34, zoom: 0.75 };
 
 /** Writes an autosave record straight into IndexedDB (the app's schema), from a page of the app's origin that is not the app. */
 async function seedAutosave(page: Page, record: unknown): Promise<void> {
-  await page.goto('/examples/index.json');
+  await page.goto('/examples.json');
   await page.evaluate(async (value) => {
     const db = await new Promise<IDBDatabase>((resolve, reject) => {
       const req = indexedDB.open('texgraph', 2);

@@ -1,4 +1,8 @@
-/** The examples menu: public/examples/index.json when present, else the known example names. */
+/**
+ * The examples menu: public/examples.json when present, else the known example names. The
+ * index sits beside the folder, not in it, so public/examples/*.json is every example graph
+ * and nothing else (`texgraph validate public/examples/*.json`).
+ */
 
 /** One example graph file. */
 export interface ExampleEntry {
@@ -16,7 +20,7 @@ function titleOf(file: string): string {
 /** Reads the examples index; tolerant of its shape (names, or objects with file/title). */
 export async function listExamples(base = 'examples/'): Promise<ExampleEntry[]> {
   try {
-    const res = await fetch(`${base}index.json`);
+    const res = await fetch(`${base.replace(/\/$/, '')}.json`);
     if (res.ok) {
       const data = (await res.json()) as unknown;
       const list = Array.isArray(data) ? data : data && typeof data === 'object' && Array.isArray((data as { examples?: unknown }).examples) ? (data as { examples: unknown[] }).examples : [];

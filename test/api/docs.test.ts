@@ -19,7 +19,7 @@ import { libraryNodeDocument } from '../../src/node/goldenCases';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const EXAMPLES = `${ROOT}public/examples/`;
-const examples = readdirSync(EXAMPLES).filter((f) => f.endsWith('.json') && f !== 'index.json');
+const examples = readdirSync(EXAMPLES).filter((f) => f.endsWith('.json'));
 const validate = new Ajv({ allErrors: true, strict: true }).compile(documentJsonSchema());
 
 describe('generated docs', () => {

@@ -88,7 +88,7 @@ const POINTS: number[][] = Array.from({ length: 48 }, (_, i) => [((i * 37) % 48)
 afterAll(() => closeSharedDevice());
 
 describe('glslFunction', () => {
-  const files = readdirSync(EXAMPLES).filter((f) => f.endsWith('.json') && f !== 'index.json');
+  const files = readdirSync(EXAMPLES).filter((f) => f.endsWith('.json'));
 
   it.each(files)('%s: texgraph_NAME(p) in a host shader equals sampleGraph at the same points', async (file) => {
     const doc = example(file);

@@ -108,6 +108,32 @@ describe('texgraph (spawned)', { timeout: 120_000 }, () => {
     expect(existsSync(join(dir, 't.png'))).toBe(false);
   });
 
+  it('renders several graphs into a folder (a batch export), going on past one that fails', () => {
+    const grey = writeGraph(dir, 'grey.texgraph.json', graph([['c', 'input/color', { color: [0.5, 0.5, 0.5, 1] }], ['out', 'output/surface']], ['c.out->out.color']));
+    const folder = join(dir, 'batch', 'out');
+    const run = spawnCli(['render', good, broken, grey, '-o', folder, '--size', '8']);
+    expect(run.code).toBe(1);
+    // each PNG written is listed; the broken graph is reported with its file and leaves no PNG
+    expect(run.stdout.trim().split('\n')).toEqual([join(folder, 'uv.png'), join(folder, 'grey.png')]);
+    expect(run.stderr).toContain('broken.json');
+    noStack(run.stderr);
+    expect(existsSync(join(folder, 'broken.png'))).toBe(false);
+    const uv = PNG.sync.read(readFileSync(join(folder, 'uv.png')));
+    expect([uv.width, uv.height, uv.data[0]]).toEqual([8, 8, Math.round((0.5 / 8) * 255)]);
+    // the same picture as the graph rendered on its own
+    expect(spawnCli(['render', grey, '-o', join(dir, 'grey-alone.png'), '--size', '8']).code).toBe(0);
+    expect(PNG.sync.read(readFileSync(join(folder, 'grey.png'))).data).toEqual(PNG.sync.read(readFileSync(join(dir, 'grey-alone.png'))).data);
+    // one graph into a folder (it ends in a slash), and two files that would write the same PNG
+    const one = spawnCli(['render', good, '-o', join(dir, 'single') + '/', '--size', '4']);
+    expect(one.code).toBe(0);
+    expect(existsSync(join(dir, 'single', 'uv.png'))).toBe(true);
+    const twin = writeGraph(join(dir, 'batch'), 'uv.json', uvGraph);
+    const clash = spawnCli(['render', good, twin, '-o', join(dir, 'clash'), '--size', '4']);
+    expect(clash.code).toBe(2);
+    expect(clash.stderr).toContain('would both render to');
+    expect(existsSync(join(dir, 'clash', 'uv.png'))).toBe(false);
+  });
+
   it('samples points from stdin as JSON 32-bit floats', () => {
     const run = spawnCli(['sample', good, '--target', 'uv:v'], '[[0.1, 0.7, 0], [3, -2.5, 1]]');
     expect(run.code).toBe(0);

@@ -59,7 +59,7 @@ beforeAll(() => {
     lineTo() {}
     rect() {}
   };
-  for (const file of readdirSync(DIR).filter((f) => f.endsWith('.json') && f !== 'index.json')) {
+  for (const file of readdirSync(DIR).filter((f) => f.endsWith('.json'))) {
     const parsed = parseDocument(readFileSync(join(DIR, file), 'utf8'), { resolvePorts: editorPortResolver });
     if (parsed.ok) docs.push(parsed.doc);
   }

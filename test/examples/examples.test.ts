@@ -16,8 +16,8 @@ import { GROUP_OUTPUT_TYPE, GROUP_TYPE, OUTPUT_TYPE } from '../../src/graph/type
 import { validateGlsl } from '../../src/node/glslang';
 
 const DIR = join(__dirname, '../../public/examples');
-const INDEX = 'index.json';
-const graphFiles = readdirSync(DIR).filter((f) => f.endsWith('.json') && f !== INDEX).sort();
+const INDEX = join(DIR, '../examples.json');
+const graphFiles = readdirSync(DIR).filter((f) => f.endsWith('.json')).sort();
 
 interface IndexEntry {
   readonly file: string;
@@ -67,7 +67,7 @@ function expectValidGlsl(source: string, stage: 'frag' | 'vert', what: string): 
 }
 
 describe('examples index', () => {
-  const index = JSON.parse(readFileSync(join(DIR, INDEX), 'utf8')) as unknown;
+  const index = JSON.parse(readFileSync(INDEX, 'utf8')) as unknown;
 
   it('lists exactly the graph files present, once each', () => {
     expect(Array.isArray(index)).toBe(true);

@@ -1,11 +1,13 @@
-/** texgraph render: a graph to a PNG, tiled and streamed so sizes up to 16384x16384 fit in little memory. */
+/** texgraph render: graphs to PNGs, tiled and streamed so sizes up to 16384x16384 fit in little memory. */
+import { mkdirSync, statSync } from 'node:fs';
+import { basename, join } from 'node:path';
 import { isWriteError, openAtomicOutput, writeErrorMessage } from '../../node/atomicOutput';
-import { renderToPng, SHAPES, type Shape } from '../../node/render';
+import { renderToPng, SHAPES, type RenderOptions, type Shape } from '../../node/render';
 import { choice, num, parse, size, str } from '../args';
 import type { Command } from '../command';
 import { CliError, EXIT, usageError } from '../exitCodes';
 import { formatDiagnostic } from '../formatDiagnostic';
-import { write } from '../io';
+import { write, type CliIo } from '../io';
 import { loadGraph } from '../loadGraph';
 import { openDevice } from '../openDevice';
 import { parseTarget } from '../parseTarget';
@@ -15,13 +17,20 @@ import { reportError } from '../reportError';
 const MAX = 16384;
 
 const help = `Usage: texgraph render GRAPH -o OUT.png [--size WxH] [--shape SHAPE] [--time T] [--target NODE[:PORT]] [--tileable]
+       texgraph render GRAPH... -o DIR [options]
 
 Renders GRAPH headless (Mesa EGL) into an 8-bit RGBA PNG. Large images render in tiles
 and are compressed row by row as they come, so a 16384x16384 image needs no more than a
 few hundred MiB of memory. A progress bar is shown on a terminal.
 
+Several graphs (a batch export) render into the folder DIR, created when missing, each as
+DIR/NAME.png where NAME is its file name without .json (and .texgraph); each written
+file is listed on stdout. A graph that fails is reported and the others still render.
+
 Options:
-  -o, --output FILE      the PNG to write (required); written only when the render succeeds
+  -o, --output FILE|DIR  the PNG to write, or the folder for several graphs (or one, when
+                         it is a folder or ends in /); a PNG is written only when its
+                         render succeeds
   --size WxH             image size, up to ${MAX}x${MAX} (default 1024x1024; N means NxN)
   --shape SHAPE          plane (default: the 2D slice, texture x/y = image x/y over [0, 1]),
                          sphere, cube or cylinder (solids under a three-quarter camera
@@ -38,8 +47,8 @@ Options:
   -q, --quiet            no progress bar
   -h, --help             this help
 
-Exit codes: 0 ok, 1 graph or GLSL errors (listed on stderr), 2 usage, 3 environment
-(no Mesa EGL renderer, cannot write the output).`;
+Exit codes: 0 ok, 1 graph or GLSL errors (listed on stderr; in a batch, any graph's),
+2 usage, 3 environment (no Mesa EGL renderer, cannot write the output).`;
 
 function background(text: string | undefined): [number, number, number, number] | undefined {
   if (text === undefined) return undefined;
@@ -47,6 +56,72 @@ function background(text: string | undefined): [number, number, number, number] 
   if (!m) throw usageError(`--background must be RRGGBB or RRGGBBAA in hex (e.g. 202020), got "${text}"`, 'render');
   const hex = m[1] + (m[2] ?? 'ff');
   return [0, 2, 4, 6].map((i) => parseInt(hex.slice(i, i + 2), 16) / 255) as [number, number, number, number];
+}
+
+/** What every graph of one command line renders with. */
+type RenderSettings = RenderOptions & { readonly level: number };
+
+/**
+ * Which graph goes to which PNG. One graph goes to `output` unless that is a folder (or
+ * ends in a slash); several go into the folder `output`, named after their files.
+ */
+function outputsFor(graphs: readonly string[], output: string): { batch: boolean; list: [string, string][] } {
+  const isDir = (() => {
+    try {
+      return statSync(output).isDirectory();
+    } catch {
+      return false;
+    }
+  })();
+  if (graphs.length === 1 && !isDir && !/[\\/]$/.test(output)) return { batch: false, list: [[graphs[0], output]] };
+  const byName = new Map<string, string>();
+  const list = graphs.map((graph): [string, string] => {
+    const name = basename(graph).replace(/\.json$/i, '').replace(/\.texgraph$/i, '');
+    const other = byName.get(name);
+    if (other !== undefined) throw usageError(`${other} and ${graph} would both render to ${join(output, `${name}.png`)}: render them into different folders`, 'render');
+    byName.set(name, graph);
+    return [graph, join(output, `${name}.png`)];
+  });
+  if (!isDir) {
+    try {
+      mkdirSync(output, { recursive: true });
+    } catch (e) {
+      throw new CliError(`cannot create the output folder ${output}: ${(e as Error).message}`, EXIT.environment);
+    }
+  }
+  return { batch: true, list };
+}
+
+/** Renders one graph file into `output`, whole or not at all. */
+async function renderOne(graph: string, output: string, options: RenderSettings, io: CliIo, quiet: boolean): Promise<void> {
+  const { file, doc, warnings } = await loadGraph(graph);
+  for (const w of warnings) await write(io.stderr, formatDiagnostic(file, w) + '\n');
+  openDevice();
+  const { width, height } = options;
+  const bar = io.stderr.isTTY && !quiet && width * height >= 1 << 20 ? progressBar(io.stderr, `rendering ${basename(file)} ${width}x${height}`) : null;
+  // Whole or nothing: a failed render or a full disk leaves no file under the output's name.
+  let out;
+  try {
+    out = await openAtomicOutput(output);
+  } catch (e) {
+    throw new CliError((e as Error).message, EXIT.environment);
+  }
+  try {
+    await renderToPng(doc, out.stream, { ...options, onProgress: bar?.update });
+  } catch (e) {
+    bar?.finish();
+    await out.abort();
+    // A write failure is the environment's; anything else is the graph's (or a bug).
+    if (isWriteError(e)) throw new CliError(writeErrorMessage(output, e, out.direct), EXIT.environment);
+    const { lines, code } = reportError(e, file);
+    throw new CliError(lines.join('\n'), code, true);
+  }
+  bar?.finish();
+  try {
+    await out.commit();
+  } catch (e) {
+    throw new CliError((e as Error).message, EXIT.environment);
+  }
 }
 
 /** `texgraph render`. */
@@ -67,16 +142,16 @@ export const renderCommand: Command = {
       quiet: { type: 'boolean', short: 'q' },
     });
     if (args.values.help) return write(io.stdout, help + '\n').then(() => EXIT.ok);
-    if (args.positionals.length !== 1) throw usageError(`render takes one GRAPH file, got ${args.positionals.length}`, 'render');
+    if (args.positionals.length === 0) throw usageError('render needs a GRAPH file', 'render');
     const output = str(args, 'output');
-    if (!output) throw usageError('render needs -o OUT.png', 'render');
+    if (!output) throw usageError('render needs -o OUT.png (or -o DIR for several graphs)', 'render');
     const [width, height] = size(str(args, 'size') ?? '1024x1024', MAX, 'render');
     const shape = choice<Shape>(args, 'shape', SHAPES, 'plane', 'render');
     const tileable = args.values.tileable === true;
     if (tileable && shape !== 'plane') throw usageError(`--tileable needs --shape plane (got ${shape}): only the 2D slice can repeat`, 'render');
     const level = num(args, 'level', 6, 'render');
     if (!Number.isInteger(level) || level < 0 || level > 9) throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'render');
-    const options = {
+    const options: RenderSettings = {
       width,
       height,
       shape,
@@ -86,33 +161,24 @@ export const renderCommand: Command = {
       target: parseTarget(str(args, 'target'), 'render'),
       background: background(str(args, 'background')),
     };
-    const { file, doc, warnings } = await loadGraph(args.positionals[0]);
-    for (const w of warnings) await write(io.stderr, formatDiagnostic(file, w) + '\n');
-    openDevice();
-    const bar = io.stderr.isTTY && args.values.quiet !== true && width * height >= 1 << 20 ? progressBar(io.stderr, `rendering ${width}x${height}`) : null;
-    // Whole or nothing: a failed render or a full disk leaves no file under the output's name.
-    let out;
-    try {
-      out = await openAtomicOutput(output);
-    } catch (e) {
-      throw new CliError((e as Error).message, EXIT.environment);
+    const quiet = args.values.quiet === true;
+    const jobs = outputsFor(args.positionals, output);
+    if (!jobs.batch) {
+      await renderOne(jobs.list[0][0], jobs.list[0][1], options, io, quiet);
+      return EXIT.ok;
     }
-    try {
-      await renderToPng(doc, out.stream, { ...options, onProgress: bar?.update });
-    } catch (e) {
-      bar?.finish();
-      await out.abort();
-      // A write failure is the environment's; anything else is the graph's (or a bug).
-      if (isWriteError(e)) throw new CliError(writeErrorMessage(output, e, out.direct), EXIT.environment);
-      const { lines, code } = reportError(e, file);
-      throw new CliError(lines.join('\n'), code, true);
+    // A batch goes on past a graph that fails; the environment failing (no renderer, a full disk) stops it.
+    let failed = false;
+    for (const [graph, png] of jobs.list) {
+      try {
+        await renderOne(graph, png, options, io, quiet);
+        await write(io.stdout, `${png}\n`);
+      } catch (e) {
+        if (!(e instanceof CliError) || e.exitCode !== EXIT.input) throw e;
+        await write(io.stderr, reportError(e).lines.join('\n') + '\n');
+        failed = true;
+      }
     }
-    bar?.finish();
-    try {
-      await out.commit();
-    } catch (e) {
-      throw new CliError((e as Error).message, EXIT.environment);
-    }
-    return EXIT.ok;
+    return failed ? EXIT.input : EXIT.ok;
   },
 };
