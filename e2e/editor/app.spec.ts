@@ -69,3 +69,25 @@ test('? shows the keyboard shortcuts', async ({ page }) => {
   await page.keyboard.press('Escape');
   await expect(page.locator('.tg-help')).toBeHidden();
 });
+
+test('the palette stays inside the window as its list and description change', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const canvas = page.locator('.tg-graph-canvas');
+  const box = (await canvas.boundingBox())!;
+  await canvas.focus();
+  // opened near the bottom, on a short description; the node typed for has a long one
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height - 250);
+  await page.keyboard.press('Shift+A');
+  const palette = page.locator('.tg-palette');
+  await expect(palette).toBeVisible();
+  await page.keyboard.type('manhattan');
+  await expect(palette.locator('.tg-palette-item')).toHaveCount(1);
+  const inside = await palette.evaluate((el) => {
+    const r = el.getBoundingClientRect(), p = (el as HTMLElement).offsetParent!.getBoundingClientRect();
+    return { bottom: r.bottom, limit: p.bottom, desc: el.querySelector('.tg-palette-desc')!.textContent };
+  });
+  expect(inside.desc).toContain('Manhattan');
+  expect(inside.bottom).toBeLessThanOrEqual(inside.limit);
+  await page.keyboard.press('Escape');
+});

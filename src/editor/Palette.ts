@@ -89,13 +89,24 @@ export class Palette {
     if (!available.some((e) => e.category === this.category)) this.category = available[0]?.category ?? 'input';
     this.element.hidden = false;
     this.render();
-    const parent = this.element.offsetParent?.getBoundingClientRect() ?? { left: 0, top: 0, width: innerWidth, height: innerHeight };
+    const parent = this.parentRect();
     const w = this.element.offsetWidth, h = this.element.offsetHeight;
     const x = Math.min(Math.max(8, req.clientX - parent.left - 40), parent.width - w - 8);
     const y = Math.min(Math.max(8, req.clientY - parent.top - 20), parent.height - h - 8);
     this.element.style.left = `${x}px`;
     this.element.style.top = `${y}px`;
     this.input.focus();
+  }
+
+  private parentRect(): { left: number; top: number; width: number; height: number } {
+    return this.element.offsetParent?.getBoundingClientRect() ?? { left: 0, top: 0, width: innerWidth, height: innerHeight };
+  }
+
+  /** Moves the palette up when it has grown past the bottom (a longer description, another list). */
+  private keepInside(): void {
+    if (this.element.hidden) return;
+    const limit = this.parentRect().height - this.element.offsetHeight - 8;
+    if (this.element.offsetTop > limit) this.element.style.top = `${Math.max(8, limit)}px`;
   }
 
   close(): void {
@@ -179,6 +190,7 @@ export class Palette {
     const item = this.list.children[this.index] as HTMLElement | undefined;
     item?.scrollIntoView({ block: 'nearest' });
     this.desc.textContent = this.items[this.index]?.description ?? '';
+    this.keepInside();
   }
 
   private choose(entry: PaletteEntry): void {
