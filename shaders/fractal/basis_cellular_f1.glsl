@@ -2,7 +2,7 @@
 // basis_* function has the signature float(vec4 q, vec3 period) that fbm, turbulence
 // and ridged call as basis_noise. Range: that of cellular3's f1.
 float basis_cellular_f1(vec4 q, vec3 period) {
-    float f1, f2, f2_minus_f1;
-    cellular3(q.xyz, 1.0, f1, f2, f2_minus_f1);
+    float f1, f2, f2_minus_f1, cell_random;
+    cellular3(q.xyz, 1.0, f1, f2, f2_minus_f1, cell_random);
     return f1;
 }

@@ -176,13 +176,18 @@ describe('noise GLSL against the reference ports', () => {
     }
   });
 
-  it.each(['euclidean', 'manhattan', 'chebyshev'] as const)('cellular3 with the %s distance equals the reference', async (metric) => {
+  it.each(['euclidean', 'manhattan', 'chebyshev'] as const)('cellular3 with the %s distance equals the reference, its cell values too', async (metric) => {
     for (const jitter of [1, 0.6]) {
       const node = { type: 'noise/cellular3', params: { jitter }, settings: { distance: metric } };
       for (const [k, port] of ['f1', 'f2', 'f2_minus_f1'].entries()) {
         const r = compare(pts, await sample(node, pts, port), (p) => cellular3(p[0], p[1], p[2], jitter, metric)[k]);
         expect(r.worst, `${metric} jitter ${jitter} ${port} at ${r.where}`).toBeLessThan(TOL);
       }
+      // which cell is nearest is a float32 against a float64 decision: points on a border are left out
+      const clear = (p: Vec3) => cellular3(p[0], p[1], p[2], jitter, metric)[2] > 1e-3;
+      const r = compare(pts, await sample(node, pts, 'cell_random'), (p) => cellular3(p[0], p[1], p[2], jitter, metric)[3], clear);
+      expect(r.kept).toBeGreaterThan(pts.length * 0.99);
+      expect(r.worst, `${metric} jitter ${jitter} cell_random at ${r.where}`).toBe(0);
     }
   });
 });

@@ -7,7 +7,7 @@ import { grad, gradFirstRelease, improvedNoise, improvedNoisePeriodic } from '..
 import { grad2, grad4, noise2, noise4 } from '../reference/noise1234';
 import { G2, G3, G4, GRAD4, simplex2, simplex3, simplex4 } from '../reference/simplexNoise';
 import { latticeValue, valueNoise3 } from '../reference/valueNoise';
-import { cellular3, cellularBruteForce } from '../reference/cellularNoise';
+import { cellRandom, cellular3, cellularBruteForce } from '../reference/cellularNoise';
 import { pcg3d } from '../reference/pcg3d';
 import { fbm, MAX_OCTAVES, ridged, turbulence, type Basis } from '../reference/fractal';
 
@@ -264,6 +264,15 @@ describe('cellular noise port', () => {
       expect(c).toBeLessThanOrEqual(e + 1e-12);
       expect(e).toBeLessThanOrEqual(m + 1e-12);
     }
+  });
+
+  it('cell_random spreads over [0, 1) with one value a cell', () => {
+    const values = Array.from({ length: 4096 }, (_, i) => cellRandom(i % 16, (i >> 4) % 16, i >> 8));
+    expect(Math.min(...values)).toBeGreaterThanOrEqual(0);
+    expect(Math.max(...values)).toBeLessThan(1);
+    const mean = values.reduce((a, b) => a + b, 0) / values.length;
+    expect(Math.abs(mean - 0.5)).toBeLessThan(0.02);
+    expect(new Set(values).size).toBeGreaterThan(4090);
   });
 
   it('has 0 <= F1 <= F2', () => {

@@ -7,7 +7,7 @@
  * for Manhattan. `cellularBruteForce` searches 5x5x5 cells (7x7x7 for Manhattan), which is
  * exact for any jitter in [0, 1], to measure what the smaller search misses.
  */
-import { pcg3dUnit } from './pcg3d';
+import { pcg3d, pcg3dUnit } from './pcg3d';
 
 /** The feature point of integer cell (X, Y, Z) for a jitter in [0, 1]. */
 export function featurePoint(X: number, Y: number, Z: number, jitter: number): [number, number, number] {
@@ -28,10 +28,11 @@ const LENGTH: Record<CellularMetric, (x: number, y: number, z: number) => number
 const REACH: Record<CellularMetric, number> = { euclidean: 1, manhattan: 2, chebyshev: 1 };
 
 /** F1, F2 and F2 - F1 of the search over cells within `reach` of the point's cell on each axis. */
-function cellularSearch(x: number, y: number, z: number, jitter: number, reach: number, metric: CellularMetric): [number, number, number] {
+function cellularSearch(x: number, y: number, z: number, jitter: number, reach: number, metric: CellularMetric): Cellular {
   const length = LENGTH[metric];
   const X = Math.floor(x), Y = Math.floor(y), Z = Math.floor(z);
   let f1 = Infinity, f2 = Infinity;
+  let nearest: [number, number, number] = [X, Y, Z];
   for (let i = -reach; i <= reach; i++)
     for (let j = -reach; j <= reach; j++)
       for (let k = -reach; k <= reach; k++) {
@@ -40,21 +41,30 @@ function cellularSearch(x: number, y: number, z: number, jitter: number, reach: 
         if (d < f1) {
           f2 = f1;
           f1 = d;
+          nearest = [X + i, Y + j, Z + k];
         } else if (d < f2) f2 = d;
       }
-  return [f1, f2, f2 - f1];
+  return [f1, f2, f2 - f1, cellRandom(...nearest)];
 }
 
-/** Cellular noise as the GLSL computes it: [F1, F2, F2 - F1] over the 27 neighbouring cells (125 for Manhattan). */
-export function cellular3(x: number, y: number, z: number, jitter: number, metric: CellularMetric = 'euclidean'): [number, number, number] {
+/** F1, F2, F2 - F1 and the nearest feature point's cell's random value. */
+export type Cellular = [number, number, number, number];
+
+/** A cell's random value in [0, 1): the top 24 bits of a second round of pcg3d over its hash. */
+export function cellRandom(X: number, Y: number, Z: number): number {
+  return (pcg3d(...pcg3d(X, Y, Z))[0] >>> 8) / 16777216;
+}
+
+/** Cellular noise as the GLSL computes it: [F1, F2, F2 - F1, cell random] over the 27 neighbouring cells (125 for Manhattan). */
+export function cellular3(x: number, y: number, z: number, jitter: number, metric: CellularMetric = 'euclidean'): Cellular {
   return cellularSearch(x, y, z, jitter, REACH[metric], metric);
 }
 
 /**
- * F1, F2, F2 - F1 over one more ring of cells than the GLSL searches. Feature points of
+ * F1, F2, F2 - F1 and the cell's random value over one more ring of cells than the GLSL searches. Feature points of
  * cells 3 away are at least 2 away in every metric, and F2 < 2 holds unless almost all the
  * neighbouring points are far, so this is the exact answer for every point a test will meet.
  */
-export function cellularBruteForce(x: number, y: number, z: number, jitter: number, metric: CellularMetric = 'euclidean'): [number, number, number] {
+export function cellularBruteForce(x: number, y: number, z: number, jitter: number, metric: CellularMetric = 'euclidean'): Cellular {
   return cellularSearch(x, y, z, jitter, REACH[metric] + 1, metric);
 }

@@ -5,8 +5,8 @@ const cellular3: NodeDefinition = {
   type: 'noise/cellular3',
   title: 'Cellular Noise 3D',
   category: 'noise',
-  description: 'Worley noise: distances to the nearest (f1) and second-nearest (f2) of random feature points, one per cell, and f2 - f1 (cell borders): cells, stones, scales. The distance setting measures them Euclidean (round cells), Manhattan (diamonds) or Chebyshev (squares). Euclidean f1 in [0, about 1.2], f2 in [0, about 1.3] for jitter 1.',
-  keywords: ['worley', 'cellular', 'voronoi', 'cells', 'f1', 'f2', 'stones', 'scales', 'crackle', 'manhattan', 'chebyshev', 'taxicab', 'distance metric'],
+  description: 'Worley noise: distances to the nearest (f1) and second-nearest (f2) of random feature points, one per cell, f2 - f1 (cell borders), and cell_random, a random value in [0, 1) per cell (one shade per stone or tile: feed it a colour ramp): cells, stones, scales, mosaics. The distance setting measures them Euclidean (round cells), Manhattan (diamonds) or Chebyshev (squares). Euclidean f1 in [0, about 1.2], f2 in [0, about 1.3] for jitter 1.',
+  keywords: ['worley', 'cellular', 'voronoi', 'cells', 'f1', 'f2', 'stones', 'scales', 'crackle', 'manhattan', 'chebyshev', 'taxicab', 'distance metric', 'mosaic', 'random colour', 'cell colour'],
   reference: 'S. Worley, "A Cellular Texture Basis Function", SIGGRAPH 1996',
   shader: 'noise/cellular3',
   settings: [
