@@ -28,9 +28,9 @@ DIR/NAME.png where NAME is its file name without .json (and .texgraph); each wri
 file is listed on stdout. A graph that fails is reported and the others still render.
 
 Options:
-  -o, --output FILE|DIR  the PNG to write, or the folder for several graphs (or one, when
-                         it is a folder or ends in /); a PNG is written only when its
-                         render succeeds
+  -o, --output FILE|DIR  the PNG to write, or the folder for several graphs (or for one,
+                         when it ends in /); a PNG is written only when its render
+                         succeeds
   --size WxH             image size, up to ${MAX}x${MAX} (default 1024x1024; N means NxN)
   --shape SHAPE          plane (default: the 2D slice, texture x/y = image x/y over [0, 1]),
                          sphere, cube or cylinder (solids under a three-quarter camera
@@ -62,10 +62,12 @@ function background(text: string | undefined): [number, number, number, number] 
 type RenderSettings = RenderOptions & { readonly level: number };
 
 /**
- * Which graph goes to which PNG. One graph goes to `output` unless that is a folder (or
- * ends in a slash); several go into the folder `output`, named after their files.
+ * Which graph goes to which PNG. One graph goes to `output` unless it ends in a slash;
+ * several (or one, then) go into the folder `output`, named after their files.
  */
 function outputsFor(graphs: readonly string[], output: string): { batch: boolean; list: [string, string][] } {
+  // one graph: -o is the file (a folder there is refused, as by compile) unless it ends in a slash
+  if (graphs.length === 1 && !/[\\/]$/.test(output)) return { batch: false, list: [[graphs[0], output]] };
   const isDir = (() => {
     try {
       return statSync(output).isDirectory();
@@ -73,7 +75,6 @@ function outputsFor(graphs: readonly string[], output: string): { batch: boolean
       return false;
     }
   })();
-  if (graphs.length === 1 && !isDir && !/[\\/]$/.test(output)) return { batch: false, list: [[graphs[0], output]] };
   const byName = new Map<string, string>();
   const list = graphs.map((graph): [string, string] => {
     const name = basename(graph).replace(/\.json$/i, '').replace(/\.texgraph$/i, '');
