@@ -55,6 +55,8 @@ function drawTinyCard(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number
     ctx.strokeStyle = s.errors.some((d) => d.severity === 'error') ? COLORS.error : s.active ? COLORS.nodeActive : COLORS.nodeSelected;
     ctx.strokeRect(x, y, w, h);
   }
+  // the label fades out with the card's size, from the card-sized to the smallest cards
+  drawCardLabel(ctx, l, zoom, s.labelWidth ?? l.rect.w * 1.5);
 }
 const TITLE_FONT = 12;
 const LABEL_FONT = 10;
