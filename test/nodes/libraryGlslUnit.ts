@@ -59,14 +59,14 @@ function substitute(text: string, bind: Readonly<Record<string, string>>): strin
 }
 
 /** The identifiers a shader's node binds by default (its settings' default options), by shader path. */
-function defaultBinds(): Map<string, Record<string, string>> {
+const DEFAULT_BINDS: ReadonlyMap<string, Readonly<Record<string, string>>> = (() => {
   const out = new Map<string, Record<string, string>>();
   for (const def of libraryNodes) {
     if (!def.settings?.length || out.has(def.shader)) continue;
     out.set(def.shader, Object.assign({}, ...def.settings.map((s) => s.options.find((o) => o.value === s.default)?.bind ?? {})));
   }
   return out;
-}
+})();
 
 /** What surrounds the library functions in a unit: extra declarations and main's body. */
 export interface UnitFrame {
@@ -89,19 +89,18 @@ export function libraryUnit(
   for (const p of tree.keys()) byName.set(p.slice(p.lastIndexOf('/') + 1), p);
   const emitted = new Set<string>();
   const parts: string[] = [];
-  const defaults = defaultBinds();
   const visit = (p: string, binding: Readonly<Record<string, string>>, stack: readonly string[]): void => {
     if (emitted.has(p) || stack.includes(p)) return;
     const text = substitute(tree.get(p) ?? '', binding);
     const own = p.slice(p.lastIndexOf('/') + 1);
     for (const word of new Set(stripComments(text).match(/\b[A-Za-z_]\w*\b/g) ?? [])) {
       const dep = byName.get(word);
-      if (dep !== undefined && word !== own) visit(dep, defaults.get(dep) ?? {}, [...stack, p]);
+      if (dep !== undefined && word !== own) visit(dep, DEFAULT_BINDS.get(dep) ?? {}, [...stack, p]);
     }
     emitted.add(p);
     parts.push(/\bgenType\b/.test(text) ? GEN_TYPES.map((t) => text.replace(/\bgenType\b/g, t)).join('\n') : text);
   };
-  for (const p of typeof paths === 'string' ? [paths] : paths) visit(p, { ...defaults.get(p), ...bind }, []);
+  for (const p of typeof paths === 'string' ? [paths] : paths) visit(p, { ...DEFAULT_BINDS.get(p), ...bind }, []);
   const main = frame.main ?? 'tg_fragColor = vec4(0.0);';
   return `${PRELUDE}${frame.declarations ?? ''}\n${parts.join('\n')}\nvoid main() {\n${main}\n}\n`;
 }

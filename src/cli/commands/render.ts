@@ -1,5 +1,5 @@
 /** texgraph render: graphs to PNGs, tiled and streamed so sizes up to 16384x16384 fit in little memory. */
-import { mkdirSync, statSync } from 'node:fs';
+import { mkdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
 import { isWriteError, openAtomicOutput, writeErrorMessage } from '../../node/atomicOutput';
 import { renderToPng, SHAPES, type RenderOptions, type Shape } from '../../node/render';
@@ -68,13 +68,6 @@ type RenderSettings = RenderOptions & { readonly level: number };
 function outputsFor(graphs: readonly string[], output: string): { batch: boolean; list: [string, string][] } {
   // one graph: -o is the file (a folder there is refused, as by compile) unless it ends in a slash
   if (graphs.length === 1 && !/[\\/]$/.test(output)) return { batch: false, list: [[graphs[0], output]] };
-  const isDir = (() => {
-    try {
-      return statSync(output).isDirectory();
-    } catch {
-      return false;
-    }
-  })();
   const byName = new Map<string, string>();
   const list = graphs.map((graph): [string, string] => {
     const name = basename(graph).replace(/\.json$/i, '').replace(/\.texgraph$/i, '');
@@ -83,12 +76,11 @@ function outputsFor(graphs: readonly string[], output: string): { batch: boolean
     byName.set(name, graph);
     return [graph, join(output, `${name}.png`)];
   });
-  if (!isDir) {
-    try {
-      mkdirSync(output, { recursive: true });
-    } catch (e) {
-      throw new CliError(`cannot create the output folder ${output}: ${(e as Error).message}`, EXIT.environment);
-    }
+  // recursive: an existing folder is fine, a file of that name is not
+  try {
+    mkdirSync(output, { recursive: true });
+  } catch (e) {
+    throw new CliError(`cannot create the output folder ${output}: ${(e as Error).message}`, EXIT.environment);
   }
   return { batch: true, list };
 }

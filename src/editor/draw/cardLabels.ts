@@ -11,7 +11,7 @@ export const CARD_LABEL_PX = 11;
 /** Screen px kept free between two labels side by side. */
 const GAP_PX = 8;
 /** Even alone, a label is at most this many card widths wide. */
-const MAX_CARD_WIDTHS = 1.5;
+export const MAX_CARD_WIDTHS = 1.5;
 
 /**
  * The most world units each card label may take. `textWidth` is a title's width on

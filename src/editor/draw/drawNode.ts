@@ -13,7 +13,7 @@ import { shownPreviewRect } from '../shownPreviewRect';
 import { atlasFor } from './ThumbnailAtlas';
 import { drawWidget, setWidgetTextZoom } from './drawWidgets';
 import { drawPlaceholder } from './drawPlaceholder';
-import { CARD_LABEL_PX } from './cardLabels';
+import { CARD_LABEL_PX, MAX_CARD_WIDTHS } from './cardLabels';
 
 /** A node preview image as the canvas draws it (PreviewService's PreviewImage fits). */
 export interface PreviewPicture {
@@ -35,7 +35,7 @@ export interface NodeDrawState {
   readonly codeMounted: boolean;
   /** The widget under the pointer. */
   readonly hotWidget: string | null;
-  /** The most world units the far-away label may take (cardLabels.ts); 1.5 card widths without it. */
+  /** The most world units the far-away label may take (cardLabels.ts); MAX_CARD_WIDTHS card widths without it. */
   readonly labelWidth?: number;
 }
 
@@ -56,7 +56,7 @@ function drawTinyCard(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number
     ctx.strokeRect(x, y, w, h);
   }
   // the label fades out with the card's size, from the card-sized to the smallest cards
-  drawCardLabel(ctx, l, zoom, s.labelWidth ?? l.rect.w * 1.5);
+  drawCardLabel(ctx, l, zoom, s.labelWidth);
 }
 const TITLE_FONT = 12;
 const LABEL_FONT = 10;
@@ -145,7 +145,7 @@ export function drawNode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
     ctx.stroke();
   }
   if (hasError) drawErrorBadge(ctx, l, s.errors, zoom);
-  drawCardLabel(ctx, l, zoom, s.labelWidth ?? l.rect.w * 1.5);
+  drawCardLabel(ctx, l, zoom, s.labelWidth);
 }
 
 function drawPreview(ctx: CanvasRenderingContext2D, l: NodeLayout, pic: PreviewPicture | null, zoom: number, detail: number): void {
@@ -260,7 +260,7 @@ export function cardLabelFont(zoom: number): string {
 }
 
 /** Far away: the label at a constant, readable screen size above the card. */
-function drawCardLabel(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number, maxWidth: number): void {
+function drawCardLabel(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number, maxWidth = l.rect.w * MAX_CARD_WIDTHS): void {
   const a = cardLabelAlpha(zoom);
   const cardPx = l.rect.w * zoom;
   if (a < 0.02 || cardPx < 36) return;

@@ -149,7 +149,7 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
   const near = damage?.map((d) => world(d, margin)) ?? null;
   const above = wires > 0.01 ? drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined) : [];
   // from every node of the graph, not those in view: a tile of the pan layer shortens a label as the next one does
-  const labels = cardLabelAlpha(z) >= 0.02 ? cardLabelWidths(layouts.values(), z, (title) => titleWidth(ctx, title)) : null;
+  const labels = cardLabelAlpha(z) >= 0.02 ? labelWidths(ctx, layouts, z) : null;
   for (const id of g.order) {
     const l = layouts.get(id);
     if (!l || !intersects(l.rect, cull)) continue;
@@ -173,6 +173,16 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
 }
 
 const titleWidths = new Map<string, number>();
+const labelWidthCache = new WeakMap<ReadonlyMap<string, NodeLayout>, { readonly zoom: number; readonly widths: Map<NodeLayout, number> }>();
+
+/** The card label widths of a graph at a zoom, kept while neither changes (a pan draws several tiles a frame). */
+function labelWidths(ctx: CanvasRenderingContext2D, layouts: ReadonlyMap<string, NodeLayout>, zoom: number): Map<NodeLayout, number> {
+  const hit = labelWidthCache.get(layouts);
+  if (hit && hit.zoom === zoom) return hit.widths;
+  const widths = cardLabelWidths(layouts.values(), zoom, (title) => titleWidth(ctx, title));
+  labelWidthCache.set(layouts, { zoom, widths });
+  return widths;
+}
 
 /** A card label's width on screen (px). */
 function titleWidth(ctx: CanvasRenderingContext2D, title: string): number {

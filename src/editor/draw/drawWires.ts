@@ -36,34 +36,35 @@ export function strokeWire(ctx: CanvasRenderingContext2D, a: Point, b: Point, zo
   ctx.globalAlpha = 1;
 }
 
-/** A pill naming a wire's conversion, at the wire's middle (world units). */
+/** A pill naming a wire's conversion, at the wire's middle, and its rectangle (world units). */
 export interface WireLabel {
   readonly at: Point;
   readonly text: string;
   readonly alpha: number;
+  readonly rect: Rect;
 }
 
 const LABEL_FONT = 9;
 
-/** The pill's rectangle (world units: the pill scales with the graph). */
-function labelRect(ctx: CanvasRenderingContext2D, l: WireLabel): Rect {
+/** The pill's rectangle around `at` (world units: the pill scales with the graph). */
+function labelRect(ctx: CanvasRenderingContext2D, at: Point, text: string): Rect {
   ctx.font = `500 ${LABEL_FONT}px ${FONT_SANS}`;
-  const w = ctx.measureText(l.text).width + 8, h = LABEL_FONT + 5;
-  return { x: l.at.x - w / 2, y: l.at.y - h / 2, w, h };
+  const w = ctx.measureText(text).width + 8, h = LABEL_FONT + 5;
+  return { x: at.x - w / 2, y: at.y - h / 2, w, h };
 }
 
 /** Draws wire labels (those drawWires returned: the pills their own wire's cards would hide, drawn once the nodes are). */
 export function drawWireLabels(ctx: CanvasRenderingContext2D, labels: readonly WireLabel[], zoom: number): void {
-  for (const l of labels) drawConversion(ctx, l, labelRect(ctx, l), zoom);
+  for (const l of labels) drawConversion(ctx, l, zoom);
 }
 
 /** Draws a small pill naming the conversion. */
-function drawConversion(ctx: CanvasRenderingContext2D, l: WireLabel, r: Rect, zoom: number): void {
+function drawConversion(ctx: CanvasRenderingContext2D, l: WireLabel, zoom: number): void {
   const { at: m, text: label } = l;
   const before = ctx.globalAlpha;
   ctx.globalAlpha = before * l.alpha;
   ctx.font = `500 ${LABEL_FONT}px ${FONT_SANS}`;
-  const { x, y, w, h } = r;
+  const { x, y, w, h } = l.rect;
   ctx.beginPath();
   roundRect(ctx, x, y, w, h, h / 2);
   ctx.fillStyle = label === 'invalid' ? COLORS.errorBg : '#1b1b1e';
@@ -96,7 +97,7 @@ export function drawWires(
   /** World rectangles: only wires that may touch one of these are drawn (the context is clipped to them). */
   near?: readonly Rect[],
 ): WireLabel[] {
-  const labels: { label: WireLabel; ends: Rect[] }[] = [];
+  const labels: { at: Point; text: string; ends: Rect[] }[] = [];
   const groups = new Map<string, { style: WireStyle; path: Path2D }>();
   const casing = new Path2D();
   for (const e of edges) {
@@ -121,7 +122,7 @@ export function drawWires(
       path.moveTo(p0.x, p0.y);
       path.bezierCurveTo(p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);
     }
-    if (conv !== '') labels.push({ label: { at: wirePoint(a.socket, b.socket, 0.5), text: conv, alpha: 0 }, ends: [layouts.get(e.from.node)!.rect, layouts.get(e.to.node)!.rect] });
+    if (conv !== '') labels.push({ at: wirePoint(a.socket, b.socket, 0.5), text: conv, ends: [layouts.get(e.from.node)!.rect, layouts.get(e.to.node)!.rect] });
   }
   const before = ctx.globalAlpha;
   ctx.globalAlpha = before * opacity;
@@ -140,11 +141,10 @@ export function drawWires(
   const alpha = textAlpha(LABEL_FONT, zoom) * opacity;
   const above: WireLabel[] = [];
   if (alpha <= 0.02) return above;
-  for (const { label, ends } of labels) {
-    const l = { ...label, alpha };
-    const r = labelRect(ctx, l);
-    if (ends.some((e) => intersects(e, r))) above.push(l);
-    else drawConversion(ctx, l, r, zoom);
+  for (const { at, text, ends } of labels) {
+    const l: WireLabel = { at, text, alpha, rect: labelRect(ctx, at, text) };
+    if (ends.some((e) => intersects(e, l.rect))) above.push(l);
+    else drawConversion(ctx, l, zoom);
   }
   return above;
 }
