@@ -7,18 +7,21 @@ import { defineConfig } from '@playwright/test';
 import { CHROMIUM_ARGS, CHROMIUM_EXECUTABLE } from './e2e/chromium';
 
 const PORT = Number(process.env.E2E_PORT ?? 5179);
+const TIMED = ['**/perf.spec.ts', '**/panLayer.spec.ts'];
 
 export default defineConfig({
   testDir: 'e2e',
   testMatch: '**/*.spec.ts',
   // Two browsers at a time: a test waits on frames, previews and the dev server as much as
-  // it computes (on two cores the suite took 9.9 min against 12.1 with one). The figures of
-  // perf.spec.ts need the machine to themselves: `npm test` runs that project on its own,
-  // after the others (`--project=e2e`, then `--project=perf`).
+  // it computes (on two cores the suite took 9.9 min against 12.1 with one). What depends on
+  // timing needs the machine to itself: the figures of perf.spec.ts, and the pan layer's
+  // spec, whose drags rest (250 ms without a move) when a loaded machine stalls a step.
+  // `npm test` runs that project on its own, after the others (`--project=e2e`, then
+  // `--project=timed`).
   workers: 2,
   projects: [
-    { name: 'e2e', testIgnore: '**/perf.spec.ts' },
-    { name: 'perf', testMatch: '**/perf.spec.ts', workers: 1 },
+    { name: 'e2e', testIgnore: TIMED },
+    { name: 'timed', testMatch: TIMED, workers: 1 },
   ],
   timeout: 120_000,
   expect: { timeout: 30_000 },
