@@ -70,8 +70,15 @@ async function differing(page: Page, a: string, b: string, levels = 2): Promise<
   }, [a, b, levels] as const);
 }
 
+/**
+ * How long a pan waits without a move before it rests, in these tests: long enough that a
+ * drag step stalled by a loaded machine (the editor's own 250 ms) does not end the pan.
+ */
+const REST_MS = 4000;
+
 /** Presses the middle button at the lower middle of the graph and drags by `steps` moves of (dx, dy), a frame each. */
 async function dragPan(page: Page, steps: number, dx: number, dy: number): Promise<void> {
+  await page.evaluate((ms) => ((window as any).__texgraph.editor.panRestMs = ms), REST_MS);
   const box = (await page.locator('.tg-graph-canvas').boundingBox())!;
   const from = { x: box.x + box.width * 0.5, y: box.y + box.height * 0.85 };
   await page.mouse.move(from.x, from.y);
@@ -110,7 +117,7 @@ test('a pan moves the layer, leaves the graph canvas alone, and rests on the exa
     return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2) === c;
   })).toBe(true);
   // rest without releasing: the exact frame comes by itself, and the layer hides
-  await page.waitForTimeout(400);
+  await expect.poll(() => page.evaluate(() => getComputedStyle(document.querySelector('.tg-pan-layer')!).display), { timeout: REST_MS + 30_000 }).toBe('none');
   await settle(page);
   expect((await keep(page, 'layer', 'layer')).showing).toBe(false);
   await keep(page, 'rested', 'canvas');
@@ -200,6 +207,7 @@ test.describe('at 2x device pixels', () => {
     const seen: { bytes: number; bound: number; tiles: number }[] = [];
     const box = (await page.locator('.tg-graph-canvas').boundingBox())!;
     const from = { x: box.x + box.width * 0.5, y: box.y + box.height * 0.5 };
+    await page.evaluate((ms) => ((window as any).__texgraph.editor.panRestMs = ms), REST_MS);
     await page.mouse.move(from.x, from.y);
     await page.mouse.down({ button: 'middle' });
     // 2,400 CSS px right and back: ten tiles' width of layer at 1024 device px a tile

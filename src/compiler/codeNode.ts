@@ -5,7 +5,7 @@
  * The names it uses are resolved from the parse (codeNames.ts): the library functions it
  * calls are emitted for it, and names it may not use are errors when it is compiled.
  */
-import { generate, parser } from '@shaderfrog/glsl-parser';
+import { generate, parser } from '@shaderfrog/glsl-parser/index.js';
 import type { DeclarationStatementNode, DeclaratorListNode, Program } from '@shaderfrog/glsl-parser/ast';
 import { renameFunction } from '@shaderfrog/glsl-parser/parser/utils.js';
 import { parseInputAnnotations } from '../nodes/inputAnnotations';

@@ -95,6 +95,12 @@ export class Editor {
   readonly panLayer: PanLayer;
   private contentVersion = 0;
   private panRest: ReturnType<typeof setTimeout> | null = null;
+  /**
+   * How long the camera must stand still before a pan rests (the exact picture is drawn).
+   * Tests of the pan layer lengthen it, so that a drag step a loaded machine stalls does not
+   * end the pan they are checking.
+   */
+  panRestMs = PAN_REST_MS;
   private exactFrame = false;
   private readonly previews: PreviewService | null;
   private staticErrors = new Map<string, Diagnostic[]>();
@@ -410,13 +416,13 @@ export class Editor {
     else if (frame.cached) this.armPanRest();
   }
 
-  /** The exact picture once the camera has stopped for PAN_REST_MS (a copied frame is offset by whole device pixels). */
+  /** The exact picture once the camera has stopped for panRestMs (a copied frame is offset by whole device pixels). */
   private armPanRest(): void {
     if (this.panRest) clearTimeout(this.panRest);
     this.panRest = setTimeout(() => {
       this.panRest = null;
       this.drawExact();
-    }, PAN_REST_MS);
+    }, this.panRestMs);
   }
 
   /** The exact picture in the graph canvas at the next frame, keeping the pan layer for a pan that goes on. */

@@ -11,7 +11,7 @@
  * through the GLSL parser's scope index, so two graphs and the caller's own code can
  * share one shader without name clashes. Nothing here needs a GL context.
  */
-import { generate, parser } from '@shaderfrog/glsl-parser';
+import { generate, parser } from '@shaderfrog/glsl-parser/index.js';
 import { renameBindings, renameFunctions, renameTypes } from '@shaderfrog/glsl-parser/parser/utils.js';
 import { compile } from '../compiler/compile';
 import type { CompileTarget, UniformBinding, UniformType } from '../compiler/types';

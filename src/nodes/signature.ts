@@ -2,7 +2,7 @@
  * Function signatures read from GLSL with @shaderfrog/glsl-parser: the source of truth
  * for a node's ports (DESIGN.md: "Node ports come from the GLSL itself").
  */
-import { parser } from '@shaderfrog/glsl-parser';
+import { parser } from '@shaderfrog/glsl-parser/index.js';
 import type { AstNode, FunctionNode, ParameterDeclarationNode, Program } from '@shaderfrog/glsl-parser/ast';
 
 /** How a parameter is passed. */

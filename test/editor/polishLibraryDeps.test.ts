@@ -3,7 +3,7 @@
  * this checks the scan against the GLSL parser's function calls for every shaders/ file,
  * every setting option and genType overload, so a library file the scan would misread fails here.
  */
-import { parser } from '@shaderfrog/glsl-parser';
+import { parser } from '@shaderfrog/glsl-parser/index.js';
 import { describe, expect, it } from 'vitest';
 import { functionCalls } from '../../src/compiler/functionCalls';
 import { calledNames, defaultChoice, isGeneric, libraryFunction, libraryFunctionPaths, settingsChoice, type LibraryFunction } from '../../src/compiler/libraryFunctions';

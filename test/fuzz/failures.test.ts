@@ -218,12 +218,13 @@ describe('importing', { timeout: 120_000 }, () => {
 });
 
 describe('the Node API', { timeout: 120_000 }, () => {
-  it('render() refuses an image too large for memory at once, pointing to renderToPng', async () => {
-    const t0 = performance.now();
+  it('render() refuses an image too large for memory before allocating it, pointing to renderToPng', async () => {
+    const rss = process.memoryUsage().rss;
     const error = await render(GOOD, { width: 65536, height: 65536 }).catch((e: unknown) => e);
     expect(error).toBeInstanceOf(TexgraphError);
     expect((error as Error).message).toMatch(/needs 16\.0 GiB in memory.*use renderToPng/);
-    expect(performance.now() - t0).toBeLessThan(1000);
+    // not even a part of the 16 GiB was allocated (a render of it would have grown by GiBs)
+    expect(process.memoryUsage().rss - rss).toBeLessThan(256 * 2 ** 20);
     await expect(render(GOOD, { width: 100_000, height: 100_000 })).rejects.toThrow(/1 GiB|65536/);
   });
 

@@ -214,7 +214,7 @@ describe('unicode and control characters', () => {
 });
 
 describe('deep nesting', () => {
-  it('10,000 levels at every place of a document are refused (or dropped as unknown) quickly, as values and as text', () => {
+  it('10,000 levels at every place of a document are refused (or dropped as unknown) in under 1 s of CPU each, as values and as text', () => {
     const places = locations(RICH);
     let slowest = 0;
     for (const { path } of places) {
@@ -228,11 +228,12 @@ describe('deep nesting', () => {
         const b = timedParse(marked);
         expect(b.result.ok).toBe(a.result.ok);
         expect(b.result.diagnostics.map((d) => d.message)).toEqual(a.result.diagnostics.map((d) => d.message));
-        slowest = Math.max(slowest, a.ms, b.ms);
+        // CPU time, not wall-clock: each test file runs in its own process, so another job on the machine does not count
+        slowest = Math.max(slowest, a.cpuMs, b.cpuMs);
       }
     }
     expect(slowest).toBeLessThan(1000);
-    console.log(`deep nesting: ${places.length} places x 2 kinds, slowest ${slowest.toFixed(0)} ms`);
+    console.log(`deep nesting: ${places.length} places x 2 kinds, slowest ${slowest.toFixed(0)} ms of CPU`);
   });
 
   it('whole documents nested 10,000 and 1,000,000 levels deep are refused with a message', () => {

@@ -10,14 +10,19 @@ export function consumerFiles(options: { readonly marble: string; readonly typeR
     'marble.json': options.marble,
     'node-check.mjs': `import { readFileSync } from 'node:fs';
 import { parseGraph, compile, render, sample, closeSharedDevice } from 'texgraph/node';
+// The browser API imports in Node too (server-side rendering, build scripts): glslFunction
+// runs the GLSL parser, whose package Node must resolve without a deprecation warning.
+import { glslFunction, parseGraph as parseInBrowserApi } from 'texgraph';
 
 const parsed = parseGraph(readFileSync('marble.json', 'utf8'));
 if (!parsed.ok) throw new Error(parsed.diagnostics.map((d) => d.message).join('; '));
 const compiled = compile(parsed.doc);
 const image = await render(parsed.doc, { width: 32, height: 32 });
 const values = await sample(parsed.doc, [[0, 0, 0], [0.5, 0.25, 0.1], [-3, 2, 7]]);
+const glsl = glslFunction(parseInBrowserApi(readFileSync('marble.json', 'utf8')).doc, { name: 'marble' });
 closeSharedDevice();
 process.stdout.write(JSON.stringify({
+  glslFunction: glsl.ok && glsl.fn.source.includes('vec4 texgraph_marble(vec3 p)'),
   ok: compiled.source.startsWith('#version 300 es'),
   errors: compiled.diagnostics.filter((d) => d.severity === 'error').length,
   uniforms: compiled.uniforms.length,

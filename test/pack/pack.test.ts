@@ -3,12 +3,15 @@
  *
  * The working tree is copied to a temporary folder (so the build never touches this
  * checkout's dist/) and packed there: `prepare` builds dist/node, `prepack` dist/lib and the
- * declaration rollups. The tarball is installed offline, from npm's local cache, into a
- * new project; its `install` script builds the native Mesa addon with node-gyp (npm's
- * nodedir points at the system Node headers). From that project the test then uses:
+ * declaration rollups. The tarball is installed into a new project as a user's
+ * `npm install` would: the cache first, the registry for what it lacks (a fresh machine's
+ * cache holds only what `npm ci` fetched). Its `install` script builds the native Mesa
+ * addon with node-gyp (npm's nodedir points at the system Node headers). From that
+ * project the test then uses:
  *   - the Node API (`texgraph/node`): parse, compile, render and sample, compared with
- *     this checkout's own render and sample (same Mesa, so the same bytes);
- *   - the `texgraph` bin: a PNG render;
+ *     this checkout's own render and sample (same Mesa, so the same bytes), and the
+ *     browser API's glslFunction in Node, with nothing printed on stderr;
+ *   - the `texgraph` bin: a PNG render, with nothing printed on stderr;
  *   - the published types: a TypeScript file importing both entry points type-checks;
  *   - the browser API (`texgraph`) from node_modules through Vite in Chromium: the
  *     renderer's canvas equals the Mesa render (4/255, 0.5%), and the editor mounts.
@@ -72,8 +75,9 @@ beforeAll(async () => {
     mkdirSync(dirname(join(app, path)), { recursive: true });
     writeFileSync(join(app, path), text);
   }
-  // Only the registry is reachable, and maybe not even that: install from npm's cache.
-  await npm(['install', '--offline', '--no-audit', '--no-fund', '--no-save', tarball], app);
+  // Prefer the cache, never require it: after `npm ci` on an empty cache, the cache holds
+  // the lockfile's tarballs but not the package documents an install of the tarball asks for.
+  await npm(['install', '--prefer-offline', '--no-audit', '--no-fund', '--no-save', tarball], app);
 }, 240_000);
 
 afterAll(() => {
@@ -91,10 +95,13 @@ describe('npm pack', () => {
     expect(existsSync(join(app, 'node_modules/texgraph/build/Release/texgraph.node')), 'the install script built the addon').toBe(true);
   });
 
-  it('the Node API renders and samples in the installed package as in this checkout', async () => {
-    const { stdout } = await run(process.execPath, ['node-check.mjs'], { cwd: app, maxBuffer: 64 * 1024 * 1024 });
-    const r = JSON.parse(stdout) as { ok: boolean; uniforms: number; errors: number; width: number; height: number; data: string; values: number[][] };
+  it('the Node API and the browser API run in Node in the installed package as in this checkout, printing nothing on stderr', async () => {
+    const { stdout, stderr } = await run(process.execPath, ['node-check.mjs'], { cwd: app, maxBuffer: 64 * 1024 * 1024 });
+    // Nothing on stderr: no deprecation warning from a dependency's resolution (DEP0151).
+    expect(stderr).toBe('');
+    const r = JSON.parse(stdout) as { glslFunction: boolean; ok: boolean; uniforms: number; errors: number; width: number; height: number; data: string; values: number[][] };
     expect(r.ok).toBe(true);
+    expect(r.glslFunction).toBe(true);
     expect(r.errors).toBe(0);
     expect(r.uniforms).toBeGreaterThan(5);
     const here = await render(doc, { width: 32, height: 32 });
@@ -103,8 +110,9 @@ describe('npm pack', () => {
     expect(r.values).toEqual(await sampleGraph(doc, [[0, 0, 0], [0.5, 0.25, 0.1], [-3, 2, 7]]));
   }, 60_000);
 
-  it('the texgraph bin renders a PNG', async () => {
-    await run(join(app, 'node_modules/.bin/texgraph'), ['render', 'marble.json', '-o', 'marble.png', '--size', '32x32', '-q'], { cwd: app });
+  it('the texgraph bin renders a PNG, printing nothing on stderr', async () => {
+    const { stderr } = await run(join(app, 'node_modules/.bin/texgraph'), ['render', 'marble.json', '-o', 'marble.png', '--size', '32x32', '-q'], { cwd: app });
+    expect(stderr).toBe('');
     const png = PNG.sync.read(readFileSync(join(app, 'marble.png')));
     const here = await render(doc, { width: 32, height: 32 });
     expect(comparePixels(new Uint8Array(png.data), here.data, 32, 32).pass).toBe(true);
