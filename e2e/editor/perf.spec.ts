@@ -216,7 +216,8 @@ async function ceilingPage(page: Page): Promise<void> {
 }
 
 test('panning a 500-node graph by mouse drags: every pan moves the camera (frame rates against an empty-graph baseline printed)', async ({ page, context }) => {
-  test.setTimeout(600_000);
+  // a loaded machine (the other suites beside it) takes minutes to draw 500 previews twice
+  test.setTimeout(900_000);
   page.on('crash', () => console.log('the page crashed'));
   const blank = await context.newPage();
   await ceilingPage(blank);
@@ -234,8 +235,8 @@ test('panning a 500-node graph by mouse drags: every pan moves the camera (frame
   const lines: string[] = [];
   const pans: PanFigures[] = [empty];
   // the pan layer (draw/PanLayer.ts) off and on, interleaved so the machine's load hits both alike
-  const both = async (on: Page, label: string, ms = 2500) => {
-    for (const layer of [false, true, false, true]) {
+  const both = async (on: Page, label: string, ms = 2500, rounds = 2) => {
+    for (const layer of Array.from({ length: rounds }, () => [false, true]).flat()) {
       await on.evaluate((layer) => ((window as any).__texgraph.editor.panLayer.enabled = layer), layer);
       const f = await panFor(on, ms);
       pans.push(f);
@@ -261,17 +262,20 @@ test('panning a 500-node graph by mouse drags: every pan moves the camera (frame
     }
     return (performance.now() - t1) / 60;
   });
-  // the browser's default raster (the GPU, here SwiftShader) for comparison: render/canvasRaster.ts
+  // the browser's default raster (the GPU, here SwiftShader) for comparison, with
+  // PERF_GPU_RASTER=1: on a loaded machine its raster of 500 previews takes many minutes
   const raster = await page.evaluate(() => (window as any).__texgraph.app.raster);
   await page.close();
-  const gpu = await context.newPage();
-  await gpu.goto('/?raster=gpu');
-  await settle(gpu);
-  await bigGraph(gpu, 500);
-  await gpu.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
-  await settle(gpu);
-  await both(gpu, '500 nodes, all on screen, GPU raster', 2000);
-  await gpu.close();
+  if (process.env.PERF_GPU_RASTER === '1') {
+    const gpu = await context.newPage();
+    await gpu.goto('/?raster=gpu');
+    await settle(gpu);
+    await bigGraph(gpu, 500);
+    await gpu.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
+    await settle(gpu);
+    await both(gpu, '500 nodes, all on screen, GPU raster', 2000, 1);
+    await gpu.close();
+  }
   console.log([
     `panning by middle-button drags (3 s ceiling and empty, 2.5 s each other; raster: ${raster}):`,
     panLine('one canvas moved by CSS (the ceiling)', ceiling),

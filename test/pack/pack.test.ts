@@ -118,6 +118,7 @@ describe('npm pack', () => {
     expect(comparePixels(new Uint8Array(png.data), here.data, 32, 32).pass).toBe(true);
   }, 60_000);
 
+  // two tsc runs over the published declarations: a minute on a quiet machine, several on a loaded one
   it('the published types check in a TypeScript project using both entry points', async () => {
     const tsc = join(ROOT, 'node_modules/typescript/bin/tsc');
     const result = await run(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: app }).catch((e: { stdout: string }) => ({ stdout: e.stdout, failed: true }));
@@ -127,7 +128,7 @@ describe('npm pack', () => {
     const wrong = await run(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: app }).catch((e: { stdout: string }) => ({ stdout: e.stdout }));
     expect(wrong.stdout).toMatch(/wrong\.ts.*error TS2345/);
     rmSync(join(app, 'src/wrong.ts'));
-  }, 60_000);
+  }, 240_000);
 
   describe('in Chromium through Vite, importing texgraph from node_modules', () => {
     let session: BrowserSession;
