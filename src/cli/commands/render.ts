@@ -13,11 +13,12 @@ import { openDevice } from '../openDevice';
 import { parseTarget } from '../parseTarget';
 import { progressBar } from '../progressBar';
 import { reportError } from '../reportError';
+import { parseShard, shardOf, type Shard } from '../shard';
 
 const MAX = 16384;
 
 const help = `Usage: texgraph render GRAPH -o OUT.png [--size WxH] [--shape SHAPE] [--time T] [--target NODE[:PORT]] [--tileable]
-       texgraph render GRAPH... -o DIR [options]
+       texgraph render GRAPH... -o DIR [--shard K/N] [options]
 
 Renders GRAPH headless (Mesa EGL) into an 8-bit RGBA PNG. Large images render in tiles
 and are compressed row by row as they come, so a 16384x16384 image needs no more than a
@@ -26,6 +27,8 @@ few hundred MiB of memory. A progress bar is shown on a terminal.
 Several graphs (a batch export) render into the folder DIR, created when missing, each as
 DIR/NAME.png where NAME is its file name without .json (and .texgraph); each written
 file is listed on stdout. A graph that fails is reported and the others still render.
+With --shard K/N only the K-th of N equal parts of the graphs (sorted by path) renders,
+so the machines of a CI matrix (one per K) share a batch between them.
 
 Options:
   -o, --output FILE|DIR  the PNG to write, or the folder for several graphs (or for one,
@@ -44,6 +47,8 @@ Options:
                          bases tile exactly without it when the slice spans whole periods.
   --background RRGGBB[AA] behind solids (default transparent)
   --level N              PNG compression level 0-9 (default 6; lower is faster)
+  --shard K/N            render only part K (from 1) of N of the graphs, sorted by path;
+                         -o is then always the folder
   -q, --quiet            no progress bar
   -h, --help             this help
 
@@ -62,12 +67,14 @@ function background(text: string | undefined): [number, number, number, number] 
 type RenderSettings = RenderOptions & { readonly level: number };
 
 /**
- * Which graph goes to which PNG. One graph goes to `output` unless it ends in a slash;
- * several (or one, then) go into the folder `output`, named after their files.
+ * Which graph goes to which PNG. One graph goes to `output` unless it ends in a slash
+ * or a shard is asked for; several (or one, then) go into the folder `output`, named
+ * after their files. Names are checked across all the graphs, so every shard of a
+ * batch refuses the same clash.
  */
-function outputsFor(graphs: readonly string[], output: string): { batch: boolean; list: [string, string][] } {
+function outputsFor(graphs: readonly string[], output: string, shard: Shard | undefined): { batch: boolean; list: [string, string][] } {
   // one graph: -o is the file (a folder there is refused, as by compile) unless it ends in a slash
-  if (graphs.length === 1 && !/[\\/]$/.test(output)) return { batch: false, list: [[graphs[0], output]] };
+  if (graphs.length === 1 && !shard && !/[\\/]$/.test(output)) return { batch: false, list: [[graphs[0], output]] };
   const byName = new Map<string, string>();
   const list = graphs.map((graph): [string, string] => {
     const name = basename(graph).replace(/\.json$/i, '').replace(/\.texgraph$/i, '');
@@ -76,13 +83,14 @@ function outputsFor(graphs: readonly string[], output: string): { batch: boolean
     byName.set(name, graph);
     return [graph, join(output, `${name}.png`)];
   });
+  const mine = shard ? shardOf(list, shard, ([graph]) => graph) : list;
   // recursive: an existing folder is fine, a file of that name is not
   try {
     mkdirSync(output, { recursive: true });
   } catch (e) {
     throw new CliError(`cannot create the output folder ${output}: ${(e as Error).message}`, EXIT.environment);
   }
-  return { batch: true, list };
+  return { batch: true, list: mine };
 }
 
 /** Renders one graph file into `output`, whole or not at all. */
@@ -132,6 +140,7 @@ export const renderCommand: Command = {
       tileable: { type: 'boolean' },
       background: { type: 'string' },
       level: { type: 'string' },
+      shard: { type: 'string' },
       quiet: { type: 'boolean', short: 'q' },
     });
     if (args.values.help) return write(io.stdout, help + '\n').then(() => EXIT.ok);
@@ -155,7 +164,13 @@ export const renderCommand: Command = {
       background: background(str(args, 'background')),
     };
     const quiet = args.values.quiet === true;
-    const jobs = outputsFor(args.positionals, output);
+    const shardText = str(args, 'shard');
+    const shard = shardText === undefined ? undefined : parseShard(shardText, 'render');
+    const jobs = outputsFor(args.positionals, output, shard);
+    if (shard && jobs.list.length === 0) {
+      await write(io.stderr, `texgraph: shard ${shard.index}/${shard.total} has no graphs to render (${args.positionals.length} graphs in ${shard.total} parts)\n`);
+      return EXIT.ok;
+    }
     if (!jobs.batch) {
       await renderOne(jobs.list[0][0], jobs.list[0][1], options, io, quiet);
       return EXIT.ok;
