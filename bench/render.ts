@@ -26,7 +26,7 @@ import { viewVertexShader, type SurfaceView } from '../src/render/surfaceView';
 import type { Bench, Figure } from './bench';
 import { FBM_OCTAVES, FBM_SCALE, fbmGraph } from './fbmGraph';
 
-const SIZE = 2048;
+export const SIZE = 2048;
 const RUNS = 7;
 const best = (values: readonly number[]) => Math.min(...values);
 const PIXELS = SIZE * SIZE;
@@ -41,10 +41,10 @@ function byteSum(data: Uint8Array): number {
 }
 
 /** The vertex stage `texgraph render` uses for the plane. */
-const VERTEX = viewVertexShader({ shape: 'plane' }, undefined, { fixedDepth: true });
+export const VERTEX = viewVertexShader({ shape: 'plane' }, undefined, { fixedDepth: true });
 
 /** One texgraph end-to-end render with a fresh program, then a warm frame: [end-to-end ms, warm ms, checksum]. */
-function texgraphRun(device: EglDevice, view: SurfaceView, vertex = VERTEX): Promise<[number, number, number]> {
+export function texgraphRun(device: EglDevice, view: SurfaceView, vertex = VERTEX): Promise<[number, number, number]> {
   const start = performance.now();
   const result = compile(fbmGraph);
   const linked = device.createProgram(vertex, result.source);
@@ -150,7 +150,7 @@ const bench: Bench = {
     const big = bigRender();
     if (big) {
       figures.push({ label: '16384x16384 render to PNG: peak RSS', value: big.maxRssMiB, unit: 'MiB', note: 'target < 512; child process, tsx loader included' });
-      figures.push({ label: '16384x16384 render to PNG: time', value: big.ms / 1000, unit: 's', note: `${((16384 * 16384) / 1e6 / (big.ms / 1000)).toFixed(1)} Mpx/s with zlib level 6` });
+      figures.push({ label: '16384x16384 render to PNG: time', value: big.ms / 1000, unit: 's', note: `${((16384 * 16384) / 1e6 / (big.ms / 1000)).toFixed(1)} Mpx/s at the default PNG level` });
     }
     return figures;
   },

@@ -16,7 +16,7 @@ export { closeSharedDevice } from './node/sharedDevice';
 export { TexgraphError } from './node/TexgraphError';
 
 // Images, GLSL validation and golden checks (what `texgraph golden` runs).
-export { PngWriter, encodePng, type PngWriterOptions } from './node/PngWriter';
+export { PngWriter, encodePng, DEFAULT_PNG_LEVEL, type PngWriterOptions, type RowFilter } from './node/PngWriter';
 export { comparePixels, type CompareOptions, type Comparison } from './node/comparePixels';
 export { runGolden, rendererId, type GoldenOptions, type GoldenResult, type GoldenStatus } from './node/golden';
 export { graphCases, libraryCases, type GoldenCase } from './node/goldenCases';

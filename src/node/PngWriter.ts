@@ -1,11 +1,15 @@
 /**
  * A streaming PNG encoder (8-bit RGBA, non-interlaced): rows are filtered and fed to
  * zlib as they arrive, and the deflate output becomes IDAT chunks as it comes, so an
- * image is never held whole (a 16384x16384 render is 1 GiB raw). The Paeth filter
- * (PNG spec 9.4) is used on every row: it suits smooth procedural images.
+ * image is never held whole (a 16384x16384 render is 1 GiB raw). Row filters are chosen
+ * by level (see pngFilters.ts); zlib deflates on its thread pool, so a batch compresses
+ * while the caller renders the next.
  */
 import { crc32, createDeflate, deflateSync, type Deflate } from 'node:zlib';
 import type { Writable } from 'node:stream';
+import { filterRows, wordView, type RowFilter } from './pngFilters';
+
+export type { RowFilter } from './pngFilters';
 
 const SIGNATURE = Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
 
@@ -28,58 +32,50 @@ function header(width: number, height: number): Buffer {
   return Buffer.concat([SIGNATURE, chunk('IHDR', ihdr)]);
 }
 
-/** Writes filter type 4 (Paeth) and the filtered `row` into `out` (length row.length + 1). */
-function paethRow(row: Uint8Array, prev: Uint8Array | null, out: Uint8Array): void {
-  out[0] = 4;
-  const n = row.length;
-  if (!prev) {
-    // Paeth with an all-zero previous row is Sub.
-    for (let i = 0; i < 4; i++) out[1 + i] = row[i];
-    for (let i = 4; i < n; i++) out[1 + i] = (row[i] - row[i - 4]) & 255;
-    return;
-  }
-  for (let i = 0; i < 4; i++) out[1 + i] = (row[i] - prev[i]) & 255;
-  for (let i = 4; i < n; i++) {
-    const a = row[i - 4];
-    const b = prev[i];
-    const c = prev[i - 4];
-    const p = a + b - c;
-    const pa = p > a ? p - a : a - p;
-    const pb = p > b ? p - b : b - p;
-    const pc = p > c ? p - c : c - p;
-    const pred = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
-    out[1 + i] = (row[i] - pred) & 255;
-  }
+/** Filters `rows` rows of `words` (top row first unless `bottomUp`) under the row `prev`. */
+function filterBatch(filter: RowFilter, words: Uint32Array, stride: number, rows: number, prev: Uint32Array, bottomUp = false): Buffer {
+  const n = stride >> 2;
+  const rowAt = (r: number) => {
+    const at = (bottomUp ? rows - 1 - r : r) * n;
+    return words.subarray(at, at + n);
+  };
+  return filterRows(filter, rows, stride, rowAt, prev);
 }
 
-/** Filters `rows` rows of RGBA8 `data` (top row first) into one buffer; `prev` is the row above the first. */
-function filterRows(data: Uint8Array, width: number, rows: number, prev: Uint8Array | null): Buffer {
-  const stride = width * 4;
-  const out = Buffer.allocUnsafe(rows * (stride + 1));
-  for (let r = 0; r < rows; r++) {
-    const row = data.subarray(r * stride, (r + 1) * stride);
-    paethRow(row, r === 0 ? prev : data.subarray((r - 1) * stride, r * stride), out.subarray(r * (stride + 1), (r + 1) * (stride + 1)));
-  }
-  return out;
+/** The filter of a level: Up for speed, Paeth from level 6 on, where the file is meant to be small. */
+function filterFor(level: number): RowFilter {
+  return level >= 6 ? 'paeth' : 'up';
 }
 
 /** Encodes a whole (small) image at once; rows top to bottom. */
 export function encodePng(width: number, height: number, rgba: Uint8Array, level = 6): Buffer {
-  const idat = deflateSync(filterRows(rgba, width, height, null), { level });
+  const stride = width * 4;
+  const filtered = filterBatch(filterFor(level), wordView(rgba, height * stride), stride, height, new Uint32Array(width));
+  const idat = deflateSync(filtered, { level });
   return Buffer.concat([header(width, height), chunk('IDAT', idat), chunk('IEND', new Uint8Array(0))]);
 }
 
 /** Options of a PngWriter. */
 export interface PngWriterOptions {
-  /** zlib level 0-9; default 6. */
+  /** zlib level 0-9; default DEFAULT_PNG_LEVEL, chosen for speed. */
   readonly level?: number;
+  /** The row filter: 'up' (fast) or 'paeth'; default Paeth from level 6 on, Up below. */
+  readonly filter?: RowFilter;
 }
+
+/**
+ * The default zlib level. Measured on the 2048x2048 fBm of bench/pngExport.ts: level 2
+ * with Sub/Up deflates about 5x faster than level 6 with Paeth for a file about 1.2x as
+ * large; level 1 crossed 1.3x.
+ */
+export const DEFAULT_PNG_LEVEL = 2;
 
 /** Encodes rows as they come into `out`; call writeRows top to bottom, then end(). */
 export class PngWriter {
   private readonly deflate: Deflate;
   private readonly stride: number;
-  private prev: Uint8Array;
+  private readonly filter: RowFilter;
+  private prev: Uint32Array;
   private rowsWritten = 0;
   private pending: Promise<void> = Promise.resolve();
   private failure: Error | null = null;
@@ -95,9 +91,11 @@ export class PngWriter {
       throw new RangeError(`PNG size ${width}x${height} is not possible: width and height must be whole numbers from 1 to 2^31-1.`);
     }
     this.stride = width * 4;
-    this.prev = new Uint8Array(0);
+    this.prev = new Uint32Array(width);
+    const level = options.level ?? DEFAULT_PNG_LEVEL;
+    this.filter = options.filter ?? filterFor(level);
     // Large output chunks: each zlib work item then does real work while the main thread renders.
-    this.deflate = createDeflate({ level: options.level ?? 6, chunkSize: 1 << 22 });
+    this.deflate = createDeflate({ level, chunkSize: 1 << 22 });
     this.deflate.on('data', (data: Buffer) => {
       if (!this.out.write(chunk('IDAT', data))) {
         this.deflate.pause();
@@ -122,16 +120,11 @@ export class PngWriter {
     if (this.failure) throw this.failure;
     if (this.rowsWritten + rows > this.height) throw new RangeError(`PNG: ${this.rowsWritten + rows} rows written to a ${this.height}-row image.`);
     if (data.length < rows * this.stride) throw new RangeError(`PNG: ${rows} rows need ${rows * this.stride} bytes, got ${data.length}.`);
-    const stride = this.stride;
-    const filtered = Buffer.allocUnsafe(rows * (stride + 1));
-    for (let r = 0; r < rows; r++) {
-      const src = order === 'top-down' ? r : rows - 1 - r;
-      const row = data.subarray(src * stride, (src + 1) * stride);
-      paethRow(row, this.rowsWritten + r === 0 ? null : this.prev, filtered.subarray(r * (stride + 1), (r + 1) * (stride + 1)));
-      this.prev = row;
-    }
+    const words = wordView(data, rows * this.stride);
+    const filtered = filterBatch(this.filter, words, this.stride, rows, this.prev, order === 'bottom-up');
     // Keep the last row for the next batch's filter: `data` may be overwritten after we return.
-    this.prev = Uint8Array.from(this.prev);
+    const last = (order === 'top-down' ? rows - 1 : 0) * this.width;
+    this.prev = words.slice(last, last + this.width);
     this.rowsWritten += rows;
     await this.pending;
     this.pending = new Promise<void>((resolve) => {

@@ -90,12 +90,19 @@ export async function render(doc: GraphDocument, options: RenderOptions): Promis
 }
 
 /**
+ * Strips of 4 MiB for PNGs (512 rows at 2048 wide): zlib compresses one on its thread while
+ * the next renders, and only the last strip's deflate is left after the render.
+ */
+const PNG_STRIP_BYTES = 4 * 1024 * 1024;
+
+/**
  * Renders straight into a PNG stream, strip by strip: memory stays bounded by a few
  * strips (32 MiB each at most) whatever the size. Ends `out`.
  */
 export async function renderToPng(doc: GraphDocument, out: Writable, options: RenderOptions & { readonly level?: number }): Promise<void> {
   const j = job(doc, options);
   const writer = new PngWriter(out, j.width, j.height, { level: options.level });
-  await renderStrips(sharedDevice(), j, (strip, _top, rows) => writer.writeRows(strip, rows, 'bottom-up'), stripOptions(options));
+  const strips = { maxStripBytes: PNG_STRIP_BYTES, ...stripOptions(options) };
+  await renderStrips(sharedDevice(), j, (strip, _top, rows) => writer.writeRows(strip, rows, 'bottom-up'), strips);
   await writer.end();
 }

@@ -2,6 +2,7 @@
 import { mkdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
 import { isWriteError, openAtomicOutput, writeErrorMessage } from '../../node/atomicOutput';
+import { DEFAULT_PNG_LEVEL } from '../../node/PngWriter';
 import { renderToPng, SHAPES, type RenderOptions, type Shape } from '../../node/render';
 import { choice, num, parse, size, str } from '../args';
 import type { Command } from '../command';
@@ -46,7 +47,9 @@ Options:
                          half of each axis. Graphs built on the tileable (periodic) noise
                          bases tile exactly without it when the slice spans whole periods.
   --background RRGGBB[AA] behind solids (default transparent)
-  --level N              PNG compression level 0-9 (default 6; lower is faster)
+  --level N              PNG compression level 0-9 (default ${DEFAULT_PNG_LEVEL}: fast, rows filtered
+                         with Up; from 6 on rows are filtered with Paeth for smaller
+                         files, 9 is the smallest and slowest)
   --shard K/N            render only part K (from 1) of N of the graphs, sorted by path;
                          -o is then always the folder
   -q, --quiet            no progress bar
@@ -151,7 +154,7 @@ export const renderCommand: Command = {
     const shape = choice<Shape>(args, 'shape', SHAPES, 'plane', 'render');
     const tileable = args.values.tileable === true;
     if (tileable && shape !== 'plane') throw usageError(`--tileable needs --shape plane (got ${shape}): only the 2D slice can repeat`, 'render');
-    const level = num(args, 'level', 6, 'render');
+    const level = num(args, 'level', DEFAULT_PNG_LEVEL, 'render');
     if (!Number.isInteger(level) || level < 0 || level > 9) throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'render');
     const options: RenderSettings = {
       width,
