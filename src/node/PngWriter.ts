@@ -65,7 +65,7 @@ export interface PngWriterOptions {
 
 /**
  * The default zlib level. Measured on the 2048x2048 fBm of bench/pngExport.ts: level 2
- * with Sub/Up deflates about 5x faster than level 6 with Paeth for a file about 1.2x as
+ * with Up deflates about 5x faster than level 6 with Paeth for a file about 1.2x as
  * large; level 1 crossed 1.3x.
  */
 export const DEFAULT_PNG_LEVEL = 2;
