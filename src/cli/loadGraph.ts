@@ -5,6 +5,7 @@ import type { Diagnostic } from '../graph/diagnostic';
 import type { GraphDocument } from '../graph/types';
 import { CliError, EXIT } from './exitCodes';
 import { formatDiagnostic } from './formatDiagnostic';
+import { readErrorReason } from './readErrorReason';
 
 /** A parsed document and its warnings. */
 export interface LoadedGraph {
@@ -19,9 +20,7 @@ export async function loadGraph(file: string): Promise<LoadedGraph> {
   try {
     text = await readFile(file, 'utf8');
   } catch (e) {
-    const code = (e as NodeJS.ErrnoException).code;
-    const why = code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'is a directory, not a graph file' : code === 'EACCES' ? 'permission denied' : (e as Error).message;
-    throw new CliError(`${file}: cannot read the graph: ${why}`, EXIT.input, true);
+    throw new CliError(`${file}: cannot read the graph: ${readErrorReason(e, 'graph file')}`, EXIT.input, true);
   }
   // Unknown node types are kept as placeholders: a graph with a node from a newer library
   // still renders whatever does not depend on it (the compiler names the node otherwise).

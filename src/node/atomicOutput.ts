@@ -10,7 +10,7 @@
 import { createWriteStream, type WriteStream } from 'node:fs';
 import { open, rename, stat, unlink } from 'node:fs/promises';
 import { basename, dirname, join } from 'node:path';
-import { TexgraphError } from './TexgraphError';
+import { WriteError, writeErrorMessage } from './writeErrors';
 
 /** An output being written: write to `stream`, then commit() or abort(). */
 export interface AtomicOutput {
@@ -23,30 +23,6 @@ export interface AtomicOutput {
   abort(): Promise<void>;
 }
 
-/** A message for a failed write: what happened to which file, and what to do. `direct`: the target was written in place (a device or pipe). */
-export function writeErrorMessage(path: string, error: unknown, direct = false): string {
-  const code = (error as NodeJS.ErrnoException | undefined)?.code;
-  const reasons: Record<string, string> = {
-    ENOSPC: 'the disk is full: free some space or write elsewhere',
-    EDQUOT: 'the disk quota is used up: free some space or write elsewhere',
-    EACCES: 'permission denied: choose a folder you can write to',
-    EPERM: 'permission denied: choose a folder you can write to',
-    EROFS: 'the file system is read-only: choose another folder',
-    ENOENT: `the folder ${dirname(path)} does not exist: create it first`,
-    ENOTDIR: `${dirname(path)} is not a folder`,
-    EISDIR: 'that is a folder: give a file name',
-    EMFILE: 'too many open files: try again',
-  };
-  const why = (code && reasons[code]) ?? (error instanceof Error ? error.message : String(error));
-  return `${path}: cannot write: ${why}${direct ? '; the output is incomplete' : '; nothing was written under that name'}`;
-}
-
-/** Whether an error is a file system error (errno code), as a full disk or a lost folder gives. */
-export function isWriteError(error: unknown): boolean {
-  const code = (error as NodeJS.ErrnoException | undefined)?.code;
-  return typeof code === 'string' && /^E[A-Z]+$/.test(code);
-}
-
 async function isSpecial(path: string): Promise<boolean> {
   try {
     const s = await stat(path);
@@ -56,7 +32,7 @@ async function isSpecial(path: string): Promise<boolean> {
   }
 }
 
-/** Opens an atomic output for `path`; rejects with a TexgraphError (see writeErrorMessage) when it cannot be created. */
+/** Opens an atomic output for `path`; rejects with a WriteError (see writeErrors.ts) when it cannot be created. */
 export async function openAtomicOutput(path: string): Promise<AtomicOutput> {
   const direct = await isSpecial(path);
   const temp = direct ? path : join(dirname(path), `.${basename(path)}.${process.pid}.${Math.random().toString(36).slice(2, 8)}.partial`);
@@ -65,7 +41,7 @@ export async function openAtomicOutput(path: string): Promise<AtomicOutput> {
   stream.on('error', (e) => (failure ??= e));
   await new Promise<void>((resolve, reject) => {
     stream.once('open', () => resolve());
-    stream.once('error', (e) => reject(new TexgraphError(writeErrorMessage(path, e, direct))));
+    stream.once('error', (e) => reject(new WriteError(writeErrorMessage(path, e, direct))));
   });
   const removeTemp = async () => {
     if (!direct) await unlink(temp).catch(() => undefined);
@@ -94,7 +70,7 @@ export async function openAtomicOutput(path: string): Promise<AtomicOutput> {
         }
       } catch (e) {
         await removeTemp();
-        throw new TexgraphError(writeErrorMessage(path, e, direct));
+        throw new WriteError(writeErrorMessage(path, e, direct));
       }
     },
     async abort() {
@@ -114,7 +90,7 @@ export async function writeFileAtomic(path: string, data: string | Uint8Array): 
     });
   } catch (e) {
     await out.abort();
-    throw new TexgraphError(writeErrorMessage(path, e, out.direct));
+    throw new WriteError(writeErrorMessage(path, e, out.direct));
   }
   await out.commit();
 }

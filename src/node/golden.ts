@@ -4,8 +4,9 @@
  * `update` rewrites only the goldens that fail or are missing. The manifest
  * (`<dir>/manifest.json`) records which renderer version made each renderer's goldens.
  */
-import { mkdir, readdir, readFile, unlink } from 'node:fs/promises';
+import { readdir, readFile, unlink } from 'node:fs/promises';
 import { writeFileAtomic } from './atomicOutput';
+import { makeFolder } from './makeFolder';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import type { DeviceInfo } from '../render/Device';
@@ -151,7 +152,7 @@ async function runCase(c: GoldenCase, id: string, results: string, options: Gold
 }
 
 async function writeFailure(results: string, name: string, actual: Uint8Array, expected: Uint8Array | null, diff: Uint8Array | null, w: number, h: number, ew = w, eh = h): Promise<void> {
-  await mkdir(results, { recursive: true });
+  makeFolder(results);
   await writeAtomic(join(results, `${name}.actual.png`), encodePng(w, h, actual));
   if (expected) await writeAtomic(join(results, `${name}.expected.png`), encodePng(ew, eh, expected));
   if (diff) await writeAtomic(join(results, `${name}.diff.png`), encodePng(w, h, diff));

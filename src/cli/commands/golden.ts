@@ -7,6 +7,7 @@ import type { Command } from '../command';
 import { CliError, EXIT, usageError } from '../exitCodes';
 import { write } from '../io';
 import { openDevice } from '../openDevice';
+import { readErrorReason } from '../readErrorReason';
 
 const help = `Usage: texgraph golden DIR [--graphs GRAPH_DIR]... [--library] [--update] [--results DIR]
 
@@ -31,11 +32,12 @@ Options:
 
 Exit codes: 0 all pass (or all updated), 1 any failure, 2 usage, 3 environment.`;
 
-async function isDir(path: string): Promise<boolean> {
+/** Why `path` is not a folder to read ("no such folder", "a file, not a folder"), or null when it is one. */
+async function notAFolder(path: string): Promise<string | null> {
   try {
-    return (await stat(path)).isDirectory();
-  } catch {
-    return false;
+    return (await stat(path)).isDirectory() ? null : 'a file, not a folder';
+  } catch (e) {
+    return readErrorReason(e, 'folder').replace(/^no such file$/, 'no such folder');
   }
 }
 
@@ -54,11 +56,13 @@ export const goldenCommand: Command = {
     if (args.values.help) return write(io.stdout, help + '\n').then(() => EXIT.ok);
     if (args.positionals.length !== 1) throw usageError(`golden takes one DIR, got ${args.positionals.length}`, 'golden');
     const dir = args.positionals[0];
-    if (!(await isDir(dir))) throw new CliError(`${dir}: not a directory (the folder holding the golden images)`, EXIT.input);
+    const dirProblem = await notAFolder(dir);
+    if (dirProblem) throw new CliError(`${dir}: ${dirProblem} (DIR is the folder holding the golden images)`, EXIT.input);
     const graphDirs = (args.values.graphs as string[] | undefined) ?? [dir];
     const cases: GoldenCase[] = [];
     for (const g of graphDirs) {
-      if (!(await isDir(g))) throw new CliError(`${g}: not a directory (--graphs takes a folder of graph files)`, EXIT.input);
+      const problem = await notAFolder(g);
+      if (problem) throw new CliError(`${g}: ${problem} (--graphs takes a folder of graph files)`, EXIT.input);
       cases.push(...(await graphCases(g, graphDirs.length > 1 || args.values.library ? 'example-' : '')));
     }
     if (args.values.library) cases.push(...libraryCases());

@@ -1,9 +1,10 @@
 /** texgraph render: graphs to PNGs, tiled and streamed so sizes up to 16384x16384 fit in little memory. */
-import { mkdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
-import { isWriteError, openAtomicOutput, writeErrorMessage } from '../../node/atomicOutput';
+import { openAtomicOutput } from '../../node/atomicOutput';
+import { makeFolder } from '../../node/makeFolder';
 import { DEFAULT_PNG_LEVEL } from '../../node/PngWriter';
 import { renderToPng, SHAPES, type RenderOptions, type Shape } from '../../node/render';
+import { isWriteError, writeErrorMessage } from '../../node/writeErrors';
 import { choice, num, parse, size, str } from '../args';
 import type { Command } from '../command';
 import { CliError, EXIT, usageError } from '../exitCodes';
@@ -87,11 +88,11 @@ function outputsFor(graphs: readonly string[], output: string, shard: Shard | un
     return [graph, join(output, `${name}.png`)];
   });
   const mine = shard ? shardOf(list, shard, ([graph]) => graph) : list;
-  // recursive: an existing folder is fine, a file of that name is not
+  // an existing folder is fine, a file of that name is not
   try {
-    mkdirSync(output, { recursive: true });
+    makeFolder(output);
   } catch (e) {
-    throw new CliError(`cannot create the output folder ${output}: ${(e as Error).message}`, EXIT.environment);
+    throw new CliError((e as Error).message, EXIT.environment);
   }
   return { batch: true, list: mine };
 }

@@ -9,6 +9,7 @@ import { readAll, write } from '../io';
 import { loadGraph } from '../loadGraph';
 import { openDevice } from '../openDevice';
 import { parseTarget } from '../parseTarget';
+import { readErrorReason } from '../readErrorReason';
 import { reportError } from '../reportError';
 
 const help = `Usage: texgraph sample GRAPH [--target NODE[:PORT]] [--time T] [--points FILE] < points.json
@@ -65,7 +66,7 @@ export const sampleCommand: Command = {
     try {
       text = pointsFile ? await readFile(pointsFile, 'utf8') : await readAll(io.stdin);
     } catch (e) {
-      throw new CliError(`${pointsFile}: cannot read the points: ${(e as Error).message}`, EXIT.input, true);
+      throw new CliError(`${pointsFile ?? 'stdin'}: cannot read the points: ${readErrorReason(e, 'points file')}`, EXIT.input, true);
     }
     const points = parsePoints(text, pointsFile ?? 'stdin');
     openDevice();
