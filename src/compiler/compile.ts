@@ -35,11 +35,7 @@ export function compile(doc: GraphDocument, options: CompileOptions = {}): Compi
   const stage = options.stage ?? 'fragment';
   const c = new Compilation(doc, stage);
   // Group functions are built recursively: a document that skipped parseDocument could nest 100,000 deep.
-  const deepest = deepestGroup(doc);
-  if (deepest && deepest.depth > MAX_GROUP_DEPTH) {
-    c.error({ code: 'group-too-deep', path: [], jsonPath: ['groups', deepest.id], message: `group "${deepest.id}" nests groups ${deepest.depth} levels deep, more than the ${MAX_GROUP_DEPTH} texgraph supports: ungroup some of the inner groups` });
-    return failed(c);
-  }
+  if (tooDeep(c, doc)) return failed(c);
   const root = scopeGraph(doc, { kind: 'root' });
   const plan = planRoot(c, root, options.target ?? { kind: 'output' });
   if (!plan) return failed(c);
@@ -64,6 +60,14 @@ export function compile(doc: GraphDocument, options: CompileOptions = {}): Compi
   const tail = stage === 'vertex' && vertexMain ? VERTEX_MAIN : [];
   const { source, nodeLines } = assemble(c, headerOf(stage, vertexMain), { lines: entry, ranges }, tail);
   return { source, uniforms: c.uniforms, nodeLines, diagnostics: c.diagnostics, outputType: value.type };
+}
+
+/** Reports (and says whether) groups nest deeper than the compiler follows. */
+export function tooDeep(c: Compilation, doc: GraphDocument): boolean {
+  const deepest = deepestGroup(doc);
+  if (!deepest || deepest.depth <= MAX_GROUP_DEPTH) return false;
+  c.error({ code: 'group-too-deep', path: [], jsonPath: ['groups', deepest.id], message: `group "${deepest.id}" nests groups ${deepest.depth} levels deep, more than the ${MAX_GROUP_DEPTH} texgraph supports: ungroup some of the inner groups` });
+  return true;
 }
 
 /** What the root graph must compute for a target. */
@@ -104,7 +108,8 @@ function planRoot(c: Compilation, root: ScopeGraph, target: CompileTarget): Root
 
 const all = () => true;
 
-function planOutput(c: Compilation, root: ScopeGraph): RootPlan | null {
+/** The root graph's one Output node; reports a missing or second one. */
+export function outputNode(c: Compilation, root: ScopeGraph): NodeInstance | null {
   const outputs = root.nodes.filter((n) => n.type === OUTPUT_TYPE && root.byId.get(n.id) === n);
   if (outputs.length !== 1) {
     c.error({
@@ -116,7 +121,12 @@ function planOutput(c: Compilation, root: ScopeGraph): RootPlan | null {
     });
     return null;
   }
-  const output = outputs[0];
+  return outputs[0];
+}
+
+function planOutput(c: Compilation, root: ScopeGraph): RootPlan | null {
+  const output = outputNode(c, root);
+  if (!output) return null;
   const port = c.stage === 'fragment' ? 'color' : 'displacement';
   const incoming = root.incoming.get(output.id);
   const edge = incoming && edgeOnPort(incoming, port);
@@ -150,7 +160,7 @@ function probeOf(c: Compilation, definitions: Definitions, root: ScopeGraph, pro
 }
 
 /** Rank by id of every group definition reachable from the numbered root nodes. */
-function definitionIndex(doc: GraphDocument, root: ScopeGraph, numbered: ReadonlySet<string>): Map<string, number> {
+export function definitionIndex(doc: GraphDocument, root: ScopeGraph, numbered: ReadonlySet<string>): Map<string, number> {
   const found = new Set<string>();
   const visit = (nodes: Iterable<NodeInstance>) => {
     for (const node of nodes) {
@@ -184,6 +194,6 @@ export function toVec4(expr: string, type: PortType): string {
   }
 }
 
-function failed(c: Compilation): CompileResult {
+export function failed(c: Compilation): CompileResult {
   return { source: '', uniforms: [], nodeLines: [], diagnostics: c.diagnostics };
 }

@@ -6,3 +6,5 @@ export { mapGlslLog, parseGlslLog, rangeAt } from './mapGlslLog';
 export { parseGraph } from './parseGraph';
 export { resolvePorts, portResolver } from './resolvePorts';
 export type * from './types';
+export { compileMaterial, usesMaterialInputs, MATERIAL_CHANNELS, MATERIAL_PORTS, type MaterialChannel, type MaterialOptions } from './material';
+export { librarySource } from './librarySource';

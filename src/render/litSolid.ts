@@ -24,6 +24,8 @@ export function litSolidUniforms(camera: OrbitCamera, displacementScale = 1): Re
     tg_lighting: { type: 'float', value: 1 },
     tg_lightDirection: { type: 'vec3', value: headlight(camera) },
     tg_displacementScale: { type: 'float', value: displacementScale },
+    // The eye, for view-dependent (PBR) shading of material programs (materialShading.ts).
+    tg_eye: { type: 'vec3', value: cameraEye(camera) },
   };
 }
 
