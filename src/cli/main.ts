@@ -6,6 +6,7 @@ import { closeSharedDevice } from '../node/sharedDevice';
 import type { Command } from './command';
 import { compileCommand } from './commands/compile';
 import { goldenCommand } from './commands/golden';
+import { exportCommand } from './commands/export';
 import { renderCommand } from './commands/render';
 import { sampleCommand } from './commands/sample';
 import { validateCommand } from './commands/validate';
@@ -14,7 +15,7 @@ import { write, type CliIo } from './io';
 import { reportError } from './reportError';
 import { printable } from './printable';
 
-const commands: readonly Command[] = [validateCommand, compileCommand, renderCommand, sampleCommand, goldenCommand];
+const commands: readonly Command[] = [validateCommand, compileCommand, renderCommand, exportCommand, sampleCommand, goldenCommand];
 
 const help = `Usage: texgraph COMMAND [options]
 

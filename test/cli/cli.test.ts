@@ -42,7 +42,7 @@ describe('texgraph (spawned)', { timeout: 120_000 }, () => {
     expect(unknown.stderr).toContain('unknown command "paint"');
   });
 
-  it.each(['validate', 'compile', 'render', 'sample', 'golden'])('%s --help documents usage and exit codes', (name) => {
+  it.each(['validate', 'compile', 'render', 'export', 'sample', 'golden'])('%s --help documents usage and exit codes', (name) => {
     const run = spawnCli([name, '--help']);
     expect(run.code).toBe(0);
     expect(run.stdout).toContain(`Usage: texgraph ${name}`);
