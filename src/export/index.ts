@@ -2,3 +2,4 @@
 export { MAPS, mapSpec, mapChannels, mapMain, encodeMap, type Component, type ColorSpace, type MapId, type MapSpec } from './maps';
 export { PRESETS, PRESET_NAMES, setName, fileName, type Preset, type PresetFile, type PresetName } from './presets';
 export { blenderScript } from './blenderScript';
+export { materialGlb, type GlbMaps, type GlbOptions } from './glb';

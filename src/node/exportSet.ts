@@ -4,7 +4,7 @@
  * depth, colour space) and written as PNG; plus the preset's extras (the Blender script).
  */
 import type { GraphDocument } from '../graph/types';
-import { blenderScript, encodeMap, fileName, mapChannels, mapMain, mapSpec, PRESETS, type MapId, type PresetName } from '../export/index';
+import { blenderScript, encodeMap, fileName, mapChannels, mapMain, mapSpec, materialGlb, PRESETS, type MapId, type PresetName } from '../export/index';
 import type { SurfaceView } from '../render/surfaceView';
 import { encodeMapPng } from './encodeMapPng';
 import { materialProgram, renderFloats } from './renderMaterial';
@@ -20,6 +20,8 @@ export interface ExportOptions {
   readonly tileable?: boolean;
   /** PNG compression level 0-9. */
   readonly level?: number;
+  /** Also write `{name}.glb`: the glTF material on a plane, its maps embedded. */
+  readonly glb?: boolean;
 }
 
 /** One file of a set. */
@@ -38,18 +40,34 @@ export function renderMap(doc: GraphDocument, map: MapId, size: number, tileable
   return renderFloats(materialProgram(doc, VIEW, mapChannels(spec), mapMain(spec)), VIEW, size, size, { tileable });
 }
 
-/** The files of `options.preset` for `doc`, in the preset's order. */
-export function exportSet(doc: GraphDocument, options: ExportOptions): ExportedFile[] {
+/** The files of `options.preset` for `doc`, in the preset's order (then the Blender script and the GLB). */
+export async function exportSet(doc: GraphDocument, options: ExportOptions): Promise<ExportedFile[]> {
   const { size } = options;
   if (!Number.isInteger(size) || size < 1 || size > MAX_SIZE) throw new TexgraphError(`the export size must be a whole number from 1 to ${MAX_SIZE}, got ${size}`);
   const preset = PRESETS[options.preset];
-  const files: ExportedFile[] = preset.files.map((f) => {
-    const spec = mapSpec(f.map);
-    const samples = encodeMap(spec, renderMap(doc, f.map, size, options.tileable), size, size);
-    const bytes = encodeMapPng({ width: size, height: size, channels: spec.components.length as 1 | 3 | 4, samples, srgb: spec.colorSpace === 'srgb' }, options.level);
-    return { file: fileName(f.file, options.name), bytes, map: f.map };
-  });
+  // Each map rendered once: the GLB reuses the preset's maps where they are the same.
+  const encoded = new Map<MapId, { readonly samples: Uint8Array | Uint16Array; readonly png: Buffer }>();
+  const map = (id: MapId) => {
+    let hit = encoded.get(id);
+    if (!hit) {
+      const spec = mapSpec(id);
+      const samples = encodeMap(spec, renderMap(doc, id, size, options.tileable), size, size);
+      const png = encodeMapPng({ width: size, height: size, channels: spec.components.length as 1 | 3 | 4, samples, srgb: spec.colorSpace === 'srgb' }, options.level);
+      encoded.set(id, (hit = { samples, png }));
+    }
+    return hit;
+  };
+  const files: ExportedFile[] = preset.files.map((f) => ({ file: fileName(f.file, options.name), bytes: map(f.map).png, map: f.map }));
   if (preset.blenderScript) files.push({ file: `${options.name}_material.py`, bytes: Buffer.from(blenderScript(options.name, preset.files, bumpStrength(doc))) });
+  if (options.glb) {
+    const base = map('baseColor');
+    const emission = map('emission');
+    const glb = await materialGlb(
+      { baseColor: base.png, orm: map('orm').png, normal: map('normalOpenGL').png, ...(emission.samples.some((v) => v > 0) ? { emission: emission.png } : {}) },
+      { name: options.name, tileable: options.tileable, translucent: base.samples.some((v, i) => i % 4 === 3 && v < 255) },
+    );
+    files.push({ file: `${options.name}.glb`, bytes: Buffer.from(glb) });
+  }
   return files;
 }
 

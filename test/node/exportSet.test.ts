@@ -3,7 +3,7 @@
  * colour space, read back from the PNG bytes; normal conventions from a known bump.
  */
 import { PNG } from 'pngjs';
-import { afterAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PRESET_NAMES } from '../../src/export/index';
 import { exportSet, type ExportedFile } from '../../src/node/exportSet';
 import { closeSharedDevice } from '../../src/node/sharedDevice';
@@ -60,7 +60,10 @@ const byName = (files: readonly ExportedFile[], suffix: string) => {
 };
 
 describe('texture-set export', () => {
-  const sets = Object.fromEntries(PRESET_NAMES.map((p) => [p, exportSet(flat, { preset: p, size: 16, name: 'rust' })]));
+  let sets: Record<string, ExportedFile[]> = {};
+  beforeAll(async () => {
+    sets = Object.fromEntries(await Promise.all(PRESET_NAMES.map(async (p) => [p, await exportSet(flat, { preset: p, size: 16, name: 'rust' })])));
+  });
 
   it('names each preset\'s files as its engine expects', () => {
     const names = (p: string) => sets[p].map((f: ExportedFile) => f.file).sort();
@@ -100,10 +103,10 @@ describe('texture-set export', () => {
     close(firstPixel(byName(sets.maps, '_normal.png').bytes), [0.5, 0.5, 1]);
   });
 
-  it('writes the normal with +Y up for OpenGL presets and -Y for Unreal (DirectX)', () => {
+  it('writes the normal with +Y up for OpenGL presets and -Y for Unreal (DirectX)', async () => {
     const n = [0, -0.5, 1].map((v) => v / Math.hypot(0, 0.5, 1));
-    const gl = firstPixel(byName(exportSet(slope, { preset: 'gltf', size: 16, name: 's' }), '_normal.png').bytes);
-    const dx = firstPixel(byName(exportSet(slope, { preset: 'unreal', size: 16, name: 's' }), '_N.png').bytes);
+    const gl = firstPixel(byName(await exportSet(slope, { preset: 'gltf', size: 16, name: 's' }), '_normal.png').bytes);
+    const dx = firstPixel(byName(await exportSet(slope, { preset: 'unreal', size: 16, name: 's' }), '_N.png').bytes);
     const tol = 1.5 / 255;
     expect(Math.abs(gl[0] - 0.5)).toBeLessThan(tol);
     expect(Math.abs(gl[1] - (n[1] * 0.5 + 0.5))).toBeLessThan(tol);
@@ -111,7 +114,7 @@ describe('texture-set export', () => {
     expect(Math.abs(dx[1] - (-n[1] * 0.5 + 0.5))).toBeLessThan(tol);
   });
 
-  it('stores height in 16 bits: a ramp keeps steps finer than 8 bits can', () => {
+  it('stores height in 16 bits: a ramp keeps steps finer than 8 bits can', async () => {
     const ramp = graph(
       [
         ['pos', 'input/position'],
@@ -120,7 +123,7 @@ describe('texture-set export', () => {
       ],
       ['pos.out->split.v', 'split.x->out.height'],
     );
-    const file = byName(exportSet(ramp, { preset: 'maps', size: 1024, name: 'r' }), '_height.png');
+    const file = byName(await exportSet(ramp, { preset: 'maps', size: 1024, name: 'r' }), '_height.png');
     const png = PNG.sync.read(file.bytes, { skipRescale: true } as never);
     const data = png.data as unknown as ArrayLike<number>;
     const row = Array.from({ length: 1024 }, (_, x) => data[x * 4]);

@@ -30,6 +30,8 @@ Options:
   --size N           width and height of every map, up to ${MAX} (default 1024)
   --tileable         make every map repeat seamlessly (the slice is cross-faded with its
                      copies shifted by one period over the last half of each axis)
+  --glb              also write NAME.glb: the glTF material on a plane (repeating twice
+                     each way when tileable) with its maps embedded
   --name NAME        the set's name in file names (default: GRAPH's file name)
   --level N          PNG compression level 0-9 (default 6)
   -h, --help         this help
@@ -48,6 +50,7 @@ export const exportCommand: Command = {
       preset: { type: 'string' },
       size: { type: 'string' },
       tileable: { type: 'boolean' },
+      glb: { type: 'boolean' },
       name: { type: 'string' },
       level: { type: 'string' },
     });
@@ -67,7 +70,7 @@ export const exportCommand: Command = {
     openDevice();
     let files;
     try {
-      files = exportSet(doc, { preset, size: width, name, tileable: args.values.tileable === true, level });
+      files = await exportSet(doc, { preset, size: width, name, tileable: args.values.tileable === true, level, glb: args.values.glb === true });
     } catch (e) {
       const { lines, code } = reportError(e, file);
       throw new CliError(lines.join('\n'), code, true);
