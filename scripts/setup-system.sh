@@ -1,8 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian packages texgraph needs when any is missing: glslangValidator
 # for shader validation, Mesa's EGL/GLES for headless rendering, Chromium for e2e tests.
-# As root it runs apt-get; otherwise it prints the exact command and fails.
+# As root it runs apt-get; otherwise it prints the exact command and fails. It also
+# installs MaterialX's Python library with pip when missing (for the .mtlx test).
 set -euo pipefail
+# The MaterialX Python library validates exported .mtlx files in the tests (PyPI materialx).
+if command -v python3 >/dev/null && ! python3 -c 'import MaterialX' 2>/dev/null; then
+  echo "texgraph: installing the MaterialX Python library (python3 -m pip install materialx)" >&2
+  python3 -m pip install --quiet 'materialx>=1.39,<1.40' >&2 ||
+    echo "texgraph: could not install MaterialX for Python; the .mtlx test fails until 'python3 -m pip install materialx' works (in a virtual environment if pip refuses)" >&2
+fi
 packages=(glslang-tools libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri chromium)
 missing=()
 for p in "${packages[@]}"; do

@@ -3,3 +3,4 @@ export { MAPS, mapSpec, mapChannels, mapMain, encodeMap, type Component, type Co
 export { PRESETS, PRESET_NAMES, setName, fileName, type Preset, type PresetFile, type PresetName } from './presets';
 export { blenderScript } from './blenderScript';
 export { materialGlb, type GlbMaps, type GlbOptions } from './glb';
+export { materialxDocument } from './materialx';

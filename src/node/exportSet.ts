@@ -1,10 +1,11 @@
 /**
  * Texture-set export through the Mesa device: each map of a preset rendered on the 2D slice
  * as floats (its material channels only), encoded by the pure export module (packing, bit
- * depth, colour space) and written as PNG; plus the preset's extras (the Blender script).
+ * depth, colour space) and written as PNG; plus a MaterialX document, the preset's extras
+ * (the Blender script) and optionally a GLB.
  */
 import type { GraphDocument } from '../graph/types';
-import { blenderScript, encodeMap, fileName, mapChannels, mapMain, mapSpec, materialGlb, PRESETS, type MapId, type PresetName } from '../export/index';
+import { blenderScript, encodeMap, fileName, mapChannels, mapMain, mapSpec, materialGlb, materialxDocument, PRESETS, type MapId, type PresetName } from '../export/index';
 import type { SurfaceView } from '../render/surfaceView';
 import { encodeMapPng } from './encodeMapPng';
 import { materialProgram, renderFloats } from './renderMaterial';
@@ -40,7 +41,7 @@ export function renderMap(doc: GraphDocument, map: MapId, size: number, tileable
   return renderFloats(materialProgram(doc, VIEW, mapChannels(spec), mapMain(spec)), VIEW, size, size, { tileable });
 }
 
-/** The files of `options.preset` for `doc`, in the preset's order (then the Blender script and the GLB). */
+/** The files of `options.preset` for `doc`, in the preset's order (then the MaterialX document, the Blender script and the GLB). */
 export async function exportSet(doc: GraphDocument, options: ExportOptions): Promise<ExportedFile[]> {
   const { size } = options;
   if (!Number.isInteger(size) || size < 1 || size > MAX_SIZE) throw new TexgraphError(`the export size must be a whole number from 1 to ${MAX_SIZE}, got ${size}`);
@@ -58,6 +59,7 @@ export async function exportSet(doc: GraphDocument, options: ExportOptions): Pro
     return hit;
   };
   const files: ExportedFile[] = preset.files.map((f) => ({ file: fileName(f.file, options.name), bytes: map(f.map).png, map: f.map }));
+  files.push({ file: `${options.name}.mtlx`, bytes: Buffer.from(materialxDocument(options.name, preset.files)) });
   if (preset.blenderScript) files.push({ file: `${options.name}_material.py`, bytes: Buffer.from(blenderScript(options.name, preset.files, bumpStrength(doc))) });
   if (options.glb) {
     const base = map('baseColor');

@@ -22,8 +22,8 @@ describe('texgraph export', () => {
     const run = await runCli(['export', file, '-o', out, '--preset', 'godot4', '--size', '8']);
     expect(run.stderr).toBe('');
     expect(run.code).toBe(0);
-    expect(readdirSync(out).sort()).toEqual(['brass_albedo.png', 'brass_emission.png', 'brass_height.png', 'brass_normal.png', 'brass_orm.png']);
-    expect(run.stdout.trim().split('\n')).toHaveLength(5);
+    expect(readdirSync(out).sort()).toEqual(['brass.mtlx', 'brass_albedo.png', 'brass_emission.png', 'brass_height.png', 'brass_normal.png', 'brass_orm.png']);
+    expect(run.stdout.trim().split('\n')).toHaveLength(6);
   });
 
   it('refuses an unknown preset and a non-square size with exit 2, writing nothing', async () => {

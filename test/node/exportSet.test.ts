@@ -67,12 +67,12 @@ describe('texture-set export', () => {
 
   it('names each preset\'s files as its engine expects', () => {
     const names = (p: string) => sets[p].map((f: ExportedFile) => f.file).sort();
-    expect(names('gltf')).toEqual(['rust_baseColor.png', 'rust_emissive.png', 'rust_normal.png', 'rust_occlusionRoughnessMetallic.png']);
-    expect(names('godot4')).toEqual(['rust_albedo.png', 'rust_emission.png', 'rust_height.png', 'rust_normal.png', 'rust_orm.png']);
-    expect(names('unity-urp')).toEqual(['rust_BaseMap.png', 'rust_BumpMap.png', 'rust_EmissionMap.png', 'rust_MetallicGlossMap.png', 'rust_OcclusionMap.png', 'rust_ParallaxMap.png']);
-    expect(names('unreal')).toEqual(['T_Rust_BC.png', 'T_Rust_E.png', 'T_Rust_H.png', 'T_Rust_N.png', 'T_Rust_ORM.png']);
-    expect(names('blender')).toEqual(['rust_base_color.png', 'rust_emission.png', 'rust_height.png', 'rust_material.py', 'rust_metallic.png', 'rust_normal.png', 'rust_roughness.png']);
-    expect(names('maps')).toEqual(['rust_base_color.png', 'rust_emission.png', 'rust_height.png', 'rust_metallic.png', 'rust_normal.png', 'rust_occlusion.png', 'rust_opacity.png', 'rust_roughness.png']);
+    expect(names('gltf')).toEqual(['rust_baseColor.png', 'rust_emissive.png', 'rust_normal.png', 'rust_occlusionRoughnessMetallic.png', 'rust.mtlx'].sort());
+    expect(names('godot4')).toEqual(['rust_albedo.png', 'rust_emission.png', 'rust_height.png', 'rust_normal.png', 'rust_orm.png', 'rust.mtlx'].sort());
+    expect(names('unity-urp')).toEqual(['rust_BaseMap.png', 'rust_BumpMap.png', 'rust_EmissionMap.png', 'rust_MetallicGlossMap.png', 'rust_OcclusionMap.png', 'rust_ParallaxMap.png', 'rust.mtlx'].sort());
+    expect(names('unreal')).toEqual(['T_Rust_BC.png', 'T_Rust_E.png', 'T_Rust_H.png', 'T_Rust_N.png', 'T_Rust_ORM.png', 'rust.mtlx'].sort());
+    expect(names('blender')).toEqual(['rust_base_color.png', 'rust_emission.png', 'rust_height.png', 'rust_material.py', 'rust_metallic.png', 'rust_normal.png', 'rust_roughness.png', 'rust.mtlx'].sort());
+    expect(names('maps')).toEqual(['rust_base_color.png', 'rust_emission.png', 'rust_height.png', 'rust_metallic.png', 'rust_normal.png', 'rust_occlusion.png', 'rust_opacity.png', 'rust_roughness.png', 'rust.mtlx'].sort());
   });
 
   it('tags colour maps sRGB and leaves data maps untagged, at their bit depth and channel count', () => {
