@@ -4,7 +4,8 @@
  * DirectX normals with the green channel flipped back. three runs in Node for materials.
  */
 import { describe, expect, it } from 'vitest';
-// three is the example's own dev dependency (installed by scripts/ensure.mjs).
+// three is the example's own dev dependency (installed by scripts/ensure.mjs), without types here.
+// @ts-expect-error no declaration file for the example's copy of three
 import * as THREE from '../../examples/three/node_modules/three/build/three.module.js';
 // @ts-expect-error the example is plain JavaScript
 import { SET_FILES, setFile, textureSetMaterial } from '../../examples/three/textureSet.js';
@@ -15,7 +16,7 @@ const textures = () => ({ baseColor: new THREE.Texture(), orm: new THREE.Texture
 describe('three.js texture-set material', () => {
   it('maps base colour and emission as sRGB, ORM to ao/roughness/metalness and the normal as linear data', () => {
     const t = textures();
-    const m = textureSetMaterial(THREE, t) as InstanceType<typeof THREE.MeshStandardMaterial>;
+    const m = textureSetMaterial(THREE, t);
     expect(m.map).toBe(t.baseColor);
     expect(m.map?.colorSpace).toBe(THREE.SRGBColorSpace);
     expect(m.emissiveMap?.colorSpace).toBe(THREE.SRGBColorSpace);
@@ -28,7 +29,7 @@ describe('three.js texture-set material', () => {
 
   it('reads an Unreal (DirectX) normal with normalScale.y = -1 and repeats tileable sets', () => {
     const t = textures();
-    const m = textureSetMaterial(THREE, t, { directX: SET_FILES.unreal.directX, tileable: true }) as InstanceType<typeof THREE.MeshStandardMaterial>;
+    const m = textureSetMaterial(THREE, t, { directX: SET_FILES.unreal.directX, tileable: true });
     expect(m.normalScale.y).toBe(-1);
     expect(t.baseColor.wrapS).toBe(THREE.RepeatWrapping);
   });
