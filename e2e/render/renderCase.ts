@@ -1,14 +1,14 @@
 /**
  * Page side of the Chromium golden images: renders a golden case exactly as the Mesa
  * batch renderer does (src/node/compileView.ts + renderStrips.ts: same shaders, fixed
- * slice depth, solids lit by src/render/litSolid, same clear), through WebGL2Device, and returns the raw pixels.
+ * slice depth, solids lit by src/render/litSolid or PBR-shaded through render/viewProgram, same clear), through WebGL2Device, and returns the raw pixels.
  */
-import { compile } from '../../src/compiler/compile';
 import type { CompileTarget } from '../../src/compiler/types';
 import type { GraphDocument } from '../../src/graph/types';
 import type { OrbitCamera } from '../../src/render/OrbitCamera';
 import { shapeMesh, type Shape } from '../../src/render/shapes/shapeMesh';
-import { viewSources, viewUniforms, type SurfaceView } from '../../src/render/surfaceView';
+import { viewUniforms, type SurfaceView } from '../../src/render/surfaceView';
+import { viewProgram } from '../../src/render/viewProgram';
 import { uniformInputs } from '../../src/render/uniformInputs';
 import type { WebGL2Device } from '../../src/render/webgl2/WebGL2Device';
 
@@ -31,12 +31,10 @@ export function renderCase(device: WebGL2Device, doc: GraphDocument, options: Ca
   const target = options.target ?? { kind: 'output' as const };
   const shape = options.shape ?? 'plane';
   const view: SurfaceView = { shape, time: options.time ?? 0, ...(options.camera ? { camera: options.camera } : {}), ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}) };
-  const fragment = compile(doc, { target });
-  if (!fragment.source) return { ok: false, message: fragment.diagnostics.map((d) => d.message).join('; ') };
-  const displaced = shape !== 'plane' && target.kind === 'output';
-  const vertex = displaced ? compile(doc, { target, stage: 'vertex', vertexMain: false }) : undefined;
-  if (vertex && !vertex.source) return { ok: false, message: vertex.diagnostics.map((d) => d.message).join('; ') };
-  const sources = viewSources(view, fragment.source, vertex?.source, { fixedDepth: true });
+  const program = viewProgram(doc, view, target, { fixedDepth: true });
+  if ('failed' in program) return { ok: false, message: program.failed.diagnostics.map((d) => d.message).join('; ') };
+  const { fragment, vertex, shading } = program;
+  const sources = program;
   const linked = device.createProgram(sources.vertexSource, sources.fragmentSource);
   if (!linked.ok) return { ok: false, message: `${linked.error.stage}: ${linked.error.log}` };
   const { width, height } = options;
@@ -47,7 +45,7 @@ export function renderCase(device: WebGL2Device, doc: GraphDocument, options: Ca
     program: linked.program,
     mesh,
     target: rt,
-    uniforms: { ...uniformInputs(vertex?.uniforms ?? []), ...uniformInputs(fragment.uniforms), ...viewUniforms(view, width, height) },
+    uniforms: { ...uniformInputs(vertex?.uniforms ?? []), ...uniformInputs(fragment.uniforms), ...shading, ...viewUniforms(view, width, height) },
     clear: solid ? (options.background ?? [0, 0, 0, 0]) : [0, 0, 0, 0],
     depthTest: solid,
   });

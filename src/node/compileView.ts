@@ -3,14 +3,12 @@
  * (displacement) when a solid shows the graph output, linked into one program.
  */
 import { compile } from '../compiler/compile';
-import { compileMaterial, usesMaterialInputs } from '../compiler/material';
-import { litSolidSources } from '../render/litSolid';
-import { materialShadingMain, materialViewUniforms } from '../render/materialShading';
+import { viewProgram } from '../render/viewProgram';
 import type { CompileResult, CompileTarget } from '../compiler/types';
 import type { GraphDocument } from '../graph/types';
 import type { ProgramHandle, UniformInput } from '../render/Device';
 import { sampleVertexShader } from '../render/vertexShaders';
-import { viewSources, type SurfaceView } from '../render/surfaceView';
+import type { SurfaceView } from '../render/surfaceView';
 import { uniformInputs } from '../render/uniformInputs';
 import { mapGlslLog } from '../compiler/mapGlslLog';
 import type { Diagnostic } from '../graph/diagnostic';
@@ -35,18 +33,20 @@ function compileOrThrow(doc: GraphDocument, target: CompileTarget, stage: 'fragm
 
 /** Compiles and links `doc` for `view` ('sample' for point sampling); throws TexgraphError with node diagnostics on failure. */
 export function compileView(doc: GraphDocument, view: SurfaceView | 'sample', target: CompileTarget = { kind: 'output' }): CompiledView {
-  const displaced = view !== 'sample' && view.shape !== 'plane' && target.kind === 'output';
-  // A solid showing a material (roughness, normal, bump... connected or set) is PBR-shaded.
-  const shaded = displaced && usesMaterialInputs(doc);
-  const fragment = shaded ? materialOrThrow(doc) : compileOrThrow(doc, target, 'fragment');
-  const vertex = displaced ? compileOrThrow(doc, target, 'vertex') : undefined;
-  // Batch renders bake the slice depth in (a faster program; see planeVertexShader).
-  const sources =
-    view === 'sample'
-      ? { vertexSource: sampleVertexShader(), fragmentSource: fragment.source }
-      : shaded
-        ? { vertexSource: litSolidSources('', vertex?.source).vertexSource, fragmentSource: fragment.source + materialShadingMain() }
-        : viewSources(view, fragment.source, vertex?.source, { fixedDepth: true });
+  let fragment: CompileResult;
+  let vertex: CompileResult | undefined;
+  let sources: { readonly vertexSource: string; readonly fragmentSource: string };
+  let shading: Record<string, UniformInput> = {};
+  if (view === 'sample') {
+    fragment = compileOrThrow(doc, target, 'fragment');
+    sources = { vertexSource: sampleVertexShader(), fragmentSource: fragment.source };
+  } else {
+    // Batch renders bake the slice depth in (a faster program; see planeVertexShader).
+    const program = viewProgram(doc, view, target, { fixedDepth: true });
+    if ('failed' in program) throw new TexgraphError(describeDiagnostics(program.failed.diagnostics) || 'the graph did not compile', program.failed.diagnostics);
+    ({ fragment, vertex, shading } = program);
+    sources = program;
+  }
   const linked = sharedProgram(sources.vertexSource, sources.fragmentSource);
   if (!linked.ok) {
     const { stage, log } = linked.error;
@@ -56,12 +56,5 @@ export function compileView(doc: GraphDocument, view: SurfaceView | 'sample', ta
     if (!diagnostics.some((d) => d.severity === 'error')) diagnostics.push({ severity: 'error', code: 'glsl', message: `the ${stage === 'link' ? 'program failed to link' : `${stage} shader failed to compile`}: ${log.trim() || 'no log'}` });
     throw new TexgraphError(describeDiagnostics(diagnostics), diagnostics);
   }
-  const shading = shaded ? materialViewUniforms('shaded', true) : {};
   return { program: linked.program, fragment, uniforms: { ...uniformInputs(vertex?.uniforms ?? []), ...uniformInputs(fragment.uniforms), ...shading } };
-}
-
-function materialOrThrow(doc: GraphDocument): CompileResult {
-  const result = compileMaterial(doc);
-  if (!result.source) throw new TexgraphError(describeDiagnostics(result.diagnostics) || 'the graph did not compile', result.diagnostics);
-  return result;
 }
