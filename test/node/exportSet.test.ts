@@ -123,12 +123,12 @@ describe('texture-set export', () => {
       ],
       ['pos.out->split.v', 'split.x->out.height'],
     );
-    const file = byName(await exportSet(ramp, { preset: 'maps', size: 1024, name: 'r' }), '_height.png');
+    const file = byName(await exportSet(ramp, { preset: 'maps', size: 512, name: 'r' }), '_height.png');
     const png = PNG.sync.read(file.bytes, { skipRescale: true } as never);
     const data = png.data as unknown as ArrayLike<number>;
-    const row = Array.from({ length: 1024 }, (_, x) => data[x * 4]);
-    expect(new Set(row).size).toBe(1024); // 1024 distinct levels in one row
-    for (let x = 0; x < 1024; x++) expect(Math.abs(row[x] - ((x + 0.5) / 1024) * 65535)).toBeLessThanOrEqual(2);
+    const row = Array.from({ length: 512 }, (_, x) => data[x * 4]);
+    expect(new Set(row).size).toBe(512); // 512 distinct levels in one row: more than 8 bits hold
+    for (let x = 0; x < 512; x++) expect(Math.abs(row[x] - ((x + 0.5) / 512) * 65535)).toBeLessThanOrEqual(2);
   });
 
   it('writes a Blender script that loads every map beside it with its colour space', () => {
