@@ -4,6 +4,8 @@
  * the plane or a solid into float tiles, so 16-bit maps and exact normals read back unrounded.
  */
 import { compileMaterial, type MaterialChannel } from '../compiler/material';
+import { mapGlslLog } from '../compiler/mapGlslLog';
+import type { Diagnostic } from '../graph/diagnostic';
 import type { GraphDocument } from '../graph/types';
 import type { ProgramHandle, UniformInput } from '../render/Device';
 import { shapeMesh } from '../render/shapes/shapeMesh';
@@ -25,7 +27,13 @@ export function materialProgram(doc: GraphDocument, view: SurfaceView, channels:
   if (!material.source) throw new TexgraphError(describeDiagnostics(material.diagnostics) || 'the graph did not compile', material.diagnostics);
   const vertex = view.shape === 'plane' ? planeVertexShader(view.sliceDepth ?? 0) : shapeVertexShader();
   const linked = sharedProgram(vertex, `${material.source}${main}`);
-  if (!linked.ok) throw new TexgraphError(`the material program failed to ${linked.error.stage === 'link' ? 'link' : 'compile'}: ${linked.error.log.trim() || 'no log'}`);
+  if (!linked.ok) {
+    // Driver errors in the graph's lines name their node (main is appended after them).
+    const { stage, log } = linked.error;
+    const diagnostics: Diagnostic[] = stage === 'fragment' ? mapGlslLog(log, { nodeLines: material.nodeLines }).map((d) => ({ ...d, message: d.node ? `node ${d.node}: ${d.message}` : d.message })) : [];
+    if (!diagnostics.some((d) => d.severity === 'error')) diagnostics.push({ severity: 'error', code: 'glsl', message: `the material program failed to ${stage === 'link' ? 'link' : 'compile'}: ${log.trim() || 'no log'}` });
+    throw new TexgraphError(describeDiagnostics(diagnostics), diagnostics);
+  }
   return { program: linked.program, uniforms: uniformInputs(material.uniforms) };
 }
 

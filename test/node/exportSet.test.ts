@@ -7,6 +7,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PRESET_NAMES } from '../../src/export/index';
 import { exportSet, type ExportedFile } from '../../src/node/exportSet';
 import { closeSharedDevice } from '../../src/node/sharedDevice';
+import { TexgraphError } from '../../src/node/TexgraphError';
 import { graph } from './graphs';
 
 afterAll(() => closeSharedDevice());
@@ -136,5 +137,17 @@ describe('texture-set export', () => {
     for (const f of sets.blender as ExportedFile[]) if (f.file.endsWith('.png')) expect(script).toContain(JSON.stringify(f.file));
     expect(script).toContain("'Non-Color'");
     expect(script).toContain('ShaderNodeNormalMap');
+  });
+});
+
+describe('texture-set export errors', () => {
+  it('names the code node whose GLSL the driver rejects in the height', async () => {
+    const code = 'float f(vec3 p) {\n  return undefined_function(p);\n}';
+    const doc = graph([['pos', 'input/position'], ['h', 'code', {}, { code }], ['out', 'output/surface']], ['pos.out->h.p', 'h.out->out.height']);
+    const error = (await exportSet(doc, { preset: 'maps', size: 4, name: 'x' }).catch((e: unknown) => e)) as TexgraphError;
+    expect(error).toBeInstanceOf(TexgraphError);
+    const d = error.diagnostics.find((x) => x.severity === 'error');
+    expect(d?.node).toBe('h');
+    expect(d?.message).toMatch(/undefined_function/);
   });
 });
