@@ -8,6 +8,7 @@ const BENCHES: readonly (() => Promise<{ default: Bench }>)[] = [
   () => import('./groups'),
   () => import('./render'),
   () => import('./pngExport'),
+  () => import('./materialExport'),
 ];
 
 const args = process.argv.slice(2);
