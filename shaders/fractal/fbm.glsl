@@ -2,21 +2,41 @@
 // sum over octaves i of gain^i * noise(lacunarity^i * (p, w)), where noise is the basis
 // chosen in the node's settings (basis_noise; period is scaled with the octave for
 // the tileable basis, w feeds 4D bases). gain = lacunarity^-H; 0.5 with lacunarity 2
-// is the classic 1/f sum. At most 16 octaves; octaves finer than the pixel footprint
-// fade, when filtered, to the basis's mean (basis_stats().x: 0 for the signed bases),
-// so distant areas keep the sum's average. Range: about +-(1 - gain^octaves) /
-// (1 - gain) times the basis range; [-2, 2] for gain 0.5 and a [-1, 1] basis.
+// is the classic 1/f sum. At most 16 octaves. Filtered, each octave estimates its
+// average over the pixel rather than its value at the centre (tg_fractal_octave_plan:
+// one sample, a grid of samples, or none), keeping the share basis_filter(footprint).x of its
+// deviation from the basis's mean (basis_stats().x: 0 for the signed bases), the share
+// a box filter over the pixel keeps on average; so minified areas keep the contrast
+// and the average a supersampled render has instead of aliasing. Range: about
+// +-(1 - gain^octaves) / (1 - gain) times the basis range; [-2, 2] for gain 0.5 and a
+// [-1, 1] basis.
 float fbm(vec3 p, float w, float octaves, float lacunarity, float gain, vec3 period, bool filtered) {
-    float footprint = tg_footprint(p);
+    float footprint = filtered ? tg_footprint(p) : 0.0;
+    vec3 dx = tg_pixel_dx(p);
+    vec3 dy = tg_pixel_dy(p);
+    float onset = basis_filter(0.0).z;
     float mean = basis_stats().x;
     float sum = 0.0;
     float f = 1.0;
     float amp = 1.0;
     for (int i = 0; i < 16; i++) { // a constant bound: a shared graph cannot hang the GPU
-        vec2 weight = tg_fractal_octave_weight(octaves, i, footprint * f, filtered);
-        if (weight.x <= 0.0) break;
-        float n = weight.y > 0.0 ? basis_noise(vec4(p, w) * f, period * f) : mean;
-        sum += weight.x * amp * mix(mean, n, weight.y);
+        vec3 plan = tg_fractal_octave_plan(octaves, i, footprint * f, onset);
+        if (plan.x <= 0.0) break;
+        float n = mean;
+        if (plan.y > 0.0) {
+            n = 0.0;
+            for (int a = 0; a < 3; a++) {
+                if (float(a) >= plan.y) break;
+                for (int b = 0; b < 3; b++) {
+                    if (float(b) >= plan.y) break;
+                    vec2 o = tg_fractal_sample_offset(a, b, plan.y);
+                    n += basis_noise(vec4(p + o.x * dx + o.y * dy, w) * f, period * f);
+                }
+            }
+            n /= plan.y * plan.y;
+        }
+        if (plan.z > 0.0) n = mix(mean, n, basis_filter(plan.z).x);
+        sum += plan.x * amp * n;
         f *= lacunarity;
         amp *= gain;
     }

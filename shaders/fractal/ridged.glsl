@@ -2,30 +2,73 @@
 // and Modeling", ch. 16): each octave's signal is (offset - |noise|)^2, sharp ridges
 // where the noise crosses zero, weighted by clamp(previous signal * gain, 0, 1) so
 // detail gathers on the ridges, with amplitude lacunarity^(-H i). Musgrave's defaults:
-// H 1, offset 1, gain 2. At most 16 octaves; octaves finer than the pixel footprint
-// fade, when filtered, to the signal's mean, offset^2 - 2 offset E|noise| + E[noise^2]
-// (basis_stats()), so distant areas keep about the sum's average (the product of the
-// octave means: about 8% above the true mean for the defaults, which a signal's
-// correlation with the weight it gives the next octave lowers). Range: [0, offset^2 *
-// sum of lacunarity^(-H i)]; about [0, 2] for the defaults.
+// H 1, offset 1, gain 2. At most 16 octaves. Filtered, each octave estimates its signal's
+// average over the pixel (tg_fractal_octave_plan: one sample, a grid of samples, or none),
+// keeping the share basis_filter(footprint).y of it; the share the pixel does not
+// resolve is drawn, for eight weight chains at once, from two values of |noise| with
+// the basis's mean and spread (basis_stats()), taken in all eight orders over any
+// three octaves in a row. The sum averages the chains and the samples, and the weight
+// each passes on is the average of the clamped weights of its samples: a signal still
+// weights the next octave as it would at some point of the pixel, so distant areas
+// keep the sum's true average (a single chain of mean signals lands about 8% above
+// it, clamping an average instead of averaging the clamped weights). Unfiltered, the
+// chains are one. Range: [0, offset^2 * sum of lacunarity^(-H i)]; about [0, 2] for
+// the defaults.
 float ridged(vec3 p, float w, float octaves, float lacunarity, float H, float offset, float gain, vec3 period, bool filtered) {
-    float footprint = tg_footprint(p);
+    float footprint = filtered ? tg_footprint(p) : 0.0;
+    vec3 dx = tg_pixel_dx(p);
+    vec3 dy = tg_pixel_dy(p);
+    float onset = basis_filter(0.0).w;
     vec3 stats = basis_stats();
-    float mean = offset * offset - 2.0 * offset * stats.y + stats.z;
+    float spread = sqrt(max(stats.z - stats.y * stats.y, 0.0));
+    float low = offset - stats.y - spread;
+    float high = offset - stats.y + spread;
+    low *= low; // the signal where |noise| is one spread above its mean
+    high *= high; // and one spread below
+    vec4 weightA = vec4(1.0);
+    vec4 weightB = vec4(1.0);
     float sum = 0.0;
     float f = 1.0;
-    float weight = 1.0;
     for (int i = 0; i < 16; i++) { // a constant bound: a shared graph cannot hang the GPU
-        vec2 ow = tg_fractal_octave_weight(octaves, i, footprint * f, filtered);
-        if (ow.x <= 0.0) break;
-        float signal = mean;
-        if (ow.y > 0.0) {
-            signal = offset - abs(basis_noise(vec4(p, w) * f, period * f));
-            signal *= signal;
+        vec3 plan = tg_fractal_octave_plan(octaves, i, footprint * f, onset);
+        if (plan.x <= 0.0) break;
+        float keep = plan.y == 0.0 ? 0.0 : plan.z > 0.0 ? basis_filter(plan.z).y : 1.0;
+        // Chain j takes the high value at octave i where bit (i mod 3) of j is set.
+        int bit = i - 3 * (i / 3);
+        vec4 drawA = bit == 0 ? vec4(low, high, low, high) : bit == 1 ? vec4(low, low, high, high) : vec4(low);
+        vec4 drawB = bit == 2 ? vec4(high) : drawA;
+        // Per grid sample: its signal in each chain, and the weight it gives the next
+        // octave; the chains average both (the weights after clamping each sample's).
+        vec4 signalA = vec4(0.0);
+        vec4 signalB = vec4(0.0);
+        vec4 nextA = vec4(0.0);
+        vec4 nextB = vec4(0.0);
+        float grid = max(plan.y, 1.0);
+        for (int a = 0; a < 3; a++) {
+            if (float(a) >= grid) break;
+            for (int b = 0; b < 3; b++) {
+                if (float(b) >= grid) break;
+                vec4 sA = drawA;
+                vec4 sB = drawB;
+                if (plan.y > 0.0) {
+                    vec2 o = tg_fractal_sample_offset(a, b, plan.y);
+                    float s = offset - abs(basis_noise(vec4(p + o.x * dx + o.y * dy, w) * f, period * f));
+                    s *= s;
+                    sA = keep < 1.0 ? mix(drawA, vec4(s), keep) : vec4(s);
+                    sB = keep < 1.0 ? mix(drawB, vec4(s), keep) : vec4(s);
+                }
+                sA *= weightA;
+                sB *= weightB;
+                signalA += sA;
+                signalB += sB;
+                nextA += clamp(sA * gain, 0.0, 1.0);
+                nextB += clamp(sB * gain, 0.0, 1.0);
+            }
         }
-        signal = mix(mean, signal, ow.y) * weight;
-        sum += ow.x * signal * pow(f, -H);
-        weight = clamp(signal * gain, 0.0, 1.0);
+        float samples = grid * grid;
+        sum += plan.x * 0.125 * dot(signalA + signalB, vec4(1.0)) / samples * pow(f, -H);
+        weightA = nextA / samples;
+        weightB = nextB / samples;
         f *= lacunarity;
     }
     return sum;

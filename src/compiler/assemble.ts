@@ -14,7 +14,7 @@
  * source stops after tg_displacement(): a renderer appends its own attributes, uniforms
  * and main(). Uniform names match the fragment stage of the same graph and target (both
  * number nodes over everything feeding the output node), so the two link as one program.
- * tg_footprint() is 0 there: no derivatives in a vertex shader.
+ * tg_footprint(), tg_pixel_dx() and tg_pixel_dy() are 0 there: no derivatives in a vertex shader.
  */
 import type { Block, BlockRange, Compilation } from './compilation';
 import type { CompileStage, NodeLineRange, UniformBinding } from './types';
@@ -33,6 +33,9 @@ const FRAGMENT_HEADER = [
   'float tg_footprint(vec3 p) { return length(fwidth(p)); }',
   'float tg_footprint(vec2 p) { return length(fwidth(p)); }',
   'float tg_footprint(float p) { return fwidth(p); }',
+  '// How p changes from this pixel to the next in x and in y: the pixel footprint\'s axes.',
+  'vec3 tg_pixel_dx(vec3 p) { return dFdx(p); }',
+  'vec3 tg_pixel_dy(vec3 p) { return dFdy(p); }',
 ];
 
 /** The vertex stage's attributes and matrix, left out when the renderer writes its own main(). */
@@ -48,6 +51,8 @@ const VERTEX_INTERFACE = [
   'float tg_footprint(vec3 p) { return 0.0; }',
   'float tg_footprint(vec2 p) { return 0.0; }',
   'float tg_footprint(float p) { return 0.0; }',
+  'vec3 tg_pixel_dx(vec3 p) { return vec3(0.0); }',
+  'vec3 tg_pixel_dy(vec3 p) { return vec3(0.0); }',
 ];
 
 /** main() of the default vertex shader: displace along the normal. */

@@ -1,7 +1,7 @@
 /**
  * What a code node's functions may name: their own parameters, locals and functions,
  * GLSL built-ins (`gl_*` variables, built-in functions), shaders/ library functions and
- * the prelude's `tg_footprint()`. Nothing else: not the shader interface (tg_position,
+ * the prelude's `tg_footprint()`, `tg_pixel_dx()` and `tg_pixel_dy()`. Nothing else: not the shader interface (tg_position,
  * tg_uv, tg_normal, tg_time, tg_fragColor), not generated uniforms or functions (u_*,
  * n<k>_*, c<k>_<i>, g<d>). A code node gets values through its parameters, which is what
  * its input ports are; reading the interface directly would hide a dependency the graph
@@ -25,7 +25,7 @@ export interface CodeNames {
 }
 
 /** Prelude functions code may call: stage-aware helpers, not state (assemble.ts). */
-const PRELUDE: ReadonlySet<string> = new Set(['tg_footprint']);
+const PRELUDE: ReadonlySet<string> = new Set(['tg_footprint', 'tg_pixel_dx', 'tg_pixel_dy']);
 
 /** Names of the shader interface and of generated uniforms. */
 const GENERATED = /^(?:tg_|u_)/;

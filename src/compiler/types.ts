@@ -8,8 +8,9 @@
  *   uniform float tg_time; // seconds; a parameter, never wall-clock inside the shader
  *   out vec4 tg_fragColor;
  * Library functions may read these and call `tg_footprint(p)` (the pixel footprint of
- * p, from fwidth in the fragment stage) which the prelude defines. Code nodes may call
- * tg_footprint() but not name the interface or any generated name: they get values
+ * p, from fwidth in the fragment stage) and `tg_pixel_dx(p)` / `tg_pixel_dy(p)` (how p
+ * changes to the next pixel in x and y, from dFdx / dFdy), which the prelude defines.
+ * Code nodes may call these but not name the interface or any generated name: they get values
  * through their parameters (codeNames.ts). A library input with InputSpec.implicit reads
  * tg_position / tg_uv / tg_normal while unconnected, instead of a uniform.
  */

@@ -20,7 +20,7 @@ export const glslMode: StreamParser<unknown> = clike({
       'floatBitsToInt floatBitsToUint intBitsToFloat uintBitsToFloat packHalf2x16 unpackHalf2x16 ' +
       'length distance dot cross normalize faceforward reflect refract matrixCompMult outerProduct transpose determinant inverse ' +
       'lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual any all not texture textureLod texelFetch dFdx dFdy fwidth ' +
-      'tg_position tg_normal tg_uv tg_time tg_footprint tg_fragColor',
+      'tg_position tg_normal tg_uv tg_time tg_footprint tg_pixel_dx tg_pixel_dy tg_fragColor',
   ),
   atoms: words('true false gl_FragCoord gl_FrontFacing gl_PointCoord'),
   indentSwitch: false,

@@ -79,6 +79,8 @@ const VERTEX_FOOTPRINT: Readonly<Record<string, string>> = {
   'float tg_footprint(vec3 p) { return length(fwidth(p)); }': 'float tg_footprint(vec3 p) { return 0.0; }',
   'float tg_footprint(vec2 p) { return length(fwidth(p)); }': 'float tg_footprint(vec2 p) { return 0.0; }',
   'float tg_footprint(float p) { return fwidth(p); }': 'float tg_footprint(float p) { return 0.0; }',
+  'vec3 tg_pixel_dx(vec3 p) { return dFdx(p); }': 'vec3 tg_pixel_dx(vec3 p) { return vec3(0.0); }',
+  'vec3 tg_pixel_dy(vec3 p) { return dFdy(p); }': 'vec3 tg_pixel_dy(vec3 p) { return vec3(0.0); }',
 };
 
 /** Compiles `doc` into a GLSL function named `texgraph_<options.name>`. */

@@ -74,15 +74,15 @@ async function unfilteredMean(doc: GraphDocument, n: number): Promise<number> {
 
 // [type, basis, k, c, tolerance]: k and c fit the sum's range into [0, 1] without
 // clipping its bulk. The tolerance is in image units: 0.012 is about 3/255, while fading
-// to 0 misses turbulence's mean by about 0.2. Ridged fades to the product of the octave
-// means (mean signal times the weight it gives the next octave); the true mean is lower
-// by the correlation between an octave's signal and its weight, about 8% for the defaults.
+// to 0 misses turbulence's mean by about 0.2. Ridged carries eight weight chains through
+// the dropped octaves (a single chain of mean signals landed about 8% above the mean).
 const SUMS: [string, string, number, number, number][] = [
   ['fractal/turbulence', 'perlin3', 0.5, 0, 0.012],
   ['fractal/turbulence', 'simplex3', 0.4, 0, 0.012],
   ['fractal/fbm', 'perlin3', 0.25, 0.5, 0.012],
   ['fractal/fbm', 'cellular_f1', 0.25, 0, 0.012],
-  ['fractal/ridged', 'perlin3', 0.4, 0, 0.05],
+  ['fractal/ridged', 'perlin3', 0.4, 0, 0.012],
+  ['fractal/ridged', 'simplex3', 0.4, 0, 0.012],
 ];
 
 describe('filtered fractal sums keep their average where octaves are dropped', () => {

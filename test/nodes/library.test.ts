@@ -162,7 +162,7 @@ describe('library definitions', () => {
 });
 
 /** The shader interface and prelude names (compiler/types.ts, assemble.ts), which no library function may take. */
-const INTERFACE_NAMES: ReadonlySet<string> = new Set(['tg_position', 'tg_normal', 'tg_uv', 'tg_time', 'tg_fragColor', 'tg_footprint', 'tg_main', 'tg_displacement']);
+const INTERFACE_NAMES: ReadonlySet<string> = new Set(['tg_position', 'tg_normal', 'tg_uv', 'tg_time', 'tg_fragColor', 'tg_footprint', 'tg_pixel_dx', 'tg_pixel_dy', 'tg_main', 'tg_displacement']);
 
 describe('shaders/ tree', () => {
   it('defines one function per file, named like the file, unique across the tree', () => {

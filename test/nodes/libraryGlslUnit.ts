@@ -45,6 +45,8 @@ out vec4 tg_fragColor;
 float tg_footprint(vec3 p) { return length(fwidth(p)); }
 float tg_footprint(vec2 p) { return length(fwidth(p)); }
 float tg_footprint(float p) { return fwidth(p); }
+vec3 tg_pixel_dx(vec3 p) { return dFdx(p); }
+vec3 tg_pixel_dy(vec3 p) { return dFdy(p); }
 `;
 
 const GEN_TYPES = ['float', 'vec2', 'vec3', 'vec4'];

@@ -332,8 +332,8 @@ describe('noise GLSL statistics', () => {
 
 describe('fractal footprint filtering in a rendered image', () => {
   // A 128 x 128 slice of turbulence at 20 lattice cells across. On a slice the footprint
-  // length(fwidth(p)) is sqrt(2) * 20 / 128 = 0.22 cells: octave 0 keeps full weight,
-  // octave 1 (0.44) is mostly faded and octaves 2 and finer (0.88 and up) are dropped.
+  // length(fwidth(p)) is sqrt(2) * 20 / 128 = 0.22 cells: octave 0 is one sample, the
+  // finer ones grids of samples scaled by what the pixel keeps of them.
   const doc = (filtered: boolean, scale: number, octaves = 6): GraphDocument => ({
     format: 'texgraph/1',
     nodes: [
@@ -355,18 +355,33 @@ describe('fractal footprint filtering in a rendered image', () => {
     for (let y = 0; y < img.height; y++) for (let x = 0; x + 1 < img.width; x++) s += Math.abs(img.data[(y * img.width + x + 1) * 4] - img.data[(y * img.width + x) * 4]);
     return s / (img.height * (img.width - 1));
   };
+  /** An image averaged over 8x8 blocks, as RGBA8 again. */
+  const boxDown = (img: { width: number; height: number; data: Uint8Array }) => {
+    const width = img.width / 8;
+    const height = img.height / 8;
+    const data = new Uint8Array(width * height * 4);
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        let s = 0;
+        for (let j = 0; j < 8; j++) for (let i = 0; i < 8; i++) s += img.data[((y * 8 + j) * img.width + x * 8 + i) * 4];
+        data[(y * width + x) * 4] = Math.round(s / 64);
+      }
+    }
+    return { width, height, data };
+  };
 
-  it('drops octaves finer than the pixel footprint and leaves coarse ones alone', async () => {
+  it('keeps the roughness of the 8x8 supersampled render, where unfiltered sampling adds aliasing, and leaves resolved octaves alone', async () => {
     const { render } = await import('../../src/node/render');
     const opts = { width: 128, height: 128, target: { kind: 'node' as const, node: 'h' } };
-    const sharp = await render(doc(false, 20), opts);
-    const soft = await render(doc(true, 20), opts);
-    expect(roughness(soft)).toBeLessThan(0.7 * roughness(sharp));
-    // At 1 cell across, 5 octaves: the finest (footprint 16 * 0.011 = 0.18 cells) keeps full weight.
+    const sharp = roughness(await render(doc(false, 20), opts));
+    const soft = roughness(await render(doc(true, 20), opts));
+    const truth = roughness(boxDown(await render(doc(false, 20), { ...opts, width: 1024, height: 1024 })));
+    expect(Math.abs(soft - truth), `roughness: filtered ${soft}, unfiltered ${sharp}, supersampled ${truth}`).toBeLessThan(0.4 * Math.abs(sharp - truth));
+    // At 1 cell across, 5 octaves: the finest (footprint 16 * 0.011 = 0.18 cells) keeps almost all of itself.
     const coarse = await render(doc(false, 1, 5), opts);
     const coarseFiltered = await render(doc(true, 1, 5), opts);
     let worst = 0;
     for (let i = 0; i < coarse.data.length; i++) worst = Math.max(worst, Math.abs(coarse.data[i] - coarseFiltered.data[i]));
-    expect(worst).toBeLessThanOrEqual(1);
+    expect(worst).toBeLessThanOrEqual(2);
   });
 });

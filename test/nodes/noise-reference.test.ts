@@ -315,25 +315,57 @@ describe('fractal sums port', () => {
     expect(fbm(basis, p, 0, 0.9, { octaves: 40, lacunarity: 1.5 })).toBe(fbm(basis, p, 0, 0.9, { octaves: 16, lacunarity: 1.5 }));
   });
 
-  it('filtering drops octaves whose lattice cell spans 2 pixels or fewer', () => {
-    const n = (f: number) => improvedNoise(p[0] * f, p[1] * f, p[2] * f);
-    // footprint 0.1 cells per pixel: octave 0 (0.1), 1 (0.2) full, 2 (0.4) partly, 3 (0.8) gone.
-    const t = (0.4 - 0.25) / 0.25;
-    const w2 = 1 - t * t * (3 - 2 * t);
-    const got = fbm(basis, p, 0, 0.5, { octaves: 8, lacunarity: 2, filtered: true, footprint: 0.1 });
-    expect(got).toBeCloseTo(n(1) + 0.5 * n(2) + 0.25 * w2 * n(4), 14);
-    expect(fbm(basis, p, 0, 0.5, { octaves: 8, lacunarity: 2, filtered: false, footprint: 0.1 })).not.toBeCloseTo(got, 3);
+  // A made-up filter (shares falling linearly, onset 0.3 cells) and pixel axes, so each
+  // octave's plan can be written out: footprint 0.1 cells, lacunarity 2.
+  const share = (x: number): [number, number] => [1 - x / 8, 1 - x / 4];
+  const filter = { share, onset: [0.3, 0.3] as [number, number] };
+  const pixel = { dx: [0.07, 0.0, 0.01], dy: [0.0, 0.07, -0.01] };
+  /** The average of basis g over an n x n grid over the pixel at frequency f. */
+  const gridMean = (g: (q: number[]) => number, f: number, n: number) => {
+    let s = 0;
+    for (let a = 0; a < n; a++) {
+      for (let b = 0; b < n; b++) {
+        const ox = (a + 0.5) / n - 0.5;
+        const oy = (b + 0.5) / n - 0.5;
+        s += g(p.map((v, k) => (v + ox * pixel.dx[k] + oy * pixel.dy[k]) * f));
+      }
+    }
+    return s / (n * n);
+  };
+
+  it('filtering: one sample below the onset, 2x2 and 3x3 grids above it, each scaled by the share at its sample footprint', () => {
+    const n = (q: number[]) => improvedNoise(q[0], q[1], q[2]);
+    const params = { octaves: 6, lacunarity: 2, filtered: true, footprint: 0.1, pixel, filter };
+    // Octaves 0 and 1 (0.1 and 0.2 cells): one sample; 2 (0.4): 2x2, footprint 0.2 each;
+    // 3 and 4 (0.8, 1.6): 3x3; 5 (3.2 cells, over 8 times the onset): the mean, 0.
+    const expected =
+      share(0.1)[0] * gridMean(n, 1, 1) + 0.5 * share(0.2)[0] * gridMean(n, 2, 1) + 0.25 * share(0.2)[0] * gridMean(n, 4, 2)
+      + 0.125 * share(0.8 / 3)[0] * gridMean(n, 8, 3) + 0.0625 * share(1.6 / 3)[0] * gridMean(n, 16, 3);
+    expect(fbm(basis, p, 0, 0.5, params)).toBeCloseTo(expected, 12);
+    expect(fbm(basis, p, 0, 0.5, { ...params, filtered: false })).not.toBeCloseTo(expected, 3);
   });
 
-  it('filtering fades dropped octaves to the basis mean: |noise| to its mean for turbulence', () => {
-    const n = (f: number) => Math.abs(improvedNoise(p[0] * f, p[1] * f, p[2] * f));
-    const t = (0.4 - 0.25) / 0.25;
-    const w2 = 1 - t * t * (3 - 2 * t);
+  it('filtering fades |noise| towards its mean for turbulence, to the mean itself where no grid is sampled', () => {
     const m = 0.22;
-    const got = turbulence(basis, p, 0, 0.5, { octaves: 8, lacunarity: 2, filtered: true, footprint: 0.1, stats: [0, m, 0.073] });
-    // Octaves 3 to 7 are gone: each adds 0.5^i times the mean.
-    let dropped = 0;
-    for (let i = 3; i < 8; i++) dropped += 0.5 ** i * m;
-    expect(got).toBeCloseTo(n(1) + 0.5 * n(2) + 0.25 * (w2 * n(4) + (1 - w2) * m) + dropped, 14);
+    const a = (q: number[]) => Math.abs(improvedNoise(q[0], q[1], q[2]));
+    const got = turbulence(basis, p, 0, 0.5, { octaves: 8, lacunarity: 2, filtered: true, footprint: 0.1, pixel, filter, stats: [0, m, 0.073] });
+    const faded = (x: number, v: number) => m + share(x)[1] * (v - m);
+    let expected = faded(0.1, gridMean(a, 1, 1)) + 0.5 * faded(0.2, gridMean(a, 2, 1)) + 0.25 * faded(0.2, gridMean(a, 4, 2));
+    expected += 0.125 * faded(0.8 / 3, gridMean(a, 8, 3)) + 0.0625 * faded(1.6 / 3, gridMean(a, 16, 3));
+    for (let i = 5; i < 8; i++) expected += 0.5 ** i * m;
+    expect(got).toBeCloseTo(expected, 12);
+  });
+
+  it('ridged, filtered where every octave is dropped, lands on the mean of the unfiltered sum', () => {
+    // The mean over 20,000 random points of the unfiltered sum; 8 octaves, Musgrave's defaults.
+    let s = 0;
+    let seed = 12345;
+    const rnd = () => (seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32;
+    for (let i = 0; i < 20000; i++) s += ridged(basis, [rnd() * 200, rnd() * 200, rnd() * 200], 0, 1, 1, 2, { octaves: 8, lacunarity: 2 });
+    const mean = s / 20000;
+    // improvedNoise's mean |n| and mean n^2 (as basis_perlin3_stats), the footprint 9 cells.
+    const far = ridged(basis, p, 0, 1, 1, 2, { octaves: 8, lacunarity: 2, filtered: true, footprint: 9, filter, stats: [0, 0.22, 0.073] });
+    // A single chain of mean signals lands 8% above the mean; sampling error is below 0.5%.
+    expect(Math.abs(far - mean) / mean).toBeLessThan(0.02);
   });
 });

@@ -8,10 +8,14 @@
  *   (offset - |noise|)^2, each octave weighted by clamp(previous signal * gain, 0, 1),
  *   amplitudes lacunarity^(-H i).
  * Octave i is weighted by clamp(octaves - i, 0, 1) (fractional octaves blend the last
- * one) and, when filtered, by 1 - smoothstep(0.25, 0.5, footprint * lacunarity^i)
- * (full at >= 4 pixels per lattice cell, gone at 2), fading towards the octave's mean
- * (`stats`: the basis's mean, mean |n| and mean n^2; basis_*_stats in the GLSL) rather
- * than towards 0; at most 16 octaves.
+ * one). When filtered, an octave whose lattice cells the footprint spans x of
+ * (footprint * lacunarity^i) is the average of an N x N grid over the pixel (p + the
+ * grid cell centres along dx and dy), scaled towards the octave's mean by the basis's
+ * share at x / N: N = 1 up to the basis's onset, 2 up to twice it, 3 up to 8 times it
+ * (and below 8 cells), else the mean (`stats`: the basis's mean, mean |n| and mean n^2;
+ * `filter`: its shares and onsets; basis_*_stats and basis_*_filter in the GLSL).
+ * Ridged carries eight weight chains through what the pixel does not resolve. At most
+ * 16 octaves.
  */
 
 /** A basis noise of (x, y, z, w) with an optional lattice period (tileable bases only use it). */
@@ -24,6 +28,10 @@ export interface FractalParams {
   readonly period?: readonly [number, number, number];
   readonly filtered?: boolean;
   readonly footprint?: number;
+  /** dFdx(p) and dFdy(p), where the 2x2 grid samples; zeros when absent. */
+  readonly pixel?: { readonly dx: readonly number[]; readonly dy: readonly number[] };
+  /** The basis's filter (basis_*_filter): the share kept at a footprint and the onsets, [signed, absolute]; shares 1 and onsets 1 when absent. */
+  readonly filter?: { readonly share: (footprint: number) => readonly [number, number]; readonly onset: readonly [number, number] };
   /** The basis's [mean, mean |n|, mean n^2] that filtered octaves fade to; zeros when absent. */
   readonly stats?: readonly [number, number, number];
   /**
@@ -37,14 +45,27 @@ export interface FractalParams {
 /** Largest number of octaves any sum evaluates (a GPU cannot hang on a shared graph). */
 export const MAX_OCTAVES = 16;
 
-function smoothstep(e0: number, e1: number, x: number): number {
-  const t = Math.min(Math.max((x - e0) / (e1 - e0), 0), 1);
-  return t * t * (3 - 2 * t);
+/** How octave i is evaluated: [the fractional-octave blend, grid samples per axis (0 to 3), one sample's footprint]. */
+export function octavePlan(octaves: number, i: number, footprint: number, onset: number): [count: number, grid: number, sampleFootprint: number] {
+  const count = Math.min(Math.max(octaves - i, 0), 1);
+  const x = footprint / onset;
+  const n = x <= 1 ? 1 : x <= 2 ? 2 : x < 8 && footprint < 8 ? 3 : 0;
+  return [count, n, footprint / Math.max(n, 1)];
 }
 
-/** Weights of octave i: [the fractional-octave blend, the footprint filter (1 unfiltered)]. */
-export function octaveWeight(octaves: number, i: number, footprint: number, filtered: boolean): [count: number, filter: number] {
-  return [Math.min(Math.max(octaves - i, 0), 1), filtered ? 1 - smoothstep(0.25, 0.5, footprint) : 1];
+/** The points of an n x n grid over the pixel around p (p itself for n = 1). */
+function gridPoints(p: readonly number[], n: number, params: FractalParams): number[][] {
+  const dx = params.pixel?.dx ?? [0, 0, 0];
+  const dy = params.pixel?.dy ?? [0, 0, 0];
+  const out: number[][] = [];
+  for (let a = 0; a < n; a++) {
+    for (let b = 0; b < n; b++) {
+      const ox = (a + 0.5) / n - 0.5;
+      const oy = (b + 0.5) / n - 0.5;
+      out.push(p.map((v, k) => v + ox * dx[k] + oy * dy[k]));
+    }
+  }
+  return out;
 }
 
 const mix = (a: number, b: number, t: number) => a * (1 - t) + b * t;
@@ -60,15 +81,25 @@ function sum(basis: Basis, p: readonly number[], w: number, gain: number, params
   const period = params.period ?? [256, 256, 256];
   const r = params.float32 ? Math.fround : (x: number) => x;
   const mean = (params.stats ?? [0, 0, 0])[abs ? 1 : 0];
+  const footprint = params.filtered ? (params.footprint ?? 0) : 0;
+  const onset = params.filter?.onset[abs ? 1 : 0] ?? 1;
   let total = 0;
   let f = 1;
   let amp = 1;
   for (let i = 0; i < MAX_OCTAVES; i++) {
-    const [count, filter] = octaveWeight(params.octaves, i, (params.footprint ?? 0) * f, params.filtered ?? false);
+    const [count, samples, x] = octavePlan(params.octaves, i, footprint * f, onset);
     if (count <= 0) break;
-    const { q, per } = octaveArgs(p, w, f, period, params.float32 ?? false);
-    const n = filter > 0 ? basis(q, per) : mean;
-    total += count * amp * mix(mean, abs ? Math.abs(n) : n, filter);
+    let n = mean;
+    if (samples > 0) {
+      const values = gridPoints(p, samples, params).map((at) => {
+        const { q, per } = octaveArgs(at, w, f, period, params.float32 ?? false);
+        const v = basis(q, per);
+        return abs ? Math.abs(v) : v;
+      });
+      n = values.reduce((a, b) => a + b, 0) / values.length;
+    }
+    if (x > 0) n = mix(mean, n, params.filter?.share(x)[abs ? 1 : 0] ?? 1);
+    total += count * amp * n;
     f = r(f * params.lacunarity);
     amp = r(amp * gain);
   }
@@ -98,18 +129,35 @@ export function ridged(
   const period = params.period ?? [256, 256, 256];
   const r = params.float32 ? Math.fround : (x: number) => x;
   const [, meanAbs, meanSq] = params.stats ?? [0, 0, 0];
-  const mean = offset * offset - 2 * offset * meanAbs + meanSq;
+  const spread = Math.sqrt(Math.max(meanSq - meanAbs * meanAbs, 0));
+  const low = (offset - meanAbs - spread) ** 2;
+  const high = (offset - meanAbs + spread) ** 2;
+  const footprint = params.filtered ? (params.footprint ?? 0) : 0;
+  const onset = params.filter?.onset[1] ?? 1;
+  // Eight weight chains: chain j draws `high` at octave i where bit (i mod 3) of j is set.
+  let weights = new Array<number>(8).fill(1);
   let total = 0;
   let f = 1;
-  let weight = 1;
   for (let i = 0; i < MAX_OCTAVES; i++) {
-    const [count, filter] = octaveWeight(params.octaves, i, (params.footprint ?? 0) * f, params.filtered ?? false);
+    const [count, grid, x] = octavePlan(params.octaves, i, footprint * f, onset);
     if (count <= 0) break;
-    const { q, per } = octaveArgs(p, w, f, period, params.float32 ?? false);
-    const raw = filter > 0 ? (offset - Math.abs(basis(q, per))) ** 2 : mean;
-    const signal = mix(mean, raw, filter) * weight;
-    total += count * signal * Math.pow(f, -H);
-    weight = Math.min(Math.max(signal * gain, 0), 1);
+    const keep = grid === 0 ? 0 : x > 0 ? (params.filter?.share(x)[1] ?? 1) : 1;
+    const signals = grid === 0 ? [null] : gridPoints(p, grid, params).map((at) => {
+      const { q, per } = octaveArgs(at, w, f, period, params.float32 ?? false);
+      return (offset - Math.abs(basis(q, per))) ** 2;
+    });
+    let octave = 0;
+    const next = new Array<number>(8).fill(0);
+    for (let j = 0; j < 8; j++) {
+      const drawn = (j >> (i % 3)) & 1 ? high : low;
+      for (const signal of signals) {
+        const s = (signal === null ? drawn : keep < 1 ? mix(drawn, signal, keep) : signal) * weights[j];
+        octave += s / (8 * signals.length);
+        next[j] += Math.min(Math.max(s * gain, 0), 1) / signals.length;
+      }
+    }
+    weights = next;
+    total += count * octave * Math.pow(f, -H);
     f = r(f * params.lacunarity);
   }
   return total;

@@ -14,5 +14,5 @@ export const octaveInputs: Readonly<Record<string, InputSpec>> = {
     widget: 'vector',
     description: 'Repeat length of the first octave, used by the tileable basis (keep lacunarity a whole number to tile).',
   },
-  filtered: { default: true, widget: 'toggle', description: 'Fade out octaves finer than about two pixels, which would only alias.' },
+  filtered: { default: true, widget: 'toggle', description: 'Average each octave over the pixel (a few samples where it varies across it) and keep of it what a box filter over the pixel keeps, so minified noise looks like a supersampled render instead of aliasing.' },
 };
