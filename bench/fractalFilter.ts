@@ -5,9 +5,24 @@
 // thousandths of full scale. Target: filtered at most 20 and below unfiltered. Then a
 // slow zoom-out (8 frames, 2% each, from 128 cycles across): the mean change of a pixel
 // from frame to frame, filtered and unfiltered against the supersampled animation's.
+// Last, what filtering costs: a 256x256 render of the fBm, filtered and unfiltered
+// (median of 5 after one warm-up, graph and GL compile included).
+import { render } from '../src/node/render';
 import { closeSharedDevice } from '../src/node/sharedDevice';
-import { BASES, fidelity, shimmer, type SumType } from '../test/support/fractalFidelity';
-import type { Bench, Figure } from './bench';
+import { BASES, fidelity, fidelityGraph, shimmer, type SumType } from '../test/support/fractalFidelity';
+import { median, type Bench, type Figure } from './bench';
+
+/** Median ms of a 256x256 render of the fBm over `basis` at `cycles` across. */
+async function renderMs(basis: string, cycles: number, filtered: boolean): Promise<number> {
+  const doc = fidelityGraph('fractal/fbm', basis, cycles, filtered);
+  const times: number[] = [];
+  for (let i = 0; i < 6; i++) {
+    const start = performance.now();
+    await render(doc, { width: 256, height: 256, target: { kind: 'node', node: 'grey' } });
+    if (i > 0) times.push(performance.now() - start);
+  }
+  return median(times);
+}
 
 const SIZE = 64;
 const SUMS: readonly SumType[] = ['fractal/fbm', 'fractal/turbulence', 'fractal/ridged'];
@@ -31,6 +46,13 @@ const bench: Bench = {
     figures.push({ label: 'zoom-out shimmer: supersampled', value: s.truth * 1000, unit: 'e-3 per frame', note: 'fbm perlin3, mean |change| of a pixel between frames' });
     figures.push({ label: 'zoom-out shimmer: filtered', value: s.filtered * 1000, unit: 'e-3 per frame', note: `${((s.filtered - s.truth) * 1000).toFixed(1)}e-3 from the supersampled` });
     figures.push({ label: 'zoom-out shimmer: unfiltered', value: s.unfiltered * 1000, unit: 'e-3 per frame', note: `${((s.unfiltered - s.truth) * 1000).toFixed(1)}e-3 from the supersampled` });
+    for (const basis of ['perlin3', 'cellular_f1']) {
+      for (const cycles of [16, 64, 256]) {
+        const filtered = await renderMs(basis, cycles, true);
+        const unfiltered = await renderMs(basis, cycles, false);
+        figures.push({ label: `render time filtered / unfiltered: fbm ${basis} ${cycles} cycles`, value: filtered / unfiltered, unit: 'x', note: `${filtered.toFixed(0)} ms / ${unfiltered.toFixed(0)} ms, 256x256` });
+      }
+    }
     closeSharedDevice();
     return figures;
   },
