@@ -4,16 +4,14 @@
 // detail gathers on the ridges, with amplitude lacunarity^(-H i). Musgrave's defaults:
 // H 1, offset 1, gain 2. At most 16 octaves. Filtered, each octave estimates its signal's
 // average over the pixel (tg_fractal_octave_plan: one sample, a grid of samples, or none),
-// keeping the share basis_filter(footprint).y of it; the share the pixel does not
-// resolve is drawn, for eight weight chains at once, from two values of |noise| with
-// the basis's mean and spread (basis_stats()), taken in all eight orders over any
-// three octaves in a row. The sum averages the chains and the samples, and the weight
-// each passes on is the average of the clamped weights of its samples: a signal still
-// weights the next octave as it would at some point of the pixel, so distant areas
-// keep the sum's true average (a single chain of mean signals lands about 8% above
-// it, clamping an average instead of averaging the clamped weights). Unfiltered, the
-// chains are one. Range: [0, offset^2 * sum of lacunarity^(-H i)]; about [0, 2] for
-// the defaults.
+// each sample's deviation from the signal's mean scaled by basis_filter().y; the weight
+// it passes on is the average of its samples' clamped weights (clamping an average
+// instead lands the sum above its true average). Octaves no sample resolves draw their
+// signal, for eight weight chains at once, from two values of |noise| with the basis's
+// mean and spread (basis_stats()), taken in all eight orders over any three octaves in
+// a row, and the sum averages the chains: so distant areas keep the sum's true average
+// (a single chain of mean signals landed about 8% above it). Unfiltered, the chains are
+// one. Range: [0, offset^2 * sum of lacunarity^(-H i)]; about [0, 2] for the defaults.
 float ridged(vec3 p, float w, float octaves, float lacunarity, float H, float offset, float gain, vec3 period, bool filtered) {
     float footprint = filtered ? tg_footprint(p) : 0.0;
     vec3 dx = tg_pixel_dx(p);
@@ -25,6 +23,7 @@ float ridged(vec3 p, float w, float octaves, float lacunarity, float H, float of
     float high = offset - stats.y + spread;
     low *= low; // the signal where |noise| is one spread above its mean
     high *= high; // and one spread below
+    float middle = offset * offset - 2.0 * offset * stats.y + stats.z; // the signal's mean
     vec4 weightA = vec4(1.0);
     vec4 weightB = vec4(1.0);
     float sum = 0.0;
@@ -48,21 +47,23 @@ float ridged(vec3 p, float w, float octaves, float lacunarity, float H, float of
             if (float(a) >= grid) break;
             for (int b = 0; b < 3; b++) {
                 if (float(b) >= grid) break;
-                vec4 sA = drawA;
-                vec4 sB = drawB;
+                // A sample's signal at its point weights the next octave; its part of
+                // the pixel's average, scaled towards the mean by keep, goes in the sum.
+                vec4 pointA = drawA;
+                vec4 pointB = drawB;
+                vec4 partA = drawA;
+                vec4 partB = drawB;
                 if (plan.y > 0.0) {
                     vec2 o = tg_fractal_sample_offset(a, b, plan.y);
                     float s = offset - abs(basis_noise(vec4(p + o.x * dx + o.y * dy, w) * f, period * f));
                     s *= s;
-                    sA = keep < 1.0 ? mix(drawA, vec4(s), keep) : vec4(s);
-                    sB = keep < 1.0 ? mix(drawB, vec4(s), keep) : vec4(s);
+                    pointA = pointB = vec4(s);
+                    partA = partB = vec4(keep < 1.0 ? mix(middle, s, keep) : s);
                 }
-                sA *= weightA;
-                sB *= weightB;
-                signalA += sA;
-                signalB += sB;
-                nextA += clamp(sA * gain, 0.0, 1.0);
-                nextB += clamp(sB * gain, 0.0, 1.0);
+                signalA += partA * weightA;
+                signalB += partB * weightB;
+                nextA += clamp(pointA * weightA * gain, 0.0, 1.0);
+                nextB += clamp(pointB * weightB * gain, 0.0, 1.0);
             }
         }
         float samples = grid * grid;

@@ -38,7 +38,8 @@ const SUMS: [SumType, string][] = [
   ['fractal/turbulence', 'value3'],
   ['fractal/turbulence', 'cellular_f2_minus_f1'],
   ['fractal/ridged', 'perlin3'],
-  ['fractal/ridged', 'perlin4'],
+  ['fractal/ridged', 'simplex3'],
+  ['fractal/ridged', 'value3'],
   ['fractal/ridged', 'cellular_f1'],
 ];
 

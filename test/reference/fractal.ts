@@ -14,7 +14,7 @@
  * share at x / N: N = 1 up to the basis's onset, 2 up to twice it, 3 up to 8 times it
  * (and below 8 cells), else the mean (`stats`: the basis's mean, mean |n| and mean n^2;
  * `filter`: its shares and onsets; basis_*_stats and basis_*_filter in the GLSL).
- * Ridged carries eight weight chains through what the pixel does not resolve. At most
+ * Ridged carries eight weight chains through the octaves that no sample resolves. At most
  * 16 octaves.
  */
 
@@ -132,6 +132,7 @@ export function ridged(
   const spread = Math.sqrt(Math.max(meanSq - meanAbs * meanAbs, 0));
   const low = (offset - meanAbs - spread) ** 2;
   const high = (offset - meanAbs + spread) ** 2;
+  const middle = offset * offset - 2 * offset * meanAbs + meanSq;
   const footprint = params.filtered ? (params.footprint ?? 0) : 0;
   const onset = params.filter?.onset[1] ?? 1;
   // Eight weight chains: chain j draws `high` at octave i where bit (i mod 3) of j is set.
@@ -151,9 +152,11 @@ export function ridged(
     for (let j = 0; j < 8; j++) {
       const drawn = (j >> (i % 3)) & 1 ? high : low;
       for (const signal of signals) {
-        const s = (signal === null ? drawn : keep < 1 ? mix(drawn, signal, keep) : signal) * weights[j];
-        octave += s / (8 * signals.length);
-        next[j] += Math.min(Math.max(s * gain, 0), 1) / signals.length;
+        // A sample's signal at its point weights the next octave; its part of the pixel's average goes in the sum.
+        const point = signal ?? drawn;
+        const part = signal === null ? drawn : keep < 1 ? mix(middle, signal, keep) : signal;
+        octave += (part * weights[j]) / (8 * signals.length);
+        next[j] += Math.min(Math.max(point * weights[j] * gain, 0), 1) / signals.length;
       }
     }
     weights = next;
