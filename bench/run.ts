@@ -9,6 +9,7 @@ const BENCHES: readonly (() => Promise<{ default: Bench }>)[] = [
   () => import('./render'),
   () => import('./pngExport'),
   () => import('./materialExport'),
+  () => import('./fractalFilter'),
 ];
 
 const args = process.argv.slice(2);
