@@ -19,6 +19,17 @@
 import type { Block, BlockRange, Compilation } from './compilation';
 import type { CompileStage, NodeLineRange, UniformBinding } from './types';
 
+/** The prelude's functions of the pixel footprint (filtered noise), in every fragment program. */
+export const PIXEL_DERIVATIVES: readonly string[] = [
+  '// Pixel footprint of p: how much p changes across one pixel.',
+  'float tg_footprint(vec3 p) { return length(fwidth(p)); }',
+  'float tg_footprint(vec2 p) { return length(fwidth(p)); }',
+  'float tg_footprint(float p) { return fwidth(p); }',
+  '// How p changes from this pixel to the next in x and in y: the pixel footprint\'s axes.',
+  'vec3 tg_pixel_dx(vec3 p) { return dFdx(p); }',
+  'vec3 tg_pixel_dy(vec3 p) { return dFdy(p); }',
+];
+
 /** The interface and prelude of the fragment stage (DESIGN.md, compiler/types.ts). */
 const FRAGMENT_HEADER = [
   '#version 300 es',
@@ -29,13 +40,7 @@ const FRAGMENT_HEADER = [
   'in vec2 tg_uv;',
   'uniform float tg_time;',
   'out vec4 tg_fragColor;',
-  '// Pixel footprint of p: how much p changes across one pixel.',
-  'float tg_footprint(vec3 p) { return length(fwidth(p)); }',
-  'float tg_footprint(vec2 p) { return length(fwidth(p)); }',
-  'float tg_footprint(float p) { return fwidth(p); }',
-  '// How p changes from this pixel to the next in x and in y: the pixel footprint\'s axes.',
-  'vec3 tg_pixel_dx(vec3 p) { return dFdx(p); }',
-  'vec3 tg_pixel_dy(vec3 p) { return dFdy(p); }',
+  ...PIXEL_DERIVATIVES,
 ];
 
 /** The vertex stage's attributes and matrix, left out when the renderer writes its own main(). */

@@ -30,7 +30,7 @@ import { emitCalls, inputExpr, localOf, type ScopeContext } from './emitScope';
 import { Definitions } from './groupFunction';
 import { upstream } from './prune';
 import { edgeOnPort, scopeGraph } from './scopeGraph';
-import { assemble } from './assemble';
+import { assemble, PIXEL_DERIVATIVES } from './assemble';
 import type { CompileResult } from './types';
 
 /** The channels of a material, in the Output node's order. */
@@ -86,10 +86,7 @@ const MATERIAL_HEADER = [
   'vec3 tg_shadedPosition() { return tg_position; }',
   'vec3 tg_p;',
   '#define tg_position tg_p',
-  '// Pixel footprint of p: how much p changes across one pixel.',
-  'float tg_footprint(vec3 p) { return length(fwidth(p)); }',
-  'float tg_footprint(vec2 p) { return length(fwidth(p)); }',
-  'float tg_footprint(float p) { return fwidth(p); }',
+  ...PIXEL_DERIVATIVES,
   ...MATERIAL_STRUCT,
   '// An orthonormal frame (t along +u, b along +v, n) from screen derivatives of the position and',
   '// uv (Schüler, "Normal Mapping Without Precomputed Tangents", 2013); b = n x t unless uv is mirrored.',
