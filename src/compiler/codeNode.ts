@@ -1,23 +1,28 @@
 /**
  * Code nodes: a user's GLSL, one or more function definitions whose last one is the entry
- * point. Checked once per distinct text (cached), then emitted with every function it
- * defines renamed to a generated name so user identifiers never reach the global scope.
- * The names it uses are resolved from the parse (codeNames.ts): the library functions it
- * calls are emitted for it, and names it may not use are errors when it is compiled.
+ * point. Checked once per distinct text (an LRU cache keyed by the text, shared by every
+ * compile in this JavaScript realm: targets, previews, recompiles, undo), then emitted with
+ * every function it defines renamed to a generated name so user identifiers never reach
+ * the global scope. The text is read by readCode.ts (linear in its length); the names it
+ * uses are resolved by codeNames.ts: the library functions it calls are emitted for it,
+ * and names it may not use are errors when it is compiled.
  */
-import { generate, parser } from '@shaderfrog/glsl-parser';
-import type { DeclarationStatementNode, DeclaratorListNode, Program } from '@shaderfrog/glsl-parser/ast';
-import { renameFunction } from '@shaderfrog/glsl-parser/parser/utils.js';
 import { parseInputAnnotations } from '../nodes/inputAnnotations';
 import { portsOfSignature } from '../nodes/ports';
-import { parseFunctions, type Signature } from '../nodes/signature';
+import type { ParamQualifier, Signature, SignatureParam } from '../nodes/signature';
 import type { InputSpec } from '../nodes/types';
 import { codeTextProblem } from '../graph/codeText';
 import { codeNames } from './codeNames';
 import { loopProblems } from './codeLoops';
 import type { CodeProblem } from './codeProblem';
+import type { CodeProgram, Expr, FunctionDef } from './codeSyntax';
+import { LruCache } from './lruCache';
+import { GlslSyntaxError, readCode } from './readCode';
 
 export type { CodeProblem };
+
+/** The largest code text a code node may hold, in UTF-16 code units (about bytes for GLSL): 2 MiB, some 60,000 lines. */
+export const MAX_CODE_LENGTH = 2 * 1024 * 1024;
 
 /** What the compiler needs to know about a code node's text. */
 export type CodeAnalysis =
@@ -38,61 +43,125 @@ export type CodeAnalysis =
       readonly nameProblems: readonly CodeProblem[];
       /** Input metadata from the text's `// @input` lines (nodes/inputAnnotations.ts), by input name. */
       readonly inputSpecs: Readonly<Record<string, InputSpec>>;
+      /** Where the names of its own functions are (definitions and calls), sorted by offset: renamedCode() replaces them. */
+      readonly functionNames: readonly { readonly offset: number; readonly index: number }[];
     }
   | { readonly ok: false; readonly problems: readonly CodeProblem[] };
 
-const analyses = new Map<string, CodeAnalysis>();
-const CACHE_LIMIT = 512;
+// Bounded by the text they hold (an analysis is small beside its text): 32 Mi code units, or 512 texts.
+const analyses = new LruCache<CodeAnalysis>(512, 32 * 1024 * 1024);
 
 /** Checks a code node's text: it must parse and hold nothing but function definitions (none called main). */
 export function analyseCode(code: string): CodeAnalysis {
   const hit = analyses.get(code);
   if (hit) return hit;
-  const result = analyse(code);
-  if (analyses.size >= CACHE_LIMIT) analyses.clear();
-  analyses.set(code, result);
+  const result = analyseSafely(code);
+  analyses.set(code, result, code.length);
   return result;
 }
 
+let reads = 0;
+
+/** How many code texts have been read so far (a compile of a text already seen reads none): for tests and benchmarks. */
+export function codeReadCount(): number {
+  return reads;
+}
+
+/** analyse(), with an internal failure reported as one (naming it, never as a GLSL error). */
+function analyseSafely(code: string): CodeAnalysis {
+  try {
+    return analyse(code);
+  } catch (e) {
+    const what = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
+    return { ok: false, problems: [{ code: 'code-internal', line: 1, message: `texgraph failed while checking this code (an internal error, not a mistake in the GLSL: ${what}); the last good picture is kept; please report it with the code` }] };
+  }
+}
+
 function analyse(code: string): CodeAnalysis {
-  // Text a GLSL compiler would read differently from the parser (line continuations, lone
+  if (code.length > MAX_CODE_LENGTH) {
+    return { ok: false, problems: [{ code: 'code-too-large', line: 1, message: `this code is ${sizeText(code.length)} (${countLines(code)} lines), more than the ${sizeText(MAX_CODE_LENGTH)} a code node may hold: split it into several code nodes` }] };
+  }
+  // Text a GLSL compiler would read differently from the checks (line continuations, lone
   // CRs, NUL): the checks below would not see what runs (graph/codeText.ts).
   const text = codeTextProblem(code);
   if (text) return { ok: false, problems: [{ code: 'code-forbidden', line: text.line, message: text.message }] };
-  // The parser would keep directives as opaque lines; the compiler owns #version and
-  // precision, and a #define could rewrite generated identifiers, so none are allowed.
+  // The compiler owns #version and precision, and a #define could rewrite generated
+  // identifiers, so no directives are allowed.
   const problems: CodeProblem[] = [];
-  code.split('\n').forEach((text, i) => {
-    if (/^\s*#/.test(text)) {
-      problems.push({ code: 'code-forbidden', line: i + 1, message: `preprocessor directive "${text.trim()}" is not allowed in a code node: the compiler writes #version and precision; use a function or a constant inside a function instead` });
+  let line = 1;
+  for (let at = 0; at <= code.length; ) {
+    const stop = code.indexOf('\n', at);
+    const end = stop < 0 ? code.length : stop;
+    const hash = /^[ \t\v\f\r]*#/.exec(code.slice(at, Math.min(end, at + 256)));
+    if (hash) {
+      const directive = code.slice(at, end).trim();
+      problems.push({ code: 'code-forbidden', line, message: `preprocessor directive "${directive.length > 80 ? `${directive.slice(0, 80)}...` : directive}" is not allowed in a code node: the compiler writes #version and precision; use a function or a constant inside a function instead` });
     }
-  });
-  if (problems.length) return { ok: false, problems };
-  if (!code.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/[^\n]*/g, '').trim()) return { ok: false, problems: [EMPTY] };
-  const parsed = parseFunctions(code);
-  if (!parsed.ok) {
-    return { ok: false, problems: [{ code: 'code-syntax', line: parsed.error.line, message: `GLSL syntax error at column ${parsed.error.column}: ${parsed.error.message}` }] };
+    if (stop < 0) break;
+    at = stop + 1;
+    line++;
   }
-  for (const statement of parsed.program.program) {
-    if (statement.type === 'function') {
-      if (statement.prototype.header.name.identifier === 'main') {
-        problems.push({ code: 'code-forbidden', line: lineOf(statement), message: 'a code node may not define main(): the compiler writes main(); rename the function' });
+  if (problems.length) return { ok: false, problems };
+  reads++;
+  let program: CodeProgram;
+  try {
+    program = readCode(code);
+  } catch (e) {
+    if (!(e instanceof GlslSyntaxError)) throw e;
+    return { ok: false, problems: [{ code: 'code-syntax', line: e.line, message: `${e.message} (column ${e.column})` }] };
+  }
+  const functions: FunctionDef[] = [];
+  for (const statement of program.statements) {
+    if (statement.kind === 'function') {
+      if (statement.name === 'main') {
+        problems.push({ code: 'code-forbidden', line: statement.at.line, message: 'a code node may not define main(): the compiler writes main(); rename the function' });
       }
+      functions.push(statement);
       continue;
     }
-    const what = statement.type === 'declaration_statement' ? describeDeclaration(statement) : 'a preprocessor directive';
-    problems.push({ code: 'code-forbidden', line: lineOf(statement), message: `${what} is not allowed in a code node, only function definitions: move it inside a function${what.startsWith('a uniform') ? ' or make it an `in` parameter so it becomes an input of the node' : ''}` });
+    const what = statement.what;
+    problems.push({ code: 'code-forbidden', line: statement.at.line, message: `${what} is not allowed in a code node, only function definitions: move it inside a function${what.startsWith('a uniform') ? ' or make it an `in` parameter so it becomes an input of the node' : ''}` });
   }
   if (problems.length) return { ok: false, problems };
-  const functions = parsed.functions;
   if (functions.length === 0) return { ok: false, problems: [EMPTY] };
-  const names = codeNames(parsed.program);
-  const entry = functions[functions.length - 1];
+  const signatures = functions.map(signatureOf);
+  const names = codeNames(program);
+  const entry = signatures[signatures.length - 1];
   const notes = annotations(code, entry);
   // Unbounded loops and recursion, like forbidden names, keep the ports (and the wires) but fail the compile.
-  const loops = loopProblems(parsed.program, functions);
+  const loops = loopProblems(program, signatures);
   const nameProblems = notes.problems.length || loops.length ? [...names.problems, ...notes.problems, ...loops].sort((a, b) => a.line - b.line) : names.problems;
-  return { ok: true, entry, defined: [...new Set(functions.map((f) => f.name))], generic: /\bgenType\b/.test(code), libraryCalls: names.libraryCalls, nameProblems, inputSpecs: notes.specs };
+  const defined = [...new Set(functions.map((f) => f.name))];
+  const index = new Map(defined.map((name, i) => [name, i]));
+  const functionNames = names.ownNames.map((n) => ({ offset: n.offset, index: index.get(n.name) as number })).sort((a, b) => a.offset - b.offset);
+  return { ok: true, entry, defined, generic: /\bgenType\b/.test(code), libraryCalls: names.libraryCalls, nameProblems, inputSpecs: notes.specs, functionNames };
+}
+
+/** A function's signature as the node library describes ports (nodes/signature.ts). */
+function signatureOf(fn: FunctionDef): Signature {
+  const params: SignatureParam[] = [];
+  for (const p of fn.params) {
+    if (p.type.name === 'void' && !p.name) continue; // f(void)
+    const qualifier: ParamQualifier = p.qualifiers.includes('inout') ? 'inout' : p.qualifiers.includes('out') ? 'out' : 'in';
+    const size = p.array !== undefined ? p.array : p.type.array;
+    const arraySize = size ? arrayLength(size) : undefined;
+    params.push(arraySize === undefined ? { name: p.name, type: p.type.name, qualifier } : { name: p.name, type: p.type.name, qualifier, arraySize });
+  }
+  return { name: fn.name, returnType: fn.returnType.name, params, line: fn.at.line };
+}
+
+function arrayLength(size: Expr): number | undefined {
+  return size.kind === 'int' && /^\d+$/.test(size.text) ? Number.parseInt(size.text, 10) : undefined;
+}
+
+function sizeText(length: number): string {
+  return length >= 1024 * 1024 ? `${(length / (1024 * 1024)).toFixed(1)} MiB` : `${Math.ceil(length / 1024)} KiB`;
+}
+
+function countLines(code: string): number {
+  let n = 1;
+  for (let i = code.indexOf('\n'); i >= 0; i = code.indexOf('\n', i + 1)) n++;
+  return n;
 }
 
 /** The `// @input` annotations of the text that name inputs of its entry function; the others are problems at their lines. */
@@ -110,57 +179,28 @@ function annotations(code: string, entry: Signature): { specs: Record<string, In
 
 const EMPTY: CodeProblem = { code: 'code-empty', line: 1, message: 'a code node needs at least one function definition; its last function is the node' };
 
-function lineOf(node: { location?: { start: { line: number } } }): number {
-  return node.location?.start.line ?? 1;
-}
-
-function describeDeclaration(statement: DeclarationStatementNode): string {
-  const decl = statement.declaration;
-  // The typings say function_header; the parser produces function_prototype.
-  switch (decl.type as string) {
-    case 'precision':
-      return 'a precision statement';
-    case 'interface_declarator':
-      return 'an interface block';
-    case 'function_prototype':
-    case 'function_header':
-      return 'a function prototype';
-    case 'qualifier_declarator':
-      return 'a global qualifier declaration';
-    case 'declarator_list': {
-      const type = (decl as DeclaratorListNode).specified_type;
-      const qualifiers = (type.qualifiers ?? []).map((q) => (q as { token?: string }).token ?? '');
-      if (type.specifier.specifier.type === 'struct') return 'a struct declaration';
-      if (qualifiers.includes('uniform')) return 'a uniform declaration';
-      if (qualifiers.includes('in') || qualifiers.includes('out')) return 'a shader input/output declaration';
-      return 'a global variable';
-    }
-    default:
-      return 'a global declaration';
-  }
-}
-
-const emitted = new Map<string, string>();
+const emitted = new LruCache<string>(512, 32 * 1024 * 1024);
 
 /**
  * The code's text with genType made concrete and every function it defines renamed to
- * `c<k>_<i>` (i: index in `defined`), declarations and calls alike. Comments and line
- * breaks are kept, so line n of the result is line n of the node's code.
+ * `c<k>_<i>` (i: index in `defined`), declarations and calls alike. Everything else is
+ * kept as written, comments and line breaks too, so line n of the result is line n of
+ * the node's code.
  */
-export function renamedCode(code: string, defined: readonly string[], k: number, genType: string | null): string {
+export function renamedCode(code: string, k: number, genType: string | null): string {
   const key = `${k}|${genType ?? ''}|${code}`;
   const hit = emitted.get(key);
   if (hit !== undefined) return hit;
-  const concrete = genType === null ? code : code.replace(/\bgenType\b/g, genType);
-  const program: Program = parser.parse(concrete, { quiet: true });
-  const functions = program.scopes[0].functions;
-  // Only names the code defines: the scope also lists calls to library functions.
-  defined.forEach((name, i) => {
-    const overloads = functions[name];
-    if (overloads) renameFunction(overloads, `c${k}_${i}`);
-  });
-  const text = generate(program);
-  if (emitted.size >= CACHE_LIMIT) emitted.clear();
-  emitted.set(key, text);
+  const analysis = analyseCode(code);
+  if (!analysis.ok) throw new Error('renamedCode() called on code that failed analysis');
+  let text = '';
+  let at = 0;
+  for (const { offset, index } of analysis.functionNames) {
+    text += code.slice(at, offset) + `c${k}_${index}`;
+    at = offset + analysis.defined[index].length;
+  }
+  text += code.slice(at);
+  if (genType !== null) text = text.replace(/\bgenType\b/g, genType);
+  emitted.set(key, text, key.length + text.length);
   return text;
 }

@@ -88,7 +88,7 @@ export class Compilation {
     if (!hit) {
       const k = this.codeBlocks.size;
       this.dependencies(analysis.libraryCalls, genType, user);
-      const lines = splitLines(renamedCode(code, analysis.defined, k, genType));
+      const lines = splitLines(renamedCode(code, k, genType));
       hit = { k, block: { lines, ranges: [] } };
       this.codeBlocks.set(key, hit);
       this.blocks.push(hit.block);
