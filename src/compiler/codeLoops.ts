@@ -54,7 +54,9 @@ function functionCost(fn: FunctionDef, name: string, earlierOverload: boolean, c
       problems.push({ code: 'code-forbidden', line: node.at.line, message: `this runs up to ${product} loop iterations per call, more than the ${MAX_LOOP_ITERATIONS} a code node may (nested loops and calls multiply): lower the loop bounds` });
     }
   };
-  const resolve = constants(fn);
+  // The constants are looked up only in functions with a for loop.
+  let known: ((node: Expr | undefined) => number | null) | undefined;
+  const resolve = (node: Expr | undefined) => (known ??= constants(fn))(node);
   // Iterative: the nesting of untrusted code is not bounded by anything but its length.
   const work: { node: Node; factor: number }[] = [{ node: fn.body, factor: 1 }];
   while (work.length) {
@@ -196,10 +198,10 @@ function identifierName(node: Expr | null | undefined): string | null {
 }
 
 /** The syntax nodes directly below `node`. */
-function children(node: Node): Node[] {
+function children(node: Node): readonly Node[] {
   switch (node.kind) {
     case 'block':
-      return [...node.body];
+      return node.body;
     case 'decl': {
       const out: Node[] = node.type.array ? [node.type.array] : [];
       for (const v of node.vars) {
@@ -226,7 +228,7 @@ function children(node: Node): Node[] {
       return node.value ? [node.value] : [];
     case 'call':
     case 'construct':
-      return [...node.args];
+      return node.args;
     case 'method':
       return [node.object, ...node.args];
     case 'member':
@@ -242,7 +244,7 @@ function children(node: Node): Node[] {
     case 'ternary':
       return [node.cond, node.then, node.otherwise];
     case 'sequence':
-      return [...node.items];
+      return node.items;
     case 'group':
       return [node.expr];
     default:

@@ -29,9 +29,9 @@ export class GlslSyntaxError extends Error {
   }
 }
 
-// Longest first within each length, so `<<=` wins over `<<` and `<`.
-const OPERATORS = ['<<=', '>>=', '++', '--', '<<', '>>', '<=', '>=', '==', '!=', '&&', '||', '^^', '+=', '-=', '*=', '/=', '%=', '&=', '^=', '|='];
 const SINGLE = new Set('()[]{}.,;:?+-*/%<>=!~&|^');
+// Two-character operators; `<<=` and `>>=` are `<<` and `>>` followed by `=`.
+const DOUBLE = new Set(['++', '--', '<<', '>>', '<=', '>=', '==', '!=', '&&', '||', '^^', '+=', '-=', '*=', '/=', '%=', '&=', '^=', '|=']);
 
 const isDigit = (c: number) => c >= 48 && c <= 57;
 const isWordStart = (c: number) => (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95;
@@ -105,9 +105,7 @@ export function tokenize(text: string): Token[] {
       // Suffixes (u for unsigned ints, f for floats) and any letters glued on: the GLSL compiler judges them.
       while (i < n && isWord(text.charCodeAt(i))) i++;
     } else {
-      const three = text.slice(i, i + 3);
-      const op = OPERATORS.find((o) => three.startsWith(o));
-      if (op) i += op.length;
+      if (DOUBLE.has(text.slice(i, i + 2))) i += (c === 60 || c === 62) && text.charCodeAt(i + 1) === c && text.charCodeAt(i + 2) === 61 ? 3 : 2;
       else if (SINGLE.has(text[i])) i++;
       else {
         const ch = text.codePointAt(i) ?? c;
