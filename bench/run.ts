@@ -7,6 +7,7 @@ const BENCHES: readonly (() => Promise<{ default: Bench }>)[] = [
   () => import('./compile'),
   () => import('./groups'),
   () => import('./render'),
+  () => import('./codeNodes'),
 ];
 
 const args = process.argv.slice(2);
