@@ -94,7 +94,7 @@ function validateRun(file: string, dir: string): { wall: number; cpu: number | n
 async function otherParser(name: string, load: () => Promise<(text: string) => unknown>, text: string, runs: number): Promise<number | null> {
   try {
     const parse = await load();
-    parse(text.slice(0, 2000));
+    parse('float f(float x) { return x * 2.0; }');
     return timed(text, runs, parse);
   } catch {
     process.stderr.write(`  (${name} is not installed: npm install --no-save ${name} to compare it)\n`);

@@ -13,6 +13,8 @@
  * definition on (and inside itself, where a call is recursion: codeLoops.ts).
  */
 import { FN_BUILT_INS } from '@shaderfrog/glsl-parser/parser/grammar.js';
+import { shaderSources } from '../nodes/shaderSources.generated';
+import { parseFunctions, type Signature } from '../nodes/signature';
 import type { CodeProblem } from './codeProblem';
 import type { CodeProgram, Expr, FunctionDef, Stmt, TypeRef } from './codeSyntax';
 import { interfaceRead, libraryFunctionPaths, settingPlaceholders } from './libraryFunctions';
@@ -51,7 +53,9 @@ class Resolver {
   /** Variable and struct-type scopes, innermost last. */
   private readonly scopes: Map<string, 'var' | 'type'>[] = [];
   private readonly functions = new Set<string>();
-  private readonly calls: { name: string; line: number; offset: number }[] = [];
+  /** The code's own overloads by name, for argument counts. */
+  private readonly overloads = new Map<string, string[][]>();
+  private readonly calls: { name: string; line: number; offset: number; args: number }[] = [];
   private readonly ownNames: { name: string; offset: number }[] = [];
 
   run(program: CodeProgram): CodeNames {
@@ -78,6 +82,14 @@ class Resolver {
         continue;
       }
       libraryCalls.add(path);
+    }
+    for (const call of this.calls) {
+      const path = paths.get(call.name);
+      if (path === undefined) continue;
+      const signatures = librarySignatures(path, call.name);
+      if (signatures.length && !signatures.some((sig) => sig.params.length === call.args)) {
+        this.problems.push({ code: 'code-arguments', line: call.line, offset: call.offset, message: argumentsMessage(call.name, signatures.map((sig) => sig.params.map((p) => `${p.type} ${p.name}`)), call.args) });
+      }
     }
     this.problems.sort((a, b) => a.line - b.line || a.offset - b.offset);
     return { libraryCalls: [...libraryCalls].sort(), problems: this.problems.map(({ code, line, message }) => ({ code, line, message })), ownNames: this.ownNames };
@@ -111,6 +123,9 @@ class Resolver {
   private fn(fn: FunctionDef): void {
     this.type(fn.returnType);
     this.functions.add(fn.name);
+    const list = this.overloads.get(fn.name) ?? [];
+    list.push(fn.params.filter((p) => p.name || p.type.name !== 'void').map((p) => `${p.type.name} ${p.name}`.trim()));
+    this.overloads.set(fn.name, list);
     this.ownNames.push({ name: fn.name, offset: fn.nameAt.offset });
     this.scopes.push(new Map());
     for (const p of fn.params) {
@@ -213,7 +228,7 @@ class Resolver {
           this.name(e.name, e.at.line, e.at.offset);
           break;
         case 'call':
-          this.call(e.callee, e.at.line, e.at.offset);
+          this.call(e.callee, e.at.line, e.at.offset, e.args.length);
           push(...e.args);
           break;
         case 'construct':
@@ -262,15 +277,39 @@ class Resolver {
     this.add('code-undeclared', `name ${name}`, line, offset, variableMessage(name, closest(name, this.visible('var'))));
   }
 
-  private call(name: string, line: number, offset: number): void {
+  private call(name: string, line: number, offset: number, args: number): void {
     if (this.lookup(name) === 'var') return; // calling a variable: the GLSL compiler says so
     if (this.functions.has(name)) {
       this.ownNames.push({ name, offset });
+      const overloads = this.overloads.get(name) ?? [];
+      if (!overloads.some((params) => params.length === args)) this.problems.push({ code: 'code-arguments', line, offset, message: argumentsMessage(name, overloads, args) });
       return;
     }
     if (FN_BUILT_INS.has(name) || PRELUDE.has(name)) return;
-    this.calls.push({ name, line, offset });
+    this.calls.push({ name, line, offset, args });
   }
+}
+
+/** `f() takes 2 arguments (float a, vec3 p), this call passes 3`. */
+function argumentsMessage(name: string, overloads: readonly (readonly string[])[], args: number): string {
+  const counts = [...new Set(overloads.map((o) => o.length))].sort((a, b) => a - b);
+  const takes = counts.map((n) => `${n} argument${n === 1 ? '' : 's'}`).join(' or ');
+  const forms = overloads.map((o) => `${name}(${o.join(', ')})`).join(', ');
+  return `${name}() takes ${takes}, this call passes ${args}: ${forms}`;
+}
+
+const signatures = new Map<string, readonly Signature[]>();
+
+/** The overloads of library function `name` in shaders/`path`. */
+function librarySignatures(path: string, name: string): readonly Signature[] {
+  const key = `${path}|${name}`;
+  let hit = signatures.get(key);
+  if (!hit) {
+    const parsed = parseFunctions(shaderSources[path] ?? '');
+    hit = parsed.ok ? parsed.functions.filter((f) => f.name === name) : [];
+    signatures.set(key, hit);
+  }
+  return hit;
 }
 
 /** How to get each interface value through a port instead. */

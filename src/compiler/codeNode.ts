@@ -72,7 +72,7 @@ function analyseSafely(code: string): CodeAnalysis {
   try {
     return analyse(code);
   } catch (e) {
-    const what = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
+    const what = e instanceof Error ? `${e.name}: ${e.message.slice(0, 300)}` : String(e);
     return { ok: false, problems: [{ code: 'code-internal', line: 1, message: `texgraph failed while checking this code (an internal error, not a mistake in the GLSL: ${what}); the last good picture is kept; please report it with the code` }] };
   }
 }

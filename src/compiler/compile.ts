@@ -30,8 +30,22 @@ import type { CompileOptions, CompileResult, CompileTarget } from './types';
 import { deepestGroup, MAX_GROUP_DEPTH } from '../graph/groupDepth';
 import { groupDefinition } from '../graph/scopeGraph';
 
-/** Compiles `doc` for `options.target` (default: the graph output) into one shader stage. */
+/**
+ * Compiles `doc` for `options.target` (default: the graph output) into one shader stage.
+ * Never throws: a failure inside texgraph is reported as one (code 'internal-error'), not
+ * as a problem of the graph or its GLSL, and the caller keeps its last good picture.
+ */
 export function compile(doc: GraphDocument, options: CompileOptions = {}): CompileResult {
+  try {
+    return compileUnguarded(doc, options);
+  } catch (e) {
+    const what = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
+    const message = `texgraph failed while compiling this graph (an internal error, not a mistake in the graph or its GLSL: ${what.slice(0, 300)}); the last good picture is kept; please report it with the graph`;
+    return { source: '', uniforms: [], nodeLines: [], diagnostics: [{ severity: 'error', code: 'internal-error', message }] };
+  }
+}
+
+function compileUnguarded(doc: GraphDocument, options: CompileOptions): CompileResult {
   const stage = options.stage ?? 'fragment';
   const c = new Compilation(doc, stage);
   // Group functions are built recursively: a document that skipped parseDocument could nest 100,000 deep.
