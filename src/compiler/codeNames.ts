@@ -85,7 +85,7 @@ class Resolver {
     }
     for (const call of this.calls) {
       const path = paths.get(call.name);
-      if (path === undefined) continue;
+      if (path === undefined || !libraryCalls.has(path)) continue;
       const signatures = librarySignatures(path, call.name);
       if (signatures.length && !signatures.some((sig) => sig.params.length === call.args)) {
         this.problems.push({ code: 'code-arguments', line: call.line, offset: call.offset, message: argumentsMessage(call.name, signatures.map((sig) => sig.params.map((p) => `${p.type} ${p.name}`)), call.args) });
