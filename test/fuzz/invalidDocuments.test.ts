@@ -250,6 +250,36 @@ describe('deep nesting', () => {
   });
 });
 
+describe('large and deeply nested code texts', () => {
+  const line = '    s = s * 0.999 + 0.0005;\n';
+  const fn = (body: string) => `float f(float s) {\n${body}    return s;\n}\n`;
+  const texts: Record<string, string> = {
+    '10,000 lines': fn(line.repeat(10_000)),
+    'over the size limit': fn(line.repeat(80_000)),
+    '100,000 nested parentheses': fn(`    s = ${'('.repeat(100_000)}s${')'.repeat(100_000)};\n`),
+    '100,000 nested blocks': fn(`    ${'{'.repeat(100_000)}${'}'.repeat(100_000)}\n`),
+    '100,000 opening braces': fn(`    ${'{'.repeat(100_000)}\n`),
+    '50,000 nested ifs': fn(`    ${'if (s > 0.0) '.repeat(50_000)}s = 1.0;\n`),
+    '20,000 functions': Array.from({ length: 20_000 }, (_, i) => `float f${i}(float x) { return x + ${i}.0; }\n`).join(''),
+    'a 100,000-term sum': fn(`    s = ${Array.from({ length: 100_000 }, () => 's').join(' + ')};\n`),
+    '10,000 unknown names': fn(Array.from({ length: 10_000 }, (_, i) => `    s += unknown_${i};\n`).join('')),
+  };
+  for (const [what, code] of Object.entries(texts)) {
+    it(`${what} in a code node give located results (never a throw), and an accepted document compiles`, () => {
+      const input = JSON.stringify({ ...RICH, nodes: RICH.nodes.map((n) => (n.id === 'code' ? { ...n, code } : n)) });
+      const { result } = timedParse(input);
+      checkWellFormed(result, JSON.parse(input));
+      checkAccepted(result);
+      for (const d of result.diagnostics.filter((x) => x.severity === 'error')) {
+        expect(d.node, d.message).toBe('code');
+        expect(d.message).not.toMatch(/RangeError|Maximum call stack|Invalid array length/);
+      }
+      const r = compile(JSON.parse(input) as GraphDocument, { target: { kind: 'node', node: 'code' } });
+      for (const d of r.diagnostics) expect(d.message).not.toMatch(/RangeError|Maximum call stack|Invalid array length/);
+    });
+  }
+});
+
 describe('prototype-pollution keys', () => {
   it('at every level of a document are refused at exactly their place, and pollute nothing', () => {
     const objects = locations(RICH).filter((l) => typeof l.value === 'object' && l.value !== null && !Array.isArray(l.value));
