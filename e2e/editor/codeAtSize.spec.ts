@@ -46,12 +46,13 @@ async function typeOne(page: Page): Promise<{ preview: number; longestEvent: num
       for (const e of list.getEntries() as any[]) if (['keydown', 'keypress', 'beforeinput', 'input', 'keyup'].includes(e.name)) w.__keyEvents.push(e.processingEnd - e.processingStart);
     }).observe({ type: 'event', durationThreshold: 16 } as PerformanceObserverInit);
     const before = w.__texgraph.stats();
-    w.__typed = new Promise((resolve) => {
+    w.__typed = new Promise((resolve, reject) => {
       window.addEventListener('keydown', () => {
         const t0 = performance.now();
         const poll = () => {
           const s = w.__texgraph.stats();
           if (s.programLinks > before.programLinks && s.draws > before.draws) resolve(performance.now() - t0);
+          else if (performance.now() - t0 > 60_000) reject(new Error(`no updated preview 60 s after the key: stats before ${JSON.stringify(before)}, now ${JSON.stringify(s)}`));
           else requestAnimationFrame(poll);
         };
         requestAnimationFrame(poll);
@@ -80,7 +81,7 @@ for (const lines of [2000, 10000]) {
     await page.evaluate(() => (window as any).__texgraph.editor.zoomToCode('big', true, []));
     await expect(codeEditor).toBeVisible({ timeout: 60_000 });
     await settle(page);
-    await codeEditor.locator('.cm-content').click({ position: { x: 5, y: 5 } });
+    await codeEditor.locator('.cm-content').focus();
     await page.keyboard.press('Control+Home');
     await page.keyboard.press('End');
     const runs: { preview: number; longestEvent: number | null }[] = [];
