@@ -10,6 +10,7 @@ const BENCHES: readonly (() => Promise<{ default: Bench }>)[] = [
   () => import('./pngExport'),
   () => import('./materialExport'),
   () => import('./fractalFilter'),
+  () => import('./codeNodes'),
 ];
 
 const args = process.argv.slice(2);
