@@ -35,7 +35,12 @@ export interface CodeOverlayHost {
 }
 
 const MAX_MOUNTED = 4;
-const COMMIT_MS = 350;
+/**
+ * A pause in typing this long commits the text (one transaction, one recompile). Short enough
+ * that the node's preview follows a keystroke within half a second; each text is read once
+ * (the compiler caches by content), so a commit of a large node costs its compile only.
+ */
+const COMMIT_MS = 150;
 
 const highlight = HighlightStyle.define([
   { tag: t.keyword, color: CODE_COLORS.keyword },
