@@ -1,6 +1,6 @@
 /**
  * The import rules of DESIGN.md, checked by test/architecture/imports.test.ts:
- * graph <- nodes <- compiler <- render <- editor <- app; cli and node/ never use
+ * graph <- nodes <- compiler <- render <- session <- editor <- app; cli and node/ never use
  * editor/app; only src/node, src/cli and src/node.ts use Node built-ins.
  */
 const layer = (name, allowed) => ({
@@ -17,9 +17,10 @@ module.exports = {
     layer('nodes', ['graph']),
     layer('compiler', ['graph', 'nodes']),
     layer('render', ['graph', 'nodes', 'compiler']),
-    layer('editor', ['graph', 'nodes', 'compiler', 'render']),
-    layer('app', ['graph', 'nodes', 'compiler', 'render', 'editor']),
-    layer('embed', ['graph', 'nodes', 'compiler', 'render', 'editor', 'app']),
+    layer('session', ['graph', 'nodes', 'compiler', 'render']),
+    layer('editor', ['graph', 'nodes', 'compiler', 'render', 'session']),
+    layer('app', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor']),
+    layer('embed', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'app']),
     layer('node', ['graph', 'nodes', 'compiler', 'render']),
     layer('cli', ['graph', 'nodes', 'compiler', 'render', 'node']),
     {

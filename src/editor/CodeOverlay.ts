@@ -63,7 +63,7 @@ const theme = EditorView.theme(
   { dark: true },
 );
 
-/** A node drawn in the last frame: its key (codeKey), graph path, layout and screen transform. */
+/** A node drawn in the last frame: its key (graph/nodeKey.ts), graph path, layout and screen transform. */
 export interface CodeCandidate {
   readonly key: string;
   readonly path: readonly string[];
@@ -72,10 +72,9 @@ export interface CodeCandidate {
   readonly transform: { readonly zoom: number; readonly x: number; readonly y: number };
 }
 
-/** The key of a node's code editor: its id in the root graph, "path|id" inside groups. */
-export function codeKey(path: readonly string[], node: string): string {
-  return path.length ? `${path.join('/')}|${node}` : node;
-}
+
+/** The errors of a node of the graph at `path`. */
+type ErrorsOf = (path: readonly string[], node: string) => readonly Diagnostic[];
 
 interface Mounted {
   readonly key: string;
@@ -91,7 +90,7 @@ interface Mounted {
 export class CodeOverlay {
   private readonly layer: HTMLDivElement;
   private readonly mounted = new Map<string, Mounted>();
-  private errorsOf: (node: string) => readonly Diagnostic[] = () => [];
+  private errorsOf: ErrorsOf = () => [];
 
   constructor(
     parent: HTMLElement,
@@ -113,18 +112,18 @@ export class CodeOverlay {
     return this.mounted.size;
   }
 
-  /** Whether CodeMirror currently shows this node's code (key: codeKey). */
+  /** Whether CodeMirror currently shows this node's code (key: nodeKey). */
   isMounted(key: string): boolean {
     return this.mounted.has(key);
   }
 
-  /** The mounted editor of a node (key: codeKey; tests type into it). */
+  /** The mounted editor of a node (key: nodeKey; tests type into it). */
   viewOf(key: string): EditorView | null {
     return this.mounted.get(key)?.view ?? null;
   }
 
   /** After each frame: mounts editors on code big enough to edit, positions them, unmounts the rest. */
-  update(cam: Camera, shown: readonly CodeCandidate[], errorsOf: (key: string) => readonly Diagnostic[]): void {
+  update(cam: Camera, shown: readonly CodeCandidate[], errorsOf: ErrorsOf): void {
     this.errorsOf = errorsOf;
     const screen = { x: 0, y: 0, w: cam.width, h: cam.height };
     const centre = { x: cam.width / 2, y: cam.height / 2 };
@@ -258,15 +257,15 @@ export class CodeOverlay {
     }
   }
 
-  /** Underlines errors at their line in every mounted editor (errors by codeKey). */
-  setDiagnostics(errorsOf: (key: string) => readonly Diagnostic[]): void {
+  /** Underlines errors at their line in every mounted editor. */
+  setDiagnostics(errorsOf: ErrorsOf): void {
     this.errorsOf = errorsOf;
     for (const m of this.mounted.values()) this.applyDiagnostics(m);
   }
 
   private applyDiagnostics(m: Mounted): void {
     const doc = m.view.state.doc;
-    const list: CmDiagnostic[] = this.errorsOf(m.key)
+    const list: CmDiagnostic[] = this.errorsOf(m.path, m.node)
       .filter((d) => d.line !== undefined && d.line >= 1 && d.line <= doc.lines)
       .map((d) => {
         const line = doc.line(d.line!);

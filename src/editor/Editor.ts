@@ -3,7 +3,6 @@
  * node, DOM overlays for the palette, widgets and in-node code. It changes the document
  * only by dispatching transactions through its EditorStore.
  */
-import { compile } from '../compiler/compile';
 import type { Diagnostic } from '../graph/diagnostic';
 import type { Operation } from '../graph/operation';
 import type { GraphDocument, NodeInstance, ParamValue, PortRef, Scope } from '../graph/types';
@@ -13,7 +12,9 @@ import { newId } from '../graph/newId';
 import { previewKey, type PreviewRequest, type PreviewService } from '../render/preview/PreviewService';
 import { cameraFromView, frameRect, lerpCamera, screenToWorld, viewOf, visibleWorld, worldToScreen, zoomAt, type Camera } from './camera';
 import { copyNodes, instantiate, parseClipboard, type ClipboardData } from './clipboard';
-import { CodeOverlay, codeKey } from './CodeOverlay';
+import { CodeOverlay } from './CodeOverlay';
+import { nodeKey } from '../graph/nodeKey';
+import { NodeDiagnostics } from '../session/NodeDiagnostics';
 import { drawScene, type ShownNode } from './draw/drawScene';
 import { PanLayer } from './draw/PanLayer';
 import type { CanvasRaster } from '../render/canvasRaster';
@@ -97,14 +98,13 @@ export class Editor {
   private panRest: ReturnType<typeof setTimeout> | null = null;
   private exactFrame = false;
   private readonly previews: PreviewService | null;
-  private staticErrors = new Map<string, Diagnostic[]>();
-  private previewErrors = new Map<string, Diagnostic[]>();
+  /** The document's errors, on every node (one owner: session/NodeDiagnostics.ts). */
+  readonly diagnostics: NodeDiagnostics;
   private shown: string[] = [];
   private hot: { node: string; widget: string } | null = null;
   private spaceUsed = false;
   private animation: number | null = null;
   private viewTimer: ReturnType<typeof setTimeout> | null = null;
-  private errorsTimer: ReturnType<typeof setTimeout> | null = null;
   private clipboardFallback = '';
   // ---- embedding (createEditor, src/embed): teardown and key routing between editors ----
   /** The editor that gets keys typed with nothing focused: the last one pointed at (several editors on a page). */
@@ -126,6 +126,7 @@ export class Editor {
     this.store = new EditorStore(doc);
     this.scene = new Scene(doc);
     this.previews = options.previews;
+    this.diagnostics = new NodeDiagnostics(() => this.store.doc, this.previews);
     this.cam = cameraFromView(doc.view, 800, 600);
     const ctx = this.toolContext();
     this.tools = new ToolManager(ctx, { renameNode: (n) => this.renameNode(n, this.toolPath), convertToCode: (n) => this.convertToCode(n, this.toolPath), openNode: (n) => this.openGroup(n, this.toolPath) });
@@ -162,8 +163,13 @@ export class Editor {
     });
     this.store.subscribe((next, prev, origin) => this.onDocument(next, prev, origin));
     this.previews?.setDocument(doc);
+    this.diagnostics.onChange((source) => {
+      this.code.setDiagnostics((path, node) => this.diagnostics.errorsOf(path, node));
+      // the previews' errors come with pictures, which the previews' listener below draws
+      if (source === 'compile') this.redraw();
+    });
     this.unsubscribePreviews = this.previews?.onChange((keys) => {
-      this.collectPreviewErrors();
+      this.diagnostics.previewsChanged();
       // mid-pan, a preview that lands is drawn again in the pan layer's tiles under its node, not
       // the whole layer; while the pan rests, the graph canvas is drawn exactly, keeping the layer
       const landed = new Set(keys);
@@ -171,7 +177,6 @@ export class Editor {
       else if (!this.panLayer.showing) this.drawExact();
     }) ?? null;
     this.breadcrumb = new Breadcrumb(this.element, (path) => this.groups.goTo(path));
-    this.scheduleStaticErrors();
     this.listenKeys();
     this.canvas.element.addEventListener('dragover', (e) => e.preventDefault());
     this.canvas.element.addEventListener('contextmenu', (e) => this.openNodeMenu(e.clientX, e.clientY));
@@ -231,37 +236,17 @@ export class Editor {
     return graphAtPath(this.store.doc, path) ?? { nodes: [], edges: [] };
   }
 
-  /** Errors shown on a node (of the graph at `path`): the compiler's and the GLSL driver's. */
+  /** Errors shown on a node (of the graph at `path`): the compiler's and the GLSL driver's, and a group's of the nodes inside. */
   errorsOf(node: string, path: ScopePath = ROOT_PATH): readonly Diagnostic[] {
-    const own = this.errorsByKey(codeKey(path, node));
-    const inside = this.errorsInside([...path, node]);
-    return inside ? [...own, inside] : own;
-  }
-
-  /** An error of a node inside the group at `path` (at any depth), summed up for the group node, or null. */
-  private errorsInside(path: ScopePath): Diagnostic | null {
-    if (this.staticErrors.size === 0 && this.previewErrors.size === 0) return null;
-    const prefix = path.join('/');
-    for (const key of [...this.staticErrors.keys(), ...this.previewErrors.keys()]) {
-      if (!key.startsWith(prefix) || (key[prefix.length] !== '|' && key[prefix.length] !== '/')) continue;
-      const d = this.errorsByKey(key)[0];
-      if (d) return { severity: 'error', code: 'inside-group', message: `inside the group, node "${d.node ?? ''}": ${d.message}`, ...(d.node !== undefined ? { node: d.node } : {}) };
-    }
-    return null;
-  }
-
-  private errorsByKey(key: string): readonly Diagnostic[] {
-    const a = this.staticErrors.get(key) ?? [];
-    const b = this.previewErrors.get(key) ?? [];
-    if (b.length === 0) return a;
-    const seen = new Set(a.map((d) => d.message));
-    return [...a, ...b.filter((d) => !seen.has(d.message))];
+    const own = this.diagnostics.errorsOf(path, node);
+    const d = this.diagnostics.firstInside([...path, node]);
+    if (!d) return own;
+    return [...own, { severity: 'error', code: 'inside-group', message: `inside the group, node "${d.node ?? ''}": ${d.message}`, ...(d.node !== undefined ? { node: d.node } : {}) }];
   }
 
   /** Every node-attached error (the status bar counts them). */
   allErrors(): Diagnostic[] {
-    const ids = new Set([...this.staticErrors.keys(), ...this.previewErrors.keys()]);
-    return [...ids].flatMap((id) => this.errorsByKey(id));
+    return this.diagnostics.all();
   }
 
   /** Moves the camera; it is then expressed in the deepest group it is inside (the picture does not change). */
@@ -306,6 +291,8 @@ export class Editor {
 
   private onDocument(doc: GraphDocument, prev: GraphDocument, origin: string): void {
     this.previews?.setDocument(doc);
+    // previews waiting to compile again no longer count their errors
+    this.diagnostics.previewsChanged();
     // a group the view is in went away (undo of Ctrl+G, a delete): the same picture, in the graph that is left
     const kept = validPrefix(doc, this.viewPath);
     if (!samePath(kept, this.viewPath)) this.cam = this.scene.convert(this.cam, kept);
@@ -316,51 +303,11 @@ export class Editor {
     if (!samePath(path, this.selPath) || [...this.sel].some((id) => !ids.has(id))) this.setSelection([...this.sel].filter((id) => ids.has(id) && samePath(path, this.selPath)), undefined, path);
     if (this.toolHit && !this.tools.active && !samePath(validPrefix(doc, this.toolHit.path), this.toolHit.path)) this.toolHit = null;
     if (!samePath(validPrefix(doc, this.viewPath), this.viewPath)) this.setCamera(this.cam);
-    if (structureChanged(prev, doc)) this.scheduleStaticErrors();
+    if (structureChanged(prev, doc)) this.diagnostics.schedule();
     this.code.sync();
     this.breadcrumb.show(doc, this.viewPath);
     this.redraw();
     void origin;
-  }
-
-  private scheduleStaticErrors(): void {
-    if (this.errorsTimer) clearTimeout(this.errorsTimer);
-    this.errorsTimer = setTimeout(() => {
-      const result = compile(this.store.doc);
-      const map = new Map<string, Diagnostic[]>();
-      for (const d of result.diagnostics) {
-        if (d.severity !== 'error' || d.node === undefined) continue;
-        const key = codeKey(d.path ?? [], d.node);
-        const list = map.get(key) ?? [];
-        list.push(d);
-        map.set(key, list);
-      }
-      // most edits leave the errors as they were: then nothing is drawn again (a pan's layer goes on)
-      const same = sameDiagnostics(this.staticErrors, map);
-      this.staticErrors = map;
-      if (same) return;
-      this.code.setDiagnostics((key) => this.errorsByKey(key));
-      this.redraw();
-    }, 60);
-  }
-
-  private collectPreviewErrors(): void {
-    if (!this.previews) return;
-    const map = new Map<string, Diagnostic[]>();
-    // the root graph's nodes, and the inner nodes drawn in the last frame
-    const targets = [...this.store.doc.nodes.map((n) => ({ path: ROOT_PATH, id: n.id })), ...this.shownNodes.filter((s) => s.path.length > 0)];
-    for (const t of targets) {
-      const img = this.previews.get(previewKey(t.path, t.id));
-      for (const d of img?.diagnostics ?? []) {
-        if (d.severity !== 'error' || d.node === undefined) continue;
-        const key = codeKey(d.path ?? [], d.node);
-        const list = map.get(key) ?? [];
-        if (!list.some((x) => x.message === d.message)) list.push(d);
-        map.set(key, list);
-      }
-    }
-    this.previewErrors = map;
-    this.code.setDiagnostics((key) => this.errorsByKey(key));
   }
 
   // ---- drawing -------------------------------------------------------------------------
@@ -393,7 +340,7 @@ export class Editor {
       },
       preview: (path, id) => this.previews?.get(previewKey(path, id)) ?? null,
       errors: (path, id) => this.errorsOf(id, path),
-      codeMounted: (path, id) => this.code.isMounted(codeKey(path, id)),
+      codeMounted: (path, id) => this.code.isMounted(nodeKey(path, id)),
     }), this.exactFrame);
     this.exactFrame = false;
     this.shownNodes = frame.shown;
@@ -402,11 +349,11 @@ export class Editor {
     // previews render once the camera rests (the exact frame), so the pan is not held up by shaders
     if (!frame.cached) this.requestPreviews(dpr);
     const mounted = this.code.mountedCount;
-    this.code.update(this.cam, this.shownNodes.map((n) => ({ key: codeKey(n.path, n.id), path: n.path, layout: n.layout, transform: n.transform })), (key) => this.errorsByKey(key));
+    this.code.update(this.cam, this.shownNodes.map((n) => ({ key: nodeKey(n.path, n.id), path: n.path, layout: n.layout, transform: n.transform })), (path, node) => this.diagnostics.errorsOf(path, node));
     // code editors that came mid-pan change their nodes' pictures: the pan layer draws those
     // tiles again; a moved picture is offset by whole device pixels: draw it exactly once the pan rests
     const editorsCame = this.code.mountedCount !== mounted;
-    if (editorsCame && !(frame.cached && this.panLayer.invalidate((s) => this.code.isMounted(codeKey(s.path, s.id))))) this.redraw();
+    if (editorsCame && !(frame.cached && this.panLayer.invalidate((s) => this.code.isMounted(nodeKey(s.path, s.id))))) this.redraw();
     else if (frame.cached) this.armPanRest();
   }
 
@@ -897,7 +844,7 @@ export class Editor {
     this.unsubscribePreviews?.();
     if (this.animation !== null) cancelAnimationFrame(this.animation);
     if (this.viewTimer) clearTimeout(this.viewTimer);
-    if (this.errorsTimer) clearTimeout(this.errorsTimer);
+    this.diagnostics.dispose();
     if (this.panRest) clearTimeout(this.panRest);
     this.panLayer.dispose();
     this.menu.close();
@@ -993,14 +940,4 @@ function structureChanged(a: GraphDocument, b: GraphDocument): boolean {
     if (x.id !== y.id || x.type !== y.type || x.code !== y.code || x.settings !== y.settings || x.group !== y.group) return true;
   }
   return false;
-}
-
-/** Whether two maps of diagnostics per node say the same. */
-function sameDiagnostics(a: ReadonlyMap<string, readonly Diagnostic[]>, b: ReadonlyMap<string, readonly Diagnostic[]>): boolean {
-  if (a.size !== b.size) return false;
-  for (const [key, list] of a) {
-    const other = b.get(key);
-    if (!other || other.length !== list.length || list.some((d, i) => JSON.stringify(d) !== JSON.stringify(other[i]))) return false;
-  }
-  return true;
 }

@@ -10,6 +10,7 @@
  * - on a GLSL error a preview keeps its last good image and reports diagnostics on the node.
  */
 import { OUTPUT_TYPE, type GraphDocument } from '../../graph/types';
+import { nodeKey } from '../../graph/nodeKey';
 import type { CompileResult, CompileTarget, Diagnostic, UniformBinding } from '../../compiler/types';
 import type { Device, DeviceStats, MeshHandle, TargetFormat, TargetHandle, UniformInput } from '../Device';
 import { DEFAULT_CAMERA, cameraEye } from '../OrbitCamera';
@@ -28,12 +29,12 @@ import { usesTime } from './usesTime';
 import { defaultPreviewCompiler } from './defaultPreviewCompiler';
 import { markOnce } from './markOnce';
 
-/** Identifies one preview: a node's output port at a group path. */
+/** Identifies one preview: a node's output port at a group path (a NodeKey for its first output). */
 export type PreviewKey = string;
 
 /** The key of the preview of `node` (its `port`, or its first output) inside the groups `path`. */
 export function previewKey(path: readonly string[], node: string, port?: string): PreviewKey {
-  return `${path.join('/')}|${node}${port ? `:${port}` : ''}`;
+  return `${nodeKey(path, node)}${port ? `:${port}` : ''}`;
 }
 
 /** How a preview shows its value. */
@@ -308,6 +309,13 @@ export class PreviewService {
     const value = pixel[3] * scale === NO_SURFACE ? null : Array.from(pixel.subarray(0, state.channels), (x) => x * scale);
     entry.readout = { version: entry.version, px, py: row, value };
     return value;
+  }
+
+  /** Errors of the previews compiled from the current document (one waiting to compile again holds an older one's). */
+  currentDiagnostics(): Diagnostic[] {
+    const list: Diagnostic[] = [];
+    for (const entry of this.entries.values()) if (!entry.needsCompile) list.push(...entry.diagnostics);
+    return list;
   }
 
   /** Previews updated -> the editor redraws them; returns the unsubscribe function. */
