@@ -1,19 +1,19 @@
 import type { NodeDefinition } from '../types';
-import colorRamp from './colorRamp';
-import mixColors from './mixColors';
+import ramp from './ramp';
+import mix from './mix';
 import hsvAdjust from './hsvAdjust';
 import brightnessContrast from './brightnessContrast';
-import invertColor from './invertColor';
+import invert from './invert';
 import rgbToHsv from './rgbToHsv';
 import hsvToRgb from './hsvToRgb';
 
 /** Colour nodes, in palette order. */
 export const colorNodes: readonly NodeDefinition[] = [
-  colorRamp,
-  mixColors,
+  ramp,
+  mix,
   hsvAdjust,
   brightnessContrast,
-  invertColor,
+  invert,
   rgbToHsv,
   hsvToRgb,
 ];

@@ -1,17 +1,17 @@
 import type { NodeDefinition } from '../types';
 import translate from './translate';
-import rotateAxisAngle from './rotateAxisAngle';
+import rotate from './rotate';
 import rotateEuler from './rotateEuler';
-import scaleCoords from './scaleCoords';
+import scale from './scale';
 import twist from './twist';
 import domainWarp from './domainWarp';
 
 /** Coordinate nodes, in palette order. */
 export const coordNodes: readonly NodeDefinition[] = [
   translate,
-  rotateAxisAngle,
+  rotate,
   rotateEuler,
-  scaleCoords,
+  scale,
   twist,
   domainWarp,
 ];

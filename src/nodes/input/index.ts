@@ -3,9 +3,9 @@ import position from './position';
 import uv from './uv';
 import normal from './normal';
 import time from './time';
-import constantFloat from './constantFloat';
-import constantVector from './constantVector';
-import constantColor from './constantColor';
+import float from './float';
+import vector from './vector';
+import color from './color';
 
 /** Input nodes, in palette order. */
-export const inputNodes: readonly NodeDefinition[] = [position, uv, normal, time, constantFloat, constantVector, constantColor];
+export const inputNodes: readonly NodeDefinition[] = [position, uv, normal, time, float, vector, color];

@@ -4,32 +4,32 @@ import subtract from './subtract';
 import multiply from './multiply';
 import divide from './divide';
 import modulo from './modulo';
-import minimum from './minimum';
-import maximum from './maximum';
-import absolute from './absolute';
-import signum from './signum';
-import roundDown from './roundDown';
-import roundUp from './roundUp';
-import fraction from './fraction';
+import min from './min';
+import max from './max';
+import abs from './abs';
+import sign from './sign';
+import floor from './floor';
+import ceil from './ceil';
+import fract from './fract';
 import negate from './negate';
 import oneMinus from './oneMinus';
-import sine from './sine';
-import cosine from './cosine';
-import tangent from './tangent';
-import arcsine from './arcsine';
-import arccosine from './arccosine';
-import arctangent2 from './arctangent2';
+import sin from './sin';
+import cos from './cos';
+import tan from './tan';
+import asin from './asin';
+import acos from './acos';
+import atan2 from './atan2';
 import sineWave from './sineWave';
-import exponential from './exponential';
-import logarithm from './logarithm';
-import squareRoot from './squareRoot';
-import inverseSquareRoot from './inverseSquareRoot';
+import exp from './exp';
+import log from './log';
+import sqrt from './sqrt';
+import inversesqrt from './inversesqrt';
 import power from './power';
-import threshold from './threshold';
+import step from './step';
 import compare from './compare';
-import lerp from './lerp';
-import clampBetween from './clampBetween';
-import smoothStep from './smoothStep';
+import mix from './mix';
+import clamp from './clamp';
+import smoothstep from './smoothstep';
 import remap from './remap';
 
 /** Maths nodes, in palette order. */
@@ -39,31 +39,31 @@ export const mathNodes: readonly NodeDefinition[] = [
   multiply,
   divide,
   modulo,
-  minimum,
-  maximum,
-  absolute,
-  signum,
-  roundDown,
-  roundUp,
-  fraction,
+  min,
+  max,
+  abs,
+  sign,
+  floor,
+  ceil,
+  fract,
   negate,
   oneMinus,
-  sine,
-  cosine,
-  tangent,
-  arcsine,
-  arccosine,
-  arctangent2,
+  sin,
+  cos,
+  tan,
+  asin,
+  acos,
+  atan2,
   sineWave,
-  exponential,
-  logarithm,
-  squareRoot,
-  inverseSquareRoot,
+  exp,
+  log,
+  sqrt,
+  inversesqrt,
   power,
-  threshold,
+  step,
   compare,
-  lerp,
-  clampBetween,
-  smoothStep,
+  mix,
+  clamp,
+  smoothstep,
   remap,
 ];

@@ -1,23 +1,23 @@
 import type { NodeDefinition } from '../types';
-import dotProduct from './dotProduct';
-import magnitude from './magnitude';
-import distanceBetween from './distanceBetween';
-import unitVector from './unitVector';
-import crossProduct from './crossProduct';
-import splitVec3 from './splitVec3';
-import combineVec3 from './combineVec3';
-import splitVec4 from './splitVec4';
-import combineVec4 from './combineVec4';
+import dot from './dot';
+import length from './length';
+import distance from './distance';
+import normalize from './normalize';
+import cross from './cross';
+import split3 from './split3';
+import combine3 from './combine3';
+import split4 from './split4';
+import combine4 from './combine4';
 
 /** Vector nodes, in palette order. */
 export const vectorNodes: readonly NodeDefinition[] = [
-  dotProduct,
-  magnitude,
-  distanceBetween,
-  unitVector,
-  crossProduct,
-  splitVec3,
-  combineVec3,
-  splitVec4,
-  combineVec4,
+  dot,
+  length,
+  distance,
+  normalize,
+  cross,
+  split3,
+  combine3,
+  split4,
+  combine4,
 ];
