@@ -1,5 +1,5 @@
 /**
- * The import rules of DESIGN.md, checked by test/architecture/imports.test.ts:
+ * The import rules of docs/architecture.md ("The layers"), checked by test/architecture/imports.test.ts:
  * graph <- nodes <- compiler <- render <- session <- editor <- app; cli and node/ never use
  * editor/app; only src/node, src/cli and src/node.ts use Node built-ins.
  */

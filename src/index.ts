@@ -12,5 +12,5 @@ export type { GlslFunctionOptions } from './embed/glslFunction';
 export type { ParameterScope, SetParameterResult } from './embed/GraphParameters';
 export type { UniformData } from './embed/uploadUniform';
 export { createEditor, TexgraphEditor, type AddNodeOptions, type EditorEventName, type EditorEvents, type EditorOptions, type EditorPanels, type EditorTheme, type EditResult, type ExportPngOptions } from './embed/TexgraphEditor';
-export type { ChangeOrigin } from './editor/EditorStore';
+export type { ChangeOrigin } from './session/EditorStore';
 export type { MainShape } from './render/preview/MainPreview';

@@ -5,12 +5,14 @@
 import { compile } from '../compiler/compile';
 import type { ParseResult } from '../graph/parseDocument';
 import type { GraphDocument } from '../graph/types';
-import { Editor } from '../editor/Editor';
-import { Inspector } from '../editor/Inspector';
-import { MainPreview } from '../render/preview/MainPreview';
-import { PreviewService } from '../render/preview/PreviewService';
-import { WebGL2Device } from '../render/webgl2/WebGL2Device';
-import { canvasRasterFor, type CanvasRaster } from '../render/canvasRaster';
+import type { Editor } from '../editor/Editor';
+import type { Inspector } from '../editor/Inspector';
+import type { MainPreview } from '../render/preview/MainPreview';
+import type { PreviewService } from '../render/preview/PreviewService';
+import type { WebGL2Device } from '../render/webgl2/WebGL2Device';
+import type { CanvasRaster } from '../render/canvasRaster';
+import type { DocumentSession } from '../session/DocumentSession';
+import { Workspace, WORKSPACE_HTML } from './Workspace';
 import { Autosave, type AutosaveStatus } from './autosave';
 import { AutosaveRecovery, RECOVER_LABEL } from './AutosaveRecovery';
 import { CodeGate } from './CodeGate';
@@ -25,14 +27,17 @@ import { download, fileBase } from './download';
 import { fetchExample, listExamples, type ExampleEntry } from './examples';
 import { HelpOverlay } from './HelpOverlay';
 import { pickTextFile } from './pickFile';
-import { buildPreviewBar, showPreviewState } from './previewBar';
+import { showPreviewState } from './previewBar';
 import { MenuBar, type MenuItem } from './MenuBar';
 import { renderPng } from './renderPng';
 import { decodeShareHash, encodeShareHash } from './shareLink';
 import { MyNodes } from './MyNodes';
+import { APP_COMMANDS, type AppCommandTarget } from './appCommands';
+import { commandById, commandForKey, keyLabel, type Command } from '../editor/commands/command';
+import { EDITOR_COMMANDS } from '../editor/commands/editorCommands';
 import { savedEntry } from '../editor/paletteEntries';
 import type { GroupDefinition, ViewState } from '../graph/types';
-import { isPlaceholderNode } from '../editor/placeholderNode';
+import { isPlaceholderNode } from '../session/placeholderNode';
 import type { ClipboardData } from '../editor/clipboard';
 
 /** Where an opened document came from: someone else's (code in it waits for the user) or the user's own. */
@@ -45,8 +50,10 @@ export interface AppOptions {
 }
 
 
-export class App {
+export class App implements AppCommandTarget {
   readonly root: HTMLElement;
+  /** The document, its previews and errors. */
+  readonly session: DocumentSession;
   readonly editor: Editor;
   readonly device: WebGL2Device | null;
   /** Where the graph canvas rasterizes: on the CPU when the GPU is software (render/canvasRaster.ts). */
@@ -84,35 +91,30 @@ export class App {
         <div class="tg-docname" title="Document name"></div><div class="tg-spacer"></div>
         <button class="tg-btn" data-action="share" title="Copy a link that holds this graph">Share link</button>
         <button class="tg-btn tg-icon-btn" data-action="help" title="Keyboard shortcuts (?)">?</button></header>
-      <main class="tg-main">
-        <section class="tg-graph"></section>
-        <aside class="tg-side">
-          <div class="tg-panel tg-main-preview">
-            <div class="tg-panel-head"><span>Preview</span><div class="tg-shapes"></div><button class="tg-btn tg-play" data-action="play" title="Play / pause time">▶</button></div>
-            <div class="tg-main-canvas-wrap"><canvas class="tg-main-canvas"></canvas><div class="tg-main-error" hidden></div></div>
-          </div>
-          <div class="tg-panel tg-inspector-panel"><div class="tg-panel-head"><span>Inspector</span></div></div>
-        </aside>
-      </main>
+      ${WORKSPACE_HTML}
       <footer class="tg-status"><span class="tg-status-text"></span><span class="tg-spacer"></span><span class="tg-stats"></span>
         <button class="tg-btn tg-small" data-action="debug" title="Debug overlay">Debug</button></footer>
       <div class="tg-debug" hidden></div>`;
     this.statusText = root.querySelector('.tg-status-text')!;
     this.statsEl = root.querySelector('.tg-stats')!;
     this.debugEl = root.querySelector('.tg-debug')!;
-    let device: WebGL2Device | null = null;
-    try {
-      device = new WebGL2Device(document.createElement('canvas'));
-    } catch (e) {
-      this.status(e instanceof Error ? e.message : String(e), 'error');
-    }
-    this.device = device;
     // ?raster=cpu|gpu overrides the choice (benchmarks compare both in one run)
     const asked = new URLSearchParams(location.search).get('raster');
-    this.raster = asked === 'cpu' || asked === 'gpu' ? asked : canvasRasterFor(device?.info.renderer);
-    this.previews = device ? new PreviewService(device, { compiler: this.gate.compiler, cpuImages: this.raster === 'cpu' }) : null;
-    const mainCanvas = root.querySelector<HTMLCanvasElement>('.tg-main-canvas')!;
-    this.main = device ? new MainPreview(mainCanvas, device, { compiler: this.gate.compiler }) : null;
+    const workspace = new Workspace(root, initial, {
+      compiler: this.gate.compiler,
+      ...(asked === 'cpu' || asked === 'gpu' ? { raster: asked } : {}),
+      status: (m, k) => this.status(m, k),
+      onView: () => this.save(),
+      beforePaste: (data) => this.checkPaste(data),
+    });
+    this.session = workspace.session;
+    this.editor = workspace.editor;
+    this.inspector = workspace.inspector!;
+    this.device = this.session.device;
+    this.raster = this.session.raster;
+    this.previews = this.session.previews;
+    this.main = this.session.main;
+    if (this.session.deviceError) this.status(this.session.deviceError, 'error');
     this.notices = new Notices(root.querySelector('.tg-graph')!);
     this.trust = new CodeTrust(this.gate, this.notices, () => this.editor, () => {
       this.recompilePreviews();
@@ -126,22 +128,11 @@ export class App {
     });
     void this.recovery.refresh();
     this.autosave.onStatus((s) => this.onAutosave(s));
-    this.editor = new Editor(root.querySelector('.tg-graph')!, initial, {
-      previews: this.previews,
-      status: (m, k) => this.status(m, k),
-      onSelection: (_ids, active, path) => this.inspector?.show(active, path),
-      onView: () => this.save(),
-      beforePaste: (data) => this.checkPaste(data),
-      raster: this.raster,
-    });
-    this.inspector = new Inspector(root.querySelector('.tg-inspector-panel')!, this.editor);
     this.inspector.saved = { save: (def) => void this.saveGroup(def), savedFor: (def) => (def.origin ? this.myNodes.get(def.origin.id) : undefined) };
     this.editor.setSavedEntries(() => this.myNodes.all.map(savedEntry));
     this.myNodes.onChange(() => this.inspector.update());
     this.help = new HelpOverlay(root);
     this.buildMenus();
-    buildPreviewBar(root, this.main, 'sphere', () => this.updateMainError());
-    this.main?.setDocument(initial);
     // time to the first preview on screen, from navigation start (a performance target: < 2 s)
     this.main?.onChange(() => {
       if (this.firstMainPreviewMs === null && this.main?.framesDrawn) this.firstMainPreviewMs = performance.now();
@@ -153,14 +144,14 @@ export class App {
       this.firstPreviewMs ??= this.firstNodePreviewMs;
       this.updateStats();
     });
-    this.editor.store.subscribe((doc) => {
-      this.main?.setDocument(doc);
+    this.diagnostics.onChange(() => this.updateStats());
+    this.session.onChange(() => {
       this.save();
       this.updateName();
       this.updateStats();
     });
     root.querySelector('[data-action=share]')!.addEventListener('click', () => void this.share());
-    root.querySelector('[data-action=help]')!.addEventListener('click', () => this.help.toggle());
+    root.querySelector('[data-action=help]')!.addEventListener('click', () => this.toggleHelp());
     root.querySelector('[data-action=debug]')!.addEventListener('click', () => {
       this.debugEl.hidden = !this.debugEl.hidden;
       this.updateStats();
@@ -192,15 +183,13 @@ export class App {
 
   /** Compiles every preview again (after Run code): programs already linked come from the cache. */
   private recompilePreviews(): void {
-    const doc = this.editor.doc;
-    const blank: GraphDocument = { ...doc, nodes: [], edges: [], groups: {} };
-    // a document with nothing in it changes every target; the real one right after is what compiles (next frame)
-    this.previews?.setDocument(blank);
-    this.previews?.setDocument(doc);
-    this.main?.setDocument(blank);
-    this.main?.setDocument(doc);
+    this.session.recompile();
     // the inspector lists the node's problems: "code not run" goes once the previews have compiled
-    void Promise.all([this.previews?.whenIdle(), this.main?.whenIdle()]).then(() => this.inspector.update());
+    void this.session.whenIdle().then(() => this.inspector.update());
+  }
+
+  private get diagnostics(): DocumentSession['diagnostics'] {
+    return this.session.diagnostics;
   }
 
   /** Pasted nodes from elsewhere: code in them waits for Run code, unknown types are named. */
@@ -215,7 +204,7 @@ export class App {
 
   private updateStats(): void {
     const s = this.stats();
-    const errors = this.editor.allErrors().length;
+    const errors = this.diagnostics.all().length;
     this.statsEl.textContent = `${errors ? `${errors} error${errors > 1 ? 's' : ''}  ·  ` : ''}${this.editor.doc.nodes.length} nodes  ·  ${Math.round(this.editor.camera.zoom * 100)}%`;
     this.statsEl.classList.toggle('has-errors', errors > 0);
     const ds = document.body.dataset;
@@ -306,7 +295,6 @@ export class App {
     // before the document reaches the previews: held code never compiles
     if (from === 'trusted' || !this.trust.untrusted(result.doc)) this.trust.trusted();
     this.editor.load(result.doc);
-    this.main?.setDocument(result.doc);
     this.save();
     this.status(`Opened ${source}`, 'info');
     this.showWarnings(result, source);
@@ -327,11 +315,11 @@ export class App {
     }
   }
 
-  private openFileDialog(): void {
+  openFileDialog(): void {
     pickTextFile('.json,.texgraph,application/json', (text, name) => void this.openText(text, name));
   }
 
-  private saveFile(): void {
+  saveFile(): void {
     download(`${fileBase(this.editor.doc.name)}.texgraph.json`, JSON.stringify(this.docWithView(), null, 2));
     this.status('Saved the graph file', 'info');
   }
@@ -346,7 +334,7 @@ export class App {
     download(`${fileBase(this.editor.doc.name)}.frag`, result.source, 'text/plain');
   }
 
-  private async exportPngDialog(): Promise<void> {
+  async exportPngDialog(): Promise<void> {
     if (!this.device) return this.status('PNG export needs WebGL2', 'error');
     if (this.trust.holding && codeNodesOf(this.editor.doc).length) return this.status('Export PNG: the graph has code nodes whose code has not run; choose Run code in the notice first', 'error');
     const form = document.createElement('div');
@@ -392,17 +380,36 @@ export class App {
 
   // ---- chrome --------------------------------------------------------------------------
 
+  toggleHelp(): void {
+    this.help.toggle();
+  }
+
+  hideHelp(): void {
+    this.help.hide();
+  }
+
+  get helpOpen(): boolean {
+    return !this.help.element.hidden;
+  }
+
   private buildMenus(): void {
     const ed = this.editor;
+    // a command's entry: its label and keys from the registry, greyed out where it does not apply
+    const entry = <T>(commands: readonly Command<T>[], target: T, id: string): MenuItem => {
+      const c = commandById(commands, id);
+      return { label: c.label, shortcut: keyLabel(c), ...(c.enabled?.(target) ?? true ? { action: () => c.run(target) } : {}) };
+    };
+    const app = (id: string) => entry(APP_COMMANDS, this as AppCommandTarget, id);
+    const edit = (id: string) => entry(EDITOR_COMMANDS, ed, id);
     const bar = new MenuBar([
       {
         title: 'File',
         items: (): MenuItem[] => [
           { label: 'New', action: () => this.newDocument() },
-          { label: 'Open…', shortcut: 'Ctrl O', action: () => this.openFileDialog() },
-          { label: 'Save', shortcut: 'Ctrl S', action: () => this.saveFile() },
+          app('open'),
+          app('save'),
           { label: '-' },
-          { label: 'Export PNG…', shortcut: 'Ctrl Shift E', action: () => void this.exportPngDialog() },
+          app('export-png'),
           { label: 'Export GLSL', action: () => this.exportGlsl() },
           { label: 'Copy share link', action: () => void this.share() },
           { label: '-' },
@@ -413,32 +420,22 @@ export class App {
       },
       {
         title: 'Edit',
-        items: () => [
-          { label: 'Undo', shortcut: 'Ctrl Z', ...(ed.store.canUndo ? { action: () => ed.undo() } : {}) },
-          { label: 'Redo', shortcut: 'Ctrl Shift Z', ...(ed.store.canRedo ? { action: () => ed.redo() } : {}) },
-          { label: '-' },
-          { label: 'Add node…', shortcut: 'Shift A', action: () => ed.openPalette({ x: ed.camera.width / 2, y: ed.camera.height / 3 }) },
-          { label: 'Duplicate', shortcut: 'Shift D', action: () => ed.duplicateSelection() },
-          { label: 'Copy', shortcut: 'Ctrl C', action: () => void ed.copySelection() },
-          { label: 'Paste', shortcut: 'Ctrl V', action: () => void ed.paste() },
-          { label: 'Delete', shortcut: 'X', action: () => ed.deleteSelection() },
-          { label: '-' },
-          { label: 'Select all', shortcut: 'A', action: () => ed.setSelection(ed.doc.nodes.map((n) => n.id)) },
-        ],
+        // from the menu, the palette opens in the view (not at the pointer, which is on the menu)
+        items: () => [edit('undo'), edit('redo'), { label: '-' }, { ...edit('add-node'), action: () => ed.openPalette({ x: ed.camera.width / 2, y: ed.camera.height / 3 }) }, edit('duplicate'), edit('copy'), edit('paste'), edit('delete'), { label: '-' }, edit('select-all')],
       },
       {
         title: 'View',
         items: () => [
-          { label: 'Frame all', shortcut: 'Home', action: () => ed.frameAll() },
-          { label: 'Frame selected', shortcut: '.', action: () => ed.frameSelection() },
-          { label: 'Zoom in', shortcut: '+', action: () => ed.zoomBy(1.25) },
-          { label: 'Zoom out', shortcut: '−', action: () => ed.zoomBy(0.8) },
+          edit('frame-all'),
+          edit('frame-selected'),
+          edit('zoom-in'),
+          edit('zoom-out'),
           { label: '-' },
           { label: 'Debug overlay', action: () => this.root.querySelector<HTMLButtonElement>('[data-action=debug]')!.click() },
         ],
       },
       { title: 'Examples', items: () => this.examples.map((e) => ({ label: e.title, id: e.file, action: () => void this.openExample(e) })) },
-      { title: 'Help', items: () => [{ label: 'Keyboard shortcuts', shortcut: '?', action: () => this.help.toggle() }] },
+      { title: 'Help', items: () => [app('help')] },
     ]);
     this.root.querySelector('.tg-menus')!.appendChild(bar.element);
   }
@@ -447,14 +444,9 @@ export class App {
     window.addEventListener('keydown', (e) => {
       const t = e.target as HTMLElement | null;
       if (t && (t.isContentEditable || t.tagName === 'INPUT' || t.tagName === 'TEXTAREA')) return;
-      const ctrl = e.ctrlKey || e.metaKey;
-      const key = e.key.toLowerCase();
-      if (ctrl && key === 's') this.saveFile();
-      else if (ctrl && key === 'o') this.openFileDialog();
-      else if (ctrl && e.shiftKey && key === 'e') void this.exportPngDialog();
-      else if (e.key === '?') this.help.toggle();
-      else if (e.key === 'Escape') this.help.hide();
-      else return;
+      const command = commandForKey(APP_COMMANDS, 'app', e);
+      if (!command) return;
+      command.run(this);
       e.preventDefault();
     });
   }

@@ -1,64 +1,42 @@
-/** The keyboard shortcut sheet (?), following Blender's node editor where it has the shortcut. */
+/** The keyboard shortcut sheet (?): every command's keys from the registry, and the mouse gestures. */
+import { keyLabel, type Command } from '../editor/commands/command';
+import { EDITOR_COMMANDS } from '../editor/commands/editorCommands';
+import { APP_COMMANDS } from './appCommands';
 
-/** Shortcut groups shown in the help overlay. */
-export const SHORTCUTS: readonly { readonly group: string; readonly keys: readonly (readonly [string, string])[] }[] = [
-  {
-    group: 'Add and edit',
+/** What the mouse does, by help section (the keys come from the commands). */
+const GESTURES: Readonly<Record<string, readonly (readonly [string, string])[]>> = {
+  'Add and edit': [
+    ['Drag from a socket', 'Connect; drop in empty space to add a connected node'],
+    ['Drag a connected input', 'Reconnect or disconnect the wire'],
+  ],
+  Select: [
+    ['Click  ·  Shift click', 'Select / toggle'],
+    ['Shift drag  ·  Ctrl drag', 'Box select (add / replace)'],
+  ],
+  View: [['Drag empty space  ·  Middle drag  ·  Space drag', 'Pan']],
+  Groups: [
+    ['Wheel on a group', 'Zoom into it: its nodes appear in its frame, editable there'],
+    ['Breadcrumb (top left)', 'Where you are; click a level to zoom out to it'],
+  ],
+  Widgets: [
+    ['Drag a slider', 'Change the value (Shift: fine, Ctrl: snap)'],
+    ['Click a slider', 'Type a value (arithmetic allowed)'],
+  ],
+};
+
+const SECTIONS = ['Add and edit', 'Select', 'View', 'Groups', 'Widgets', 'File'];
+
+/** The help overlay's sections: each command's keys (and other ways to do it), then the gestures. */
+export function shortcutSections(): { readonly group: string; readonly keys: readonly (readonly [string, string])[] }[] {
+  const commands: readonly Command<never>[] = [...EDITOR_COMMANDS, ...APP_COMMANDS] as readonly Command<never>[];
+  return SECTIONS.map((group) => ({
+    group,
     keys: [
-      ['Shift A  ·  Space  ·  double-click', 'Add a node (search the palette)'],
-      ['Drag from a socket', 'Connect; drop in empty space to add a connected node'],
-      ['Drag a connected input', 'Reconnect or disconnect the wire'],
-      ['X  ·  Delete', 'Delete selected nodes'],
-      ['Shift D', 'Duplicate'],
-      ['Ctrl C  ·  Ctrl V', 'Copy / paste nodes (JSON, works between tabs)'],
-      ['Ctrl Z  ·  Ctrl Shift Z  ·  Ctrl Y', 'Undo / redo'],
-      ['F2  ·  double-click a header', 'Rename the node'],
+      ...commands.filter((c) => c.section === group && c.id !== 'close-help').map((c) => [[keyLabel(c, true), c.also].filter(Boolean).join('  ·  '), c.label] as const),
+      ...(GESTURES[group] ?? []),
     ],
-  },
-  {
-    group: 'Select',
-    keys: [
-      ['Click  ·  Shift click', 'Select / toggle'],
-      ['Shift drag  ·  Ctrl drag', 'Box select (add / replace)'],
-      ['A  ·  Alt A', 'Select all / none'],
-      ['Esc', 'Cancel the drag, or deselect'],
-    ],
-  },
-  {
-    group: 'View',
-    keys: [
-      ['Drag empty space  ·  Middle drag  ·  Space drag', 'Pan'],
-      ['Wheel  ·  pinch  ·  + / −', 'Zoom around the cursor; zoom in on a node to read and edit its code'],
-      ['Home', 'Frame all'],
-      ['.  ·  F', 'Frame selected'],
-    ],
-  },
-  {
-    group: 'Groups',
-    keys: [
-      ['Ctrl G', 'Group the selected nodes (wires across become its ports)'],
-      ['Ctrl Alt G', 'Ungroup: the nodes come back as they were'],
-      ['Tab  ·  double-click a group', 'Zoom into the group under the cursor (Tab again: back out)'],
-      ['Wheel on a group', 'Zoom into it: its nodes appear in its frame, editable there'],
-      ['Breadcrumb (top left)', 'Where you are; click a level to zoom out to it'],
-    ],
-  },
-  {
-    group: 'Widgets',
-    keys: [
-      ['Drag a slider', 'Change the value (Shift: fine, Ctrl: snap)'],
-      ['Click a slider', 'Type a value (arithmetic allowed)'],
-    ],
-  },
-  {
-    group: 'File',
-    keys: [
-      ['Ctrl O  ·  Ctrl S', 'Open / save a graph file'],
-      ['Ctrl Shift E', 'Export PNG'],
-      ['?', 'This help'],
-    ],
-  },
-];
+  }));
+}
 
 export class HelpOverlay {
   readonly element: HTMLDivElement;
@@ -71,7 +49,7 @@ export class HelpOverlay {
     box.className = 'tg-modal';
     box.innerHTML = `<h2>Keyboard shortcuts</h2><div class="tg-help-grid"></div><p class="tg-help-foot">Zooming is the way in: far away a node is a card with its preview; closer, its ports and widgets; closest, its GLSL, editable in place.</p>`;
     const grid = box.querySelector('.tg-help-grid')!;
-    for (const g of SHORTCUTS) {
+    for (const g of shortcutSections()) {
       const sec = document.createElement('section');
       sec.innerHTML = `<h3></h3>`;
       sec.querySelector('h3')!.textContent = g.group;

@@ -9,7 +9,7 @@ import type { GraphDocument, GroupDefinition } from '../graph/types';
 import { groupClosure } from '../editor/scopes/groupClosure';
 import { SAVED_NODES_FORMAT, savedNodeProblem, type SavedNode } from '../editor/scopes/savedNode';
 import { openDatabase, requestResult, transactionDone } from './idb';
-import { isPlaceholderNode } from '../editor/placeholderNode';
+import { isPlaceholderNode } from '../session/placeholderNode';
 
 const DB_NAME = 'texgraph-my-nodes';
 const STORE = 'nodes';

@@ -7,8 +7,8 @@
 import { parseDocument, type ParseResult } from '../graph/parseDocument';
 import type { PortResolver } from '../graph/portResolver';
 import { scopeGraph } from '../graph/scopeGraph';
-import { editorPortResolver } from '../editor/EditorStore';
-import { isPlaceholderNode } from '../editor/placeholderNode';
+import { editorPortResolver } from '../session/EditorStore';
+import { isPlaceholderNode } from '../session/placeholderNode';
 
 /** The editor's resolver, except that unknown types are unknown (so parseDocument keeps them as placeholders). */
 const readResolver: PortResolver = (node, scope, doc) => (isPlaceholderNode(node) ? undefined : editorPortResolver(node, scope, doc));

@@ -3,6 +3,7 @@
  * node, DOM overlays for the palette, widgets and in-node code. It changes the document
  * only by dispatching transactions through its EditorStore.
  */
+import { ROOT } from '../graph/scopeGraph';
 import type { Diagnostic } from '../graph/diagnostic';
 import type { Operation } from '../graph/operation';
 import type { GraphDocument, NodeInstance, ParamValue, PortRef, Scope } from '../graph/types';
@@ -14,13 +15,13 @@ import { cameraFromView, frameRect, lerpCamera, screenToWorld, viewOf, visibleWo
 import { copyNodes, instantiate, parseClipboard, type ClipboardData } from './clipboard';
 import { CodeOverlay } from './CodeOverlay';
 import { nodeKey } from '../graph/nodeKey';
-import { NodeDiagnostics } from '../session/NodeDiagnostics';
+import type { NodeDiagnostics } from '../session/NodeDiagnostics';
 import { drawScene, type ShownNode } from './draw/drawScene';
 import { PanLayer } from './draw/PanLayer';
-import type { CanvasRaster } from '../render/canvasRaster';
 import { PanTool } from './tools/PanTool';
 import { editorActions } from './editorActions';
-import { EditorStore } from './EditorStore';
+import type { EditorStore } from '../session/EditorStore';
+import type { DocumentSession, SessionChange } from '../session/DocumentSession';
 import { contains, intersects, union, type Point } from './geometry';
 import { GraphCanvas } from './GraphCanvas';
 import { hitTest, type Hit } from './hitTest';
@@ -35,6 +36,8 @@ import { WidgetPopups } from './widgets/WidgetPopups';
 import { HoverReadout } from './HoverReadout';
 import { portMeaning } from './componentLabels';
 import { NodeMenu, type MenuCommand } from './NodeMenu';
+import { commandById, commandForKey, keyLabel } from './commands/command';
+import { EDITOR_COMMANDS } from './commands/editorCommands';
 import type { SavedNodesHost } from './scopes/savedNode';
 import { codeConversionProblem, toCodeNode } from './codeConversion';
 import { nodeTitle } from './nodeStyle';
@@ -46,14 +49,11 @@ import { Breadcrumb } from './scopes/Breadcrumb';
 import { GroupCommands } from './scopes/GroupCommands';
 import type { Edge } from '../graph/types';
 
-const ROOT: Scope = { kind: 'root' };
 /** How long after the last copied pan frame the picture is drawn again exactly (ms). */
 const PAN_REST_MS = 250;
 
 /** Options of an Editor. */
 export interface EditorOptions {
-  /** Node previews; null when WebGL2 is unavailable (nodes show no picture). */
-  readonly previews: PreviewService | null;
   /** Status-bar messages. */
   readonly status?: (message: string, kind: 'info' | 'error') => void;
   /** Called when the selection changes (the inspector follows it); `path` is the graph the selection is in. */
@@ -62,8 +62,6 @@ export interface EditorOptions {
   readonly onView?: (view: { x: number; y: number; zoom: number; path?: readonly string[] }) => void;
   /** Called with clipboard nodes about to be pasted, before they reach the previews (the app holds back code from elsewhere). */
   readonly beforePaste?: (data: ClipboardData) => void;
-  /** Where the graph canvas rasterizes (render/canvasRaster.ts); 'gpu' (the browser's default) when absent. */
-  readonly raster?: CanvasRaster;
 }
 
 export class Editor {
@@ -113,20 +111,23 @@ export class Editor {
   private readonly onWindowKeyUp = (e: KeyboardEvent) => this.onKeyUp(e);
   private readonly markUsed = () => (Editor.lastUsed = this);
   private unsubscribePreviews: (() => void) | null = null;
+  private readonly unsubscribeSession: () => void;
+  private readonly unsubscribeDiagnostics: () => void;
   private disposed = false;
 
   constructor(
     container: HTMLElement,
-    doc: GraphDocument,
-    private readonly options: EditorOptions,
+    readonly session: DocumentSession,
+    private readonly options: EditorOptions = {},
   ) {
+    const doc = session.doc;
     this.element = document.createElement('div');
     this.element.className = 'tg-editor';
     container.appendChild(this.element);
-    this.store = new EditorStore(doc);
+    this.store = session.store;
     this.scene = new Scene(doc);
-    this.previews = options.previews;
-    this.diagnostics = new NodeDiagnostics(() => this.store.doc, this.previews);
+    this.previews = session.previews;
+    this.diagnostics = session.diagnostics;
     this.cam = cameraFromView(doc.view, 800, 600);
     const ctx = this.toolContext();
     this.tools = new ToolManager(ctx, { renameNode: (n) => this.renameNode(n, this.toolPath), convertToCode: (n) => this.convertToCode(n, this.toolPath), openNode: (n) => this.openGroup(n, this.toolPath) });
@@ -148,7 +149,7 @@ export class Editor {
       pointerLeave: () => this.readout.hide(),
       draw: (c2d, dpr) => this.draw(c2d, dpr),
       cursor: () => this.tools.cursor,
-    }, options.raster ?? 'gpu');
+    }, session.raster);
     this.panLayer = new PanLayer(this.canvas.element, this.canvas.raster);
     this.palette = new Palette(this.element);
     this.popups = new WidgetPopups(this.element, this.store, () => this.scopeOf(this.popupPath));
@@ -161,9 +162,8 @@ export class Editor {
       redo: () => this.redo(),
       wheel: (e) => this.canvas.element.dispatchEvent(new WheelEvent('wheel', e)),
     });
-    this.store.subscribe((next, prev, origin) => this.onDocument(next, prev, origin));
-    this.previews?.setDocument(doc);
-    this.diagnostics.onChange((source) => {
+    this.unsubscribeSession = session.onChange((change) => this.onDocument(change));
+    this.unsubscribeDiagnostics = this.diagnostics.onChange((source) => {
       this.code.setDiagnostics((path, node) => this.diagnostics.errorsOf(path, node));
       // the previews' errors come with pictures, which the previews' listener below draws
       if (source === 'compile') this.redraw();
@@ -289,10 +289,8 @@ export class Editor {
     else this.frameAll(false);
   }
 
-  private onDocument(doc: GraphDocument, prev: GraphDocument, origin: string): void {
-    this.previews?.setDocument(doc);
-    // previews waiting to compile again no longer count their errors
-    this.diagnostics.previewsChanged();
+  /** The session's change reaches the view: follow it (groups gone, selection, code editors) and draw again. */
+  private onDocument({ doc }: SessionChange): void {
     // a group the view is in went away (undo of Ctrl+G, a delete): the same picture, in the graph that is left
     const kept = validPrefix(doc, this.viewPath);
     if (!samePath(kept, this.viewPath)) this.cam = this.scene.convert(this.cam, kept);
@@ -303,11 +301,9 @@ export class Editor {
     if (!samePath(path, this.selPath) || [...this.sel].some((id) => !ids.has(id))) this.setSelection([...this.sel].filter((id) => ids.has(id) && samePath(path, this.selPath)), undefined, path);
     if (this.toolHit && !this.tools.active && !samePath(validPrefix(doc, this.toolHit.path), this.toolHit.path)) this.toolHit = null;
     if (!samePath(validPrefix(doc, this.viewPath), this.viewPath)) this.setCamera(this.cam);
-    if (structureChanged(prev, doc)) this.diagnostics.schedule();
     this.code.sync();
     this.breadcrumb.show(doc, this.viewPath);
     this.redraw();
-    void origin;
   }
 
   // ---- drawing -------------------------------------------------------------------------
@@ -690,12 +686,13 @@ export class Editor {
     const tab = g.tabTarget(screen);
     const def = node.type === 'group' && node.group !== undefined && Object.hasOwn(this.store.doc.groups, node.group) ? this.store.doc.groups[node.group] : undefined;
     const saved = this.savedNodes;
+    const keys = (id: string) => keyLabel(commandById(EDITOR_COMMANDS, id));
     return [
-      { id: 'group', label: grouping > 1 ? `Group ${grouping} nodes` : 'Group selection', shortcut: 'Ctrl+G', run: grouping ? () => g.groupSelection() : null, title: grouping ? '' : 'The output and a group’s inputs and outputs cannot be grouped' },
-      { id: 'ungroup', label: 'Ungroup', shortcut: 'Ctrl+Alt+G', run: g.ungroupable().length ? () => g.ungroupSelection() : null, title: 'Put a group node’s nodes back in its place' },
+      { id: 'group', label: grouping > 1 ? `Group ${grouping} nodes` : 'Group selection', shortcut: keys('group'), run: grouping ? () => g.groupSelection() : null, title: grouping ? '' : 'The output and a group’s inputs and outputs cannot be grouped' },
+      { id: 'ungroup', label: 'Ungroup', shortcut: keys('ungroup'), run: g.ungroupable().length ? () => g.ungroupSelection() : null, title: 'Put a group node’s nodes back in its place' },
       tab?.action === 'leave'
-        ? { id: 'leave-group', label: 'Leave group', shortcut: 'Tab', run: () => g.goTo(tab.path) }
-        : { id: 'enter-group', label: 'Enter group', shortcut: 'Tab', run: tab ? () => g.enter(tab.path) : null, title: tab ? 'Zoom into the group' : 'Not a group node' },
+        ? { id: 'leave-group', label: 'Leave group', shortcut: keys('enter-group'), run: () => g.goTo(tab.path) }
+        : { id: 'enter-group', label: 'Enter group', shortcut: keys('enter-group'), run: tab ? () => g.enter(tab.path) : null, title: tab ? 'Zoom into the group' : 'Not a group node' },
       { id: 'save-group', label: def && saved?.savedFor(def) ? 'Save group again to My nodes' : 'Save group to My nodes', shortcut: '', run: def && saved ? () => saved.save(def) : null, title: saved ? 'Keep this group as a reusable node in the palette’s My nodes' : 'My nodes are not available here' },
     ];
   }
@@ -844,7 +841,8 @@ export class Editor {
     this.unsubscribePreviews?.();
     if (this.animation !== null) cancelAnimationFrame(this.animation);
     if (this.viewTimer) clearTimeout(this.viewTimer);
-    this.diagnostics.dispose();
+    this.unsubscribeSession();
+    this.unsubscribeDiagnostics();
     if (this.panRest) clearTimeout(this.panRest);
     this.panLayer.dispose();
     this.menu.close();
@@ -859,39 +857,29 @@ export class Editor {
     if (isTyping(e.target) || this.palette.open || this.popups.isOpen) return;
     if (e.target instanceof Node && !this.element.contains(e.target) && e.target !== document.body) return;
     if (e.target === document.body && Editor.lastUsed !== null && Editor.lastUsed !== this) return;
-    const ctrl = e.ctrlKey || e.metaKey;
-    const key = e.key.toLowerCase();
-    let handled = true;
     if (e.code === 'Space') {
       if (!this.tools.spaceHeld) {
         this.tools.spaceHeld = true;
         this.spaceUsed = false;
       }
-    } else if (ctrl && key === 'z' && !e.shiftKey) this.undo();
-    else if ((ctrl && key === 'z' && e.shiftKey) || (ctrl && key === 'y')) this.redo();
-    else if (ctrl && key === 'c') void this.copySelection();
-    else if (ctrl && key === 'v') void this.paste();
-    else if (ctrl && key === 'x') {
-      void this.copySelection().then(() => this.deleteSelection());
-    } else if (ctrl && key === 'g' && e.altKey) this.groups.ungroupSelection();
-    else if (ctrl && key === 'g') this.groups.groupSelection();
-    else if (ctrl) handled = false;
-    else if (e.key === 'Tab' && !e.shiftKey) this.groups.tab(this.canvas.pointer);
-    else if (e.shiftKey && key === 'a') this.openPalette();
-    else if (e.shiftKey && key === 'd') this.duplicateSelection();
-    else if (key === 'x' || e.key === 'Delete' || e.key === 'Backspace') this.deleteSelection();
-    else if (e.key === 'Home') this.frameAll();
-    else if (e.key === '.' || key === 'f') this.frameSelection();
-    else if (e.key === '+' || e.key === '=') this.zoomBy(1.25);
-    else if (e.key === '-' || e.key === '_') this.zoomBy(0.8);
-    else if (key === 'a' && e.altKey) this.setSelection([]);
-    else if (key === 'a') this.setSelection(this.graphAt(this.viewPath).nodes.map((n) => n.id), undefined, this.viewPath);
-    else if (e.key === 'F2' && this.activeId) this.renameNode(this.activeId);
-    else if (e.key === 'Escape') {
-      if (this.tools.active) this.tools.cancel();
-      else this.setSelection([]);
-    } else handled = false;
-    if (handled) e.preventDefault();
+      e.preventDefault();
+      return;
+    }
+    const command = commandForKey(EDITOR_COMMANDS, 'editor', e);
+    if (!command) return;
+    command.run(this);
+    e.preventDefault();
+  }
+
+  /** Selects every node of the graph in view (the A key, Edit > Select all). */
+  selectAll(): void {
+    this.setSelection(this.graphAt(this.viewPath).nodes.map((n) => n.id), undefined, this.viewPath);
+  }
+
+  /** Escape: cancels the gesture of the active tool, else clears the selection. */
+  cancel(): void {
+    if (this.tools.active) this.tools.cancel();
+    else this.setSelection([]);
   }
 
   /** Called by the app when a tool uses space-drag, so releasing space does not open the palette. */
@@ -929,15 +917,4 @@ function nodeTitleOfType(doc: GraphDocument, node: NodeInstance): string {
 function isTyping(target: EventTarget | null): boolean {
   if (!(target instanceof HTMLElement)) return false;
   return target.isContentEditable || target.tagName === 'INPUT' || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT';
-}
-
-/** Whether a change altered structure (nodes, edges, code, settings) rather than only values or positions. */
-function structureChanged(a: GraphDocument, b: GraphDocument): boolean {
-  if (a.nodes.length !== b.nodes.length || a.edges !== b.edges || a.groups !== b.groups) return true;
-  for (let i = 0; i < a.nodes.length; i++) {
-    const x = a.nodes[i], y = b.nodes[i];
-    if (x === y) continue;
-    if (x.id !== y.id || x.type !== y.type || x.code !== y.code || x.settings !== y.settings || x.group !== y.group) return true;
-  }
-  return false;
 }

@@ -43,7 +43,7 @@ export class Inspector {
     this.element = document.createElement('div');
     this.element.className = 'tg-inspector';
     parent.appendChild(this.element);
-    editor.store.subscribe(() => this.refresh());
+    editor.session.onChange(() => this.refresh());
     this.refresh();
   }
 

@@ -5,6 +5,8 @@
  * Escape or a press elsewhere.
  */
 import type { NodeInstance } from '../graph/types';
+import { commandById, keyLabel } from './commands/command';
+import { EDITOR_COMMANDS } from './commands/editorCommands';
 
 /** The preview modes a node can show, in menu order. */
 export const PREVIEW_MODES: readonly { readonly mode: NonNullable<NodeInstance['preview']>; readonly label: string }[] = [
@@ -66,8 +68,8 @@ export class NodeMenu {
     }
     list.appendChild(Object.assign(document.createElement('div'), { className: 'tg-dropdown-sep' }));
     if (actions.convertToCode) list.appendChild(this.item('Edit as code', actions.convertToCode));
-    list.appendChild(this.item('Rename', actions.rename, {}, 'F2'));
-    list.appendChild(this.item('Frame', actions.frame, {}, 'F'));
+    list.appendChild(this.item('Rename', actions.rename, {}, keyLabel(commandById(EDITOR_COMMANDS, 'rename'))));
+    list.appendChild(this.item('Frame', actions.frame, {}, keyLabel(commandById(EDITOR_COMMANDS, 'frame-selected'))));
     if (actions.group.length) {
       list.appendChild(Object.assign(document.createElement('div'), { className: 'tg-dropdown-sep' }));
       for (const c of actions.group) {

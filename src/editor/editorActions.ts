@@ -2,7 +2,7 @@
 import { newId } from '../graph/newId';
 import type { Operation } from '../graph/operation';
 import type { Scope } from '../graph/types';
-import type { EditorStore } from './EditorStore';
+import type { EditorStore } from '../session/EditorStore';
 import type { EditorActions } from './tools/Tool';
 
 /** Builds the tools' actions for a store and a scope (the root graph, or a group's inner graph). */

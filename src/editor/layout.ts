@@ -10,10 +10,10 @@ import type { InputPort } from '../nodes/ports';
 import { shaderSources } from '../nodes/shaderSources.generated';
 import type { InputSpec, SettingSpec, Widget } from '../nodes/types';
 import type { Point, Rect } from './geometry';
-import { nodePortsOf } from './nodePorts';
+import { nodePortsOf } from '../session/nodePorts';
 import { nodeColor, nodeTitle } from './nodeStyle';
 import { codeConversionProblem } from './codeConversion';
-import { isPlaceholderNode, PLACEHOLDER_COLOR, placeholderBoxHeight, placeholderRows } from './placeholderNode';
+import { isPlaceholderNode, PLACEHOLDER_COLOR, placeholderBoxHeight, placeholderRows } from '../session/placeholderNode';
 
 export const NODE_WIDTH = 176;
 export const HEADER_H = 26;

@@ -1,14 +1,14 @@
 /**
  * createEditor(): the texgraph editor inside any element of a page: the node graph with
  * its previews, and (optionally) the main 3D preview and the inspector beside it, sized
- * to the element. It is built from the same parts as the app (Editor, Inspector,
- * MainPreview, PreviewService, one WebGL2Device), and its methods go through the same
- * editor operations the app's menus and keys use, so every change is one undo step.
+ * to the element. It is the app's Workspace (app/Workspace.ts: one DocumentSession, the
+ * Editor, the inspector and the main preview), and its methods go through the same editor
+ * operations the app's menus and keys use, so every change is one undo step.
  *
  * Editors on one page share nothing but the stylesheet: each has its own document, undo
  * history, WebGL2 context and listeners, and destroy() releases all of them.
  */
-import { compile } from '../compiler/compile';
+import { ROOT } from '../graph/scopeGraph';
 import type { CompileResult } from '../compiler/types';
 import type { Diagnostic } from '../graph/diagnostic';
 import { newId } from '../graph/newId';
@@ -18,18 +18,17 @@ import { CODE_TYPE } from '../graph/types';
 import { resolvePorts } from '../compiler/resolvePorts';
 import { checkParamValue } from '../graph/checkParamValue';
 import { nodeDefinition } from '../nodes/library';
-import { Editor } from '../editor/Editor';
-import type { ChangeOrigin } from '../editor/EditorStore';
-import { Inspector } from '../editor/Inspector';
+import type { Editor } from '../editor/Editor';
+import type { ChangeOrigin } from '../session/EditorStore';
+import type { DocumentSession } from '../session/DocumentSession';
+import { Workspace, WORKSPACE_HTML } from '../app/Workspace';
+import { commandById } from '../editor/commands/command';
+import { EDITOR_COMMANDS } from '../editor/commands/editorCommands';
 import { DEFAULT_CODE } from '../editor/paletteEntries';
-import { MainPreview, type MainShape } from '../render/preview/MainPreview';
-import { PreviewService } from '../render/preview/PreviewService';
-import { WebGL2Device } from '../render/webgl2/WebGL2Device';
-import { canvasRasterFor } from '../render/canvasRaster';
+import type { MainShape } from '../render/preview/MainPreview';
 import { defaultGraph } from '../app/defaultGraph';
 import { readDocument } from '../app/readDocument';
 import { renderPng } from '../app/renderPng';
-import { buildPreviewBar, showPreviewState } from '../app/previewBar';
 import { EMBED_CLASS, useEditorStyles } from './editorStyles';
 import type { LoadResult } from './Renderer';
 
@@ -102,23 +101,19 @@ export interface ExportPngOptions {
 
 type Listeners = { [K in EditorEventName]: Set<(event: EditorEvents[K]) => void> };
 
-const ROOT: Scope = { kind: 'root' };
 
 /** The texgraph editor embedded in an element; see createEditor. */
 export class TexgraphEditor {
   /** The element everything is drawn in (a child of the element you gave). */
   readonly element: HTMLDivElement;
+  private readonly workspace: Workspace;
+  private readonly session: DocumentSession;
   private readonly editor: Editor;
-  private readonly inspector: Inspector | null;
-  private readonly device: WebGL2Device | null;
-  private readonly previews: PreviewService | null;
-  private readonly main: MainPreview | null;
   private readonly readOnly: boolean;
   private readonly listeners: Listeners = { change: new Set(), compile: new Set(), error: new Set(), selection: new Set() };
   private readonly cleanups: (() => void)[] = [];
   private lastSource: string | null = null;
   private lastErrors = '[]';
-  private checkTimer: ReturnType<typeof setTimeout> | null = null;
   private destroyed = false;
   private opened: readonly Diagnostic[];
 
@@ -136,45 +131,33 @@ export class TexgraphEditor {
     this.element = doc.createElement('div');
     this.element.className = [EMBED_CLASS, !panels.preview && !panels.inspector ? 'tg-embed-no-side' : '', panels.preview ? '' : 'tg-embed-no-preview', panels.inspector ? '' : 'tg-embed-no-inspector', this.readOnly ? 'tg-embed-read-only' : ''].filter(Boolean).join(' ');
     applyTheme(this.element, options.theme);
-    this.element.innerHTML = `<main class="tg-main"><section class="tg-graph"></section><aside class="tg-side">
-      <div class="tg-panel tg-main-preview"><div class="tg-panel-head"><span>Preview</span><div class="tg-shapes"></div><button class="tg-btn tg-play" title="Play / pause time">▶</button></div>
-        <div class="tg-main-canvas-wrap"><canvas class="tg-main-canvas"></canvas><div class="tg-main-error" hidden></div></div></div>
-      <div class="tg-panel tg-inspector-panel"><div class="tg-panel-head"><span>Inspector</span></div></div></aside></main>`;
+    this.element.innerHTML = WORKSPACE_HTML;
     container.appendChild(this.element);
-    let device: WebGL2Device | null = null;
-    try {
-      device = new WebGL2Device(doc.createElement('canvas'));
-    } catch {
-      // No WebGL2: the graph still edits, without pictures (the app does the same).
-    }
-    this.device = device;
-    const raster = canvasRasterFor(device?.info.renderer);
-    this.previews = device ? new PreviewService(device, { cpuImages: raster === 'cpu' }) : null;
-    this.main = device && panels.preview ? new MainPreview(this.element.querySelector<HTMLCanvasElement>('.tg-main-canvas')!, device) : null;
-    this.editor = new Editor(this.element.querySelector<HTMLElement>('.tg-graph')!, initial.doc, {
-      previews: this.previews,
-      raster,
-      onSelection: (ids, active, path) => {
-        this.inspector?.show(active, path);
-        this.emit('selection', { nodes: [...ids], active, path: [...path] });
-      },
+    // No WebGL2: the graph still edits, without pictures (the app does the same).
+    this.workspace = new Workspace(this.element, initial.doc, {
+      ownerDocument: doc,
+      readOnly: this.readOnly,
+      preview: panels.preview,
+      inspector: panels.inspector,
+      ...(options.shape ? { shape: options.shape } : {}),
+      onSelection: (ids, active, path) => this.emit('selection', { nodes: [...ids], active, path: [...path] }),
     });
-    if (this.readOnly) this.lockStore();
-    this.inspector = panels.inspector ? new Inspector(this.element.querySelector<HTMLElement>('.tg-inspector-panel')!, this.editor) : null;
-    if (this.main) {
-      this.main.setShape(options.shape ?? 'sphere');
-      this.main.setDocument(initial.doc);
-      this.cleanups.push(this.main.onChange(() => this.updatePreviewBar()));
-      buildPreviewBar(this.element, this.main, options.shape ?? 'sphere', () => this.updatePreviewBar());
-    }
+    this.session = this.workspace.session;
+    this.editor = this.workspace.editor;
+    const diagnostics = this.session.diagnostics;
     this.cleanups.push(
-      this.editor.store.subscribe((graph, _prev, origin) => {
-        this.main?.setDocument(graph);
-        this.emit('change', { graph, origin });
-        this.scheduleCheck();
+      this.session.onChange(({ doc: graph, origin }) => this.emit('change', { graph, origin })),
+      // 'compile' when the source changed, 'error' when the errors did (the graph's and the main preview's driver)
+      diagnostics.onCompiled((result) => {
+        if (result.source && result.source !== this.lastSource) {
+          this.lastSource = result.source;
+          this.emit('compile', result);
+        }
+        this.reportErrors();
       }),
     );
-    this.scheduleCheck();
+    const main = this.session.main;
+    if (main) this.cleanups.push(main.onChange(() => !diagnostics.scheduled && this.reportErrors()));
   }
 
   /**
@@ -198,7 +181,6 @@ export class TexgraphEditor {
     const parsed = readDocument(graph);
     if (!parsed.ok) return { ok: false, diagnostics: parsed.diagnostics };
     this.editor.load(parsed.doc);
-    this.main?.setDocument(parsed.doc);
     this.opened = parsed.diagnostics;
     return { ok: true, diagnostics: parsed.diagnostics };
   }
@@ -249,25 +231,29 @@ export class TexgraphEditor {
 
   /** Undoes the last change; false when there is nothing to undo. */
   undo(): boolean {
-    this.live();
-    if (this.readOnly || !this.editor.store.canUndo) return false;
-    this.editor.undo();
-    return true;
+    return this.runCommand('undo');
   }
 
   /** Redoes the last undone change; false when there is nothing to redo. */
   redo(): boolean {
+    return this.runCommand('redo');
+  }
+
+  /** Runs one of the editor's commands (editor/commands/editorCommands.ts) when it applies; false when it does not. */
+  private runCommand(id: string): boolean {
     this.live();
-    if (this.readOnly || !this.editor.store.canRedo) return false;
-    this.editor.redo();
+    const command = commandById(EDITOR_COMMANDS, id);
+    if (this.readOnly || !(command.enabled?.(this.editor) ?? true)) return false;
+    command.run(this.editor);
     return true;
   }
 
   /** The graph output as a PNG (the 2D view over [0, 1]²), rendered on this editor's GPU context. */
   async exportPNG(options: ExportPngOptions): Promise<Blob> {
     this.live();
-    if (!this.device) throw new Error('exportPNG needs WebGL2, which this browser does not offer');
-    const png = await renderPng(this.device, this.editor.doc, options.width, options.height, { time: options.time ?? this.main?.time ?? 0 });
+    const device = this.session.device;
+    if (!device) throw new Error('exportPNG needs WebGL2, which this browser does not offer');
+    const png = await renderPng(device, this.editor.doc, options.width, options.height, { time: options.time ?? this.session.main?.time ?? 0 });
     if (typeof png === 'string') throw new Error(`exportPNG: ${png}`);
     return png;
   }
@@ -284,15 +270,9 @@ export class TexgraphEditor {
   destroy(): void {
     if (this.destroyed) return;
     this.destroyed = true;
-    if (this.checkTimer) clearTimeout(this.checkTimer);
     for (const set of Object.values(this.listeners)) set.clear();
     for (const cleanup of this.cleanups.splice(0).reverse()) cleanup();
-    this.editor.dispose();
-    this.main?.dispose();
-    this.previews?.dispose();
-    this.device?.dispose();
-    // Give the context back now rather than when the canvas is collected.
-    this.device?.releaseContext();
+    this.workspace.dispose();
     this.element.remove();
   }
 
@@ -301,35 +281,14 @@ export class TexgraphEditor {
     return { ok: false, message: this.editor.store.lastError ?? 'the change was refused' };
   }
 
-  /** Read-only: the store refuses every transaction, whoever dispatches it (tools, widgets, code edits). */
-  private lockStore(): void {
-    const store = this.editor.store;
-    store.dispatch = () => {
-      store.lastError = 'this editor is read-only';
-      return false;
-    };
-  }
-
   private emit<K extends EditorEventName>(event: K, value: EditorEvents[K]): void {
     for (const listener of [...(this.listeners[event] as Set<(event: EditorEvents[K]) => void>)]) listener(value);
   }
 
-  /** Compiles after a burst of changes: 'compile' when the source changed, 'error' when the errors did. */
-  private scheduleCheck(): void {
-    if (this.checkTimer) clearTimeout(this.checkTimer);
-    this.checkTimer = setTimeout(() => {
-      this.checkTimer = null;
-      if (this.destroyed) return;
-      const result = compile(this.editor.doc);
-      if (result.source && result.source !== this.lastSource) {
-        this.lastSource = result.source;
-        this.emit('compile', result);
-      }
-      this.reportErrors([...result.diagnostics.filter((d) => d.severity === 'error'), ...(this.main?.lastError ?? [])]);
-    }, 30);
-  }
-
-  private reportErrors(all: readonly Diagnostic[]): void {
+  /** The graph's errors (its last compile's and the main preview's), when they changed. */
+  private reportErrors(): void {
+    const compiled = this.session.diagnostics.lastCompile?.diagnostics.filter((d) => d.severity === 'error') ?? [];
+    const all = [...compiled, ...(this.session.main?.lastError ?? [])];
     // The main preview compiles the same graph: its errors repeat the compiler's, plus the driver's.
     const seen = new Set<string>();
     const errors = all.filter((d) => {
@@ -340,13 +299,6 @@ export class TexgraphEditor {
     if (key === this.lastErrors) return;
     this.lastErrors = key;
     this.emit('error', errors);
-  }
-
-  private updatePreviewBar(): void {
-    showPreviewState(this.element, this.main);
-    // The main preview changes every frame it draws: restarting the debounce from here would
-    // hold the graph's compile (and its 'compile' event) back for as long as frames come.
-    if (!this.checkTimer) this.scheduleCheck();
   }
 
   private live(): void {

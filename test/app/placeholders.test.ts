@@ -6,10 +6,10 @@
 import { describe, expect, it } from 'vitest';
 import { readDocument, placeholderSummary } from '../../src/app/readDocument';
 import { compile } from '../../src/compiler/compile';
-import { EditorStore } from '../../src/editor/EditorStore';
+import { EditorStore } from '../../src/session/EditorStore';
 import { layoutNode } from '../../src/editor/layout';
-import { nodePortsOf } from '../../src/editor/nodePorts';
-import { isPlaceholderNode, placeholderRows } from '../../src/editor/placeholderNode';
+import { nodePortsOf } from '../../src/session/nodePorts';
+import { isPlaceholderNode, placeholderRows } from '../../src/session/placeholderNode';
 import { copyNodes, instantiate } from '../../src/editor/clipboard';
 import type { GraphDocument } from '../../src/graph/types';
 import { validateGlsl } from '../../src/node/glslang';

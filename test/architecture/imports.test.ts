@@ -4,8 +4,8 @@ import { createRequire } from 'node:module';
 
 const require = createRequire(import.meta.url);
 
-describe('import rules (DESIGN.md layout)', () => {
-  it('src/ follows graph <- nodes <- compiler <- render <- editor <- app, and only node/ and cli/ touch the OS', async () => {
+describe('import rules (docs/architecture.md, "The layers")', () => {
+  it('src/ follows graph <- nodes <- compiler <- render <- session <- editor <- app, and only node/ and cli/ touch the OS', async () => {
     const rules = require('../../.dependency-cruiser.cjs');
     const result = await cruise(['src'], { validate: true, ruleSet: rules, ...rules.options });
     if (typeof result.output === 'string') throw new Error(result.output);

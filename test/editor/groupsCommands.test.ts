@@ -4,7 +4,7 @@
 // their definitions (into other documents and at other depths).
 import { describe, expect, it } from 'vitest';
 import type { Camera } from '../../src/editor/camera';
-import { EditorStore } from '../../src/editor/EditorStore';
+import { EditorStore } from '../../src/session/EditorStore';
 import { copyNodes, instantiate, parseClipboard } from '../../src/editor/clipboard';
 import { GroupCommands, type GroupHost } from '../../src/editor/scopes/GroupCommands';
 import { Scene } from '../../src/editor/scopes/Scene';
@@ -15,7 +15,7 @@ import { compile } from '../../src/compiler/compile';
 import { applyTransaction } from '../../src/graph/transaction';
 import type { Operation } from '../../src/graph/operation';
 import type { GraphDocument, NodeInstance } from '../../src/graph/types';
-import { editorPortResolver } from '../../src/editor/EditorStore';
+import { editorPortResolver } from '../../src/session/EditorStore';
 
 const node = (id: string, type: string, x = 0, y = 0, extra: Partial<NodeInstance> = {}): NodeInstance => ({ id, type, position: [x, y], params: {}, ...extra });
 const edge = (id: string, a: string, ap: string, b: string, bp: string) => ({ id, from: { node: a, port: ap }, to: { node: b, port: bp } });

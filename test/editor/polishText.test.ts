@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { parseDocument } from '../../src/graph/parseDocument';
 import type { GraphDocument } from '../../src/graph/types';
-import { editorPortResolver } from '../../src/editor/EditorStore';
+import { editorPortResolver } from '../../src/session/EditorStore';
 import { layoutGraph } from '../../src/editor/layout';
 import { drawNode } from '../../src/editor/draw/drawNode';
 import { drawWires } from '../../src/editor/draw/drawWires';

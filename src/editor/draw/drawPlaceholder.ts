@@ -4,7 +4,7 @@
  * listed read-only. Drawn over the card drawNode has drawn (header, ports, wires' labels).
  */
 import type { NodeLayout } from '../layout';
-import { PLACEHOLDER_HEAD_H, PLACEHOLDER_ROW_H } from '../placeholderNode';
+import { PLACEHOLDER_HEAD_H, PLACEHOLDER_ROW_H } from '../../session/placeholderNode';
 import { textAlpha } from '../semanticZoom';
 import { COLORS, FONT_MONO, FONT_SANS } from '../theme';
 import { fitText, roundRect } from './canvasUtil';

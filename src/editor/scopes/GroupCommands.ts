@@ -13,7 +13,7 @@ import { isPortType } from '../../graph/portCompatible';
 import { promoteParamOps } from '../../graph/promoteParam';
 import type { Camera } from '../camera';
 import { clamp, type Point, type Rect } from '../geometry';
-import type { EditorStore } from '../EditorStore';
+import type { EditorStore } from '../../session/EditorStore';
 import type { NodeLayout } from '../layout';
 import type { ClipboardData } from '../clipboard';
 import type { Scene } from './Scene';

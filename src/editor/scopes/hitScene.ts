@@ -43,7 +43,3 @@ export function hitScene(scene: Scene, cam: Camera, screen: Point, graphs: Scene
   return { path, hit: { kind: 'empty' }, world: screen, transform: t };
 }
 
-/** The screen transform of the graph at `path` (what hitScene and drawScene use for it). */
-export function transformOf(scene: Scene, cam: Camera, path: ScopePath): ScreenTransform {
-  return scene.screenTransform(cam, path);
-}

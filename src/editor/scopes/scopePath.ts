@@ -22,11 +22,6 @@ export interface PathGraph {
   readonly group?: GroupDefinition;
 }
 
-/** A string key of a path (PreviewService's previewKey uses the same joining). */
-export function pathKey(path: ScopePath): string {
-  return path.join('/');
-}
-
 /** Whether two paths are equal. */
 export function samePath(a: ScopePath, b: ScopePath): boolean {
   return a.length === b.length && a.every((id, i) => id === b[i]);

@@ -4,7 +4,7 @@
  * session is one undo step (a gesture), and Escape bails out of it.
  */
 import type { ParamValue, RampValue, Scope } from '../../graph/types';
-import type { EditorStore } from '../EditorStore';
+import type { EditorStore } from '../../session/EditorStore';
 import type { Point, Rect } from '../geometry';
 import type { WidgetLayout } from '../layout';
 import { clampValue, componentOf, formatNumber, isInteger, withComponent } from '../widgetValues';

@@ -184,6 +184,12 @@ export class MainPreview {
     this.invalidate();
   }
 
+  /** Compiles again from the same document (the compiler's answer changed: held code may now run). */
+  recompile(): void {
+    this.needsCompile = true;
+    this.invalidate();
+  }
+
   /** Switches the shape; the camera keeps its angles and moves to frame the new shape whole. */
   setShape(shape: MainShape): void {
     if (shape === this.shapeValue) return;

@@ -228,6 +228,12 @@ export class PreviewService {
     this.kick();
   }
 
+  /** Compiles every preview again from the same document (the compiler's answer changed: held code may now run); linked programs come from the cache. */
+  recompile(): void {
+    for (const entry of this.entries.values()) entry.needsCompile = true;
+    this.kick();
+  }
+
   /** The previews on screen this frame; others keep their images and are not rendered. */
   setVisible(requests: readonly PreviewRequest[]): void {
     this.frameNo++;

@@ -2,7 +2,9 @@
  * The editor's document state: the current immutable document, changed only by
  * transactions (src/graph), with undo history. A gesture (a drag, a slider move, typing in
  * a code node) is one undo step: mark at its start, squash at its end, bail on Escape.
- * Listeners hear every change with the transaction that made it.
+ * Read-only, it refuses every transaction, whoever dispatches it (tools, widgets, code
+ * edits, the embed API). Listeners hear every change: the new and the previous document
+ * and why it changed (ChangeOrigin).
  */
 import { applyTransaction, type Transaction } from '../graph/transaction';
 import type { OperationContext } from '../graph/operation';
@@ -32,8 +34,12 @@ export class EditorStore {
   /** The last refused transaction's message (shown in the status bar). */
   lastError: string | null = null;
 
-  constructor(doc: GraphDocument) {
+  /** Every transaction is refused (createEditor's readOnly option). */
+  readonly readOnly: boolean;
+
+  constructor(doc: GraphDocument, options: { readonly readOnly?: boolean } = {}) {
     this.current = doc;
+    this.readOnly = options.readOnly ?? false;
   }
 
   get doc(): GraphDocument {
@@ -51,6 +57,10 @@ export class EditorStore {
 
   /** Applies a transaction; false (and lastError) when the graph layer refuses it, changing nothing. */
   dispatch(tr: Transaction): boolean {
+    if (this.readOnly) {
+      this.lastError = 'this editor is read-only';
+      return false;
+    }
     if (tr.ops.length === 0) return true;
     const result = applyTransaction(this.current, { origin: 'editor', ...tr }, this.context);
     if (!result.ok) {

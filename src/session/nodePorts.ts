@@ -3,6 +3,7 @@
  * signature, code node entry function, group interface). A code node whose text does not
  * resolve keeps its last good ports, so wires stay attached while the user types.
  */
+import { ROOT } from '../graph/scopeGraph';
 import type { GraphDocument, NodeInstance, Scope } from '../graph/types';
 import { CODE_TYPE } from '../graph/types';
 import { resolvePorts } from '../compiler/resolvePorts';
@@ -16,7 +17,6 @@ export interface ShownPorts {
 }
 
 const EMPTY: ShownPorts = { inputs: [], outputs: [] };
-const ROOT: Scope = { kind: 'root' };
 const lastGoodCode = new Map<string, { code: string; ports: ShownPorts }>();
 
 /** The ports of `node` (in `scope`) as the editor shows them; empty when they cannot be resolved. */
