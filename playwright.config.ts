@@ -1,5 +1,5 @@
 /**
- * End-to-end tests in Debian's Chromium (DESIGN.md): `npm run e2e`, or
+ * End-to-end tests in Debian's Chromium (docs/architecture.md): `npm run e2e`, or
  * `npx playwright test e2e/render` for one folder. Vite serves the repository without HMR
  * (e2e/vite.config.ts); specs open the app or a harness page and check read-back pixels.
  */

@@ -1,4 +1,4 @@
-/** How the e2e tests launch Debian's Chromium (DESIGN.md): WebGL2 on SwiftShader, nothing from the network. */
+/** How the e2e tests launch Debian's Chromium (docs/architecture.md): WebGL2 on SwiftShader, nothing from the network. */
 export const CHROMIUM_EXECUTABLE = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 
 /** Flags after Playwright's own (it adds --headless and a fresh --user-data-dir per launch). */

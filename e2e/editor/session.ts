@@ -1,6 +1,6 @@
 /**
  * An app session for the editor's e2e checks: Vite serving the repository, Debian's
- * Chromium (DESIGN.md flags: WebGL2 on SwiftShader) with a fresh profile, one page.
+ * Chromium (docs/architecture.md, "Browser tests": WebGL2 on SwiftShader) with a fresh profile, one page.
  */
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -1,5 +1,5 @@
 /**
- * Golden images in Chromium (DESIGN.md "Golden images"): every example graph and every
+ * Golden images in Chromium (docs/architecture.md, "Golden images"): every example graph and every
  * library node rendered through WebGL2 on SwiftShader, compared on raw read-back pixels with
  * test/golden/<case>.chromium-swiftshader.png (2/255, 0.1%), and with the Mesa golden of
  * the same case (cross-renderer: 4/255, 0.5%). Failures leave actual, expected and diff

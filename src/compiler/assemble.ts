@@ -19,7 +19,7 @@
 import type { Block, BlockRange, Compilation } from './compilation';
 import type { CompileStage, NodeLineRange, UniformBinding } from './types';
 
-/** The interface and prelude of the fragment stage (DESIGN.md, compiler/types.ts). */
+/** The interface and prelude of the fragment stage (docs/architecture.md, compiler/types.ts). */
 const FRAGMENT_HEADER = [
   '#version 300 es',
   'precision highp float;',

@@ -1,5 +1,5 @@
 /**
- * compile(): graph -> one GLSL ES 3.00 shader (DESIGN.md "Compiler contract").
+ * compile(): graph -> one GLSL ES 3.00 shader (docs/architecture.md, "The compiler contract").
  *
  * Stages: resolve ports (resolvePorts.ts, lazily per node through scopeGraph.ts) -> prune
  * to what the target depends on (prune.ts) -> order topologically, ties by id (order.ts)

@@ -1,5 +1,5 @@
 /**
- * The compiler contract (DESIGN.md): graph -> one GLSL ES 3.00 fragment shader.
+ * The compiler contract (docs/architecture.md): graph -> one GLSL ES 3.00 fragment shader.
  *
  * The emitted fragment shader's interface, shared by every renderer (WebGL2, Mesa):
  *   in vec3 tg_position;   // texture-space position (solid textures: a function of 3D position)

@@ -1,5 +1,5 @@
 /**
- * The one table of implicit conversions between port types (DESIGN.md). The compiler
+ * The one table of implicit conversions between port types (docs/architecture.md, "The compiler contract"). The compiler
  * applies it when an edge joins different types; the editor shows it on the wire.
  *
  *   float -> vecN      splat:            vec3(x)

@@ -1,5 +1,5 @@
 /**
- * Golden-image comparison on raw pixels (DESIGN.md): a pixel fails when any channel
+ * Golden-image comparison on raw pixels (docs/architecture.md, "Golden images"): a pixel fails when any channel
  * differs by more than `channelTolerance` (2/255 by default), an image when more than
  * `maxFailFraction` (0.1%) of its pixels fail.
  */

@@ -1,6 +1,6 @@
 /**
  * Function signatures read from GLSL with @shaderfrog/glsl-parser: the source of truth
- * for a node's ports (DESIGN.md: "Node ports come from the GLSL itself").
+ * for a node's ports (docs/architecture.md, "The compiler contract": ports come from the GLSL itself).
  */
 import { parser } from '@shaderfrog/glsl-parser';
 import type { AstNode, FunctionNode, ParameterDeclarationNode, Program } from '@shaderfrog/glsl-parser/ast';

@@ -1,4 +1,4 @@
-// DESIGN.md: only src/render touches WebGL. Files elsewhere may name the context's type
+// docs/architecture.md: only src/render touches WebGL. Files elsewhere may name the context's type
 // (a caller hands texgraph its context) but make no WebGL call on it; src/node's calls go
 // to the native EGL addon, which is its own business.
 import { readdirSync, readFileSync, statSync } from 'node:fs';

@@ -1,6 +1,6 @@
 /**
  * Golden images of every example graph and every library node, rendered by Mesa
- * (DESIGN.md "Golden images"). Never writes goldens: on a failure the actual, expected
+ * (docs/architecture.md, "Golden images"). Never writes goldens: on a failure the actual, expected
  * and diff images land in test-results/golden/; review them, then `npm run golden:update`
  * rewrites only the failing or missing goldens.
  */
