@@ -8,11 +8,10 @@ import type { Diagnostic } from '../graph/diagnostic';
 import type { Operation } from '../graph/operation';
 import type { GraphDocument, NodeInstance, ParamValue, PortRef, Scope } from '../graph/types';
 import { CODE_TYPE } from '../graph/types';
-import { portCompatible } from '../graph/portCompatible';
 import { newId } from '../graph/newId';
 import { previewKey, type PreviewRequest, type PreviewService } from '../render/preview/PreviewService';
-import { cameraFromView, frameRect, lerpCamera, screenToWorld, viewOf, visibleWorld, worldToScreen, zoomAt, type Camera } from './camera';
-import { copyNodes, instantiate, parseClipboard, type ClipboardData } from './clipboard';
+import { cameraFromView, frameRect, lerpCamera, screenToWorld, viewOf, visibleWorld, zoomAt, type Camera } from './camera';
+import type { ClipboardData } from './clipboard';
 import { CodeOverlay } from './CodeOverlay';
 import { nodeKey } from '../graph/nodeKey';
 import type { NodeDiagnostics } from '../session/NodeDiagnostics';
@@ -35,16 +34,19 @@ import { WireTool } from './tools/WireTool';
 import { WidgetPopups } from './widgets/WidgetPopups';
 import { HoverReadout } from './HoverReadout';
 import { portMeaning } from './componentLabels';
-import { NodeMenu, type MenuCommand } from './NodeMenu';
-import { commandById, commandForKey, keyLabel } from './commands/command';
+import { NodeMenu } from './NodeMenu';
+import { connectProblem } from './connectProblem';
+import { ClipboardCommands } from './ClipboardCommands';
+import { openNodeMenu } from './nodeContextMenu';
+import { commandForKey } from './commands/command';
 import { EDITOR_COMMANDS } from './commands/editorCommands';
 import type { SavedNodesHost } from './scopes/savedNode';
-import { codeConversionProblem, toCodeNode } from './codeConversion';
+import { toCodeNode } from './codeConversion';
 import { nodeTitle } from './nodeStyle';
 import { shownPreviewRect } from './shownPreviewRect';
 import { Scene } from './scopes/Scene';
 import { hitScene, type SceneHit } from './scopes/hitScene';
-import { graphAtPath, isPrefix, ROOT_PATH, samePath, validPrefix, type ScopePath } from './scopes/scopePath';
+import { graphAtPath, ROOT_PATH, samePath, validPrefix, type ScopePath } from './scopes/scopePath';
 import { Breadcrumb } from './scopes/Breadcrumb';
 import { GroupCommands } from './scopes/GroupCommands';
 import type { Edge } from '../graph/types';
@@ -103,7 +105,7 @@ export class Editor {
   private spaceUsed = false;
   private animation: number | null = null;
   private viewTimer: ReturnType<typeof setTimeout> | null = null;
-  private clipboardFallback = '';
+  private readonly clipboard = new ClipboardCommands(this);
   // ---- embedding (createEditor, src/embed): teardown and key routing between editors ----
   /** The editor that gets keys typed with nothing focused: the last one pointed at (several editors on a page). */
   private static lastUsed: Editor | null = null;
@@ -457,30 +459,7 @@ export class Editor {
 
   /** Why a wire from `from` to `to` (in the graph at `path`) is not allowed, or null. */
   connectProblem(from: PortRef, to: PortRef, path: ScopePath = ROOT_PATH): string | null {
-    if (from.node === to.node) return 'a node cannot feed itself';
-    const laid = this.scene.layouts(path);
-    const out = laid.get(from.node)?.outputs.find((p) => p.name === from.port);
-    const inp = laid.get(to.node)?.inputs.find((p) => p.name === to.port);
-    if (!out || !inp) return 'no such port';
-    if (!portCompatible(out.type, inp.type)) return `a ${out.type} cannot feed a ${inp.type} input`;
-    if (this.reaches(to.node, from.node, path)) return 'that wire would make a cycle';
-    return null;
-  }
-
-  /** Whether `target` is downstream of `start` (following edges forward). */
-  private reaches(start: string, target: string, path: ScopePath): boolean {
-    const next = new Map<string, string[]>();
-    for (const e of this.graphAt(path).edges) next.set(e.from.node, [...(next.get(e.from.node) ?? []), e.to.node]);
-    const stack = [start];
-    const seen = new Set<string>();
-    while (stack.length) {
-      const n = stack.pop()!;
-      if (n === target) return true;
-      if (seen.has(n)) continue;
-      seen.add(n);
-      stack.push(...(next.get(n) ?? []));
-    }
-    return false;
+    return connectProblem(this.scene.layouts(path), this.graphAt(path).edges, from, to);
   }
 
   private onHover(hit: Hit, screen: Point): void {
@@ -563,59 +542,17 @@ export class Editor {
 
   /** Duplicates the selected nodes with the wires among them, offset a little. */
   duplicateSelection(): void {
-    const g = this.graphAt(this.selPath);
-    const data = copyNodes(g.nodes, g.edges, this.sel, this.store.doc.groups);
-    if (data.nodes.length === 0) return;
-    const box = union(data.nodes.map((n) => ({ x: n.position[0], y: n.position[1], w: 0, h: 0 })))!;
-    this.pasteData(data, [box.x + 40, box.y + 40], 'Duplicate', this.selPath);
+    this.clipboard.duplicate();
   }
 
   /** Copies the selection as JSON to the system clipboard (and a fallback for pages without clipboard access). */
-  async copySelection(): Promise<void> {
-    const g = this.graphAt(this.selPath);
-    const data = copyNodes(g.nodes, g.edges, this.sel, this.store.doc.groups);
-    if (data.nodes.length === 0) return;
-    const text = JSON.stringify(data, null, 1);
-    this.clipboardFallback = text;
-    try {
-      await navigator.clipboard.writeText(text);
-      this.status(`Copied ${data.nodes.length} node${data.nodes.length > 1 ? 's' : ''}`, 'info');
-    } catch {
-      this.status('Copied (this page may not write the system clipboard: paste works in this tab)', 'info');
-    }
+  copySelection(): Promise<void> {
+    return this.clipboard.copy();
   }
 
   /** Pastes nodes from the clipboard at the pointer. */
-  async paste(text?: string): Promise<void> {
-    let source = text;
-    if (source === undefined) {
-      try {
-        source = await navigator.clipboard.readText();
-      } catch {
-        source = this.clipboardFallback;
-      }
-    }
-    const data = parseClipboard(source ?? '') ?? parseClipboard(this.clipboardFallback);
-    if (!data) {
-      this.status('Nothing to paste: the clipboard holds no texgraph nodes', 'error');
-      return;
-    }
-    // into the graph under the pointer, at the pointer
-    const path = this.pathAt(this.canvas.pointer);
-    const at = screenToWorld(this.scene.convert(this.cam, path), this.canvas.pointer);
-    this.options.beforePaste?.(data);
-    this.pasteData(data, [Math.round(at.x), Math.round(at.y)], 'Paste', path);
-  }
-
-  private pasteData(data: Parameters<typeof instantiate>[0], at: readonly [number, number], label: string, path: ScopePath): void {
-    const g = this.graphAt(path);
-    const scope = this.scopeOf(path);
-    const groups = this.groups.pasteGroups(data, scope);
-    if (typeof groups === 'string') return this.status(groups, 'error');
-    const { nodes, edges } = instantiate(groups.data, g.nodes.map((n) => n.id), g.edges.map((e) => e.id), at);
-    const ops: Operation[] = [...groups.ops, ...nodes.map((node) => ({ kind: 'addNode' as const, scope, node })), ...edges.map((edge) => ({ kind: 'addEdge' as const, scope, edge }))];
-    if (!this.store.dispatch({ ops, label })) this.status(this.store.lastError ?? 'could not paste', 'error');
-    else this.setSelection(nodes.map((n) => n.id), undefined, path);
+  paste(text?: string): Promise<void> {
+    return this.clipboard.paste(text, this.options.beforePaste);
   }
 
   undo(): void {
@@ -659,42 +596,7 @@ export class Editor {
 
   /** The context menu of the node under a page point (preview mode, edit as code, rename, frame); false over empty canvas. */
   openNodeMenu(clientX: number, clientY: number): boolean {
-    const r = this.canvas.element.getBoundingClientRect();
-    // the node under the pointer at any depth (inside groups too)
-    const at = this.hitAtScreen({ x: clientX - r.left, y: clientY - r.top });
-    const path = at.path;
-    const id = 'node' in at.hit ? at.hit.node : null;
-    const node = id === null ? undefined : this.graphAt(path).nodes.find((n) => n.id === id);
-    if (!node) return false;
-    // a node of the selection keeps the selection (to group it); another node becomes the selection
-    if (this.sel.has(node.id) && samePath(path, this.selPath)) this.setSelection(this.sel, node.id, path);
-    else this.setSelection([node.id], node.id, path);
-    this.menu.show(node, clientX, clientY, {
-      setPreview: (mode) => this.setPreviewMode(node.id, mode, path),
-      ...(codeConversionProblem(node) === null ? { convertToCode: () => this.convertToCode(node.id, path) } : {}),
-      rename: () => this.renameNode(node.id, path),
-      frame: () => this.frameSelection(),
-      group: this.groupMenuCommands(node, { x: clientX - r.left, y: clientY - r.top }),
-    });
-    return true;
-  }
-
-  /** The context menu's group entries: the commands the keys run, each only where it applies. */
-  private groupMenuCommands(node: NodeInstance, screen: Point): MenuCommand[] {
-    const g = this.groups;
-    const grouping = g.groupable().ids.length;
-    const tab = g.tabTarget(screen);
-    const def = node.type === 'group' && node.group !== undefined && Object.hasOwn(this.store.doc.groups, node.group) ? this.store.doc.groups[node.group] : undefined;
-    const saved = this.savedNodes;
-    const keys = (id: string) => keyLabel(commandById(EDITOR_COMMANDS, id));
-    return [
-      { id: 'group', label: grouping > 1 ? `Group ${grouping} nodes` : 'Group selection', shortcut: keys('group'), run: grouping ? () => g.groupSelection() : null, title: grouping ? '' : 'The output and a group’s inputs and outputs cannot be grouped' },
-      { id: 'ungroup', label: 'Ungroup', shortcut: keys('ungroup'), run: g.ungroupable().length ? () => g.ungroupSelection() : null, title: 'Put a group node’s nodes back in its place' },
-      tab?.action === 'leave'
-        ? { id: 'leave-group', label: 'Leave group', shortcut: keys('enter-group'), run: () => g.goTo(tab.path) }
-        : { id: 'enter-group', label: 'Enter group', shortcut: keys('enter-group'), run: tab ? () => g.enter(tab.path) : null, title: tab ? 'Zoom into the group' : 'Not a group node' },
-      { id: 'save-group', label: def && saved?.savedFor(def) ? 'Save group again to My nodes' : 'Save group to My nodes', shortcut: '', run: def && saved ? () => saved.save(def) : null, title: saved ? 'Keep this group as a reusable node in the palette’s My nodes' : 'My nodes are not available here' },
-    ];
+    return openNodeMenu(this, this.menu, clientX, clientY);
   }
 
   /** Inline rename over the node's header (a group node: its group's name). */
