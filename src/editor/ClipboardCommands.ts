@@ -2,15 +2,36 @@
 import type { Operation } from '../graph/operation';
 import { screenToWorld } from './camera';
 import { copyNodes, instantiate, parseClipboard, type ClipboardData } from './clipboard';
-import type { Editor } from './Editor';
-import { union } from './geometry';
+import type { Camera } from './camera';
+import { union, type Point } from './geometry';
+import type { GroupCommands } from './scopes/GroupCommands';
+import type { Scene } from './scopes/Scene';
 import type { ScopePath } from './scopes/scopePath';
+import type { EditorStore } from '../session/EditorStore';
+import type { GraphDocument, NodeInstance, Edge, Scope } from '../graph/types';
+
+/** What copy and paste use of the graph editor (Editor implements it). */
+export interface ClipboardHost {
+  readonly doc: GraphDocument;
+  readonly store: EditorStore;
+  readonly scene: Scene;
+  readonly camera: Camera;
+  readonly canvas: { readonly pointer: Point };
+  readonly groups: Pick<GroupCommands, 'pasteGroups'>;
+  readonly selection: ReadonlySet<string>;
+  readonly selectionPath: ScopePath;
+  graphAt(path: ScopePath): { readonly nodes: readonly NodeInstance[]; readonly edges: readonly Edge[] };
+  scopeOf(path: ScopePath): Scope;
+  pathAt(screen: Point): ScopePath;
+  setSelection(ids: Iterable<string>, active?: string | null, path?: ScopePath): void;
+  notify(message: string, kind: 'info' | 'error'): void;
+}
 
 export class ClipboardCommands {
   /** What was copied last, for pages that may not read the system clipboard. */
   private fallback = '';
 
-  constructor(private readonly editor: Editor) {}
+  constructor(private readonly editor: ClipboardHost) {}
 
   /** Duplicates the selected nodes with the wires among them, offset a little. */
   duplicate(): void {

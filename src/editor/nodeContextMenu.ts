@@ -3,13 +3,33 @@ import type { NodeInstance } from '../graph/types';
 import { codeConversionProblem } from './codeConversion';
 import { commandById, keyLabel } from './commands/command';
 import { EDITOR_COMMANDS } from './commands/editorCommands';
-import type { Editor } from './Editor';
 import type { Point } from './geometry';
 import type { MenuCommand, NodeMenu } from './NodeMenu';
-import { samePath } from './scopes/scopePath';
+import type { GroupCommands } from './scopes/GroupCommands';
+import type { SceneHit } from './scopes/hitScene';
+import type { SavedNodesHost } from './scopes/savedNode';
+import { samePath, type ScopePath } from './scopes/scopePath';
+import type { Edge, GraphDocument } from '../graph/types';
+
+/** What the context menu uses of the graph editor (Editor implements it). */
+export interface NodeMenuHost {
+  readonly doc: GraphDocument;
+  readonly canvas: { readonly element: HTMLElement };
+  readonly groups: GroupCommands;
+  readonly savedNodes: SavedNodesHost | null;
+  readonly selection: ReadonlySet<string>;
+  readonly selectionPath: ScopePath;
+  hitAtScreen(screen: Point): SceneHit;
+  graphAt(path: ScopePath): { readonly nodes: readonly NodeInstance[]; readonly edges: readonly Edge[] };
+  setSelection(ids: Iterable<string>, active?: string | null, path?: ScopePath): void;
+  setPreviewMode(node: string, preview: NodeInstance['preview'], path?: ScopePath): void;
+  convertToCode(id: string, path?: ScopePath): void;
+  renameNode(id: string, path?: ScopePath): void;
+  frameSelection(): void;
+}
 
 /** Opens `menu` for the node under a page point, at any depth; false over empty canvas. */
-export function openNodeMenu(editor: Editor, menu: NodeMenu, clientX: number, clientY: number): boolean {
+export function openNodeMenu(editor: NodeMenuHost, menu: NodeMenu, clientX: number, clientY: number): boolean {
   const r = editor.canvas.element.getBoundingClientRect();
   // the node under the pointer at any depth (inside groups too)
   const at = editor.hitAtScreen({ x: clientX - r.left, y: clientY - r.top });
@@ -31,7 +51,7 @@ export function openNodeMenu(editor: Editor, menu: NodeMenu, clientX: number, cl
 }
 
 /** The context menu's group entries: the commands the keys run, each only where it applies. */
-function groupMenuCommands(editor: Editor, node: NodeInstance, screen: Point): MenuCommand[] {
+function groupMenuCommands(editor: NodeMenuHost, node: NodeInstance, screen: Point): MenuCommand[] {
   const g = editor.groups;
   const doc = editor.doc;
   const grouping = g.groupable().ids.length;
