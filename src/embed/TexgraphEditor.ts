@@ -13,7 +13,7 @@ import type { CompileResult } from '../compiler/types';
 import type { Diagnostic } from '../graph/diagnostic';
 import { newId } from '../graph/newId';
 import type { Operation } from '../graph/operation';
-import type { GraphDocument, NodeInstance, ParamValue, PortRef, Scope } from '../graph/types';
+import type { GraphDocument, NodeInstance, ParamValue, PortRef } from '../graph/types';
 import { CODE_TYPE } from '../graph/types';
 import { resolvePorts } from '../compiler/resolvePorts';
 import { checkParamValue } from '../graph/checkParamValue';

@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { compile } from '../../src/compiler/compile';
 import { validateGlsl } from '../../src/node/glslang';
-import { codeNode, doc, edge, group, node } from './docs';
+import { doc, edge, group, node } from './docs';
 
 const G = group('G', [{ name: 'x', type: 'float' }], [{ name: 'y', type: 'float' }], [node('in', 'group/input'), node('s', 'math/add', { params: { b: 0.1 } }), node('out', 'group/output')], [edge('in.x', 's.a'), edge('s.out', 'out.y')]);
 const d = doc(

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { worldToScreen } from '../../src/editor/camera';
-import { hitTest, nodesInRect } from '../../src/editor/hitTest';
+import { nodesInRect } from '../../src/editor/hitTest';
 import { HEADER_H, NODE_WIDTH } from '../../src/editor/layout';
 import { wirePoint } from '../../src/editor/wires';
 import { codeNode, Harness, makeDoc, NOISE_CODE, TINT_CODE } from './harness';

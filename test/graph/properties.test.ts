@@ -17,7 +17,7 @@ import { GROUP_INPUT_TYPE, GROUP_OUTPUT_TYPE, GROUP_TYPE, OUTPUT_TYPE } from '..
 import { isPortsError } from '../../src/graph/portResolver';
 import { portCompatible } from '../../src/graph/portCompatible';
 import { FAKE_LIBRARY, fakeResolver } from './fakeResolver';
-import { doc, edge, node, noiseGraph } from './builders';
+import { edge, node, noiseGraph } from './builders';
 import { sortedDocument } from './sortedDocument';
 
 const context = { resolvePorts: fakeResolver };

@@ -139,7 +139,7 @@ describe('SimplexNoise.java port', () => {
 
   it('stays within [-1, 1], has mean about 0 and uses its whole range', () => {
     const fns = [
-      (x: number, y: number, z: number, w: number) => simplex2(x, y),
+      (x: number, y: number, _z: number, _w: number) => simplex2(x, y),
       (x: number, y: number, z: number) => simplex3(x, y, z),
       simplex4,
     ];

@@ -21,7 +21,10 @@ export class FakeCompiler implements PreviewCompiler {
     const stack = [node];
     while (stack.length) {
       const id = stack.pop()!;
-      for (const e of doc.edges) if (e.to.node === id && !seen.has(e.from.node)) (seen.add(e.from.node), stack.push(e.from.node));
+      for (const e of doc.edges) if (e.to.node === id && !seen.has(e.from.node)) {
+        seen.add(e.from.node);
+        stack.push(e.from.node);
+      }
     }
     const ids = [...seen].sort();
     const lines = ['#version 300 es', 'precision highp float;', 'uniform float tg_time;', 'out vec4 tg_fragColor;'];

@@ -68,7 +68,7 @@ function setUp(options: { budget?: number; costMs?: number } = {}) {
   });
   const runFrames = () => {
     let n = 0;
-    while (frames.length > 0 && n < 1000) (frames.shift()!(), n++);
+    for (; frames.length > 0 && n < 1000; n++) frames.shift()!();
     return n;
   };
   return { device, compiler, service, runFrames, frames };
