@@ -1,6 +1,6 @@
 /**
- * The import rules of DESIGN.md, checked by test/architecture/imports.test.ts:
- * graph <- nodes <- compiler <- render <- editor <- app; cli and node/ never use
+ * The import rules of docs/architecture.md ("The layers"), checked by test/architecture/imports.test.ts:
+ * graph <- nodes <- compiler <- render <- session <- editor <- app; cli and node/ never use
  * editor/app; only src/node, src/cli and src/node.ts use Node built-ins.
  */
 const layer = (name, allowed) => ({
@@ -17,10 +17,11 @@ module.exports = {
     layer('nodes', ['graph']),
     layer('compiler', ['graph', 'nodes']),
     layer('render', ['graph', 'nodes', 'compiler']),
-    layer('editor', ['graph', 'nodes', 'compiler', 'render']),
     layer('export', ['graph', 'nodes', 'compiler', 'render']),
-    layer('app', ['graph', 'nodes', 'compiler', 'render', 'editor', 'export']),
-    layer('embed', ['graph', 'nodes', 'compiler', 'render', 'editor', 'app', 'export']),
+    layer('session', ['graph', 'nodes', 'compiler', 'render']),
+    layer('editor', ['graph', 'nodes', 'compiler', 'render', 'session']),
+    layer('app', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'export']),
+    layer('embed', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'app', 'export']),
     layer('node', ['graph', 'nodes', 'compiler', 'render', 'export']),
     layer('cli', ['graph', 'nodes', 'compiler', 'render', 'node', 'export']),
     {

@@ -30,7 +30,7 @@ export const PIXEL_DERIVATIVES: readonly string[] = [
   'vec3 tg_pixel_dy(vec3 p) { return dFdy(p); }',
 ];
 
-/** The interface and prelude of the fragment stage (DESIGN.md, compiler/types.ts). */
+/** The interface and prelude of the fragment stage (docs/architecture.md, compiler/types.ts). */
 const FRAGMENT_HEADER = [
   '#version 300 es',
   'precision highp float;',

@@ -3,23 +3,24 @@
  * node, DOM overlays for the palette, widgets and in-node code. It changes the document
  * only by dispatching transactions through its EditorStore.
  */
-import { compile } from '../compiler/compile';
+import { ROOT } from '../graph/scopeGraph';
 import type { Diagnostic } from '../graph/diagnostic';
 import type { Operation } from '../graph/operation';
 import type { GraphDocument, NodeInstance, ParamValue, PortRef, Scope } from '../graph/types';
 import { CODE_TYPE } from '../graph/types';
-import { portCompatible } from '../graph/portCompatible';
 import { newId } from '../graph/newId';
 import { previewKey, type PreviewRequest, type PreviewService } from '../render/preview/PreviewService';
-import { cameraFromView, frameRect, lerpCamera, screenToWorld, viewOf, visibleWorld, worldToScreen, zoomAt, type Camera } from './camera';
-import { copyNodes, instantiate, parseClipboard, type ClipboardData } from './clipboard';
-import { CodeOverlay, codeKey } from './CodeOverlay';
+import { cameraFromView, frameRect, lerpCamera, screenToWorld, viewOf, visibleWorld, zoomAt, type Camera } from './camera';
+import type { ClipboardData } from './clipboard';
+import { CodeOverlay } from './CodeOverlay';
+import { nodeKey } from '../graph/nodeKey';
+import type { NodeDiagnostics } from '../session/NodeDiagnostics';
 import { drawScene, type ShownNode } from './draw/drawScene';
 import { PanLayer } from './draw/PanLayer';
-import type { CanvasRaster } from '../render/canvasRaster';
 import { PanTool } from './tools/PanTool';
 import { editorActions } from './editorActions';
-import { EditorStore } from './EditorStore';
+import type { EditorStore } from '../session/EditorStore';
+import type { DocumentSession, SessionChange } from '../session/DocumentSession';
 import { contains, intersects, union, type Point } from './geometry';
 import { GraphCanvas } from './GraphCanvas';
 import { hitTest, type Hit } from './hitTest';
@@ -33,26 +34,28 @@ import { WireTool } from './tools/WireTool';
 import { WidgetPopups } from './widgets/WidgetPopups';
 import { HoverReadout } from './HoverReadout';
 import { portMeaning } from './componentLabels';
-import { NodeMenu, type MenuCommand } from './NodeMenu';
+import { NodeMenu } from './NodeMenu';
+import { connectProblem } from './connectProblem';
+import { ClipboardCommands } from './ClipboardCommands';
+import { openNodeMenu } from './nodeContextMenu';
+import { commandForKey } from './commands/command';
+import { EDITOR_COMMANDS } from './commands/editorCommands';
 import type { SavedNodesHost } from './scopes/savedNode';
-import { codeConversionProblem, toCodeNode } from './codeConversion';
+import { toCodeNode } from './codeConversion';
 import { nodeTitle } from './nodeStyle';
 import { shownPreviewRect } from './shownPreviewRect';
 import { Scene } from './scopes/Scene';
 import { hitScene, type SceneHit } from './scopes/hitScene';
-import { graphAtPath, isPrefix, ROOT_PATH, samePath, validPrefix, type ScopePath } from './scopes/scopePath';
+import { graphAtPath, ROOT_PATH, samePath, validPrefix, type ScopePath } from './scopes/scopePath';
 import { Breadcrumb } from './scopes/Breadcrumb';
 import { GroupCommands } from './scopes/GroupCommands';
 import type { Edge } from '../graph/types';
 
-const ROOT: Scope = { kind: 'root' };
 /** How long after the last copied pan frame the picture is drawn again exactly (ms). */
 const PAN_REST_MS = 250;
 
 /** Options of an Editor. */
 export interface EditorOptions {
-  /** Node previews; null when WebGL2 is unavailable (nodes show no picture). */
-  readonly previews: PreviewService | null;
   /** Status-bar messages. */
   readonly status?: (message: string, kind: 'info' | 'error') => void;
   /** Called when the selection changes (the inspector follows it); `path` is the graph the selection is in. */
@@ -61,8 +64,6 @@ export interface EditorOptions {
   readonly onView?: (view: { x: number; y: number; zoom: number; path?: readonly string[] }) => void;
   /** Called with clipboard nodes about to be pasted, before they reach the previews (the app holds back code from elsewhere). */
   readonly beforePaste?: (data: ClipboardData) => void;
-  /** Where the graph canvas rasterizes (render/canvasRaster.ts); 'gpu' (the browser's default) when absent. */
-  readonly raster?: CanvasRaster;
 }
 
 export class Editor {
@@ -103,15 +104,14 @@ export class Editor {
   panRestMs = PAN_REST_MS;
   private exactFrame = false;
   private readonly previews: PreviewService | null;
-  private staticErrors = new Map<string, Diagnostic[]>();
-  private previewErrors = new Map<string, Diagnostic[]>();
+  /** The document's errors, on every node (one owner: session/NodeDiagnostics.ts). */
+  readonly diagnostics: NodeDiagnostics;
   private shown: string[] = [];
   private hot: { node: string; widget: string } | null = null;
   private spaceUsed = false;
   private animation: number | null = null;
   private viewTimer: ReturnType<typeof setTimeout> | null = null;
-  private errorsTimer: ReturnType<typeof setTimeout> | null = null;
-  private clipboardFallback = '';
+  private readonly clipboard = new ClipboardCommands(this);
   // ---- embedding (createEditor, src/embed): teardown and key routing between editors ----
   /** The editor that gets keys typed with nothing focused: the last one pointed at (several editors on a page). */
   private static lastUsed: Editor | null = null;
@@ -119,19 +119,23 @@ export class Editor {
   private readonly onWindowKeyUp = (e: KeyboardEvent) => this.onKeyUp(e);
   private readonly markUsed = () => (Editor.lastUsed = this);
   private unsubscribePreviews: (() => void) | null = null;
+  private readonly unsubscribeSession: () => void;
+  private readonly unsubscribeDiagnostics: () => void;
   private disposed = false;
 
   constructor(
     container: HTMLElement,
-    doc: GraphDocument,
-    private readonly options: EditorOptions,
+    readonly session: DocumentSession,
+    private readonly options: EditorOptions = {},
   ) {
+    const doc = session.doc;
     this.element = document.createElement('div');
     this.element.className = 'tg-editor';
     container.appendChild(this.element);
-    this.store = new EditorStore(doc);
+    this.store = session.store;
     this.scene = new Scene(doc);
-    this.previews = options.previews;
+    this.previews = session.previews;
+    this.diagnostics = session.diagnostics;
     this.cam = cameraFromView(doc.view, 800, 600);
     const ctx = this.toolContext();
     this.tools = new ToolManager(ctx, { renameNode: (n) => this.renameNode(n, this.toolPath), convertToCode: (n) => this.convertToCode(n, this.toolPath), openNode: (n) => this.openGroup(n, this.toolPath) });
@@ -153,7 +157,7 @@ export class Editor {
       pointerLeave: () => this.readout.hide(),
       draw: (c2d, dpr) => this.draw(c2d, dpr),
       cursor: () => this.tools.cursor,
-    }, options.raster ?? 'gpu');
+    }, session.raster);
     this.panLayer = new PanLayer(this.canvas.element, this.canvas.raster);
     this.palette = new Palette(this.element);
     this.popups = new WidgetPopups(this.element, this.store, () => this.scopeOf(this.popupPath));
@@ -166,10 +170,14 @@ export class Editor {
       redo: () => this.redo(),
       wheel: (e) => this.canvas.element.dispatchEvent(new WheelEvent('wheel', e)),
     });
-    this.store.subscribe((next, prev, origin) => this.onDocument(next, prev, origin));
-    this.previews?.setDocument(doc);
+    this.unsubscribeSession = session.onChange((change) => this.onDocument(change));
+    this.unsubscribeDiagnostics = this.diagnostics.onChange((source) => {
+      this.code.setDiagnostics((path, node) => this.diagnostics.errorsOf(path, node));
+      // the previews' errors come with pictures, which the previews' listener below draws
+      if (source === 'compile') this.redraw();
+    });
     this.unsubscribePreviews = this.previews?.onChange((keys) => {
-      this.collectPreviewErrors();
+      this.diagnostics.previewsChanged();
       // mid-pan, a preview that lands is drawn again in the pan layer's tiles under its node, not
       // the whole layer; while the pan rests, the graph canvas is drawn exactly, keeping the layer
       const landed = new Set(keys);
@@ -177,7 +185,6 @@ export class Editor {
       else if (!this.panLayer.showing) this.drawExact();
     }) ?? null;
     this.breadcrumb = new Breadcrumb(this.element, (path) => this.groups.goTo(path));
-    this.scheduleStaticErrors();
     this.listenKeys();
     this.canvas.element.addEventListener('dragover', (e) => e.preventDefault());
     this.canvas.element.addEventListener('contextmenu', (e) => this.openNodeMenu(e.clientX, e.clientY));
@@ -237,37 +244,17 @@ export class Editor {
     return graphAtPath(this.store.doc, path) ?? { nodes: [], edges: [] };
   }
 
-  /** Errors shown on a node (of the graph at `path`): the compiler's and the GLSL driver's. */
+  /** Errors shown on a node (of the graph at `path`): the compiler's and the GLSL driver's, and a group's of the nodes inside. */
   errorsOf(node: string, path: ScopePath = ROOT_PATH): readonly Diagnostic[] {
-    const own = this.errorsByKey(codeKey(path, node));
-    const inside = this.errorsInside([...path, node]);
-    return inside ? [...own, inside] : own;
-  }
-
-  /** An error of a node inside the group at `path` (at any depth), summed up for the group node, or null. */
-  private errorsInside(path: ScopePath): Diagnostic | null {
-    if (this.staticErrors.size === 0 && this.previewErrors.size === 0) return null;
-    const prefix = path.join('/');
-    for (const key of [...this.staticErrors.keys(), ...this.previewErrors.keys()]) {
-      if (!key.startsWith(prefix) || (key[prefix.length] !== '|' && key[prefix.length] !== '/')) continue;
-      const d = this.errorsByKey(key)[0];
-      if (d) return { severity: 'error', code: 'inside-group', message: `inside the group, node "${d.node ?? ''}": ${d.message}`, ...(d.node !== undefined ? { node: d.node } : {}) };
-    }
-    return null;
-  }
-
-  private errorsByKey(key: string): readonly Diagnostic[] {
-    const a = this.staticErrors.get(key) ?? [];
-    const b = this.previewErrors.get(key) ?? [];
-    if (b.length === 0) return a;
-    const seen = new Set(a.map((d) => d.message));
-    return [...a, ...b.filter((d) => !seen.has(d.message))];
+    const own = this.diagnostics.errorsOf(path, node);
+    const d = this.diagnostics.firstInside([...path, node]);
+    if (!d) return own;
+    return [...own, { severity: 'error', code: 'inside-group', message: `inside the group, node "${d.node ?? ''}": ${d.message}`, ...(d.node !== undefined ? { node: d.node } : {}) }];
   }
 
   /** Every node-attached error (the status bar counts them). */
   allErrors(): Diagnostic[] {
-    const ids = new Set([...this.staticErrors.keys(), ...this.previewErrors.keys()]);
-    return [...ids].flatMap((id) => this.errorsByKey(id));
+    return this.diagnostics.all();
   }
 
   /** Moves the camera; it is then expressed in the deepest group it is inside (the picture does not change). */
@@ -310,8 +297,8 @@ export class Editor {
     else this.frameAll(false);
   }
 
-  private onDocument(doc: GraphDocument, prev: GraphDocument, origin: string): void {
-    this.previews?.setDocument(doc);
+  /** The session's change reaches the view: follow it (groups gone, selection, code editors) and draw again. */
+  private onDocument({ doc }: SessionChange): void {
     // a group the view is in went away (undo of Ctrl+G, a delete): the same picture, in the graph that is left
     const kept = validPrefix(doc, this.viewPath);
     if (!samePath(kept, this.viewPath)) this.cam = this.scene.convert(this.cam, kept);
@@ -322,51 +309,9 @@ export class Editor {
     if (!samePath(path, this.selPath) || [...this.sel].some((id) => !ids.has(id))) this.setSelection([...this.sel].filter((id) => ids.has(id) && samePath(path, this.selPath)), undefined, path);
     if (this.toolHit && !this.tools.active && !samePath(validPrefix(doc, this.toolHit.path), this.toolHit.path)) this.toolHit = null;
     if (!samePath(validPrefix(doc, this.viewPath), this.viewPath)) this.setCamera(this.cam);
-    if (structureChanged(prev, doc)) this.scheduleStaticErrors();
     this.code.sync();
     this.breadcrumb.show(doc, this.viewPath);
     this.redraw();
-    void origin;
-  }
-
-  private scheduleStaticErrors(): void {
-    if (this.errorsTimer) clearTimeout(this.errorsTimer);
-    this.errorsTimer = setTimeout(() => {
-      const result = compile(this.store.doc);
-      const map = new Map<string, Diagnostic[]>();
-      for (const d of result.diagnostics) {
-        if (d.severity !== 'error' || d.node === undefined) continue;
-        const key = codeKey(d.path ?? [], d.node);
-        const list = map.get(key) ?? [];
-        list.push(d);
-        map.set(key, list);
-      }
-      // most edits leave the errors as they were: then nothing is drawn again (a pan's layer goes on)
-      const same = sameDiagnostics(this.staticErrors, map);
-      this.staticErrors = map;
-      if (same) return;
-      this.code.setDiagnostics((key) => this.errorsByKey(key));
-      this.redraw();
-    }, 60);
-  }
-
-  private collectPreviewErrors(): void {
-    if (!this.previews) return;
-    const map = new Map<string, Diagnostic[]>();
-    // the root graph's nodes, and the inner nodes drawn in the last frame
-    const targets = [...this.store.doc.nodes.map((n) => ({ path: ROOT_PATH, id: n.id })), ...this.shownNodes.filter((s) => s.path.length > 0)];
-    for (const t of targets) {
-      const img = this.previews.get(previewKey(t.path, t.id));
-      for (const d of img?.diagnostics ?? []) {
-        if (d.severity !== 'error' || d.node === undefined) continue;
-        const key = codeKey(d.path ?? [], d.node);
-        const list = map.get(key) ?? [];
-        if (!list.some((x) => x.message === d.message)) list.push(d);
-        map.set(key, list);
-      }
-    }
-    this.previewErrors = map;
-    this.code.setDiagnostics((key) => this.errorsByKey(key));
   }
 
   // ---- drawing -------------------------------------------------------------------------
@@ -399,7 +344,7 @@ export class Editor {
       },
       preview: (path, id) => this.previews?.get(previewKey(path, id)) ?? null,
       errors: (path, id) => this.errorsOf(id, path),
-      codeMounted: (path, id) => this.code.isMounted(codeKey(path, id)),
+      codeMounted: (path, id) => this.code.isMounted(nodeKey(path, id)),
     }), this.exactFrame);
     this.exactFrame = false;
     this.shownNodes = frame.shown;
@@ -408,11 +353,11 @@ export class Editor {
     // previews render once the camera rests (the exact frame), so the pan is not held up by shaders
     if (!frame.cached) this.requestPreviews(dpr);
     const mounted = this.code.mountedCount;
-    this.code.update(this.cam, this.shownNodes.map((n) => ({ key: codeKey(n.path, n.id), path: n.path, layout: n.layout, transform: n.transform })), (key) => this.errorsByKey(key));
+    this.code.update(this.cam, this.shownNodes.map((n) => ({ key: nodeKey(n.path, n.id), path: n.path, layout: n.layout, transform: n.transform })), (path, node) => this.diagnostics.errorsOf(path, node));
     // code editors that came mid-pan change their nodes' pictures: the pan layer draws those
     // tiles again; a moved picture is offset by whole device pixels: draw it exactly once the pan rests
     const editorsCame = this.code.mountedCount !== mounted;
-    if (editorsCame && !(frame.cached && this.panLayer.invalidate((s) => this.code.isMounted(codeKey(s.path, s.id))))) this.redraw();
+    if (editorsCame && !(frame.cached && this.panLayer.invalidate((s) => this.code.isMounted(nodeKey(s.path, s.id))))) this.redraw();
     else if (frame.cached) this.armPanRest();
   }
 
@@ -520,30 +465,7 @@ export class Editor {
 
   /** Why a wire from `from` to `to` (in the graph at `path`) is not allowed, or null. */
   connectProblem(from: PortRef, to: PortRef, path: ScopePath = ROOT_PATH): string | null {
-    if (from.node === to.node) return 'a node cannot feed itself';
-    const laid = this.scene.layouts(path);
-    const out = laid.get(from.node)?.outputs.find((p) => p.name === from.port);
-    const inp = laid.get(to.node)?.inputs.find((p) => p.name === to.port);
-    if (!out || !inp) return 'no such port';
-    if (!portCompatible(out.type, inp.type)) return `a ${out.type} cannot feed a ${inp.type} input`;
-    if (this.reaches(to.node, from.node, path)) return 'that wire would make a cycle';
-    return null;
-  }
-
-  /** Whether `target` is downstream of `start` (following edges forward). */
-  private reaches(start: string, target: string, path: ScopePath): boolean {
-    const next = new Map<string, string[]>();
-    for (const e of this.graphAt(path).edges) next.set(e.from.node, [...(next.get(e.from.node) ?? []), e.to.node]);
-    const stack = [start];
-    const seen = new Set<string>();
-    while (stack.length) {
-      const n = stack.pop()!;
-      if (n === target) return true;
-      if (seen.has(n)) continue;
-      seen.add(n);
-      stack.push(...(next.get(n) ?? []));
-    }
-    return false;
+    return connectProblem(this.scene.layouts(path), this.graphAt(path).edges, from, to);
   }
 
   private onHover(hit: Hit, screen: Point): void {
@@ -626,59 +548,17 @@ export class Editor {
 
   /** Duplicates the selected nodes with the wires among them, offset a little. */
   duplicateSelection(): void {
-    const g = this.graphAt(this.selPath);
-    const data = copyNodes(g.nodes, g.edges, this.sel, this.store.doc.groups);
-    if (data.nodes.length === 0) return;
-    const box = union(data.nodes.map((n) => ({ x: n.position[0], y: n.position[1], w: 0, h: 0 })))!;
-    this.pasteData(data, [box.x + 40, box.y + 40], 'Duplicate', this.selPath);
+    this.clipboard.duplicate();
   }
 
   /** Copies the selection as JSON to the system clipboard (and a fallback for pages without clipboard access). */
-  async copySelection(): Promise<void> {
-    const g = this.graphAt(this.selPath);
-    const data = copyNodes(g.nodes, g.edges, this.sel, this.store.doc.groups);
-    if (data.nodes.length === 0) return;
-    const text = JSON.stringify(data, null, 1);
-    this.clipboardFallback = text;
-    try {
-      await navigator.clipboard.writeText(text);
-      this.status(`Copied ${data.nodes.length} node${data.nodes.length > 1 ? 's' : ''}`, 'info');
-    } catch {
-      this.status('Copied (this page may not write the system clipboard: paste works in this tab)', 'info');
-    }
+  copySelection(): Promise<void> {
+    return this.clipboard.copy();
   }
 
   /** Pastes nodes from the clipboard at the pointer. */
-  async paste(text?: string): Promise<void> {
-    let source = text;
-    if (source === undefined) {
-      try {
-        source = await navigator.clipboard.readText();
-      } catch {
-        source = this.clipboardFallback;
-      }
-    }
-    const data = parseClipboard(source ?? '') ?? parseClipboard(this.clipboardFallback);
-    if (!data) {
-      this.status('Nothing to paste: the clipboard holds no texgraph nodes', 'error');
-      return;
-    }
-    // into the graph under the pointer, at the pointer
-    const path = this.pathAt(this.canvas.pointer);
-    const at = screenToWorld(this.scene.convert(this.cam, path), this.canvas.pointer);
-    this.options.beforePaste?.(data);
-    this.pasteData(data, [Math.round(at.x), Math.round(at.y)], 'Paste', path);
-  }
-
-  private pasteData(data: Parameters<typeof instantiate>[0], at: readonly [number, number], label: string, path: ScopePath): void {
-    const g = this.graphAt(path);
-    const scope = this.scopeOf(path);
-    const groups = this.groups.pasteGroups(data, scope);
-    if (typeof groups === 'string') return this.status(groups, 'error');
-    const { nodes, edges } = instantiate(groups.data, g.nodes.map((n) => n.id), g.edges.map((e) => e.id), at);
-    const ops: Operation[] = [...groups.ops, ...nodes.map((node) => ({ kind: 'addNode' as const, scope, node })), ...edges.map((edge) => ({ kind: 'addEdge' as const, scope, edge }))];
-    if (!this.store.dispatch({ ops, label })) this.status(this.store.lastError ?? 'could not paste', 'error');
-    else this.setSelection(nodes.map((n) => n.id), undefined, path);
+  paste(text?: string): Promise<void> {
+    return this.clipboard.paste(text, this.options.beforePaste);
   }
 
   undo(): void {
@@ -722,41 +602,7 @@ export class Editor {
 
   /** The context menu of the node under a page point (preview mode, edit as code, rename, frame); false over empty canvas. */
   openNodeMenu(clientX: number, clientY: number): boolean {
-    const r = this.canvas.element.getBoundingClientRect();
-    // the node under the pointer at any depth (inside groups too)
-    const at = this.hitAtScreen({ x: clientX - r.left, y: clientY - r.top });
-    const path = at.path;
-    const id = 'node' in at.hit ? at.hit.node : null;
-    const node = id === null ? undefined : this.graphAt(path).nodes.find((n) => n.id === id);
-    if (!node) return false;
-    // a node of the selection keeps the selection (to group it); another node becomes the selection
-    if (this.sel.has(node.id) && samePath(path, this.selPath)) this.setSelection(this.sel, node.id, path);
-    else this.setSelection([node.id], node.id, path);
-    this.menu.show(node, clientX, clientY, {
-      setPreview: (mode) => this.setPreviewMode(node.id, mode, path),
-      ...(codeConversionProblem(node) === null ? { convertToCode: () => this.convertToCode(node.id, path) } : {}),
-      rename: () => this.renameNode(node.id, path),
-      frame: () => this.frameSelection(),
-      group: this.groupMenuCommands(node, { x: clientX - r.left, y: clientY - r.top }),
-    });
-    return true;
-  }
-
-  /** The context menu's group entries: the commands the keys run, each only where it applies. */
-  private groupMenuCommands(node: NodeInstance, screen: Point): MenuCommand[] {
-    const g = this.groups;
-    const grouping = g.groupable().ids.length;
-    const tab = g.tabTarget(screen);
-    const def = node.type === 'group' && node.group !== undefined && Object.hasOwn(this.store.doc.groups, node.group) ? this.store.doc.groups[node.group] : undefined;
-    const saved = this.savedNodes;
-    return [
-      { id: 'group', label: grouping > 1 ? `Group ${grouping} nodes` : 'Group selection', shortcut: 'Ctrl+G', run: grouping ? () => g.groupSelection() : null, title: grouping ? '' : 'The output and a group’s inputs and outputs cannot be grouped' },
-      { id: 'ungroup', label: 'Ungroup', shortcut: 'Ctrl+Alt+G', run: g.ungroupable().length ? () => g.ungroupSelection() : null, title: 'Put a group node’s nodes back in its place' },
-      tab?.action === 'leave'
-        ? { id: 'leave-group', label: 'Leave group', shortcut: 'Tab', run: () => g.goTo(tab.path) }
-        : { id: 'enter-group', label: 'Enter group', shortcut: 'Tab', run: tab ? () => g.enter(tab.path) : null, title: tab ? 'Zoom into the group' : 'Not a group node' },
-      { id: 'save-group', label: def && saved?.savedFor(def) ? 'Save group again to My nodes' : 'Save group to My nodes', shortcut: '', run: def && saved ? () => saved.save(def) : null, title: saved ? 'Keep this group as a reusable node in the palette’s My nodes' : 'My nodes are not available here' },
-    ];
+    return openNodeMenu(this, this.menu, clientX, clientY);
   }
 
   /** Inline rename over the node's header (a group node: its group's name). */
@@ -903,7 +749,8 @@ export class Editor {
     this.unsubscribePreviews?.();
     if (this.animation !== null) cancelAnimationFrame(this.animation);
     if (this.viewTimer) clearTimeout(this.viewTimer);
-    if (this.errorsTimer) clearTimeout(this.errorsTimer);
+    this.unsubscribeSession();
+    this.unsubscribeDiagnostics();
     if (this.panRest) clearTimeout(this.panRest);
     this.panLayer.dispose();
     this.menu.close();
@@ -918,39 +765,29 @@ export class Editor {
     if (isTyping(e.target) || this.palette.open || this.popups.isOpen) return;
     if (e.target instanceof Node && !this.element.contains(e.target) && e.target !== document.body) return;
     if (e.target === document.body && Editor.lastUsed !== null && Editor.lastUsed !== this) return;
-    const ctrl = e.ctrlKey || e.metaKey;
-    const key = e.key.toLowerCase();
-    let handled = true;
     if (e.code === 'Space') {
       if (!this.tools.spaceHeld) {
         this.tools.spaceHeld = true;
         this.spaceUsed = false;
       }
-    } else if (ctrl && key === 'z' && !e.shiftKey) this.undo();
-    else if ((ctrl && key === 'z' && e.shiftKey) || (ctrl && key === 'y')) this.redo();
-    else if (ctrl && key === 'c') void this.copySelection();
-    else if (ctrl && key === 'v') void this.paste();
-    else if (ctrl && key === 'x') {
-      void this.copySelection().then(() => this.deleteSelection());
-    } else if (ctrl && key === 'g' && e.altKey) this.groups.ungroupSelection();
-    else if (ctrl && key === 'g') this.groups.groupSelection();
-    else if (ctrl) handled = false;
-    else if (e.key === 'Tab' && !e.shiftKey) this.groups.tab(this.canvas.pointer);
-    else if (e.shiftKey && key === 'a') this.openPalette();
-    else if (e.shiftKey && key === 'd') this.duplicateSelection();
-    else if (key === 'x' || e.key === 'Delete' || e.key === 'Backspace') this.deleteSelection();
-    else if (e.key === 'Home') this.frameAll();
-    else if (e.key === '.' || key === 'f') this.frameSelection();
-    else if (e.key === '+' || e.key === '=') this.zoomBy(1.25);
-    else if (e.key === '-' || e.key === '_') this.zoomBy(0.8);
-    else if (key === 'a' && e.altKey) this.setSelection([]);
-    else if (key === 'a') this.setSelection(this.graphAt(this.viewPath).nodes.map((n) => n.id), undefined, this.viewPath);
-    else if (e.key === 'F2' && this.activeId) this.renameNode(this.activeId);
-    else if (e.key === 'Escape') {
-      if (this.tools.active) this.tools.cancel();
-      else this.setSelection([]);
-    } else handled = false;
-    if (handled) e.preventDefault();
+      e.preventDefault();
+      return;
+    }
+    const command = commandForKey(EDITOR_COMMANDS, 'editor', e);
+    if (!command) return;
+    command.run(this);
+    e.preventDefault();
+  }
+
+  /** Selects every node of the graph in view (the A key, Edit > Select all). */
+  selectAll(): void {
+    this.setSelection(this.graphAt(this.viewPath).nodes.map((n) => n.id), undefined, this.viewPath);
+  }
+
+  /** Escape: cancels the gesture of the active tool, else clears the selection. */
+  cancel(): void {
+    if (this.tools.active) this.tools.cancel();
+    else this.setSelection([]);
   }
 
   /** Called by the app when a tool uses space-drag, so releasing space does not open the palette. */
@@ -988,25 +825,4 @@ function nodeTitleOfType(doc: GraphDocument, node: NodeInstance): string {
 function isTyping(target: EventTarget | null): boolean {
   if (!(target instanceof HTMLElement)) return false;
   return target.isContentEditable || target.tagName === 'INPUT' || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT';
-}
-
-/** Whether a change altered structure (nodes, edges, code, settings) rather than only values or positions. */
-function structureChanged(a: GraphDocument, b: GraphDocument): boolean {
-  if (a.nodes.length !== b.nodes.length || a.edges !== b.edges || a.groups !== b.groups) return true;
-  for (let i = 0; i < a.nodes.length; i++) {
-    const x = a.nodes[i], y = b.nodes[i];
-    if (x === y) continue;
-    if (x.id !== y.id || x.type !== y.type || x.code !== y.code || x.settings !== y.settings || x.group !== y.group) return true;
-  }
-  return false;
-}
-
-/** Whether two maps of diagnostics per node say the same. */
-function sameDiagnostics(a: ReadonlyMap<string, readonly Diagnostic[]>, b: ReadonlyMap<string, readonly Diagnostic[]>): boolean {
-  if (a.size !== b.size) return false;
-  for (const [key, list] of a) {
-    const other = b.get(key);
-    if (!other || other.length !== list.length || list.some((d, i) => JSON.stringify(d) !== JSON.stringify(other[i]))) return false;
-  }
-  return true;
 }
