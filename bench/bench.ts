@@ -30,7 +30,12 @@ export function median(values: readonly number[]): number {
  * calls. Each call gets a fresh input from `input` (made before the clock starts), so
  * caches keyed on object identity cannot make later runs look faster than a real edit.
  */
-export function timeRuns<T>(input: () => T, fn: (value: T) => unknown, runs: number, warmup = 2): { readonly median: number; readonly min: number } {
+export function timeRuns<T>(
+  input: () => T,
+  fn: (value: T) => unknown,
+  runs: number,
+  warmup = 2,
+): { readonly median: number; readonly min: number } {
   for (let i = 0; i < warmup; i++) fn(input());
   const times: number[] = [];
   for (let i = 0; i < runs; i++) {

@@ -28,7 +28,11 @@ export function grownExample(lines: number): GraphDocument {
   if (!node?.code) throw new Error('the Green Marble example has no code node');
   const text = node.code.split('\n');
   const at = text.findIndex((l) => l.includes('float s ='));
-  const grown = [...text.slice(0, at + 1), ...Array<string>(Math.max(0, lines - text.length)).fill(LINE), ...text.slice(at + 1)];
+  const grown = [
+    ...text.slice(0, at + 1),
+    ...Array<string>(Math.max(0, lines - text.length)).fill(LINE),
+    ...text.slice(at + 1),
+  ];
   return { ...doc, nodes: doc.nodes.map((n) => (n === node ? { ...n, code: grown.join('\n') } : n)) };
 }
 
@@ -52,7 +56,8 @@ function compileAll(doc: GraphDocument): void {
   const fresh = { ...doc, nodes: doc.nodes.map((n) => (n.type === 'code' ? { ...n, code: text } : n)) };
   for (const check of validationChecks(fresh)) {
     const r = compile(fresh, check.options);
-    if (!r.source && check.label === 'the graph output') throw new Error(`the grown example did not compile: ${r.diagnostics.map((d) => d.message).join('; ')}`);
+    if (!r.source && check.label === 'the graph output')
+      throw new Error(`the grown example did not compile: ${r.diagnostics.map((d) => d.message).join('; ')}`);
   }
 }
 
@@ -68,7 +73,10 @@ function newestMtime(dir: string): number {
 /** The built command (what users run), rebuilt first when src/ or shaders/ changed since. */
 function builtCli(): string {
   const cli = join(ROOT, 'dist/node/texgraph.js');
-  if (!existsSync(cli) || statSync(cli).mtimeMs < Math.max(newestMtime(join(ROOT, 'src')), newestMtime(join(ROOT, 'shaders')))) {
+  if (
+    !existsSync(cli) ||
+    statSync(cli).mtimeMs < Math.max(newestMtime(join(ROOT, 'src')), newestMtime(join(ROOT, 'shaders')))
+  ) {
     const build = spawnSync('npm', ['run', 'build:node'], { cwd: ROOT, stdio: 'ignore' });
     if (build.status !== 0) throw new Error('npm run build:node failed');
   }
@@ -80,7 +88,9 @@ function validateRun(file: string, dir: string): { wall: number; cpu: number | n
   const bin = builtCli();
   const useTime = existsSync('/usr/bin/time');
   const out = join(dir, 'time.txt');
-  const args = useTime ? ['-f', '%M %U %S', '-o', out, process.execPath, bin, 'validate', file] : [bin, 'validate', file];
+  const args = useTime
+    ? ['-f', '%M %U %S', '-o', out, process.execPath, bin, 'validate', file]
+    : [bin, 'validate', file];
   const start = performance.now();
   const run = spawnSync(useTime ? '/usr/bin/time' : process.execPath, args, { encoding: 'utf8' });
   const wall = performance.now() - start;
@@ -91,7 +101,12 @@ function validateRun(file: string, dir: string): { wall: number; cpu: number | n
 }
 
 /** Times of another parser on the same text, when it is installed (it is not a dependency). */
-async function otherParser(name: string, load: () => Promise<(text: string) => unknown>, text: string, runs: number): Promise<number | null> {
+async function otherParser(
+  name: string,
+  load: () => Promise<(text: string) => unknown>,
+  text: string,
+  runs: number,
+): Promise<number | null> {
   try {
     const parse = await load();
     parse('float f(float x) { return x * 2.0; }');
@@ -117,13 +132,34 @@ const bench: Bench = {
       for (const [lines, doc] of docs) {
         const text = codeOf(doc);
         read.set(lines, timed(text, 7, readCode));
-        figures.push({ label: `read ${lines} lines`, value: read.get(lines) as number, unit: 'ms', note: `texgraph's reader (readCode), ${(text.length / 1024).toFixed(0)} KiB, median of 7` });
-        figures.push({ label: `check ${lines} lines`, value: timed(text, 5, analyseCode), unit: 'ms', note: 'analyseCode: read + names + loops + signature, median of 5' });
-        const lezer = await otherParser('lezer-glsl', async () => {
-          const { parser } = (await import(LEZER)) as { parser: { parse(t: string): unknown } };
-          return (t: string) => parser.parse(t);
-        }, text, 3);
-        if (lezer !== null) figures.push({ label: `lezer-glsl ${lines} lines`, value: lezer, unit: 'ms', note: 'its parse only (a concrete tree without the rules texgraph checks), median of 3' });
+        figures.push({
+          label: `read ${lines} lines`,
+          value: read.get(lines) as number,
+          unit: 'ms',
+          note: `texgraph's reader (readCode), ${(text.length / 1024).toFixed(0)} KiB, median of 7`,
+        });
+        figures.push({
+          label: `check ${lines} lines`,
+          value: timed(text, 5, analyseCode),
+          unit: 'ms',
+          note: 'analyseCode: read + names + loops + signature, median of 5',
+        });
+        const lezer = await otherParser(
+          'lezer-glsl',
+          async () => {
+            const { parser } = (await import(LEZER)) as { parser: { parse(t: string): unknown } };
+            return (t: string) => parser.parse(t);
+          },
+          text,
+          3,
+        );
+        if (lezer !== null)
+          figures.push({
+            label: `lezer-glsl ${lines} lines`,
+            value: lezer,
+            unit: 'ms',
+            note: 'its parse only (a concrete tree without the rules texgraph checks), median of 3',
+          });
         const times: number[] = [];
         for (let i = 0; i < 5; i++) {
           const start = performance.now();
@@ -131,13 +167,29 @@ const bench: Bench = {
           times.push(performance.now() - start);
         }
         compiled.set(lines, median(times));
-        figures.push({ label: `compile ${lines} lines`, value: compiled.get(lines) as number, unit: 'ms', note: `every shader validate checks (${validationChecks(doc).length}), the text read once, median of 5` });
+        figures.push({
+          label: `compile ${lines} lines`,
+          value: compiled.get(lines) as number,
+          unit: 'ms',
+          note: `every shader validate checks (${validationChecks(doc).length}), the text read once, median of 5`,
+        });
         const file = join(dir, `code-${lines}.json`);
         writeFileSync(file, JSON.stringify(doc));
         const v = validateRun(file, dir);
         validated.set(lines, v.wall);
-        figures.push({ label: `validate ${lines} lines`, value: v.wall, unit: 'ms', note: `texgraph validate as a child process, wall${v.cpu !== null ? `; CPU ${v.cpu.toFixed(0)} ms` : ''}; target < 3000 at 10000 lines` });
-        if (v.rss !== null) figures.push({ label: `validate ${lines} lines peak RSS`, value: v.rss, unit: 'MB', note: 'target < 300 at 10000 lines' });
+        figures.push({
+          label: `validate ${lines} lines`,
+          value: v.wall,
+          unit: 'ms',
+          note: `texgraph validate as a child process, wall${v.cpu !== null ? `; CPU ${v.cpu.toFixed(0)} ms` : ''}; target < 3000 at 10000 lines`,
+        });
+        if (v.rss !== null)
+          figures.push({
+            label: `validate ${lines} lines peak RSS`,
+            value: v.rss,
+            unit: 'MB',
+            note: 'target < 300 at 10000 lines',
+          });
       }
       // The same text a second time: the compile reads nothing (the cache keyed by the text).
       const cached = docs.get(10000) as GraphDocument;
@@ -148,20 +200,48 @@ const bench: Bench = {
         compile(cached);
         again.push(performance.now() - start);
       }
-      figures.push({ label: 'compile 10000 lines again', value: median(again), unit: 'ms', note: 'graph output, text seen before (cache hit), median of 5' });
-      const shaderfrog = await otherParser('@shaderfrog/glsl-parser', async () => {
-        const { parser } = (await import('@shaderfrog/glsl-parser/index.js')) as { parser: { parse(t: string, o: object): unknown } };
-        return (t: string) => parser.parse(t, { quiet: true, includeLocation: true });
-      }, codeOf(docs.get(1000) as GraphDocument), 1);
-      if (shaderfrog !== null) figures.push({ label: '@shaderfrog/glsl-parser 1000 lines', value: shaderfrog, unit: 'ms', note: 'the parser code nodes used before (quiet, with locations), one run: 4000 lines take tens of seconds' });
+      figures.push({
+        label: 'compile 10000 lines again',
+        value: median(again),
+        unit: 'ms',
+        note: 'graph output, text seen before (cache hit), median of 5',
+      });
+      const shaderfrog = await otherParser(
+        '@shaderfrog/glsl-parser',
+        async () => {
+          const { parser } = (await import('@shaderfrog/glsl-parser/index.js')) as {
+            parser: { parse(t: string, o: object): unknown };
+          };
+          return (t: string) => parser.parse(t, { quiet: true, includeLocation: true });
+        },
+        codeOf(docs.get(1000) as GraphDocument),
+        1,
+      );
+      if (shaderfrog !== null)
+        figures.push({
+          label: '@shaderfrog/glsl-parser 1000 lines',
+          value: shaderfrog,
+          unit: 'ms',
+          note: 'the parser code nodes used before (quiet, with locations), one run: 4000 lines take tens of seconds',
+        });
       const ratio = (m: Map<number, number>) => (m.get(10000) as number) / (m.get(1000) as number);
       figures.push({ label: 'read 10000 / 1000 lines', value: ratio(read), unit: 'x', note: 'linear would be 10' });
       figures.push({ label: 'compile 10000 / 1000 lines', value: ratio(compiled), unit: 'x', note: 'target <= 12' });
-      figures.push({ label: 'validate 10000 / 1000 lines', value: ratio(validated), unit: 'x', note: 'target <= 12 (the command\'s fixed cost included)' });
+      figures.push({
+        label: 'validate 10000 / 1000 lines',
+        value: ratio(validated),
+        unit: 'x',
+        note: "target <= 12 (the command's fixed cost included)",
+      });
       // At the size limit: what a code node of MAX_CODE_LENGTH costs to check.
       const limitLines = Math.floor(MAX_CODE_LENGTH / (LINE.length + 1)) - 10;
       const atLimit = codeOf(grownExample(limitLines));
-      figures.push({ label: `check at the limit (${limitLines} lines)`, value: timed(atLimit, 3, analyseCode), unit: 'ms', note: `${(atLimit.length / 1024 / 1024).toFixed(2)} MiB of the ${MAX_CODE_LENGTH / 1024 / 1024} MiB a code node may hold` });
+      figures.push({
+        label: `check at the limit (${limitLines} lines)`,
+        value: timed(atLimit, 3, analyseCode),
+        unit: 'ms',
+        note: `${(atLimit.length / 1024 / 1024).toFixed(2)} MiB of the ${MAX_CODE_LENGTH / 1024 / 1024} MiB a code node may hold`,
+      });
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }

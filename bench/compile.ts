@@ -8,7 +8,16 @@ import { nodeDefinition } from '../src/nodes/library';
 import { definitionPorts } from '../src/nodes/ports';
 import { timeRuns, type Bench, type Figure } from './bench';
 
-const LIBRARY = ['math/add', 'math/multiply', 'math/sine', 'noise/perlin3', 'noise/simplex3', 'fractal/fbm', 'fractal/turbulence', 'color/mix'];
+const LIBRARY = [
+  'math/add',
+  'math/multiply',
+  'math/sine',
+  'noise/perlin3',
+  'noise/simplex3',
+  'fractal/fbm',
+  'fractal/turbulence',
+  'color/mix',
+];
 const SIZES = [10, 100, 1000, 5000];
 
 interface Kind {
@@ -36,7 +45,9 @@ function libraryKinds(): Kind[] {
     const def = nodeDefinition(type);
     if (!def) continue; // the library may not have it (yet)
     const ports = definitionPorts(def);
-    const inputs = ports.inputs.filter((p) => p.connectable && ['float', 'vec2', 'vec3', 'vec4', 'genType'].includes(p.type)).map((p) => p.name);
+    const inputs = ports.inputs
+      .filter((p) => p.connectable && ['float', 'vec2', 'vec3', 'vec4', 'genType'].includes(p.type))
+      .map((p) => p.name);
     const output = ports.outputs.find((p) => ['float', 'vec2', 'vec3', 'vec4', 'genType'].includes(p.type));
     if (inputs.length && output) kinds.push({ type, inputs, output: output.name });
   }
@@ -75,15 +86,30 @@ function definition(id: string, kinds: readonly Kind[], length: number, inner?: 
 export function generatedGraph(size: number, seed = 1): GraphDocument {
   const rand = random(seed);
   const kinds = libraryKinds();
-  const groups = { A: definition('A', kinds, 4), B: definition('B', kinds, 3, 'A'), C: definition('C', kinds.slice(1), 5) };
+  const groups = {
+    A: definition('A', kinds, 4),
+    B: definition('B', kinds, 3, 'A'),
+    C: definition('C', kinds.slice(1), 5),
+  };
   const groupKinds: Kind[] = Object.keys(groups).map((g) => ({ type: 'group', group: g, inputs: ['x'], output: 'y' }));
   const nodes: NodeInstance[] = [];
   const nodeKinds: Kind[] = [];
   const edges: Edge[] = [];
   for (let i = 0; i < size; i++) {
-    const kind = rand() < 0.1 ? groupKinds[Math.floor(rand() * groupKinds.length)] : kinds[Math.floor(rand() * kinds.length)];
+    const kind =
+      rand() < 0.1 ? groupKinds[Math.floor(rand() * groupKinds.length)] : kinds[Math.floor(rand() * kinds.length)];
     const id = `n${i}`;
-    nodes.push(at(id, kind.type, kind.group ? { group: kind.group } : kind.type === 'fractal/fbm' && rand() < 0.5 ? { settings: { basis: 'simplex3' } } : {}));
+    nodes.push(
+      at(
+        id,
+        kind.type,
+        kind.group
+          ? { group: kind.group }
+          : kind.type === 'fractal/fbm' && rand() < 0.5
+            ? { settings: { basis: 'simplex3' } }
+            : {},
+      ),
+    );
     nodeKinds.push(kind);
     if (i === 0) continue;
     kind.inputs.forEach((input, j) => {
@@ -107,11 +133,24 @@ const bench: Bench = {
     const times = new Map<number, number>();
     for (const [size, doc] of docs) {
       const result = compile(doc);
-      if (!result.source) throw new Error(`the generated ${size}-node graph did not compile: ${result.diagnostics.map((d) => d.message).join('; ')}`);
+      if (!result.source)
+        throw new Error(
+          `the generated ${size}-node graph did not compile: ${result.diagnostics.map((d) => d.message).join('; ')}`,
+        );
       const runs = size >= 5000 ? 21 : size >= 1000 ? 61 : 101;
-      const { median, min } = timeRuns(() => structuredClone(doc), (d) => compile(d), runs, 3);
+      const { median, min } = timeRuns(
+        () => structuredClone(doc),
+        (d) => compile(d),
+        runs,
+        3,
+      );
       times.set(size, median);
-      figures.push({ label: `compile ${size} nodes`, value: median, unit: 'ms', note: `median of ${runs}, fastest ${min.toFixed(3)} ms; ${result.source.split('\n').length} lines, ${result.uniforms.length} uniforms` });
+      figures.push({
+        label: `compile ${size} nodes`,
+        value: median,
+        unit: 'ms',
+        note: `median of ${runs}, fastest ${min.toFixed(3)} ms; ${result.source.split('\n').length} lines, ${result.uniforms.length} uniforms`,
+      });
     }
     const ratio = (times.get(1000) as number) / (times.get(100) as number);
     figures.push({ label: '1000 / 100 nodes', value: ratio, unit: 'x', note: 'target <= 12 (linear would be 10)' });

@@ -12,8 +12,19 @@ export const fbmGraph: GraphDocument = {
   nodes: [
     { id: 'pos', type: 'input/position', position: [0, 0], params: {} },
     { id: 'scale', type: 'math/multiply', position: [150, 0], params: { b: FBM_SCALE } },
-    { id: 'fbm', type: 'fractal/fbm', position: [300, 0], params: { octaves: FBM_OCTAVES, lacunarity: 2, gain: 0.5, filtered: false }, settings: { basis: 'perlin3' } },
-    { id: 'grey', type: 'math/remap', position: [450, 0], params: { from_min: -1, from_max: 1, to_min: 0, to_max: 1, clamped: true } },
+    {
+      id: 'fbm',
+      type: 'fractal/fbm',
+      position: [300, 0],
+      params: { octaves: FBM_OCTAVES, lacunarity: 2, gain: 0.5, filtered: false },
+      settings: { basis: 'perlin3' },
+    },
+    {
+      id: 'grey',
+      type: 'math/remap',
+      position: [450, 0],
+      params: { from_min: -1, from_max: 1, to_min: 0, to_max: 1, clamped: true },
+    },
     { id: 'out', type: 'output/surface', position: [600, 0], params: {} },
   ],
   edges: [

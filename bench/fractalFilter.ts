@@ -37,20 +37,50 @@ const bench: Bench = {
           const f = await fidelity(type, basis, cycles, SIZE);
           const label = `${type.slice(8)} ${basis} ${cycles} cycles`;
           const met = f.filtered <= 0.02 && f.filtered < f.unfiltered ? 'meets target' : 'MISSES target';
-          figures.push({ label: `${label}: RMSE filtered`, value: f.filtered * 1000, unit: 'e-3', note: `${met}; std dev truth ${f.std.truth.toFixed(3)}, filtered ${f.std.filtered.toFixed(3)}` });
-          figures.push({ label: `${label}: RMSE unfiltered`, value: f.unfiltered * 1000, unit: 'e-3', note: `std dev ${f.std.unfiltered.toFixed(3)}` });
+          figures.push({
+            label: `${label}: RMSE filtered`,
+            value: f.filtered * 1000,
+            unit: 'e-3',
+            note: `${met}; std dev truth ${f.std.truth.toFixed(3)}, filtered ${f.std.filtered.toFixed(3)}`,
+          });
+          figures.push({
+            label: `${label}: RMSE unfiltered`,
+            value: f.unfiltered * 1000,
+            unit: 'e-3',
+            note: `std dev ${f.std.unfiltered.toFixed(3)}`,
+          });
         }
       }
     }
     const s = await shimmer('fractal/fbm', 'perlin3', 128, SIZE, 8);
-    figures.push({ label: 'zoom-out shimmer: supersampled', value: s.truth * 1000, unit: 'e-3 per frame', note: 'fbm perlin3, mean |change| of a pixel between frames' });
-    figures.push({ label: 'zoom-out shimmer: filtered', value: s.filtered * 1000, unit: 'e-3 per frame', note: `${((s.filtered - s.truth) * 1000).toFixed(1)}e-3 from the supersampled` });
-    figures.push({ label: 'zoom-out shimmer: unfiltered', value: s.unfiltered * 1000, unit: 'e-3 per frame', note: `${((s.unfiltered - s.truth) * 1000).toFixed(1)}e-3 from the supersampled` });
+    figures.push({
+      label: 'zoom-out shimmer: supersampled',
+      value: s.truth * 1000,
+      unit: 'e-3 per frame',
+      note: 'fbm perlin3, mean |change| of a pixel between frames',
+    });
+    figures.push({
+      label: 'zoom-out shimmer: filtered',
+      value: s.filtered * 1000,
+      unit: 'e-3 per frame',
+      note: `${((s.filtered - s.truth) * 1000).toFixed(1)}e-3 from the supersampled`,
+    });
+    figures.push({
+      label: 'zoom-out shimmer: unfiltered',
+      value: s.unfiltered * 1000,
+      unit: 'e-3 per frame',
+      note: `${((s.unfiltered - s.truth) * 1000).toFixed(1)}e-3 from the supersampled`,
+    });
     for (const basis of ['perlin3', 'cellular_f1']) {
       for (const cycles of [16, 64, 256]) {
         const filtered = await renderMs(basis, cycles, true);
         const unfiltered = await renderMs(basis, cycles, false);
-        figures.push({ label: `render time filtered / unfiltered: fbm ${basis} ${cycles} cycles`, value: filtered / unfiltered, unit: 'x', note: `${filtered.toFixed(0)} ms / ${unfiltered.toFixed(0)} ms, 256x256` });
+        figures.push({
+          label: `render time filtered / unfiltered: fbm ${basis} ${cycles} cycles`,
+          value: filtered / unfiltered,
+          unit: 'x',
+          note: `${filtered.toFixed(0)} ms / ${unfiltered.toFixed(0)} ms, 256x256`,
+        });
       }
     }
     closeSharedDevice();

@@ -30,9 +30,18 @@ const best = (values: readonly number[]) => Math.min(...values);
 const cli = fileURLToPath(new URL('../src/cli/texgraph.ts', import.meta.url));
 
 /** Wall time in ms of one `texgraph render` process, and the size of what it wrote. */
-function cliRender(graph: string, out: string, size: number, extra: readonly string[] = []): { ms: number; bytes: number } {
+function cliRender(
+  graph: string,
+  out: string,
+  size: number,
+  extra: readonly string[] = [],
+): { ms: number; bytes: number } {
   const start = performance.now();
-  const run = spawnSync(process.execPath, ['--no-deprecation', '--import', 'tsx', cli, 'render', graph, '-o', out, '--size', String(size), '-q', ...extra], { encoding: 'utf8' });
+  const run = spawnSync(
+    process.execPath,
+    ['--no-deprecation', '--import', 'tsx', cli, 'render', graph, '-o', out, '--size', String(size), '-q', ...extra],
+    { encoding: 'utf8' },
+  );
   const ms = performance.now() - start;
   if (run.status !== 0) throw new Error(`texgraph render failed: ${run.stderr}`);
   return { ms, bytes: statSync(out).size };
@@ -44,14 +53,25 @@ async function fbmStrips(device: EglDevice): Promise<{ data: Uint8Array; rows: n
   const linked = device.createProgram(VERTEX, result.source);
   if (!linked.ok) throw new Error(linked.error.log);
   const strips: { data: Uint8Array; rows: number }[] = [];
-  const job = { program: linked.program, uniforms: uniformInputs(result.uniforms), view: { shape: 'plane' as const }, width: SIZE, height: SIZE };
-  await renderStrips(device, job, (strip, _top, rows) => void strips.push({ data: strip.slice(), rows }), { maxStripBytes: 4 << 20 });
+  const job = {
+    program: linked.program,
+    uniforms: uniformInputs(result.uniforms),
+    view: { shape: 'plane' as const },
+    width: SIZE,
+    height: SIZE,
+  };
+  await renderStrips(device, job, (strip, _top, rows) => void strips.push({ data: strip.slice(), rows }), {
+    maxStripBytes: 4 << 20,
+  });
   device.deleteProgram(linked.program);
   return strips;
 }
 
 /** Encodes the strips into a counting stream: [ms, bytes]. */
-async function encode(strips: readonly { data: Uint8Array; rows: number }[], options: PngWriterOptions): Promise<[number, number]> {
+async function encode(
+  strips: readonly { data: Uint8Array; rows: number }[],
+  options: PngWriterOptions,
+): Promise<[number, number]> {
   let bytes = 0;
   const out = new Writable({ write: (chunk: Buffer, _encoding, callback) => ((bytes += chunk.length), callback()) });
   const start = performance.now();
@@ -95,15 +115,50 @@ const bench: Bench = {
     const ratio = marginal / e2e;
     const sizeRatio = sizeNew / sizeOld;
     const figures: Figure[] = [
-      { label: 'texgraph end to end (compile, draw, read back)', value: e2e, unit: 'ms', note: `${SIZE}x${SIZE}, best of ${RUNS}, this run` },
-      { label: `CLI render ${SIZE}x${SIZE} minus 16x16 (default, level ${DEFAULT_PNG_LEVEL}, Up)`, value: marginal, unit: 'ms', note: `best of ${RUNS} processes each` },
-      { label: 'CLI marginal PNG time / end to end', value: ratio, unit: 'x', note: `target <= 1.5: ${ratio <= 1.5 ? 'met' : 'NOT met'}` },
-      { label: `CLI render ${SIZE}x${SIZE} --level 6 (Paeth, the old default) minus 16x16`, value: marginalOld, unit: 'ms', note: `${(marginalOld / e2e).toFixed(2)}x the end to end` },
+      {
+        label: 'texgraph end to end (compile, draw, read back)',
+        value: e2e,
+        unit: 'ms',
+        note: `${SIZE}x${SIZE}, best of ${RUNS}, this run`,
+      },
+      {
+        label: `CLI render ${SIZE}x${SIZE} minus 16x16 (default, level ${DEFAULT_PNG_LEVEL}, Up)`,
+        value: marginal,
+        unit: 'ms',
+        note: `best of ${RUNS} processes each`,
+      },
+      {
+        label: 'CLI marginal PNG time / end to end',
+        value: ratio,
+        unit: 'x',
+        note: `target <= 1.5: ${ratio <= 1.5 ? 'met' : 'NOT met'}`,
+      },
+      {
+        label: `CLI render ${SIZE}x${SIZE} --level 6 (Paeth, the old default) minus 16x16`,
+        value: marginalOld,
+        unit: 'ms',
+        note: `${(marginalOld / e2e).toFixed(2)}x the end to end`,
+      },
       { label: 'PNG size, default', value: sizeNew / 1e6, unit: 'MB' },
       { label: 'PNG size, --level 6 (old default)', value: sizeOld / 1e6, unit: 'MB' },
-      { label: 'PNG size default / old default', value: sizeRatio, unit: 'x', note: `target <= 1.3: ${sizeRatio <= 1.3 ? 'met' : 'NOT met'}` },
-      { label: 'encode only, default (filter + deflate, in process)', value: best(encodeNew.map((r) => r[0])), unit: 'ms', note: `${(encodeNew[0][1] / 1e6).toFixed(2)} MB` },
-      { label: 'encode only, old default (level 6, Paeth)', value: best(encodeOld.map((r) => r[0])), unit: 'ms', note: `${(encodeOld[0][1] / 1e6).toFixed(2)} MB` },
+      {
+        label: 'PNG size default / old default',
+        value: sizeRatio,
+        unit: 'x',
+        note: `target <= 1.3: ${sizeRatio <= 1.3 ? 'met' : 'NOT met'}`,
+      },
+      {
+        label: 'encode only, default (filter + deflate, in process)',
+        value: best(encodeNew.map((r) => r[0])),
+        unit: 'ms',
+        note: `${(encodeNew[0][1] / 1e6).toFixed(2)} MB`,
+      },
+      {
+        label: 'encode only, old default (level 6, Paeth)',
+        value: best(encodeOld.map((r) => r[0])),
+        unit: 'ms',
+        note: `${(encodeOld[0][1] / 1e6).toFixed(2)} MB`,
+      },
     ];
     return figures;
   },

@@ -72,7 +72,9 @@ function ceilingArgs(): string[] {
 }
 
 function ceilingRun(binary: string, vertex: string, shader: string): [number, number, number] {
-  const out = execFileSync(binary, [vertex, shader, String(SIZE), String(SIZE), '3', ...ceilingArgs()], { encoding: 'utf8' });
+  const out = execFileSync(binary, [vertex, shader, String(SIZE), String(SIZE), '3', ...ceilingArgs()], {
+    encoding: 'utf8',
+  });
   const r = JSON.parse(out) as { compileMs: number; firstFrameMs: number; frameMs: number[]; checksum: number };
   return [r.compileMs + r.firstFrameMs, Math.min(r.frameMs[1], r.frameMs[2]), r.checksum];
 }
@@ -102,7 +104,11 @@ function fastNoiseMs(): number {
 
 function bigRender(): { ms: number; maxRssMiB: number } | null {
   if (process.env.TEXGRAPH_BENCH_BIG === '0') return null;
-  const run = spawnSync(process.execPath, ['--no-deprecation', '--import', 'tsx', join(here, 'bigRender.ts'), '16384'], { encoding: 'utf8' });
+  const run = spawnSync(
+    process.execPath,
+    ['--no-deprecation', '--import', 'tsx', join(here, 'bigRender.ts'), '16384'],
+    { encoding: 'utf8' },
+  );
   if (run.status !== 0) throw new Error(`16384x16384 render failed: ${run.stderr}`);
   return JSON.parse(run.stdout.trim().split('\n').pop() as string) as { ms: number; maxRssMiB: number };
 }
@@ -129,28 +135,61 @@ const bench: Bench = {
     }
     device.dispose();
     // Both must have drawn the same image, or the comparison means nothing.
-    if (tg[0][2] !== ceiling[0][2]) throw new Error(`the ceiling program drew a different image (byte sum ${ceiling[0][2]} vs texgraph's ${tg[0][2]})`);
+    if (tg[0][2] !== ceiling[0][2])
+      throw new Error(
+        `the ceiling program drew a different image (byte sum ${ceiling[0][2]} vs texgraph's ${tg[0][2]})`,
+      );
     const cpu = best([fastNoiseMs(), fastNoiseMs()]);
     const tgCold = best(tg.map((r) => r[0]));
     const tgWarm = best(tg.map((r) => r[1]));
     const cCold = best(ceiling.map((r) => r[0]));
     const cWarm = best(ceiling.map((r) => r[1]));
     const figures: Figure[] = [
-      { label: 'texgraph end to end (compile, draw, read back)', value: tgCold, unit: 'ms', note: `${mpx(tgCold).toFixed(1)} Mpx/s, ${SIZE}x${SIZE}, best of ${RUNS}` },
-      { label: 'texgraph warm frame (draw, read back)', value: tgWarm, unit: 'ms', note: `${mpx(tgWarm).toFixed(1)} Mpx/s` },
+      {
+        label: 'texgraph end to end (compile, draw, read back)',
+        value: tgCold,
+        unit: 'ms',
+        note: `${mpx(tgCold).toFixed(1)} Mpx/s, ${SIZE}x${SIZE}, best of ${RUNS}`,
+      },
+      {
+        label: 'texgraph warm frame (draw, read back)',
+        value: tgWarm,
+        unit: 'ms',
+        note: `${mpx(tgWarm).toFixed(1)} Mpx/s`,
+      },
       { label: 'fastnoise-lite (same fBm, CPU, JS)', value: cpu, unit: 'ms', note: `${mpx(cpu).toFixed(2)} Mpx/s` },
       { label: 'texgraph end to end / fastnoise-lite', value: cpu / tgCold, unit: 'x', note: 'target >= 10' },
       { label: 'texgraph warm / fastnoise-lite', value: cpu / tgWarm, unit: 'x' },
-      { label: 'ceiling: C on the same EGL context, end to end', value: cCold, unit: 'ms', note: `${mpx(cCold).toFixed(1)} Mpx/s` },
+      {
+        label: 'ceiling: C on the same EGL context, end to end',
+        value: cCold,
+        unit: 'ms',
+        note: `${mpx(cCold).toFixed(1)} Mpx/s`,
+      },
       { label: 'ceiling: C warm frame', value: cWarm, unit: 'ms', note: `${mpx(cWarm).toFixed(1)} Mpx/s` },
       { label: 'texgraph end to end / ceiling (speed)', value: cCold / tgCold, unit: 'x', note: 'target >= 0.8' },
       { label: 'texgraph warm / ceiling warm (speed)', value: cWarm / tgWarm, unit: 'x' },
-      { label: 'warm frame, slice depth as a uniform', value: best(uniformDepth.map((r) => r[1])), unit: 'ms', note: 'the editor\'s plane vertex stage; the lines above bake depth 0 in' },
+      {
+        label: 'warm frame, slice depth as a uniform',
+        value: best(uniformDepth.map((r) => r[1])),
+        unit: 'ms',
+        note: "the editor's plane vertex stage; the lines above bake depth 0 in",
+      },
     ];
     const big = bigRender();
     if (big) {
-      figures.push({ label: '16384x16384 render to PNG: peak RSS', value: big.maxRssMiB, unit: 'MiB', note: 'target < 512; child process, tsx loader included' });
-      figures.push({ label: '16384x16384 render to PNG: time', value: big.ms / 1000, unit: 's', note: `${((16384 * 16384) / 1e6 / (big.ms / 1000)).toFixed(1)} Mpx/s at the default PNG level` });
+      figures.push({
+        label: '16384x16384 render to PNG: peak RSS',
+        value: big.maxRssMiB,
+        unit: 'MiB',
+        note: 'target < 512; child process, tsx loader included',
+      });
+      figures.push({
+        label: '16384x16384 render to PNG: time',
+        value: big.ms / 1000,
+        unit: 's',
+        note: `${((16384 * 16384) / 1e6 / (big.ms / 1000)).toFixed(1)} Mpx/s at the default PNG level`,
+      });
     }
     return figures;
   },

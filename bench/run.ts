@@ -28,7 +28,9 @@ for (const load of BENCHES) {
   const width = Math.max(...figures.map((f) => f.label.length));
   for (const f of figures) {
     const value = Number.isInteger(f.value) ? String(f.value) : f.value.toFixed(f.value < 10 ? 3 : 1);
-    process.stdout.write(`  ${f.label.padEnd(width)}  ${value.padStart(10)} ${f.unit}${f.note ? `  (${f.note})` : ''}\n`);
+    process.stdout.write(
+      `  ${f.label.padEnd(width)}  ${value.padStart(10)} ${f.unit}${f.note ? `  (${f.note})` : ''}\n`,
+    );
   }
 }
 if (json) process.stdout.write(`${JSON.stringify(results, null, 2)}\n`);

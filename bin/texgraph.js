@@ -7,7 +7,9 @@ import { fileURLToPath } from 'node:url';
 const built = new URL('../dist/node/texgraph.js', import.meta.url);
 if (!existsSync(fileURLToPath(built))) {
   const root = fileURLToPath(new URL('..', import.meta.url));
-  process.stderr.write(`texgraph: not built yet (dist/node/texgraph.js is missing); run \`npm install\` or \`npm run build:node\` in ${root}\n`);
+  process.stderr.write(
+    `texgraph: not built yet (dist/node/texgraph.js is missing); run \`npm install\` or \`npm run build:node\` in ${root}\n`,
+  );
   process.exit(3);
 }
 await import(built.href);

@@ -32,9 +32,16 @@ const threeLock = join(three, 'package-lock.json');
 const threeStale =
   !existsSync(join(three, 'node_modules', 'three', 'package.json')) ||
   !existsSync(threeStamp) ||
-  [threeLock, join(three, 'package.json')].some((f) => existsSync(f) && statSync(f).mtimeMs > statSync(threeStamp).mtimeMs);
+  [threeLock, join(three, 'package.json')].some(
+    (f) => existsSync(f) && statSync(f).mtimeMs > statSync(threeStamp).mtimeMs,
+  );
 if (existsSync(join(three, 'package.json')) && threeStale) {
   console.error('texgraph: installing examples/three dependencies');
-  run('npm', existsSync(threeLock) ? ['ci', '--prefix', three, '--no-audit', '--no-fund'] : ['install', '--prefix', three, '--no-audit', '--no-fund']);
+  run(
+    'npm',
+    existsSync(threeLock)
+      ? ['ci', '--prefix', three, '--no-audit', '--no-fund']
+      : ['install', '--prefix', three, '--no-audit', '--no-fund'],
+  );
   writeFileSync(threeStamp, new Date().toISOString() + '\n');
 }

@@ -27,7 +27,8 @@ for (const option of basisSetting.options) {
   };
   const entries = rows.map(([s, a]) => `vec2(${s.toFixed(3)}, ${a.toFixed(3)})`);
   const lines = [];
-  for (let i = 0; i < entries.length; i += 6) lines.push(`        ${entries.slice(i, i + 6).join(', ')}${i + 6 < entries.length ? ',' : ''}`);
+  for (let i = 0; i < entries.length; i += 6)
+    lines.push(`        ${entries.slice(i, i + 6).join(', ')}${i + 6 < entries.length ? ',' : ''}`);
   const text = `// ${noise}_filter: the share of ${noise}'s deviation from its mean (x) and of |noise|'s
 // from its mean (y) that a box filter over a pixel keeps, where the pixel's footprint
 // spans \`footprint\` lattice cells (tg_footprint): the regression of the box average on

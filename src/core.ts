@@ -2,10 +2,33 @@
 export { parseGraph, type ParseGraphOptions } from './compiler/parseGraph';
 export { compile } from './compiler/compile';
 export { uniformValues } from './compiler/uniformValues';
-export type { CompileOptions, CompileResult, CompileStage, CompileTarget, NodeLineRange, UniformBinding, UniformType } from './compiler/types';
+export type {
+  CompileOptions,
+  CompileResult,
+  CompileStage,
+  CompileTarget,
+  NodeLineRange,
+  UniformBinding,
+  UniformType,
+} from './compiler/types';
 export type { ParseResult, Placeholder } from './graph/parseDocument';
 export type { Diagnostic, DiagnosticSeverity } from './graph/diagnostic';
 export { FORMAT } from './graph/types';
-export type { Edge, GraphDocument, GroupDefinition, GroupOrigin, InterfacePort, NodeInstance, ParamValue, PortRef, PortType, RampInterpolation, RampStop, RampValue, Scope, ViewState } from './graph/types';
+export type {
+  Edge,
+  GraphDocument,
+  GroupDefinition,
+  GroupOrigin,
+  InterfacePort,
+  NodeInstance,
+  ParamValue,
+  PortRef,
+  PortType,
+  RampInterpolation,
+  RampStop,
+  RampValue,
+  Scope,
+  ViewState,
+} from './graph/types';
 export { libraryNodes } from './nodes/library';
 export type { InputSpec, NodeCategory, NodeDefinition, SettingSpec, Widget } from './nodes/types';

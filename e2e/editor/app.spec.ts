@@ -8,7 +8,17 @@ test('a file that fails to parse shows why (with JSON paths) and leaves the grap
   await page.goto('/');
   await settle(page);
   const before = await docJson(page);
-  const opened = page.evaluate(() => (window as any).__texgraph.app.openText(JSON.stringify({ format: 'texgraph/1', nodes: [{ id: 'a', type: 'noise/perlin3', position: ['x', 0], params: {} }], edges: [], groups: {} }), 'broken.json'));
+  const opened = page.evaluate(() =>
+    (window as any).__texgraph.app.openText(
+      JSON.stringify({
+        format: 'texgraph/1',
+        nodes: [{ id: 'a', type: 'noise/perlin3', position: ['x', 0], params: {} }],
+        edges: [],
+        groups: {},
+      }),
+      'broken.json',
+    ),
+  );
   const dialog = page.locator('.tg-dialog');
   await expect(dialog).toBeVisible();
   await expect(dialog).toContainText('broken.json could not be opened');
@@ -26,11 +36,15 @@ test('a share link carries the whole graph', async ({ page, context }) => {
   expect(await docJson(other)).toBe(doc);
 });
 
-test('copy and paste nodes through the clipboard; a wire dropped in empty space offers compatible nodes and connects', async ({ page }) => {
+test('copy and paste nodes through the clipboard; a wire dropped in empty space offers compatible nodes and connects', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
   const n = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.length);
-  const ramp = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((x: any) => x.type === 'color/ramp').id);
+  const ramp = await page.evaluate(
+    () => (window as any).__texgraph.editor.doc.nodes.find((x: any) => x.type === 'color/ramp').id,
+  );
   await page.evaluate((id) => (window as any).__texgraph.editor.setSelection([id], id), ramp);
   await page.locator('.tg-graph-canvas').focus();
   await page.keyboard.press('Control+C');
@@ -40,7 +54,9 @@ test('copy and paste nodes through the clipboard; a wire dropped in empty space 
   await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.length)).toBe(n + 1);
 
   // drag from the position output into empty space: the palette lists only nodes taking a vec3
-  const position = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((x: any) => x.type === 'input/position').id);
+  const position = await page.evaluate(
+    () => (window as any).__texgraph.editor.doc.nodes.find((x: any) => x.type === 'input/position').id,
+  );
   const from = await socket(page, position, 'out', 'out');
   await drag(page, from, { x: from.x + 60, y: from.y + 420 });
   const palette = page.locator('.tg-palette');
@@ -51,7 +67,9 @@ test('copy and paste nodes through the clipboard; a wire dropped in empty space 
   const edge = await page.evaluate((pos) => {
     const ed = (window as any).__texgraph.editor;
     const id = ed.active;
-    return ed.doc.edges.some((e: any) => e.from.node === pos && e.to.node === id) ? ed.doc.nodes.find((x: any) => x.id === id).type : null;
+    return ed.doc.edges.some((e: any) => e.from.node === pos && e.to.node === id)
+      ? ed.doc.nodes.find((x: any) => x.id === id).type
+      : null;
   }, position);
   expect(edge).toBe('noise/perlin3');
   // one undo removes the node and its wire together
@@ -84,7 +102,8 @@ test('the palette stays inside the window as its list and description change', a
   await page.keyboard.type('manhattan');
   await expect(palette.locator('.tg-palette-item')).toHaveCount(1);
   const inside = await palette.evaluate((el) => {
-    const r = el.getBoundingClientRect(), p = (el as HTMLElement).offsetParent!.getBoundingClientRect();
+    const r = el.getBoundingClientRect(),
+      p = (el as HTMLElement).offsetParent!.getBoundingClientRect();
     return { bottom: r.bottom, limit: p.bottom, desc: el.querySelector('.tg-palette-desc')!.textContent };
   });
   expect(inside.desc).toContain('Manhattan');

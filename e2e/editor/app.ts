@@ -49,34 +49,67 @@ export async function docJson(page: Page): Promise<string> {
 }
 
 /** Page coordinates of a socket. */
-export async function socket(page: Page, node: string, port: string, side: 'in' | 'out'): Promise<{ x: number; y: number }> {
-  return page.evaluate(({ node, port, side }) => {
-    const ed = (window as any).__texgraph.editor;
-    const l = ed.layouts.get(node);
-    if (!l) throw new Error(`no node ${node}`);
-    const p = (side === 'in' ? l.inputs : l.outputs).find((x: { name: string }) => x.name === port);
-    if (!p) throw new Error(`no ${side} port ${port} on ${node}`);
-    const c = ed.camera;
-    const r = ed.canvas.element.getBoundingClientRect();
-    return { x: r.left + (p.socket.x - c.x) * c.zoom + c.width / 2, y: r.top + (p.socket.y - c.y) * c.zoom + c.height / 2 };
-  }, { node, port, side });
+export async function socket(
+  page: Page,
+  node: string,
+  port: string,
+  side: 'in' | 'out',
+): Promise<{ x: number; y: number }> {
+  return page.evaluate(
+    ({ node, port, side }) => {
+      const ed = (window as any).__texgraph.editor;
+      const l = ed.layouts.get(node);
+      if (!l) throw new Error(`no node ${node}`);
+      const p = (side === 'in' ? l.inputs : l.outputs).find((x: { name: string }) => x.name === port);
+      if (!p) throw new Error(`no ${side} port ${port} on ${node}`);
+      const c = ed.camera;
+      const r = ed.canvas.element.getBoundingClientRect();
+      return {
+        x: r.left + (p.socket.x - c.x) * c.zoom + c.width / 2,
+        y: r.top + (p.socket.y - c.y) * c.zoom + c.height / 2,
+      };
+    },
+    { node, port, side },
+  );
 }
 
 /** Page coordinates of a world-space rectangle's point (fx, fy in [0, 1]) of a node part. */
-export async function nodePart(page: Page, node: string, part: 'header' | 'code' | 'preview' | { widget: string }, fx = 0.5, fy = 0.5): Promise<{ x: number; y: number }> {
-  return page.evaluate(({ node, part, fx, fy }) => {
-    const ed = (window as any).__texgraph.editor;
-    const l = ed.layouts.get(node);
-    const rect = part === 'header' ? l.header : part === 'code' ? l.code.rect : part === 'preview' ? l.preview : l.widgets.find((w: { param: string }) => w.param === (part as { widget: string }).widget).rect;
-    const c = ed.camera;
-    const r = ed.canvas.element.getBoundingClientRect();
-    const wx = rect.x + rect.w * fx, wy = rect.y + rect.h * fy;
-    return { x: r.left + (wx - c.x) * c.zoom + c.width / 2, y: r.top + (wy - c.y) * c.zoom + c.height / 2 };
-  }, { node, part, fx, fy });
+export async function nodePart(
+  page: Page,
+  node: string,
+  part: 'header' | 'code' | 'preview' | { widget: string },
+  fx = 0.5,
+  fy = 0.5,
+): Promise<{ x: number; y: number }> {
+  return page.evaluate(
+    ({ node, part, fx, fy }) => {
+      const ed = (window as any).__texgraph.editor;
+      const l = ed.layouts.get(node);
+      const rect =
+        part === 'header'
+          ? l.header
+          : part === 'code'
+            ? l.code.rect
+            : part === 'preview'
+              ? l.preview
+              : l.widgets.find((w: { param: string }) => w.param === (part as { widget: string }).widget).rect;
+      const c = ed.camera;
+      const r = ed.canvas.element.getBoundingClientRect();
+      const wx = rect.x + rect.w * fx,
+        wy = rect.y + rect.h * fy;
+      return { x: r.left + (wx - c.x) * c.zoom + c.width / 2, y: r.top + (wy - c.y) * c.zoom + c.height / 2 };
+    },
+    { node, part, fx, fy },
+  );
 }
 
 /** Drags with the mouse from a to b in small steps, as a hand would. */
-export async function drag(page: Page, a: { x: number; y: number }, b: { x: number; y: number }, modifiers: ('Shift' | 'Control')[] = []): Promise<void> {
+export async function drag(
+  page: Page,
+  a: { x: number; y: number },
+  b: { x: number; y: number },
+  modifiers: ('Shift' | 'Control')[] = [],
+): Promise<void> {
   for (const m of modifiers) await page.keyboard.down(m);
   await page.mouse.move(a.x, a.y);
   await page.mouse.down();
@@ -90,14 +123,20 @@ export async function drag(page: Page, a: { x: number; y: number }, b: { x: numb
 export function differing(a: { data: number[] }, b: { data: number[] }, tol = 6): number {
   let n = 0;
   for (let i = 0; i < a.data.length; i += 4) {
-    if (Math.abs(a.data[i] - b.data[i]) > tol || Math.abs(a.data[i + 1] - b.data[i + 1]) > tol || Math.abs(a.data[i + 2] - b.data[i + 2]) > tol) n++;
+    if (
+      Math.abs(a.data[i] - b.data[i]) > tol ||
+      Math.abs(a.data[i + 1] - b.data[i + 1]) > tol ||
+      Math.abs(a.data[i + 2] - b.data[i + 2]) > tol
+    )
+      n++;
   }
   return n / (a.data.length / 4);
 }
 
 /** Standard deviation of luminance: a flat image has ~0, a texture much more. */
 export function contrast(img: { data: number[] }): number {
-  let s = 0, s2 = 0;
+  let s = 0,
+    s2 = 0;
   const n = img.data.length / 4;
   for (let i = 0; i < img.data.length; i += 4) {
     const l = 0.3 * img.data[i] + 0.59 * img.data[i + 1] + 0.11 * img.data[i + 2];

@@ -13,7 +13,14 @@ test.use({ viewport: { width: 1440, height: 900 } });
 
 function longCode(lines: number): string {
   const body = Array.from({ length: lines - 5 }, () => '    s = s * 0.999 + 0.0005;');
-  return ['// a long code node', 'float vein(vec3 position, float sharpness) {', '    float s = sin(position.x * 8.0);', ...body, '    return pow(1.0 - abs(s), sharpness);', '}'].join('\n');
+  return [
+    '// a long code node',
+    'float vein(vec3 position, float sharpness) {',
+    '    float s = sin(position.x * 8.0);',
+    ...body,
+    '    return pow(1.0 - abs(s), sharpness);',
+    '}',
+  ].join('\n');
 }
 
 async function loadBig(page: Page, lines: number): Promise<number> {
@@ -43,32 +50,47 @@ async function typeOne(page: Page): Promise<{ preview: number; longestEvent: num
     const w = window as any;
     w.__keyEvents = [];
     new PerformanceObserver((list) => {
-      for (const e of list.getEntries() as any[]) if (['keydown', 'keypress', 'beforeinput', 'input', 'keyup'].includes(e.name)) w.__keyEvents.push(e.processingEnd - e.processingStart);
+      for (const e of list.getEntries() as any[])
+        if (['keydown', 'keypress', 'beforeinput', 'input', 'keyup'].includes(e.name))
+          w.__keyEvents.push(e.processingEnd - e.processingStart);
     }).observe({ type: 'event', durationThreshold: 16 } as PerformanceObserverInit);
     const before = w.__texgraph.stats();
     w.__typed = new Promise((resolve, reject) => {
-      window.addEventListener('keydown', () => {
-        const t0 = performance.now();
-        const poll = () => {
-          const s = w.__texgraph.stats();
-          if (s.programLinks > before.programLinks && s.draws > before.draws) resolve(performance.now() - t0);
-          else if (performance.now() - t0 > 60_000) reject(new Error(`no updated preview 60 s after the key: stats before ${JSON.stringify(before)}, now ${JSON.stringify(s)}`));
-          else requestAnimationFrame(poll);
-        };
-        requestAnimationFrame(poll);
-      }, { once: true, capture: true });
+      window.addEventListener(
+        'keydown',
+        () => {
+          const t0 = performance.now();
+          const poll = () => {
+            const s = w.__texgraph.stats();
+            if (s.programLinks > before.programLinks && s.draws > before.draws) resolve(performance.now() - t0);
+            else if (performance.now() - t0 > 60_000)
+              reject(
+                new Error(
+                  `no updated preview 60 s after the key: stats before ${JSON.stringify(before)}, now ${JSON.stringify(s)}`,
+                ),
+              );
+            else requestAnimationFrame(poll);
+          };
+          requestAnimationFrame(poll);
+        },
+        { once: true, capture: true },
+      );
     });
   });
   await page.keyboard.press('x');
   const preview = (await page.evaluate(() => (window as any).__typed)) as number;
   await settle(page);
   const events = (await page.evaluate(() => (window as any).__keyEvents)) as number[];
-  const text = (await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === 'big').code)) as string;
+  const text = (await page.evaluate(
+    () => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === 'big').code,
+  )) as string;
   return { preview, longestEvent: events.length ? Math.max(...events) : null, text };
 }
 
 for (const lines of [2000, 10000]) {
-  test(`a ${lines}-line code node: opens, previews, and typing one character updates the node preview (figures)`, async ({ page }) => {
+  test(`a ${lines}-line code node: opens, previews, and typing one character updates the node preview (figures)`, async ({
+    page,
+  }) => {
     test.setTimeout(600_000);
     await page.goto('/');
     await settle(page);
@@ -95,6 +117,8 @@ for (const lines of [2000, 10000]) {
     expect(text.split('\n')[0]).toBe('// a long code nodexxx');
     const previews = runs.map((r) => r.preview.toFixed(0)).join(', ');
     const events = runs.map((r) => (r.longestEvent === null ? '<16' : r.longestEvent.toFixed(1))).join(', ');
-    console.log(`${lines}-line code node: load ${loadMs.toFixed(0)} ms, first previews settled ${firstPreview} ms; typing one character -> updated preview ${previews} ms (350 ms of it the commit delay); longest key-event processing ${events} ms`);
+    console.log(
+      `${lines}-line code node: load ${loadMs.toFixed(0)} ms, first previews settled ${firstPreview} ms; typing one character -> updated preview ${previews} ms (350 ms of it the commit delay); longest key-event processing ${events} ms`,
+    );
   });
 }

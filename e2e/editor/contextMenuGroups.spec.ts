@@ -17,7 +17,13 @@ async function openMenu(page: Page, path: string[], node: string): Promise<Entry
   await page.mouse.click(at.x, at.y, { button: 'right' });
   const menu = page.locator('.tg-node-menu');
   await expect(menu).toBeVisible();
-  return menu.locator('[data-command]').evaluateAll((els) => els.map((e) => ({ command: (e as HTMLElement).dataset.command!, label: e.querySelector('.label')!.textContent!, enabled: !(e as HTMLButtonElement).disabled })));
+  return menu.locator('[data-command]').evaluateAll((els) =>
+    els.map((e) => ({
+      command: (e as HTMLElement).dataset.command!,
+      label: e.querySelector('.label')!.textContent!,
+      enabled: !(e as HTMLButtonElement).disabled,
+    })),
+  );
 }
 
 function enabled(entries: Entry[]): Record<string, boolean> {
@@ -38,7 +44,9 @@ async function animationDone(page: Page): Promise<void> {
   await settle(page);
 }
 
-test('context menu: group, enter, leave, save to My nodes and ungroup, each only where it applies', async ({ page }) => {
+test('context menu: group, enter, leave, save to My nodes and ungroup, each only where it applies', async ({
+  page,
+}) => {
   test.setTimeout(240_000);
   await page.goto('/');
   await settle(page);
@@ -46,7 +54,12 @@ test('context menu: group, enter, leave, save to My nodes and ungroup, each only
   const selection = ['scale', 'rotate', 'turbulence'];
 
   // a single plain node at the root: it can be grouped; nothing to ungroup, enter or save
-  expect(enabled(await openMenu(page, [], 'stripes'))).toEqual({ group: true, ungroup: false, 'enter-group': false, 'save-group': false });
+  expect(enabled(await openMenu(page, [], 'stripes'))).toEqual({
+    group: true,
+    ungroup: false,
+    'enter-group': false,
+    'save-group': false,
+  });
   await page.keyboard.press('Escape');
   // the output cannot be grouped
   expect(enabled(await openMenu(page, [], 'output'))).toMatchObject({ group: false });
@@ -55,17 +68,28 @@ test('context menu: group, enter, leave, save to My nodes and ungroup, each only
   // right-clicking a node of a selection keeps the selection: "Group 3 nodes"
   await page.evaluate((ids) => (window as any).__texgraph.editor.setSelection(ids, ids[0]), selection);
   const entries = await openMenu(page, [], 'turbulence');
-  expect(entries.find((e) => e.command === 'group')).toEqual({ command: 'group', label: 'Group 3 nodes', enabled: true });
+  expect(entries.find((e) => e.command === 'group')).toEqual({
+    command: 'group',
+    label: 'Group 3 nodes',
+    enabled: true,
+  });
   await page.screenshot({ path: test.info().outputPath('menu-group.png') });
   await page.locator('.tg-node-menu [data-command=group]').click();
   await page.keyboard.press('Escape'); // the name entry Ctrl+G opens
   await settle(page);
   const byMenu = await sortedDoc(page);
-  const group: string = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.type === 'group').id);
-  expect(await page.evaluate((g) => {
-    const d = (window as any).__texgraph.editor.doc;
-    return d.groups[d.nodes.find((n: any) => n.id === g).group].nodes.filter((n: any) => !n.type.startsWith('group/')).map((n: any) => n.id).sort();
-  }, group)).toEqual([...selection].sort());
+  const group: string = await page.evaluate(
+    () => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.type === 'group').id,
+  );
+  expect(
+    await page.evaluate((g) => {
+      const d = (window as any).__texgraph.editor.doc;
+      return d.groups[d.nodes.find((n: any) => n.id === g).group].nodes
+        .filter((n: any) => !n.type.startsWith('group/'))
+        .map((n: any) => n.id)
+        .sort();
+    }, group),
+  ).toEqual([...selection].sort());
   // the same as Ctrl+G: undo (one step) and group with the key instead
   await page.locator('.tg-graph-canvas').focus();
   await page.keyboard.press('Control+Z');
@@ -78,17 +102,28 @@ test('context menu: group, enter, leave, save to My nodes and ungroup, each only
   expect(await sortedDoc(page)).toBe(byMenu);
 
   // on the group node: ungroup, enter and save apply
-  expect(enabled(await openMenu(page, [], group))).toEqual({ group: true, ungroup: true, 'enter-group': true, 'save-group': true });
+  expect(enabled(await openMenu(page, [], group))).toEqual({
+    group: true,
+    ungroup: true,
+    'enter-group': true,
+    'save-group': true,
+  });
   await page.screenshot({ path: test.info().outputPath('menu-group-node.png') });
   await page.locator('.tg-node-menu [data-command=save-group]').click();
   await expect.poll(() => page.evaluate(() => (window as any).__texgraph.app.myNodes.all.length)).toBe(1);
   // the group records where it was saved once the save has finished (My nodes lists it a moment before)
-  await expect.poll(() => page.evaluate((g) => {
-    const d = (window as any).__texgraph.editor.doc;
-    return Boolean(d.groups[d.nodes.find((n: any) => n.id === g).group].origin);
-  }, group)).toBe(true);
+  await expect
+    .poll(() =>
+      page.evaluate((g) => {
+        const d = (window as any).__texgraph.editor.doc;
+        return Boolean(d.groups[d.nodes.find((n: any) => n.id === g).group].origin);
+      }, group),
+    )
+    .toBe(true);
   // saved once: the entry now offers to save again
-  expect((await openMenu(page, [], group)).find((e) => e.command === 'save-group')?.label).toBe('Save group again to My nodes');
+  expect((await openMenu(page, [], group)).find((e) => e.command === 'save-group')?.label).toBe(
+    'Save group again to My nodes',
+  );
   await page.locator('.tg-node-menu [data-command=enter-group]').click();
   await animationDone(page);
   expect((await view(page)).path).toEqual([group]);
@@ -106,5 +141,7 @@ test('context menu: group, enter, leave, save to My nodes and ungroup, each only
   await page.locator('.tg-node-menu [data-command=ungroup]').click();
   await settle(page);
   expect(await sortedDoc(page)).toBe(original);
-  expect(await page.evaluate(() => [...(window as any).__texgraph.editor.selection].sort())).toEqual([...selection].sort());
+  expect(await page.evaluate(() => [...(window as any).__texgraph.editor.selection].sort())).toEqual(
+    [...selection].sort(),
+  );
 });

@@ -28,7 +28,9 @@ async function wheel(page: Page, deltaY: number, steps: number): Promise<void> {
   await settle(page);
 }
 
-test('a fixed GLSL error leaves the node, its code and the status bar after zooming out and back in', async ({ page }) => {
+test('a fixed GLSL error leaves the node, its code and the status bar after zooming out and back in', async ({
+  page,
+}) => {
   test.setTimeout(240_000);
   await page.goto('/');
   await settle(page);

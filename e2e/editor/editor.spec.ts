@@ -6,7 +6,11 @@
 import { expect, test } from '@playwright/test';
 import { contrast, differing, docJson, drag, mainPixels, nodePart, settle, socket, stats } from './app';
 
-test.use({ viewport: { width: 1440, height: 900 }, permissions: ['clipboard-read', 'clipboard-write'], screenshot: 'only-on-failure' });
+test.use({
+  viewport: { width: 1440, height: 900 },
+  permissions: ['clipboard-read', 'clipboard-write'],
+  screenshot: 'only-on-failure',
+});
 
 test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => {
   test.setTimeout(300_000);
@@ -26,14 +30,20 @@ test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => 
     expect(img, `preview of ${id}`).not.toBeNull();
   }
 
-  const idOf = (type: string) => page.evaluate((t) => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.type === t)?.id as string, type);
+  const idOf = (type: string) =>
+    page.evaluate(
+      (t) => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.type === t)?.id as string,
+      type,
+    );
   const position = await idOf('input/position');
   const output = await idOf('output/surface');
   expect(position && output).toBeTruthy();
   // look at the whole graph and the empty space below it, where the new nodes go
   const below = await page.evaluate(() => {
     const ed = (window as any).__texgraph.editor;
-    let x0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    let x0 = Infinity,
+      x1 = -Infinity,
+      y1 = -Infinity;
     for (const l of ed.layouts.values()) {
       x0 = Math.min(x0, l.rect.x);
       x1 = Math.max(x1, l.rect.x + l.rect.w);
@@ -47,12 +57,16 @@ test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => 
   await settle(page);
   const canvas = await page.locator('.tg-graph-canvas').boundingBox();
   if (!canvas) throw new Error('no graph canvas');
-  const worldToPage = (x: number, y: number) => page.evaluate(({ x, y }) => {
-    const ed = (window as any).__texgraph.editor;
-    const c = ed.camera;
-    const r = ed.canvas.element.getBoundingClientRect();
-    return { x: r.left + (x - c.x) * c.zoom + c.width / 2, y: r.top + (y - c.y) * c.zoom + c.height / 2 };
-  }, { x, y });
+  const worldToPage = (x: number, y: number) =>
+    page.evaluate(
+      ({ x, y }) => {
+        const ed = (window as any).__texgraph.editor;
+        const c = ed.camera;
+        const r = ed.canvas.element.getBoundingClientRect();
+        return { x: r.left + (x - c.x) * c.zoom + c.width / 2, y: r.top + (y - c.y) * c.zoom + c.height / 2 };
+      },
+      { x, y },
+    );
 
   // 2. add nodes from the palette by searching
   const add = async (query: string, x: number, y: number) => {
@@ -69,17 +83,32 @@ test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => 
   const scale = await add('scale', below.x - 300, below.y + 10);
   const perlin = await add('perlin', below.x, below.y + 10);
   const ramp = await add('colour ramp', below.x + 300, below.y + 10);
-  const types = await page.evaluate((ids) => ids.map((id) => (window as any).__texgraph.editor.doc.nodes.find((n: { id: string }) => n.id === id).type), [scale, perlin, ramp]);
+  const types = await page.evaluate(
+    (ids) => ids.map((id) => (window as any).__texgraph.editor.doc.nodes.find((n: { id: string }) => n.id === id).type),
+    [scale, perlin, ramp],
+  );
   expect(types).toEqual(['coord/scale', 'noise/perlin3', 'color/ramp']);
 
   // 3. connect position -> scale -> perlin -> ramp -> output by dragging between sockets
-  const wire = async (a: string, ap: string, b: string, bp: string) => drag(page, await socket(page, a, ap, 'out'), await socket(page, b, bp, 'in'));
+  const wire = async (a: string, ap: string, b: string, bp: string) =>
+    drag(page, await socket(page, a, ap, 'out'), await socket(page, b, bp, 'in'));
   await wire(position, 'out', scale, 'p');
   await wire(scale, 'out', perlin, 'p');
   await wire(perlin, 'out', ramp, 't');
   await wire(ramp, 'out', output, 'color');
-  const edges = await page.evaluate(() => (window as any).__texgraph.editor.doc.edges.map((e: any) => `${e.from.node}.${e.from.port}>${e.to.node}.${e.to.port}`));
-  expect(edges).toEqual(expect.arrayContaining([`${position}.out>${scale}.p`, `${scale}.out>${perlin}.p`, `${perlin}.out>${ramp}.t`, `${ramp}.out>${output}.color`]));
+  const edges = await page.evaluate(() =>
+    (window as any).__texgraph.editor.doc.edges.map(
+      (e: any) => `${e.from.node}.${e.from.port}>${e.to.node}.${e.to.port}`,
+    ),
+  );
+  expect(edges).toEqual(
+    expect.arrayContaining([
+      `${position}.out>${scale}.p`,
+      `${scale}.out>${perlin}.p`,
+      `${perlin}.out>${ramp}.t`,
+      `${ramp}.out>${output}.color`,
+    ]),
+  );
   await settle(page);
   const noise = await mainPixels(page);
   expect(differing(first, noise)).toBeGreaterThan(0.2); // a different texture now
@@ -98,7 +127,10 @@ test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => 
   const slider = await nodePart(page, scale, { widget: 'uniform_factor' }, 0.3, 0.5);
   await drag(page, slider, { x: slider.x + 70, y: slider.y });
   await settle(page);
-  const factor = await page.evaluate((id) => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === id).params.uniform_factor, scale);
+  const factor = await page.evaluate(
+    (id) => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === id).params.uniform_factor,
+    scale,
+  );
   expect(factor).toBeGreaterThan(1.5);
   const tweaked = await mainPixels(page);
   expect(differing(noise, tweaked)).toBeGreaterThan(0.05);
@@ -134,9 +166,14 @@ test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => 
   await page.keyboard.type('undefined_value + ', { delay: 10 });
   await page.waitForTimeout(500); // the edit commits after a pause in typing
   await settle(page);
-  await expect.poll(() => page.evaluate((id) => (window as any).__texgraph.editor.errorsOf(id).length, scale)).toBeGreaterThan(0);
+  await expect
+    .poll(() => page.evaluate((id) => (window as any).__texgraph.editor.errorsOf(id).length, scale))
+    .toBeGreaterThan(0);
   const err = await page.evaluate((id) => (window as any).__texgraph.editor.errorsOf(id)[0], scale);
-  const codeLines = await page.evaluate((id) => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === id).code.split('\n'), scale);
+  const codeLines = await page.evaluate(
+    (id) => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === id).code.split('\n'),
+    scale,
+  );
   expect(codeLines[err.line - 1]).toContain('return undefined_value');
   expect(err.message).toMatch(/undefined_value|undeclared/i);
   await expect(editable.locator('.cm-lintRange-error')).toHaveCount(1);
@@ -159,7 +196,8 @@ test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => 
   // 8. undo everything, back to the start
   await page.keyboard.press('Escape');
   await page.locator('.tg-graph-canvas').focus();
-  for (let i = 0; i < 60 && (await page.evaluate(() => (window as any).__texgraph.editor.store.canUndo)); i++) await page.keyboard.press('Control+Z');
+  for (let i = 0; i < 60 && (await page.evaluate(() => (window as any).__texgraph.editor.store.canUndo)); i++)
+    await page.keyboard.press('Control+Z');
   expect(await docJson(page)).toBe(start);
   await settle(page);
   expect(differing(first, await mainPixels(page))).toBeLessThan(0.01);

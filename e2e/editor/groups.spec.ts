@@ -14,16 +14,24 @@ test.use({ viewport: { width: 1440, height: 900 }, screenshot: 'only-on-failure'
 const SHOTS = 'test-results/groups';
 
 async function setView(page: Page, x: number, y: number, zoom: number): Promise<void> {
-  await page.evaluate(({ x, y, zoom }) => {
-    const ed = (window as any).__texgraph.editor;
-    ed.setCamera({ ...ed.camera, path: [], x, y, zoom });
-  }, { x, y, zoom });
+  await page.evaluate(
+    ({ x, y, zoom }) => {
+      const ed = (window as any).__texgraph.editor;
+      ed.setCamera({ ...ed.camera, path: [], x, y, zoom });
+    },
+    { x, y, zoom },
+  );
   await settle(page);
 }
 
 /** Types a value into the inspector's field for parameter `param` of the selected node. */
 async function inspectorValue(page: Page, param: string, value: string): Promise<void> {
-  const field = page.locator('.tg-inspector .tg-insp-row', { has: page.locator('.tg-insp-label', { hasText: new RegExp(`^${param}$`) }) }).locator('.tg-num').first();
+  const field = page
+    .locator('.tg-inspector .tg-insp-row', {
+      has: page.locator('.tg-insp-label', { hasText: new RegExp(`^${param}$`) }),
+    })
+    .locator('.tg-num')
+    .first();
   await field.fill(value);
   await field.press('Enter');
 }
@@ -101,10 +109,22 @@ test('build the marble, group its turbulence, edit inside, save to My nodes, reu
   const grouped = await page.evaluate(() => {
     const d = (window as any).__texgraph.editor.doc;
     const defs = Object.values(d.groups) as any[];
-    return { root: d.nodes.map((n: any) => n.type).sort(), defs: defs.map((g) => ({ id: g.id, name: g.name, inputs: g.inputs.map((p: any) => `${p.name}:${p.type}`), outputs: g.outputs.map((p: any) => `${p.name}:${p.type}`), inner: g.nodes.length })), instance: d.nodes.find((n: any) => n.type === 'group')?.id };
+    return {
+      root: d.nodes.map((n: any) => n.type).sort(),
+      defs: defs.map((g) => ({
+        id: g.id,
+        name: g.name,
+        inputs: g.inputs.map((p: any) => `${p.name}:${p.type}`),
+        outputs: g.outputs.map((p: any) => `${p.name}:${p.type}`),
+        inner: g.nodes.length,
+      })),
+      instance: d.nodes.find((n: any) => n.type === 'group')?.id,
+    };
   });
   expect(grouped.root).toEqual(['color/ramp', 'group', 'input/position', 'output/surface', 'pattern/stripes']);
-  expect(grouped.defs).toEqual([{ id: expect.any(String), name: 'turbulence', inputs: ['p:vec3'], outputs: ['out:float'], inner: 9 }]);
+  expect(grouped.defs).toEqual([
+    { id: expect.any(String), name: 'turbulence', inputs: ['p:vec3'], outputs: ['out:float'], inner: 9 },
+  ]);
   const g = grouped.instance as string;
   const groupId = grouped.defs[0].id as string;
   // the same program structure, compiled as a group function: the same pixels
@@ -114,42 +134,67 @@ test('build the marble, group its turbulence, edit inside, save to My nodes, reu
 
   // 3. zoom into the group with the wheel, over the multiply inside, until its widgets can be dragged
   const inside = [g];
-  await wheelUntil(page, () => partAt(page, inside, half, { widget: 'b' }), -120, async () => {
-    const v = await view(page);
-    return v.path.length === 1 && v.zoom > 0.75;
-  });
+  await wheelUntil(
+    page,
+    () => partAt(page, inside, half, { widget: 'b' }),
+    -120,
+    async () => {
+      const v = await view(page);
+      return v.path.length === 1 && v.zoom > 0.75;
+    },
+  );
   await settle(page);
   await page.screenshot({ path: `${SHOTS}/e2e-3-inside.png` });
   await expect(page.locator('.tg-breadcrumb .tg-crumb.current')).toContainText('turbulence');
   // inner nodes have their own previews, keyed by their path
-  const innerPreview = await page.evaluate(({ g, perlin1 }) => (window as any).__texgraph.app.previews.get(`${g}|${perlin1}`) !== null, { g, perlin1 });
+  const innerPreview = await page.evaluate(
+    ({ g, perlin1 }) => (window as any).__texgraph.app.previews.get(`${g}|${perlin1}`) !== null,
+    { g, perlin1 },
+  );
   expect(innerPreview).toBe(true);
-  const groupPreviewBefore = await page.evaluate((g) => (window as any).__texgraph.app.previews.get(`|${g}`)?.version ?? -1, g);
+  const groupPreviewBefore = await page.evaluate(
+    (g) => (window as any).__texgraph.app.previews.get(`|${g}`)?.version ?? -1,
+    g,
+  );
   const before = await stats(page);
   const slider = await partAt(page, inside, half, { widget: 'b' }, 0.3, 0.5);
   await drag(page, slider, { x: slider.x + 90, y: slider.y });
   await settle(page);
-  const b = await page.evaluate(({ groupId, half }) => (window as any).__texgraph.editor.doc.groups[groupId].nodes.find((n: any) => n.id === half).params.b, { groupId, half });
+  const b = await page.evaluate(
+    ({ groupId, half }) =>
+      (window as any).__texgraph.editor.doc.groups[groupId].nodes.find((n: any) => n.id === half).params.b,
+    { groupId, half },
+  );
   expect(b).toBeGreaterThan(0.7);
   const after = await stats(page);
   expect(after.programLinks, 'an inner parameter is a uniform: no program is linked').toBe(before.programLinks);
 
   // 4. zoom back out: the group node's preview and the render show the change
-  await wheelUntil(page, async () => ({ x: 500, y: 450 }), 120, async () => {
-    const v = await view(page);
-    return v.path.length === 0 && v.zoom < 0.6;
-  });
+  await wheelUntil(
+    page,
+    async () => ({ x: 500, y: 450 }),
+    120,
+    async () => {
+      const v = await view(page);
+      return v.path.length === 0 && v.zoom < 0.6;
+    },
+  );
   await settle(page);
   const changed = await mainPixels(page);
   expect(differing(groupedPixels, changed)).toBeGreaterThan(0.02);
-  const groupPreviewAfter = await page.evaluate((g) => (window as any).__texgraph.app.previews.get(`|${g}`)?.version ?? -1, g);
+  const groupPreviewAfter = await page.evaluate(
+    (g) => (window as any).__texgraph.app.previews.get(`|${g}`)?.version ?? -1,
+    g,
+  );
   expect(groupPreviewAfter).toBeGreaterThan(groupPreviewBefore);
   await page.screenshot({ path: `${SHOTS}/e2e-4-out-again.png` });
 
   // 5. save it to My nodes from the inspector
   await select(page, [], g);
   await page.locator('.tg-inspector [data-action=save-group]').click();
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.app.myNodes.all.map((n: any) => n.name))).toEqual(['turbulence']);
+  await expect
+    .poll(() => page.evaluate(() => (window as any).__texgraph.app.myNodes.all.map((n: any) => n.name)))
+    .toEqual(['turbulence']);
   await expect(page.locator('.tg-status-text')).toContainText('My nodes');
 
   // 6. a second graph that uses it, from the palette's My nodes section
@@ -186,7 +231,12 @@ test('build the marble, group its turbulence, edit inside, save to My nodes, reu
   const reloaded = await page.evaluate(() => {
     const d = (window as any).__texgraph.editor.doc;
     const inst = d.nodes.find((n: any) => n.type === 'group');
-    return { nodes: d.nodes.length, name: d.groups[inst.group].name, origin: d.groups[inst.group].origin?.version, saved: (window as any).__texgraph.app.myNodes.all.map((n: any) => n.name) };
+    return {
+      nodes: d.nodes.length,
+      name: d.groups[inst.group].name,
+      origin: d.groups[inst.group].origin?.version,
+      saved: (window as any).__texgraph.app.myNodes.all.map((n: any) => n.name),
+    };
   });
   expect(reloaded).toEqual({ nodes: 3, name: 'turbulence', origin: 1, saved: ['turbulence'] });
   expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes)).toEqual(JSON.parse(secondDoc).nodes);

@@ -9,7 +9,11 @@ import { expect, test, type Page } from '@playwright/test';
 import { drag, mainPixels, openShareLink, settle, stats } from './app';
 import { maxDifference, menu, partAt, view } from './groupsHelpers';
 
-test.use({ viewport: { width: 1440, height: 900 }, permissions: ['clipboard-read', 'clipboard-write'], screenshot: 'only-on-failure' });
+test.use({
+  viewport: { width: 1440, height: 900 },
+  permissions: ['clipboard-read', 'clipboard-write'],
+  screenshot: 'only-on-failure',
+});
 
 const SHOTS = 'test-results/groups';
 
@@ -56,13 +60,21 @@ test('a group in a group: Tab in and out, the breadcrumb, code two levels down',
   expect(await crumbs(page)).toEqual(['Group: turbulence from noise nodes', '▣ Turbulence group']);
 
   // group the first octave inside it: a group nested in a group
-  await page.evaluate(() => (window as any).__texgraph.editor.setSelection(['scale1', 'noise1', 'abs1', 'weight1'], 'weight1', ['turbulence']));
+  await page.evaluate(() =>
+    (window as any).__texgraph.editor.setSelection(['scale1', 'noise1', 'abs1', 'weight1'], 'weight1', ['turbulence']),
+  );
   await page.keyboard.press('Control+G');
   await page.locator('.tg-text-entry').fill('octave 1');
   await page.keyboard.press('Enter');
   await settle(page);
   const octave = await page.evaluate(() => (window as any).__texgraph.editor.active as string);
-  expect(await page.evaluate(() => Object.values((window as any).__texgraph.editor.doc.groups).map((g: any) => g.name).sort())).toEqual(['Turbulence', 'octave 1']);
+  expect(
+    await page.evaluate(() =>
+      Object.values((window as any).__texgraph.editor.doc.groups)
+        .map((g: any) => g.name)
+        .sort(),
+    ),
+  ).toEqual(['Turbulence', 'octave 1']);
   expect(maxDifference(before, await mainPixels(page)), 'nesting changes no pixel').toBe(0);
   await page.screenshot({ path: `${SHOTS}/nest-1-inside-turbulence.png` });
 
@@ -95,7 +107,10 @@ test('a group in a group: Tab in and out, the breadcrumb, code two levels down',
   await expect(page.locator('.tg-status-text')).toContainText('Tab enters a group');
 });
 
-test('inside a group: copy/paste, undo/redo, promote a parameter, edit the interface; reload and share links keep the view', async ({ page, context }) => {
+test('inside a group: copy/paste, undo/redo, promote a parameter, edit the interface; reload and share links keep the view', async ({
+  page,
+  context,
+}) => {
   test.setTimeout(300_000);
   await openExample(page, 'group-turbulence.json');
   await tabAt(page, await partAt(page, [], 'turbulence', 'header'));
@@ -106,7 +121,12 @@ test('inside a group: copy/paste, undo/redo, promote a parameter, edit the inter
   // copy an inner node, paste it in the group's own canvas (under the pointer), undo, redo
   const header = await partAt(page, inside, 'weight2', 'header', 0.3, 0.5);
   await page.mouse.click(header.x, header.y);
-  expect(await page.evaluate(() => [(window as any).__texgraph.editor.active, (window as any).__texgraph.editor.selectionPath])).toEqual(['weight2', inside]);
+  expect(
+    await page.evaluate(() => [
+      (window as any).__texgraph.editor.active,
+      (window as any).__texgraph.editor.selectionPath,
+    ]),
+  ).toEqual(['weight2', inside]);
   await page.keyboard.press('Control+C');
   const empty = await page.evaluate(() => {
     const ed = (window as any).__texgraph.editor;
@@ -130,11 +150,17 @@ test('inside a group: copy/paste, undo/redo, promote a parameter, edit the inter
   const again = await partAt(page, inside, 'weight2', 'header', 0.7, 0.5);
   await page.mouse.click(again.x, again.y);
   await page.locator('.tg-inspector [data-promote=b]').click();
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.inputs.map((p: any) => p.name))).toEqual(['p', 'b']);
+  await expect
+    .poll(() =>
+      page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.inputs.map((p: any) => p.name)),
+    )
+    .toEqual(['p', 'b']);
   // out with Tab: the group node shows it as a widget; setting it is a uniform, no link
   await tabAt(page, { x: 30, y: 860 });
   expect((await view(page)).path).toEqual([]);
-  const layout = await page.evaluate(() => (window as any).__texgraph.editor.layouts.get('turbulence').widgets.map((w: any) => `${w.param}:${w.kind}`));
+  const layout = await page.evaluate(() =>
+    (window as any).__texgraph.editor.layouts.get('turbulence').widgets.map((w: any) => `${w.param}:${w.kind}`),
+  );
   expect(layout).toContain('b:slider');
   const pixels = await mainPixels(page);
   const links = (await stats(page)).programLinks;
@@ -149,13 +175,31 @@ test('inside a group: copy/paste, undo/redo, promote a parameter, edit the inter
   const rename = page.locator('.tg-insp-ports[data-side=input] .tg-insp-port[data-port=p] input');
   await rename.fill('position');
   await rename.press('Enter');
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.edges.find((e: any) => e.to.node === 'turbulence')?.to.port)).toBe('position');
+  await expect
+    .poll(() =>
+      page.evaluate(
+        () => (window as any).__texgraph.editor.doc.edges.find((e: any) => e.to.node === 'turbulence')?.to.port,
+      ),
+    )
+    .toBe('position');
   await page.locator('.tg-insp-ports[data-side=input] .tg-insp-port[data-port=b] button', { hasText: '↑' }).click();
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.inputs.map((p: any) => p.name))).toEqual(['b', 'position']);
+  await expect
+    .poll(() =>
+      page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.inputs.map((p: any) => p.name)),
+    )
+    .toEqual(['b', 'position']);
   await page.locator('.tg-insp-ports[data-side=output] button', { hasText: 'Add output' }).click();
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.outputs.length)).toBe(2);
-  await page.locator('.tg-insp-ports[data-side=output] .tg-insp-port[data-port=output] button', { hasText: '×' }).click();
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.outputs.map((p: any) => p.name))).toEqual(['t']);
+  await expect
+    .poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.outputs.length))
+    .toBe(2);
+  await page
+    .locator('.tg-insp-ports[data-side=output] .tg-insp-port[data-port=output] button', { hasText: '×' })
+    .click();
+  await expect
+    .poll(() =>
+      page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.outputs.map((p: any) => p.name)),
+    )
+    .toEqual(['t']);
   await page.screenshot({ path: `${SHOTS}/inside-5-interface.png` });
 
   // back inside, then reload: the view is still inside the group
@@ -166,7 +210,9 @@ test('inside a group: copy/paste, undo/redo, promote a parameter, edit the inter
   await page.reload();
   await settle(page);
   expect((await view(page)).path).toEqual(inside);
-  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.inputs.map((p: any) => p.name))).toEqual(['b', 'position']);
+  expect(
+    await page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.inputs.map((p: any) => p.name)),
+  ).toEqual(['b', 'position']);
 
   // a share link opens inside the group too
   const other = await openShareLink(page, context);
@@ -175,25 +221,49 @@ test('inside a group: copy/paste, undo/redo, promote a parameter, edit the inter
 
   // an inner node turned into code and broken: the error shows on it, and on the group node outside
   await page.evaluate(() => (window as any).__texgraph.editor.convertToCode('abs2', ['turbulence']));
-  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.groups.turbulence.nodes.find((n: any) => n.id === 'abs2').type)).toBe('code');
+  expect(
+    await page.evaluate(
+      () => (window as any).__texgraph.editor.doc.groups.turbulence.nodes.find((n: any) => n.id === 'abs2').type,
+    ),
+  ).toBe('code');
   await page.evaluate(() => {
     const ed = (window as any).__texgraph.editor;
-    ed.store.dispatch({ ops: [{ kind: 'setCode', scope: { kind: 'group', id: 'turbulence' }, node: 'abs2', code: 'float f(float x) { return x +; }' }] });
+    ed.store.dispatch({
+      ops: [
+        {
+          kind: 'setCode',
+          scope: { kind: 'group', id: 'turbulence' },
+          node: 'abs2',
+          code: 'float f(float x) { return x +; }',
+        },
+      ],
+    });
   });
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.errorsOf('abs2', ['turbulence']).length), { timeout: 10_000 }).toBeGreaterThan(0);
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.errorsOf('turbulence', []).map((d: any) => d.code))).toContain('inside-group');
+  await expect
+    .poll(() => page.evaluate(() => (window as any).__texgraph.editor.errorsOf('abs2', ['turbulence']).length), {
+      timeout: 10_000,
+    })
+    .toBeGreaterThan(0);
+  await expect
+    .poll(() =>
+      page.evaluate(() => (window as any).__texgraph.editor.errorsOf('turbulence', []).map((d: any) => d.code)),
+    )
+    .toContain('inside-group');
 });
 
 test('Ctrl+Alt+G gives back exactly the nodes and wires that Ctrl+G took', async ({ page }) => {
   await openExample(page, 'marble.json');
-  const sorted = () => page.evaluate(() => {
-    const d = (window as any).__texgraph.editor.doc;
-    const by = (l: any[]) => [...l].sort((a, b) => (a.id < b.id ? -1 : 1));
-    return JSON.stringify({ nodes: by(d.nodes), edges: by(d.edges), groups: d.groups });
-  });
+  const sorted = () =>
+    page.evaluate(() => {
+      const d = (window as any).__texgraph.editor.doc;
+      const by = (l: any[]) => [...l].sort((a, b) => (a.id < b.id ? -1 : 1));
+      return JSON.stringify({ nodes: by(d.nodes), edges: by(d.edges), groups: d.groups });
+    });
   const before = await sorted();
   const pixels = await mainPixels(page);
-  await page.evaluate(() => (window as any).__texgraph.editor.setSelection(['scale', 'rotate', 'turbulence', 'strength', 'stripes'], 'stripes'));
+  await page.evaluate(() =>
+    (window as any).__texgraph.editor.setSelection(['scale', 'rotate', 'turbulence', 'strength', 'stripes'], 'stripes'),
+  );
   await page.locator('.tg-graph-canvas').focus();
   await page.keyboard.press('Control+G');
   await page.keyboard.press('Escape');
@@ -203,10 +273,19 @@ test('Ctrl+Alt+G gives back exactly the nodes and wires that Ctrl+G took', async
   await page.keyboard.press('Control+Alt+G');
   await settle(page);
   expect(await sorted()).toBe(before);
-  expect(await page.evaluate(() => [...(window as any).__texgraph.editor.selection].sort())).toEqual(['rotate', 'scale', 'strength', 'stripes', 'turbulence']);
+  expect(await page.evaluate(() => [...(window as any).__texgraph.editor.selection].sort())).toEqual([
+    'rotate',
+    'scale',
+    'strength',
+    'stripes',
+    'turbulence',
+  ]);
 });
 
-test('My nodes go to a file and come back in a fresh profile; a newer saved version updates the instances on request', async ({ page, browser }) => {
+test('My nodes go to a file and come back in a fresh profile; a newer saved version updates the instances on request', async ({
+  page,
+  browser,
+}) => {
   await openExample(page, 'group-turbulence.json');
   const header = await partAt(page, [], 'turbulence', 'header', 0.3, 0.5);
   await page.mouse.click(header.x, header.y);
@@ -225,7 +304,9 @@ test('My nodes go to a file and come back in a fresh profile; a newer saved vers
   const chooser = p2.waitForEvent('filechooser');
   await menu(p2, 'File', 'Import My nodes');
   await (await chooser).setFiles(file!);
-  await expect.poll(() => p2.evaluate(() => (window as any).__texgraph.app.myNodes.all.map((n: any) => n.name))).toEqual(['Turbulence']);
+  await expect
+    .poll(() => p2.evaluate(() => (window as any).__texgraph.app.myNodes.all.map((n: any) => n.name)))
+    .toEqual(['Turbulence']);
   await expect(p2.locator('.tg-status-text')).toContainText('1 added');
   await p2.locator('.tg-graph-canvas').focus();
   await p2.mouse.move(300, 700);
@@ -234,11 +315,12 @@ test('My nodes go to a file and come back in a fresh profile; a newer saved vers
   await expect(p2.locator('.tg-palette-item[data-saved]')).toHaveText(['Turbulence']);
   await p2.locator('.tg-palette-item[data-saved]').click();
   const inst = await p2.evaluate(() => (window as any).__texgraph.editor.active as string);
-  const defOf = () => p2.evaluate((inst) => {
-    const d = (window as any).__texgraph.editor.doc;
-    const g = d.groups[d.nodes.find((n: any) => n.id === inst).group];
-    return { name: g.name, version: g.origin?.version, inner: g.nodes.length };
-  }, inst);
+  const defOf = () =>
+    p2.evaluate((inst) => {
+      const d = (window as any).__texgraph.editor.doc;
+      const g = d.groups[d.nodes.find((n: any) => n.id === inst).group];
+      return { name: g.name, version: g.origin?.version, inner: g.nodes.length };
+    }, inst);
   expect(await defOf()).toEqual({ name: 'Turbulence', version: 1, inner: 21 });
 
   // a newer version of the saved node arrives (a colleague's file): the instance offers the update
@@ -248,8 +330,13 @@ test('My nodes go to a file and come back in a fresh profile; a newer saved vers
   node.version = 2;
   node.name = 'Turbulence v2';
   node.groups[node.root].name = 'Turbulence v2';
-  node.groups[node.root].nodes = node.groups[node.root].nodes.map((n: any) => (n.id === 'weight1' ? { ...n, params: { b: 2 } } : n));
-  await p2.evaluate((t) => (window as any).__texgraph.app.importMyNodesText(t, 'turbulence-v2.json'), JSON.stringify(newer));
+  node.groups[node.root].nodes = node.groups[node.root].nodes.map((n: any) =>
+    n.id === 'weight1' ? { ...n, params: { b: 2 } } : n,
+  );
+  await p2.evaluate(
+    (t) => (window as any).__texgraph.app.importMyNodesText(t, 'turbulence-v2.json'),
+    JSON.stringify(newer),
+  );
   await expect(p2.locator('.tg-status-text')).toContainText('1 updated');
   await p2.evaluate((inst) => (window as any).__texgraph.editor.setSelection([inst], inst), inst);
   await expect(p2.locator('.tg-inspector .tg-insp-note')).toContainText('newer');

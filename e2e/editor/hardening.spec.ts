@@ -13,7 +13,16 @@ import { contrast, differing, docJson, fileChooser, mainPixels, settle } from '.
 test.use({ viewport: { width: 1440, height: 900 } });
 
 /** A document the parser refuses (a position that is not a number), as an autosave record. */
-const BROKEN_DOC = { format: 'texgraph/1', name: 'My broken work', nodes: [{ id: 'n1', type: 'noise/perlin3', position: ['left', 0], params: { scale: 4 } }, { id: 'output1', type: 'output/surface', position: [300, 0], params: {} }], edges: [], groups: {} };
+const BROKEN_DOC = {
+  format: 'texgraph/1',
+  name: 'My broken work',
+  nodes: [
+    { id: 'n1', type: 'noise/perlin3', position: ['left', 0], params: { scale: 4 } },
+    { id: 'output1', type: 'output/surface', position: [300, 0], params: {} },
+  ],
+  edges: [],
+  groups: {},
+};
 const BROKEN_VIEW = { x: 12, y: 34, zoom: 0.75 };
 
 /** Writes an autosave record straight into IndexedDB (the app's schema), from a page of the app's origin that is not the app. */
@@ -23,7 +32,8 @@ async function seedAutosave(page: Page, record: unknown): Promise<void> {
     const db = await new Promise<IDBDatabase>((resolve, reject) => {
       const req = indexedDB.open('texgraph', 2);
       req.onupgradeneeded = () => {
-        for (const s of ['states', 'meta', 'recovered']) if (!req.result.objectStoreNames.contains(s)) req.result.createObjectStore(s);
+        for (const s of ['states', 'meta', 'recovered'])
+          if (!req.result.objectStoreNames.contains(s)) req.result.createObjectStore(s);
       };
       req.onsuccess = () => resolve(req.result);
       req.onerror = () => reject(req.error);
@@ -51,7 +61,9 @@ async function autosaved(page: Page, n = 1): Promise<void> {
   await expect.poll(() => page.evaluate(() => (window as any).__texgraph.app.autosave.saves)).toBeGreaterThanOrEqual(n);
 }
 
-test('an autosave that does not open is kept, says why, and stays downloadable byte for byte after later saves', async ({ page }) => {
+test('an autosave that does not open is kept, says why, and stays downloadable byte for byte after later saves', async ({
+  page,
+}) => {
   await seedAutosave(page, { doc: BROKEN_DOC, view: BROKEN_VIEW, savedAt: Date.UTC(2026, 0, 2) });
   await page.goto('/');
   await settle(page);
@@ -71,7 +83,9 @@ test('an autosave that does not open is kept, says why, and stays downloadable b
   await autosaved(page);
   await page.reload();
   await settle(page);
-  expect(await page.evaluate((n) => (window as any).__texgraph.editor.doc.nodes.find((x: any) => x.id === n)?.label, id)).toBe('after the failure');
+  expect(
+    await page.evaluate((n) => (window as any).__texgraph.editor.doc.nodes.find((x: any) => x.id === n)?.label, id),
+  ).toBe('after the failure');
   await expect(page.locator('[data-notice=recovered]')).toHaveCount(0);
   // File > Recover unreadable autosave… still has it, unchanged
   await page.locator('.tg-menu-title', { hasText: 'File' }).dispatchEvent('pointerdown');
@@ -82,8 +96,13 @@ test('an autosave that does not open is kept, says why, and stays downloadable b
   expect(again.text).toBe(expected);
   // discarding it (confirmed) forgets it
   await dialog.locator('button', { hasText: 'Discard' }).first().click();
-  await page.locator('.tg-dialog button', { hasText: /^Discard$/ }).last().click();
-  await expect.poll(() => page.evaluate(async () => (await (window as any).__texgraph.app.autosave.recovered()).length)).toBe(0);
+  await page
+    .locator('.tg-dialog button', { hasText: /^Discard$/ })
+    .last()
+    .click();
+  await expect
+    .poll(() => page.evaluate(async () => (await (window as any).__texgraph.app.autosave.recovered()).length))
+    .toBe(0);
 });
 
 /** A share-link hash for a document (deflate-raw, base64url: what the app writes). */
@@ -122,7 +141,9 @@ const CODE_DOC = {
   groups: {},
 };
 
-test('code nodes in a share link do not run before the user agrees: notice, Review code, Run code', async ({ page }) => {
+test('code nodes in a share link do not run before the user agrees: notice, Review code, Run code', async ({
+  page,
+}) => {
   await recordShaderSources(page);
   await page.goto('/' + shareHash(CODE_DOC));
   await settle(page);
@@ -134,11 +155,18 @@ test('code nodes in a share link do not run before the user agrees: notice, Revi
   const sources = () => page.evaluate(() => (window as any).__shaderSources as string[]);
   expect((await sources()).some((s) => s.includes(MARK))).toBe(false);
   expect((await sources()).length).toBeGreaterThan(0);
-  const state = () => page.evaluate(() => {
-    const app = (window as any).__texgraph.app;
-    const img = (k: string) => app.previews.get(k);
-    return { noise: img('|noise')?.diagnostics.length ?? -1, noiseVersion: img('|noise')?.version ?? 0, code: (img('|c1')?.diagnostics ?? []).map((d: any) => d.code), main: app.main.lastError.map((d: any) => d.code), errors: (window as any).__texgraph.editor.errorsOf('c1').map((d: any) => d.message) };
-  });
+  const state = () =>
+    page.evaluate(() => {
+      const app = (window as any).__texgraph.app;
+      const img = (k: string) => app.previews.get(k);
+      return {
+        noise: img('|noise')?.diagnostics.length ?? -1,
+        noiseVersion: img('|noise')?.version ?? 0,
+        code: (img('|c1')?.diagnostics ?? []).map((d: any) => d.code),
+        main: app.main.lastError.map((d: any) => d.code),
+        errors: (window as any).__texgraph.editor.errorsOf('c1').map((d: any) => d.message),
+      };
+    });
   // targets whose program would hold the code were refused before compiling: no link for them
   const stats = await page.evaluate(() => (window as any).__texgraph.stats());
   expect(stats.heldTargets).toBeGreaterThanOrEqual(3);
@@ -190,7 +218,9 @@ test('a reload keeps holding code that was never run; an example is trusted', as
   await settle(page);
   expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.name)).toBe('Shared with code');
   await expect(page.locator('[data-notice=code]')).toBeVisible();
-  expect(await page.evaluate((m) => ((window as any).__shaderSources as string[]).some((s) => s.includes(m)), MARK)).toBe(false);
+  expect(
+    await page.evaluate((m) => ((window as any).__shaderSources as string[]).some((s) => s.includes(m)), MARK),
+  ).toBe(false);
   // an example with a code node runs at once
   await page.locator('.tg-menu-title', { hasText: 'Examples' }).dispatchEvent('pointerdown');
   await page.locator('.tg-dropdown-item[data-id="code-green-marble.json"]').click();
@@ -200,12 +230,23 @@ test('a reload keeps holding code that was never run; an example is trusted', as
 });
 
 /** A node of a type no library defines, with values and settings a newer version would use. */
-const FUTURE = { id: 'fx', type: 'future/warp', label: 'Warp', position: [300, 0], params: { amount: 0.25, dir: [1, 0, 0] }, settings: { quality: 'high' } };
+const FUTURE = {
+  id: 'fx',
+  type: 'future/warp',
+  label: 'Warp',
+  position: [300, 0],
+  params: { amount: 0.25, dir: [1, 0, 0] },
+  settings: { quality: 'high' },
+};
 /** noise -> future/warp -> output.color; the noise has a preview that needs nothing unknown. */
 const FUTURE_DOC = {
   format: 'texgraph/1',
   name: 'From a newer version',
-  nodes: [{ id: 'noise', type: 'noise/perlin3', position: [0, 0], params: {} }, FUTURE, { id: 'output1', type: 'output/surface', position: [600, 0], params: {} }],
+  nodes: [
+    { id: 'noise', type: 'noise/perlin3', position: [0, 0], params: {} },
+    FUTURE,
+    { id: 'output1', type: 'output/surface', position: [600, 0], params: {} },
+  ],
   edges: [
     { id: 'e1', from: { node: 'noise', port: 'out' }, to: { node: 'fx', port: 'x' } },
     { id: 'e2', from: { node: 'fx', port: 'rgba' }, to: { node: 'output1', port: 'color' } },
@@ -222,16 +263,24 @@ async function openFile(page: Page, name: string, text: string): Promise<void> {
 
 /** Drops a file on the app. */
 async function dropFile(page: Page, name: string, text: string): Promise<void> {
-  await page.evaluate(({ name, text }) => {
-    const dt = new DataTransfer();
-    dt.items.add(new File([text], name, { type: 'application/json' }));
-    document.querySelector('.tg-app')!.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, { name, text });
+  await page.evaluate(
+    ({ name, text }) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], name, { type: 'application/json' }));
+      document
+        .querySelector('.tg-app')!
+        .dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    },
+    { name, text },
+  );
 }
 
-const nodeJson = (page: Page, id: string) => page.evaluate((n) => JSON.stringify((window as any).__texgraph.editor.doc.nodes.find((x: any) => x.id === n)), id);
+const nodeJson = (page: Page, id: string) =>
+  page.evaluate((n) => JSON.stringify((window as any).__texgraph.editor.doc.nodes.find((x: any) => x.id === n)), id);
 
-test('unknown node types open as placeholders: drawn, editable, never compiled, saved back unchanged', async ({ page }) => {
+test('unknown node types open as placeholders: drawn, editable, never compiled, saved back unchanged', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
   await openFile(page, 'future.texgraph.json', JSON.stringify(FUTURE_DOC));
@@ -298,14 +347,18 @@ test('unknown node types open as placeholders: drawn, editable, never compiled, 
     await ed.copySelection();
     await ed.paste();
   });
-  const copies = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.filter((n: any) => n.type === 'future/warp').map((n: any) => n.params));
+  const copies = await page.evaluate(() =>
+    (window as any).__texgraph.editor.doc.nodes.filter((n: any) => n.type === 'future/warp').map((n: any) => n.params),
+  );
   expect(copies).toEqual([FUTURE.params, FUTURE.params]);
   await page.evaluate(() => (window as any).__texgraph.editor.setSelection(['fx'], 'fx', []));
   await page.keyboard.press('Delete');
   expect(await nodeJson(page, 'fx')).toBeUndefined();
 });
 
-test('a broken file, a future format version (texgraph/9) and a dropped file with unknown types: only the last replaces the graph', async ({ page }) => {
+test('a broken file, a future format version (texgraph/9) and a dropped file with unknown types: only the last replaces the graph', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
   const before = await docJson(page);
@@ -326,7 +379,9 @@ test('a broken file, a future format version (texgraph/9) and a dropped file wit
   expect(await nodeJson(page, 'fx')).toBe(JSON.stringify(FUTURE));
 });
 
-test('a quota error is reported, the graph stays open, and the next change is saved once there is room', async ({ page }) => {
+test('a quota error is reported, the graph stays open, and the next change is saved once there is room', async ({
+  page,
+}) => {
   await page.addInitScript(() => {
     const put = IDBObjectStore.prototype.put;
     IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['put']>) {
@@ -355,7 +410,10 @@ test('a quota error is reported, the graph stays open, and the next change is sa
   expect(JSON.parse((await nodeJson(page, id))!).label).toBe('saved at last');
 });
 
-test('a save cut short (its transaction never commits, as when the tab dies) restores the last complete state', async ({ page, context }) => {
+test('a save cut short (its transaction never commits, as when the tab dies) restores the last complete state', async ({
+  page,
+  context,
+}) => {
   await page.goto('/');
   await settle(page);
   const id = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes[0].id);
@@ -396,27 +454,33 @@ test('a save cut short (its transaction never commits, as when the tab dies) res
   const last = await reopen();
   const label = last.nodes[0].label;
   expect(['complete', 'in flight']).toContain(label);
-  expect({ ...last, nodes: last.nodes.map((n: any, i: number) => (i === 0 ? { ...n, label: 'complete' } : n)) }).toEqual(JSON.parse(complete));
+  expect({
+    ...last,
+    nodes: last.nodes.map((n: any, i: number) => (i === 0 ? { ...n, label: 'complete' } : n)),
+  }).toEqual(JSON.parse(complete));
 });
 
-test('after a lost WebGL context every preview renders again, the graph is unchanged and the editor works', async ({ page }) => {
+test('after a lost WebGL context every preview renders again, the graph is unchanged and the editor works', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
-  const pictures = () => page.evaluate(() => {
-    const app = (window as any).__texgraph.app;
-    const out: Record<string, number[]> = {};
-    for (const n of (window as any).__texgraph.editor.doc.nodes) {
-      const img = app.previews.get(`|${n.id}`);
-      if (!img) continue;
-      const c = document.createElement('canvas');
-      c.width = 24;
-      c.height = 24;
-      const g = c.getContext('2d')!;
-      g.drawImage(img.source, 0, 0, 24, 24);
-      out[n.id] = Array.from(g.getImageData(0, 0, 24, 24).data);
-    }
-    return out;
-  });
+  const pictures = () =>
+    page.evaluate(() => {
+      const app = (window as any).__texgraph.app;
+      const out: Record<string, number[]> = {};
+      for (const n of (window as any).__texgraph.editor.doc.nodes) {
+        const img = app.previews.get(`|${n.id}`);
+        if (!img) continue;
+        const c = document.createElement('canvas');
+        c.width = 24;
+        c.height = 24;
+        const g = c.getContext('2d')!;
+        g.drawImage(img.source, 0, 0, 24, 24);
+        out[n.id] = Array.from(g.getImageData(0, 0, 24, 24).data);
+      }
+      return out;
+    });
   const before = await pictures();
   const main = await mainPixels(page);
   const doc = await docJson(page);
@@ -433,11 +497,17 @@ test('after a lost WebGL context every preview renders again, the graph is uncha
   await settle(page);
   const after = await pictures();
   expect(Object.keys(after).sort()).toEqual(Object.keys(before).sort());
-  for (const id of Object.keys(before)) expect(differing({ data: after[id] }, { data: before[id] }), id).toBeLessThan(0.02);
+  for (const id of Object.keys(before))
+    expect(differing({ data: after[id] }, { data: before[id] }), id).toBeLessThan(0.02);
   expect(differing(await mainPixels(page), main)).toBeLessThan(0.02);
   expect(await docJson(page)).toBe(doc);
   // still usable: a parameter edit re-renders that preview
-  const noise = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.type === 'noise/perlin3' || n.type === 'fractal/turbulence')?.id);
+  const noise = await page.evaluate(
+    () =>
+      (window as any).__texgraph.editor.doc.nodes.find(
+        (n: any) => n.type === 'noise/perlin3' || n.type === 'fractal/turbulence',
+      )?.id,
+  );
   const v0 = await page.evaluate((n) => (window as any).__texgraph.app.previews.get(`|${n}`).version, noise);
   await page.evaluate((n) => {
     const ed = (window as any).__texgraph.editor;
@@ -446,7 +516,9 @@ test('after a lost WebGL context every preview renders again, the graph is uncha
     ed.setParam(n, name, (typeof node.params[name] === 'number' ? node.params[name] : 2) + 1, []);
   }, noise);
   await settle(page);
-  expect(await page.evaluate((n) => (window as any).__texgraph.app.previews.get(`|${n}`).version, noise)).toBeGreaterThan(v0);
+  expect(
+    await page.evaluate((n) => (window as any).__texgraph.app.previews.get(`|${n}`).version, noise),
+  ).toBeGreaterThan(v0);
 });
 
 const PAYLOAD = '<img src=x onerror="window.__pwned=1">';
@@ -454,7 +526,8 @@ const PAYLOAD = '<img src=x onerror="window.__pwned=1">';
 test('labels, group and port names and file names render as text, never as HTML', async ({ page }) => {
   await page.goto('/');
   await settle(page);
-  const imgs = () => page.evaluate(() => ({ imgs: document.querySelectorAll('img').length, pwned: (window as any).__pwned ?? null }));
+  const imgs = () =>
+    page.evaluate(() => ({ imgs: document.querySelectorAll('img').length, pwned: (window as any).__pwned ?? null }));
   const doc = {
     format: 'texgraph/1',
     name: PAYLOAD,
@@ -470,12 +543,20 @@ test('labels, group and port names and file names render as text, never as HTML'
         name: PAYLOAD,
         inputs: [{ name: PAYLOAD, type: 'float' }],
         outputs: [{ name: 'y', type: 'float' }],
-        nodes: [{ id: 'i', type: 'group/input', position: [0, 0], params: {} }, { id: 'o', type: 'group/output', position: [300, 0], params: {} }],
+        nodes: [
+          { id: 'i', type: 'group/input', position: [0, 0], params: {} },
+          { id: 'o', type: 'group/output', position: [300, 0], params: {} },
+        ],
         edges: [{ id: 'a', from: { node: 'i', port: PAYLOAD }, to: { node: 'o', port: 'y' } }],
       },
     },
   };
-  expect(await page.evaluate(({ text, name }) => (window as any).__texgraph.app.openText(text, name), { text: JSON.stringify(doc), name: `${PAYLOAD}.json` })).toBe(true);
+  expect(
+    await page.evaluate(({ text, name }) => (window as any).__texgraph.app.openText(text, name), {
+      text: JSON.stringify(doc),
+      name: `${PAYLOAD}.json`,
+    }),
+  ).toBe(true);
   await settle(page);
   await expect(page.locator('.tg-status-text')).toContainText(PAYLOAD);
   await expect(page.locator('.tg-docname')).toHaveText(PAYLOAD);
@@ -501,18 +582,29 @@ test('labels, group and port names and file names render as text, never as HTML'
   }
   expect(await imgs()).toEqual({ imgs: 0, pwned: null });
   // a dialog naming the file, and notices
-  const refused = page.evaluate((name) => (window as any).__texgraph.app.openText('{"format":', name), `${PAYLOAD}.json`);
+  const refused = page.evaluate(
+    (name) => (window as any).__texgraph.app.openText('{"format":', name),
+    `${PAYLOAD}.json`,
+  );
   await expect(page.locator('.tg-dialog')).toContainText(`${PAYLOAD}.json could not be opened`);
   await page.screenshot({ path: 'test-results/hardening/payload.png' });
   await page.locator('.tg-dialog button', { hasText: 'Close' }).click();
   expect(await refused).toBe(false);
-  await page.evaluate(({ text, name }) => (window as any).__texgraph.app.openText(text, name), { text: JSON.stringify({ ...FUTURE_DOC, nodes: FUTURE_DOC.nodes.map((n) => (n.id === 'fx' ? { ...n, type: PAYLOAD.replace(/[^a-z]/g, '') } : n)) }), name: PAYLOAD });
+  await page.evaluate(({ text, name }) => (window as any).__texgraph.app.openText(text, name), {
+    text: JSON.stringify({
+      ...FUTURE_DOC,
+      nodes: FUTURE_DOC.nodes.map((n) => (n.id === 'fx' ? { ...n, type: PAYLOAD.replace(/[^a-z]/g, '') } : n)),
+    }),
+    name: PAYLOAD,
+  });
   await expect(page.locator('[data-notice=placeholders]')).toContainText(PAYLOAD);
   await page.waitForTimeout(300);
   expect(await imgs()).toEqual({ imgs: 0, pwned: null });
 });
 
-test('pasted code nodes from elsewhere wait for Run code; duplicating the graph’s own code does not', async ({ page }) => {
+test('pasted code nodes from elsewhere wait for Run code; duplicating the graph’s own code does not', async ({
+  page,
+}) => {
   await recordShaderSources(page);
   await page.goto('/');
   await settle(page);
@@ -520,28 +612,60 @@ test('pasted code nodes from elsewhere wait for Run code; duplicating the graph�
   await page.evaluate((text) => (window as any).__texgraph.editor.paste(text), JSON.stringify(clip));
   const notice = page.locator('[data-notice=code]');
   await expect(notice).toContainText('The pasted nodes contain 1 GLSL code node: Tint. Their code has not run.');
-  const pasted = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.type === 'code').id);
+  const pasted = await page.evaluate(
+    () => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.type === 'code').id,
+  );
   await page.evaluate((id) => (window as any).__texgraph.editor.setSelection([id], id, []), pasted);
   await settle(page);
-  expect(await page.evaluate((m) => ((window as any).__shaderSources as string[]).some((s) => s.includes(m)), MARK)).toBe(false);
+  expect(
+    await page.evaluate((m) => ((window as any).__shaderSources as string[]).some((s) => s.includes(m)), MARK),
+  ).toBe(false);
   await notice.locator('button', { hasText: 'Run code' }).click();
   await settle(page);
-  expect(await page.evaluate((m) => ((window as any).__shaderSources as string[]).some((s) => s.includes(m)), MARK)).toBe(true);
+  expect(
+    await page.evaluate((m) => ((window as any).__shaderSources as string[]).some((s) => s.includes(m)), MARK),
+  ).toBe(true);
   // the same code pasted again is already the user's: no notice
   await page.evaluate((text) => (window as any).__texgraph.editor.paste(text), JSON.stringify(clip));
-  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.filter((n: any) => n.type === 'code').length)).toBe(2);
+  await expect
+    .poll(() =>
+      page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.filter((n: any) => n.type === 'code').length),
+    )
+    .toBe(2);
   await expect(notice).toHaveCount(0);
   // a file dropped with code in a group definition is held back too
   const grouped = {
     ...CODE_DOC,
-    nodes: [CODE_DOC.nodes[0], { id: 'g1', type: 'group', group: 'G', position: [260, 0], params: {} }, CODE_DOC.nodes[2]],
+    nodes: [
+      CODE_DOC.nodes[0],
+      { id: 'g1', type: 'group', group: 'G', position: [260, 0], params: {} },
+      CODE_DOC.nodes[2],
+    ],
     edges: [{ id: 'e2', from: { node: 'g1', port: 'y' }, to: { node: 'output1', port: 'color' } }],
-    groups: { G: { id: 'G', name: 'Tinted', inputs: [], outputs: [{ name: 'y', type: 'vec4' }], nodes: [{ ...CODE_DOC.nodes[0] }, { ...CODE_DOC.nodes[1], code: CODE.replace(MARK, '0.654321') }, { id: 'o', type: 'group/output', position: [500, 0], params: {} }], edges: [{ id: 'a', from: { node: 'noise', port: 'out' }, to: { node: 'c1', port: 'x' } }, { id: 'b', from: { node: 'c1', port: 'out' }, to: { node: 'o', port: 'y' } }] } },
+    groups: {
+      G: {
+        id: 'G',
+        name: 'Tinted',
+        inputs: [],
+        outputs: [{ name: 'y', type: 'vec4' }],
+        nodes: [
+          { ...CODE_DOC.nodes[0] },
+          { ...CODE_DOC.nodes[1], code: CODE.replace(MARK, '0.654321') },
+          { id: 'o', type: 'group/output', position: [500, 0], params: {} },
+        ],
+        edges: [
+          { id: 'a', from: { node: 'noise', port: 'out' }, to: { node: 'c1', port: 'x' } },
+          { id: 'b', from: { node: 'c1', port: 'out' }, to: { node: 'o', port: 'y' } },
+        ],
+      },
+    },
   };
   await dropFile(page, 'grouped.texgraph.json', JSON.stringify(grouped));
   await expect(notice).toContainText('This graph contains 1 GLSL code node: Tint (in group Tinted).');
   await settle(page);
-  expect(await page.evaluate(() => ((window as any).__shaderSources as string[]).some((s) => s.includes('0.654321')))).toBe(false);
+  expect(
+    await page.evaluate(() => ((window as any).__shaderSources as string[]).some((s) => s.includes('0.654321'))),
+  ).toBe(false);
   expect(await page.evaluate(() => (window as any).__texgraph.app.main.lastError[0]?.code)).toBe('code-not-run');
 });
 
@@ -550,14 +674,39 @@ test('My nodes imported with a node of an unknown type: imported, the placeholde
   await settle(page);
   const file = {
     format: 'texgraph/nodes',
-    nodes: [{ id: 'mynode-x', name: 'Warped noise', version: 1, savedAt: 1, root: 'W', groups: { W: { id: 'W', name: 'Warped noise', inputs: [], outputs: [{ name: 'y', type: 'vec4' }], nodes: [{ ...FUTURE }, { id: 'o', type: 'group/output', position: [400, 0], params: {} }], edges: [{ id: 'b', from: { node: 'fx', port: 'rgba' }, to: { node: 'o', port: 'y' } }] } } }],
+    nodes: [
+      {
+        id: 'mynode-x',
+        name: 'Warped noise',
+        version: 1,
+        savedAt: 1,
+        root: 'W',
+        groups: {
+          W: {
+            id: 'W',
+            name: 'Warped noise',
+            inputs: [],
+            outputs: [{ name: 'y', type: 'vec4' }],
+            nodes: [{ ...FUTURE }, { id: 'o', type: 'group/output', position: [400, 0], params: {} }],
+            edges: [{ id: 'b', from: { node: 'fx', port: 'rgba' }, to: { node: 'o', port: 'y' } }],
+          },
+        },
+      },
+    ],
   };
-  await page.evaluate((text) => (window as any).__texgraph.app.importMyNodesText(text, 'nodes.json'), JSON.stringify(file));
+  await page.evaluate(
+    (text) => (window as any).__texgraph.app.importMyNodesText(text, 'nodes.json'),
+    JSON.stringify(file),
+  );
   await expect(page.locator('[data-notice=my-nodes-import]')).toContainText('unknown type "future/warp"');
-  expect(await page.evaluate(() => (window as any).__texgraph.app.myNodes.all.map((n: any) => n.name))).toEqual(['Warped noise']);
+  expect(await page.evaluate(() => (window as any).__texgraph.app.myNodes.all.map((n: any) => n.name))).toEqual([
+    'Warped noise',
+  ]);
 });
 
-test('a share link opened over the autosaved graph sets that graph aside: Open it again brings it back', async ({ page }) => {
+test('a share link opened over the autosaved graph sets that graph aside: Open it again brings it back', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
   const id = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes[0].id);

@@ -17,11 +17,16 @@ async function overflowing(page: Page, root = 'body'): Promise<string[]> {
     const inspector = side.querySelector<HTMLElement>('.tg-inspector')!;
     const right = Math.min(side.getBoundingClientRect().right, host.getBoundingClientRect().right, innerWidth);
     const out: string[] = [];
-    if (document.documentElement.scrollWidth > innerWidth) out.push(`the page scrolls sideways: ${document.documentElement.scrollWidth} > ${innerWidth}`);
-    if (inspector.scrollWidth > inspector.clientWidth + 1) out.push(`the inspector scrolls sideways: ${inspector.scrollWidth} > ${inspector.clientWidth}`);
+    if (document.documentElement.scrollWidth > innerWidth)
+      out.push(`the page scrolls sideways: ${document.documentElement.scrollWidth} > ${innerWidth}`);
+    if (inspector.scrollWidth > inspector.clientWidth + 1)
+      out.push(`the inspector scrolls sideways: ${inspector.scrollWidth} > ${inspector.clientWidth}`);
     for (const e of side.querySelectorAll<HTMLElement>('*')) {
       const b = e.getBoundingClientRect();
-      if (b.width > 0 && b.right > right + 0.5) out.push(`${e.tagName.toLowerCase()}.${e.className} "${(e.textContent ?? '').slice(0, 20)}" ends at ${b.right.toFixed(1)} > ${right.toFixed(1)}`);
+      if (b.width > 0 && b.right > right + 0.5)
+        out.push(
+          `${e.tagName.toLowerCase()}.${e.className} "${(e.textContent ?? '').slice(0, 20)}" ends at ${b.right.toFixed(1)} > ${right.toFixed(1)}`,
+        );
     }
     return out;
   }, root);
@@ -38,12 +43,15 @@ for (const width of [1280, 1440, 1920]) {
     await page.setViewportSize({ width, height: 900 });
     await page.goto('/');
     await settle(page);
-    const ids: string[] = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.map((n: { id: string }) => n.id));
+    const ids: string[] = await page.evaluate(() =>
+      (window as any).__texgraph.editor.doc.nodes.map((n: { id: string }) => n.id),
+    );
     const problems: string[] = [];
     for (const id of ids) {
       await select(page, id);
       for (const p of await overflowing(page)) problems.push(`${id}: ${p}`);
-      if (id === 'ramp' || id === 'rotate') await page.screenshot({ path: test.info().outputPath(`inspector-${width}-${id}.png`) });
+      if (id === 'ramp' || id === 'rotate')
+        await page.screenshot({ path: test.info().outputPath(`inspector-${width}-${id}.png`) });
     }
     // an open colour picker (the ramp's stop colour or a colour parameter)
     await select(page, 'ramp');
@@ -59,7 +67,9 @@ for (const width of [1280, 1440, 1920]) {
       ed.groups.groupSelection();
     });
     await settle(page);
-    const group: string = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((n: { type: string }) => n.type === 'group').id);
+    const group: string = await page.evaluate(
+      () => (window as any).__texgraph.editor.doc.nodes.find((n: { type: string }) => n.type === 'group').id,
+    );
     await select(page, group);
     for (const p of await overflowing(page)) problems.push(`group: ${p}`);
     await page.screenshot({ path: test.info().outputPath(`inspector-${width}-group.png`) });
@@ -67,7 +77,7 @@ for (const width of [1280, 1440, 1920]) {
   });
 }
 
-test('the embedded editor\'s side column fits a narrow host', async ({ page }) => {
+test("the embedded editor's side column fits a narrow host", async ({ page }) => {
   test.setTimeout(180_000);
   await page.setViewportSize({ width: 1000, height: 800 });
   await page.goto('/test/api/pages/editor.html');

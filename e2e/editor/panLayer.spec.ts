@@ -19,38 +19,45 @@ test.use({ viewport: { width: 1280, height: 800 } });
  * exact picture at the current camera, drawn into the graph canvas with the layer off.
  * Returns whether the layer shows and how many tiles it shows.
  */
-async function keep(page: Page, name: string, what: 'canvas' | 'layer' | 'exact'): Promise<{ showing: boolean; tiles: number }> {
-  return page.evaluate(([name, what]) => {
-    const w = window as any;
-    const ed = w.__texgraph.editor;
-    const under = ed.canvas.element as HTMLCanvasElement;
-    const layer = document.querySelector<HTMLElement>('.tg-pan-layer');
-    const tiles = layer ? [...layer.querySelectorAll('canvas')].filter((c) => c.style.display !== 'none') : [];
-    const showing = layer !== null && getComputedStyle(layer).display !== 'none';
-    let data: Uint8ClampedArray;
-    if (what === 'layer') {
-      const dpr = under.width / under.getBoundingClientRect().width;
-      const out = document.createElement('canvas');
-      out.width = under.width;
-      out.height = under.height;
-      const ctx = out.getContext('2d')!;
-      const u = under.getBoundingClientRect();
-      for (const t of tiles) {
-        const r = t.getBoundingClientRect();
-        ctx.drawImage(t, Math.round((r.left - u.left) * dpr), Math.round((r.top - u.top) * dpr));
+async function keep(
+  page: Page,
+  name: string,
+  what: 'canvas' | 'layer' | 'exact',
+): Promise<{ showing: boolean; tiles: number }> {
+  return page.evaluate(
+    ([name, what]) => {
+      const w = window as any;
+      const ed = w.__texgraph.editor;
+      const under = ed.canvas.element as HTMLCanvasElement;
+      const layer = document.querySelector<HTMLElement>('.tg-pan-layer');
+      const tiles = layer ? [...layer.querySelectorAll('canvas')].filter((c) => c.style.display !== 'none') : [];
+      const showing = layer !== null && getComputedStyle(layer).display !== 'none';
+      let data: Uint8ClampedArray;
+      if (what === 'layer') {
+        const dpr = under.width / under.getBoundingClientRect().width;
+        const out = document.createElement('canvas');
+        out.width = under.width;
+        out.height = under.height;
+        const ctx = out.getContext('2d')!;
+        const u = under.getBoundingClientRect();
+        for (const t of tiles) {
+          const r = t.getBoundingClientRect();
+          ctx.drawImage(t, Math.round((r.left - u.left) * dpr), Math.round((r.top - u.top) * dpr));
+        }
+        data = ctx.getImageData(0, 0, out.width, out.height).data;
+      } else {
+        if (what === 'exact') {
+          ed.panLayer.enabled = false;
+          ed.redraw();
+          ed.canvas.drawNow();
+        }
+        data = under.getContext('2d')!.getImageData(0, 0, under.width, under.height).data;
       }
-      data = ctx.getImageData(0, 0, out.width, out.height).data;
-    } else {
-      if (what === 'exact') {
-        ed.panLayer.enabled = false;
-        ed.redraw();
-        ed.canvas.drawNow();
-      }
-      data = under.getContext('2d')!.getImageData(0, 0, under.width, under.height).data;
-    }
-    (w.__kept ??= {})[name] = data;
-    return { showing, tiles: tiles.length };
-  }, [name, what] as const);
+      (w.__kept ??= {})[name] = data;
+      return { showing, tiles: tiles.length };
+    },
+    [name, what] as const,
+  );
 }
 
 /**
@@ -60,14 +67,24 @@ async function keep(page: Page, name: string, what: 'canvas' | 'layer' | 'exact'
  * along a tile's length.
  */
 async function differing(page: Page, a: string, b: string, levels = 2): Promise<number> {
-  return page.evaluate(([a, b, levels]) => {
-    const kept = (window as any).__kept as Record<string, Uint8ClampedArray>;
-    const x = kept[a], y = kept[b];
-    if (x.length !== y.length) return 1;
-    let n = 0;
-    for (let i = 0; i < x.length; i += 4) if (Math.abs(x[i] - y[i]) > levels || Math.abs(x[i + 1] - y[i + 1]) > levels || Math.abs(x[i + 2] - y[i + 2]) > levels) n++;
-    return n / (x.length / 4);
-  }, [a, b, levels] as const);
+  return page.evaluate(
+    ([a, b, levels]) => {
+      const kept = (window as any).__kept as Record<string, Uint8ClampedArray>;
+      const x = kept[a],
+        y = kept[b];
+      if (x.length !== y.length) return 1;
+      let n = 0;
+      for (let i = 0; i < x.length; i += 4)
+        if (
+          Math.abs(x[i] - y[i]) > levels ||
+          Math.abs(x[i + 1] - y[i + 1]) > levels ||
+          Math.abs(x[i + 2] - y[i + 2]) > levels
+        )
+          n++;
+      return n / (x.length / 4);
+    },
+    [a, b, levels] as const,
+  );
 }
 
 /**
@@ -106,18 +123,28 @@ test('a pan moves the layer, leaves the graph canvas alone, and rests on the exa
   await keep(page, 'before', 'canvas');
   const hits0 = await page.evaluate(() => (window as any).__texgraph.editor.panLayer.hits as number);
   await dragPan(page, 20, 6.37, -3.13);
-  const moved = await page.evaluate(() => ({ hits: (window as any).__texgraph.editor.panLayer.hits as number, transform: getComputedStyle(document.querySelector('.tg-pan-layer')!).transform }));
+  const moved = await page.evaluate(() => ({
+    hits: (window as any).__texgraph.editor.panLayer.hits as number,
+    transform: getComputedStyle(document.querySelector('.tg-pan-layer')!).transform,
+  }));
   expect(moved.hits - hits0).toBeGreaterThan(5);
   expect(moved.transform).not.toBe('none');
   // the graph canvas was not drawn while the layer moved, and still gets the pointer (hover readouts, the next drag)
   await keep(page, 'during', 'canvas');
   expect(await differing(page, 'during', 'before')).toBe(0);
-  expect(await page.evaluate(() => {
-    const c = (window as any).__texgraph.editor.canvas.element as HTMLCanvasElement, r = c.getBoundingClientRect();
-    return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2) === c;
-  })).toBe(true);
+  expect(
+    await page.evaluate(() => {
+      const c = (window as any).__texgraph.editor.canvas.element as HTMLCanvasElement,
+        r = c.getBoundingClientRect();
+      return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2) === c;
+    }),
+  ).toBe(true);
   // rest without releasing: the exact frame comes by itself, and the layer hides
-  await expect.poll(() => page.evaluate(() => getComputedStyle(document.querySelector('.tg-pan-layer')!).display), { timeout: REST_MS + 30_000 }).toBe('none');
+  await expect
+    .poll(() => page.evaluate(() => getComputedStyle(document.querySelector('.tg-pan-layer')!).display), {
+      timeout: REST_MS + 30_000,
+    })
+    .toBe('none');
   await settle(page);
   expect((await keep(page, 'layer', 'layer')).showing).toBe(false);
   await keep(page, 'rested', 'canvas');
@@ -164,17 +191,25 @@ test('previews that land mid-pan are drawn again in their tiles; the layer goes 
   });
   await dragPan(page, 3, -3, 1);
   const before = await page.evaluate(() => {
-    const w = window as any, l = w.__texgraph.editor.panLayer;
+    const w = window as any,
+      l = w.__texgraph.editor.panLayer;
     w.__previewsIdle = false;
     void w.__texgraph.app.previews.whenIdle().then(() => (w.__previewsIdle = true));
-    return { starts: l.starts as number, tiles: l.tilesDrawn as number, busy: w.__texgraph.app.previews.busy as boolean };
+    return {
+      starts: l.starts as number,
+      tiles: l.tilesDrawn as number,
+      busy: w.__texgraph.app.previews.busy as boolean,
+    };
   });
   expect(before.busy).toBe(true);
   const box = (await page.locator('.tg-graph-canvas').boundingBox())!;
-  let x = box.x + box.width * 0.5 - 9, idle = false;
+  let x = box.x + box.width * 0.5 - 9,
+    idle = false;
   for (let i = 0; i < 600 && !idle; i++) {
     await page.mouse.move((x -= 1), box.y + box.height * 0.85 + 3);
-    idle = await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r((window as any).__previewsIdle as boolean))));
+    idle = await page.evaluate(
+      () => new Promise((r) => requestAnimationFrame(() => r((window as any).__previewsIdle as boolean))),
+    );
   }
   expect(idle).toBe(true);
   // a few more frames: tiles under the last preview to land are drawn at the next pan frame
@@ -182,7 +217,10 @@ test('previews that land mid-pan are drawn again in their tiles; the layer goes 
     await page.mouse.move((x -= 1), box.y + box.height * 0.85 + 3);
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
   }
-  const after = await page.evaluate(() => ({ starts: (window as any).__texgraph.editor.panLayer.starts as number, tiles: (window as any).__texgraph.editor.panLayer.tilesDrawn as number }));
+  const after = await page.evaluate(() => ({
+    starts: (window as any).__texgraph.editor.panLayer.starts as number,
+    tiles: (window as any).__texgraph.editor.panLayer.tilesDrawn as number,
+  }));
   expect(after.starts).toBe(before.starts);
   expect(after.tiles).toBeGreaterThan(before.tiles);
   expect((await keep(page, 'layer', 'layer')).showing).toBe(true);
@@ -194,16 +232,23 @@ test('previews that land mid-pan are drawn again in their tiles; the layer goes 
 test.describe('at 2x device pixels', () => {
   test.use({ deviceScaleFactor: 2 });
 
-  test('a long pan there and back keeps its tiles to a byte budget, and still shows the exact picture', async ({ page }) => {
+  test('a long pan there and back keeps its tiles to a byte budget, and still shows the exact picture', async ({
+    page,
+  }) => {
     await openAtZoom1(page);
-    const sample = () => page.evaluate(() => {
-      const ed = (window as any).__texgraph.editor;
-      const c = ed.canvas.element as HTMLCanvasElement;
-      const td = 1024;
-      // the view's tiles and the ring drawn ahead: kept whatever the budget
-      const ring = (Math.ceil(c.width / td) + 3) * (Math.ceil(c.height / td) + 3) * td * td * 4;
-      return { bytes: ed.panLayer.tileBytes as number, bound: Math.max(64 * 2 ** 20, ring), tiles: ed.panLayer.tilesDrawn as number };
-    });
+    const sample = () =>
+      page.evaluate(() => {
+        const ed = (window as any).__texgraph.editor;
+        const c = ed.canvas.element as HTMLCanvasElement;
+        const td = 1024;
+        // the view's tiles and the ring drawn ahead: kept whatever the budget
+        const ring = (Math.ceil(c.width / td) + 3) * (Math.ceil(c.height / td) + 3) * td * td * 4;
+        return {
+          bytes: ed.panLayer.tileBytes as number,
+          bound: Math.max(64 * 2 ** 20, ring),
+          tiles: ed.panLayer.tilesDrawn as number,
+        };
+      });
     const seen: { bytes: number; bound: number; tiles: number }[] = [];
     const box = (await page.locator('.tg-graph-canvas').boundingBox())!;
     const from = { x: box.x + box.width * 0.5, y: box.y + box.height * 0.5 };
@@ -211,7 +256,10 @@ test.describe('at 2x device pixels', () => {
     await page.mouse.move(from.x, from.y);
     await page.mouse.down({ button: 'middle' });
     // 2,400 CSS px right and back: ten tiles' width of layer at 1024 device px a tile
-    const path = [...Array.from({ length: 30 }, (_, i) => -(i + 1) * 80), ...Array.from({ length: 30 }, (_, i) => -2400 + (i + 1) * 80)];
+    const path = [
+      ...Array.from({ length: 30 }, (_, i) => -(i + 1) * 80),
+      ...Array.from({ length: 30 }, (_, i) => -2400 + (i + 1) * 80),
+    ];
     for (const [k, dx] of path.entries()) {
       await page.mouse.move(from.x + dx, from.y + (k % 2));
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));

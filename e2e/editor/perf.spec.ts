@@ -22,7 +22,12 @@ async function bigGraph(page: Page, n: number): Promise<void> {
     const cols = 20;
     for (let i = 0; i < n - 2; i++) {
       const id = `n${i}`;
-      nodes.push({ id, type: 'math/add', position: [(i % cols) * 230, Math.floor(i / cols) * 260], params: { b: (i % 7) / 10 } });
+      nodes.push({
+        id,
+        type: 'math/add',
+        position: [(i % cols) * 230, Math.floor(i / cols) * 260],
+        params: { b: (i % 7) / 10 },
+      });
       const prev = i % 5 === 0 ? 'pos' : `n${i - 1}`;
       edges.push({ id: `e${i}`, from: { node: prev, port: 'out' }, to: { node: id, port: 'a' } });
     }
@@ -37,14 +42,22 @@ test('first preview after load: the main and a node preview appear (times printe
   await settle(page);
   const { ms, main, node } = await page.evaluate(() => {
     const app = (window as any).__texgraph.app;
-    return { ms: app.firstPreviewMs as number, main: app.firstMainPreviewMs as number, node: app.firstNodePreviewMs as number };
+    return {
+      ms: app.firstPreviewMs as number,
+      main: app.firstMainPreviewMs as number,
+      node: app.firstNodePreviewMs as number,
+    };
   });
   // the dev server the tests run on; polishStartup.spec.ts compares it with what `npm start` serves (the build)
-  console.log(`first preview on screen (dev server): ${ms.toFixed(0)} ms after navigation (main preview ${main?.toFixed(0)} ms, first node preview ${node?.toFixed(0)} ms)`);
+  console.log(
+    `first preview on screen (dev server): ${ms.toFixed(0)} ms after navigation (main preview ${main?.toFixed(0)} ms, first node preview ${node?.toFixed(0)} ms)`,
+  );
   for (const t of [ms, main, node]) expect(Number.isFinite(t) && t > 0, 'each first preview was recorded').toBe(true);
 });
 
-test('slider drag on a 200-node graph: 0 program links and 0 shader compiles (frame times printed)', async ({ page }) => {
+test('slider drag on a 200-node graph: 0 program links and 0 shader compiles (frame times printed)', async ({
+  page,
+}) => {
   test.setTimeout(600_000);
   await page.goto('/');
   await settle(page);
@@ -56,20 +69,29 @@ test('slider drag on a 200-node graph: 0 program links and 0 shader compiles (fr
   });
   await settle(page);
   const before = await page.evaluate(() => (window as any).__texgraph.stats());
-  const paramB = () => page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((x: any) => x.id === 'n2').params.b as number);
+  const paramB = () =>
+    page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((x: any) => x.id === 'n2').params.b as number);
   const b0 = await paramB();
   const at = await page.evaluate(() => {
     const ed = (window as any).__texgraph.editor;
     const w = ed.layouts.get('n2').widgets.find((x: any) => x.param === 'b').rect;
-    const c = ed.camera, r = ed.canvas.element.getBoundingClientRect();
-    return { x: r.left + (w.x + w.w * 0.3 - c.x) * c.zoom + c.width / 2, y: r.top + (w.y + w.h / 2 - c.y) * c.zoom + c.height / 2 };
+    const c = ed.camera,
+      r = ed.canvas.element.getBoundingClientRect();
+    return {
+      x: r.left + (w.x + w.w * 0.3 - c.x) * c.zoom + c.width / 2,
+      y: r.top + (w.y + w.h / 2 - c.y) * c.zoom + c.height / 2,
+    };
   });
   await page.evaluate(() => ((window as any).__frames = []));
   await page.mouse.move(at.x, at.y);
   await page.mouse.down();
   for (let i = 1; i <= 30; i++) {
     await page.mouse.move(at.x + i * 4, at.y);
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))).then(() => (window as any).__frames.push((window as any).__texgraph.editor.canvas.lastFrameMs)));
+    await page.evaluate(() =>
+      new Promise((r) => requestAnimationFrame(() => r(null))).then(() =>
+        (window as any).__frames.push((window as any).__texgraph.editor.canvas.lastFrameMs),
+      ),
+    );
   }
   await page.mouse.up();
   await settle(page);
@@ -91,9 +113,15 @@ test('slider drag on a 200-node graph: 0 program links and 0 shader compiles (fr
       ctx.getImageData(0, 0, 1, 1);
       times.push(performance.now() - t);
     }
-    return { mean: times.reduce((a, b) => a + b, 0) / times.length, worst: Math.max(...times), raster: (window as any).__texgraph.app.raster as string };
+    return {
+      mean: times.reduce((a, b) => a + b, 0) / times.length,
+      worst: Math.max(...times),
+      raster: (window as any).__texgraph.app.raster as string,
+    };
   });
-  console.log(`200 nodes, slider drag: program links +${after.programLinks - before.programLinks}, compiles +${after.shaderCompiles - before.shaderCompiles}; canvas frame (script) mean ${mean.toFixed(2)} ms, worst ${worst.toFixed(2)} ms; a whole frame with its ${rastered.raster} raster, mean ${rastered.mean.toFixed(2)} ms, worst ${rastered.worst.toFixed(2)} ms`);
+  console.log(
+    `200 nodes, slider drag: program links +${after.programLinks - before.programLinks}, compiles +${after.shaderCompiles - before.shaderCompiles}; canvas frame (script) mean ${mean.toFixed(2)} ms, worst ${worst.toFixed(2)} ms; a whole frame with its ${rastered.raster} raster, mean ${rastered.mean.toFixed(2)} ms, worst ${rastered.worst.toFixed(2)} ms`,
+  );
   expect(after.programLinks).toBe(before.programLinks);
   expect(after.shaderCompiles).toBe(before.shaderCompiles);
   // the drag reached the slider: its parameter changed
@@ -126,14 +154,24 @@ interface PanFigures {
  */
 async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Promise<PanFigures> {
   const box = (await page.locator(target).boundingBox())!;
-  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  const cx = box.x + box.width / 2,
+    cy = box.y + box.height / 2;
   await page.evaluate(() => {
     const w = window as any;
     // the ceiling page has no editor: its rAF rate is what the browser and machine allow
     const ed = w.__texgraph?.editor ?? { canvas: { frames: 0 } };
     // this run's record: the loop of an earlier run stops on its own record, not on this one
-    const pan = (w.__pan = { deltas: [] as number[], draws: [] as number[], frames: 0, on: true, hits: ed.panLayer?.hits ?? 0, tiles: ed.panLayer?.tilesDrawn ?? 0, starts: ed.panLayer?.starts ?? 0 });
-    let last = performance.now(), drawn = ed.canvas.frames;
+    const pan = (w.__pan = {
+      deltas: [] as number[],
+      draws: [] as number[],
+      frames: 0,
+      on: true,
+      hits: ed.panLayer?.hits ?? 0,
+      tiles: ed.panLayer?.tilesDrawn ?? 0,
+      starts: ed.panLayer?.starts ?? 0,
+    });
+    let last = performance.now(),
+      drawn = ed.canvas.frames;
     const tick = (t: number) => {
       if (!pan.on) return;
       pan.deltas.push(t - last);
@@ -149,10 +187,11 @@ async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Prom
       requestAnimationFrame(tick);
     });
   });
-  const camera = () => page.evaluate(() => {
-    const c = (window as any).__texgraph?.editor.camera;
-    return c ? { x: c.x as number, y: c.y as number, zoom: c.zoom as number } : null;
-  });
+  const camera = () =>
+    page.evaluate(() => {
+      const c = (window as any).__texgraph?.editor.camera;
+      return c ? { x: c.x as number, y: c.y as number, zoom: c.zoom as number } : null;
+    });
   const cam0 = await camera();
   await page.mouse.move(cx, cy);
   await page.mouse.down({ button: 'middle' });
@@ -171,7 +210,13 @@ async function panFor(page: Page, ms: number, target = '.tg-graph-canvas'): Prom
     const w = window as any;
     w.__pan.on = false;
     const l = w.__texgraph?.editor.panLayer;
-    return { deltas: w.__pan.deltas.slice(1) as number[], draws: w.__pan.draws as number[], moved: (l?.hits ?? 0) - w.__pan.hits, tiles: (l?.tilesDrawn ?? 0) - w.__pan.tiles, starts: (l?.starts ?? 0) - w.__pan.starts };
+    return {
+      deltas: w.__pan.deltas.slice(1) as number[],
+      draws: w.__pan.draws as number[],
+      moved: (l?.hits ?? 0) - w.__pan.hits,
+      tiles: (l?.tilesDrawn ?? 0) - w.__pan.tiles,
+      starts: (l?.starts ?? 0) - w.__pan.starts,
+    };
   });
   const sorted = (v: number[]) => [...v].sort((a, b) => a - b);
   const q = (v: number[], p: number) => (v.length ? sorted(v)[Math.min(v.length - 1, Math.floor(p * v.length))] : NaN);
@@ -215,7 +260,10 @@ async function ceilingPage(page: Page): Promise<void> {
     </script></body></html>`);
 }
 
-test('panning a 500-node graph by mouse drags: every pan moves the camera (frame rates against an empty-graph baseline printed)', async ({ page, context }) => {
+test('panning a 500-node graph by mouse drags: every pan moves the camera (frame rates against an empty-graph baseline printed)', async ({
+  page,
+  context,
+}) => {
   // a loaded machine (the other suites beside it) takes minutes to draw 500 previews twice
   test.setTimeout(900_000);
   page.on('crash', () => console.log('the page crashed'));
@@ -228,7 +276,9 @@ test('panning a 500-node graph by mouse drags: every pan moves the camera (frame
   await page.goto('/');
   await settle(page);
   // the baseline: the same drags over an empty graph (what this machine's load allows)
-  await page.evaluate(() => (window as any).__texgraph.editor.load({ format: 'texgraph/1', name: 'Empty', nodes: [], edges: [], groups: {} }));
+  await page.evaluate(() =>
+    (window as any).__texgraph.editor.load({ format: 'texgraph/1', name: 'Empty', nodes: [], edges: [], groups: {} }),
+  );
   await settle(page);
   const empty = await panFor(page, 3000);
   await bigGraph(page, 500);
@@ -276,14 +326,20 @@ test('panning a 500-node graph by mouse drags: every pan moves the camera (frame
     await both(gpu, '500 nodes, all on screen, GPU raster', 2000, 1);
     await gpu.close();
   }
-  console.log([
-    `panning by middle-button drags (3 s ceiling and empty, 2.5 s each other; raster: ${raster}):`,
-    panLine('one canvas moved by CSS (the ceiling)', ceiling),
-    panLine('empty graph (baseline)', empty),
-    ...lines,
-    `synchronous draw at zoom 0.5 (a pan of the last frame): ${synchronous.toFixed(2)} ms/frame`,
-  ].join('\n'));
+  console.log(
+    [
+      `panning by middle-button drags (3 s ceiling and empty, 2.5 s each other; raster: ${raster}):`,
+      panLine('one canvas moved by CSS (the ceiling)', ceiling),
+      panLine('empty graph (baseline)', empty),
+      ...lines,
+      `synchronous draw at zoom 0.5 (a pan of the last frame): ${synchronous.toFixed(2)} ms/frame`,
+    ].join('\n'),
+  );
   // how often the layer moved rather than drew depends on the machine's speed (printed above);
   // on any machine, every pan, layer on or off, ends with the camera where the drag put it
-  for (const f of pans) expect(Math.abs(f.panned - f.expected), `camera moved ${f.panned.toFixed(1)} px for a ${f.expected.toFixed(1)} px drag`).toBeLessThan(2);
+  for (const f of pans)
+    expect(
+      Math.abs(f.panned - f.expected),
+      `camera moved ${f.panned.toFixed(1)} px for a ${f.expected.toFixed(1)} px drag`,
+    ).toBeLessThan(2);
 });

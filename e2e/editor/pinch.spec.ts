@@ -16,8 +16,13 @@ type Point = { x: number; y: number };
 async function under(page: Page, at: Point): Promise<{ zoom: number; wx: number; wy: number }> {
   return page.evaluate(({ x, y }) => {
     const ed = (window as any).__texgraph.editor;
-    const c = ed.camera, r = ed.canvas.element.getBoundingClientRect();
-    return { zoom: c.zoom, wx: (x - r.left - c.width / 2) / c.zoom + c.x, wy: (y - r.top - c.height / 2) / c.zoom + c.y };
+    const c = ed.camera,
+      r = ed.canvas.element.getBoundingClientRect();
+    return {
+      zoom: c.zoom,
+      wx: (x - r.left - c.width / 2) / c.zoom + c.x,
+      wy: (y - r.top - c.height / 2) / c.zoom + c.y,
+    };
   }, at);
 }
 
@@ -25,19 +30,25 @@ async function under(page: Page, at: Point): Promise<{ zoom: number; wx: number;
 async function touchPinch(page: Page, from: Point, to: Point, d0: number, d1: number, steps = 12): Promise<void> {
   const cdp = await page.context().newCDPSession(page);
   const fingers = (t: number) => {
-    const cx = from.x + (to.x - from.x) * t, cy = from.y + (to.y - from.y) * t, h = (d0 + (d1 - d0) * t) / 2;
-    return [{ x: cx - h, y: cy, id: 1 }, { x: cx + h, y: cy, id: 2 }];
+    const cx = from.x + (to.x - from.x) * t,
+      cy = from.y + (to.y - from.y) * t,
+      h = (d0 + (d1 - d0) * t) / 2;
+    return [
+      { x: cx - h, y: cy, id: 1 },
+      { x: cx + h, y: cy, id: 2 },
+    ];
   };
   const [a, b] = fingers(0);
   // one finger, then the second: the way hands touch down
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [a] });
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [a, b] });
-  for (let i = 1; i <= steps; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: fingers(i / steps) });
+  for (let i = 1; i <= steps; i++)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: fingers(i / steps) });
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await cdp.detach();
 }
 
-test('a two-finger touch pinch zooms around the fingers\' centre and pans with it', async ({ page }) => {
+test("a two-finger touch pinch zooms around the fingers' centre and pans with it", async ({ page }) => {
   await page.goto('/');
   await settle(page);
   await page.evaluate(() => {
@@ -51,7 +62,9 @@ test('a two-finger touch pinch zooms around the fingers\' centre and pans with i
   const before = await under(page, centre);
   await touchPinch(page, centre, centre, 80, 200);
   const after = await under(page, centre);
-  console.log(`touch pinch 80 -> 200 px: zoom ${before.zoom.toFixed(3)} -> ${after.zoom.toFixed(3)} (x${(after.zoom / before.zoom).toFixed(3)}), point under the centre moved ${Math.hypot(after.wx - before.wx, after.wy - before.wy).toFixed(4)} graph units`);
+  console.log(
+    `touch pinch 80 -> 200 px: zoom ${before.zoom.toFixed(3)} -> ${after.zoom.toFixed(3)} (x${(after.zoom / before.zoom).toFixed(3)}), point under the centre moved ${Math.hypot(after.wx - before.wx, after.wy - before.wy).toFixed(4)} graph units`,
+  );
   expect(after.zoom / before.zoom).toBeCloseTo(200 / 80, 2);
   expect(after.wx).toBeCloseTo(before.wx, 1);
   expect(after.wy).toBeCloseTo(before.wy, 1);

@@ -24,17 +24,24 @@ async function previewPixels(page: Page, node: string): Promise<{ width: number;
     c.height = img.height;
     const ctx = c.getContext('2d')!;
     ctx.drawImage(img.source, 0, 0, img.width, img.height);
-    return { width: img.width, height: img.height, data: Array.from(ctx.getImageData(0, 0, img.width, img.height).data) };
+    return {
+      width: img.width,
+      height: img.height,
+      data: Array.from(ctx.getImageData(0, 0, img.width, img.height).data),
+    };
   }, node);
 }
 
 /** Centres the view on a node at a zoom. */
 async function look(page: Page, node: string, zoom: number): Promise<void> {
-  await page.evaluate(({ node, zoom }) => {
-    const ed = (window as any).__texgraph.editor;
-    const l = ed.layouts.get(node);
-    ed.setCamera({ ...ed.camera, zoom, x: l.rect.x + l.rect.w / 2, y: l.rect.y + l.rect.h / 2 });
-  }, { node, zoom });
+  await page.evaluate(
+    ({ node, zoom }) => {
+      const ed = (window as any).__texgraph.editor;
+      const l = ed.layouts.get(node);
+      ed.setCamera({ ...ed.camera, zoom, x: l.rect.x + l.rect.w / 2, y: l.rect.y + l.rect.h / 2 });
+    },
+    { node, zoom },
+  );
   await settle(page);
 }
 
@@ -50,8 +57,10 @@ async function pointerOnPreview(page: Page, node: string): Promise<{ u: number; 
     const t = 1 - d * d * (3 - 2 * d);
     const w = l.preview.w + t * (l.rect.w - 8 - l.preview.w);
     const x = l.preview.x - t * (l.preview.x - l.rect.x - 4);
-    const c = ed.camera, p = ed.canvas.pointer;
-    const wx = (p.x - c.width / 2) / c.zoom + c.x, wy = (p.y - c.height / 2) / c.zoom + c.y;
+    const c = ed.camera,
+      p = ed.canvas.pointer;
+    const wx = (p.x - c.width / 2) / c.zoom + c.x,
+      wy = (p.y - c.height / 2) / c.zoom + c.y;
     return { u: (wx - x) / w, v: (wy - l.preview.y) / w };
   }, node);
 }
@@ -67,22 +76,38 @@ async function readout(page: Page): Promise<number[]> {
 test('hovering a node preview shows the value of the graph at that point', async ({ page }) => {
   await page.goto('/');
   await settle(page);
-  for (const [zoom, name] of [[1.1, 'close'], [0.3, 'far']] as const) {
+  for (const [zoom, name] of [
+    [1.1, 'close'],
+    [0.3, 'far'],
+  ] as const) {
     await look(page, 'scale', zoom);
     const size = await page.evaluate(() => (window as any).__texgraph.app.previews.get('|scale').width as number);
-    for (const [fx, fy] of [[0.25, 0.75], [0.8, 0.1], [0.5, 0.5]]) {
+    for (const [fx, fy] of [
+      [0.25, 0.75],
+      [0.8, 0.1],
+      [0.5, 0.5],
+    ]) {
       // the preview rectangle as drawn (far away it fills the card)
-      const at = await page.evaluate(({ fx, fy }) => {
-        const ed = (window as any).__texgraph.editor;
-        const l = ed.layouts.get('scale');
-        const d = Math.min(1, Math.max(0, (ed.camera.zoom - 0.34) / (0.52 - 0.34)));
-        const detail = d * d * (3 - 2 * d);
-        const t = 1 - detail;
-        const w = l.preview.w + t * (l.rect.w - 8 - l.preview.w);
-        const x = l.preview.x - t * (l.preview.x - l.rect.x - 4);
-        const c = ed.camera, r = ed.canvas.element.getBoundingClientRect();
-        return { x: r.left + (x + w * fx - c.x) * c.zoom + c.width / 2, y: r.top + (l.preview.y + w * fy - c.y) * c.zoom + c.height / 2, u: fx, v: fy };
-      }, { fx, fy });
+      const at = await page.evaluate(
+        ({ fx, fy }) => {
+          const ed = (window as any).__texgraph.editor;
+          const l = ed.layouts.get('scale');
+          const d = Math.min(1, Math.max(0, (ed.camera.zoom - 0.34) / (0.52 - 0.34)));
+          const detail = d * d * (3 - 2 * d);
+          const t = 1 - detail;
+          const w = l.preview.w + t * (l.rect.w - 8 - l.preview.w);
+          const x = l.preview.x - t * (l.preview.x - l.rect.x - 4);
+          const c = ed.camera,
+            r = ed.canvas.element.getBoundingClientRect();
+          return {
+            x: r.left + (x + w * fx - c.x) * c.zoom + c.width / 2,
+            y: r.top + (l.preview.y + w * fy - c.y) * c.zoom + c.height / 2,
+            u: fx,
+            v: fy,
+          };
+        },
+        { fx, fy },
+      );
       await page.mouse.move(at.x - 3, at.y - 3);
       await page.mouse.move(at.x, at.y);
       const shown = await readout(page);
@@ -95,14 +120,21 @@ test('hovering a node preview shows the value of the graph at that point', async
       const cy = 1 - (Math.floor(v * size) + 0.5) / size;
       const expected = [2 * cx, 2 * cy, 0.8];
       expect(shown.length, `${name} ${fx},${fy}`).toBe(3);
-      for (let i = 0; i < 3; i++) expect(Math.abs(shown[i] - expected[i]), `${name} (${fx}, ${fy}) component ${i}: ${shown} vs ${expected}`).toBeLessThan(1e-3);
+      for (let i = 0; i < 3; i++)
+        expect(
+          Math.abs(shown[i] - expected[i]),
+          `${name} (${fx}, ${fy}) component ${i}: ${shown} vs ${expected}`,
+        ).toBeLessThan(1e-3);
       if (name === 'close' && fx === 0.25) await page.screenshot({ path: test.info().outputPath('readout-scale.png') });
     }
   }
   // turbulence of that point, against the CPU reference (Perlin's improved noise)
   await look(page, 'turbulence', 1.1);
   const size = await page.evaluate(() => (window as any).__texgraph.app.previews.get('|turbulence').width as number);
-  for (const [fx, fy] of [[0.3, 0.6], [0.7, 0.2]]) {
+  for (const [fx, fy] of [
+    [0.3, 0.6],
+    [0.7, 0.2],
+  ]) {
     const at = await nodePart(page, 'turbulence', 'preview', fx, fy);
     await page.mouse.move(at.x - 2, at.y);
     await page.mouse.move(at.x, at.y);
@@ -111,9 +143,16 @@ test('hovering a node preview shows the value of the graph at that point', async
     const cx = (Math.floor(u * size) + 0.5) / size;
     const cy = 1 - (Math.floor(v * size) + 0.5) / size;
     const p = [Math.fround(cx) * 2, Math.fround(cy) * 2, 0.8];
-    const expected = turbulence((q) => improvedNoise(q[0], q[1], q[2]), p, 0, 0.6, { octaves: 3, lacunarity: 2.5, float32: true });
+    const expected = turbulence((q) => improvedNoise(q[0], q[1], q[2]), p, 0, 0.6, {
+      octaves: 3,
+      lacunarity: 2.5,
+      float32: true,
+    });
     expect(shown).toHaveLength(1);
-    expect(Math.abs(shown[0] - expected), `turbulence at (${fx}, ${fy}): shown ${shown[0]}, reference ${expected}`).toBeLessThan(2e-3);
+    expect(
+      Math.abs(shown[0] - expected),
+      `turbulence at (${fx}, ${fy}): shown ${shown[0]}, reference ${expected}`,
+    ).toBeLessThan(2e-3);
   }
   await page.screenshot({ path: test.info().outputPath('readout-turbulence.png') });
   // a colour is labelled r/g/b/a and shown as a swatch
@@ -130,7 +169,9 @@ test('hovering a node preview shows the value of the graph at that point', async
   await expect(page.locator('.tg-readout')).toBeHidden();
 });
 
-test('a node preview switches between slice, sphere and plot from its context menu, and the mode survives a reload', async ({ page }) => {
+test('a node preview switches between slice, sphere and plot from its context menu, and the mode survives a reload', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
   await look(page, 'turbulence', 1);
@@ -144,7 +185,11 @@ test('a node preview switches between slice, sphere and plot from its context me
     if (mode === 'sphere') await page.screenshot({ path: test.info().outputPath('node-menu.png') });
     await menu.locator(`[data-mode=${mode}]`).click();
     await expect(menu).toBeHidden();
-    expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === 'turbulence').preview)).toBe(mode);
+    expect(
+      await page.evaluate(
+        () => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === 'turbulence').preview,
+      ),
+    ).toBe(mode);
     await settle(page);
     shots[mode] = await previewPixels(page, 'turbulence');
     await page.screenshot({ path: test.info().outputPath(`preview-${mode}.png`) });
@@ -160,12 +205,20 @@ test('a node preview switches between slice, sphere and plot from its context me
   // one undo goes back to the sphere
   await page.locator('.tg-graph-canvas').focus();
   await page.keyboard.press('Control+Z');
-  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === 'turbulence').preview)).toBe('sphere');
+  expect(
+    await page.evaluate(
+      () => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === 'turbulence').preview,
+    ),
+  ).toBe('sphere');
   await page.keyboard.press('Control+Shift+Z');
   await page.evaluate(() => (window as any).__texgraph.app.autosave.flush());
   await page.reload();
   await settle(page);
-  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === 'turbulence').preview)).toBe('plot');
+  expect(
+    await page.evaluate(
+      () => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === 'turbulence').preview,
+    ),
+  ).toBe('plot');
   await look(page, 'turbulence', 1);
   expect(differing(shots.plot, await previewPixels(page, 'turbulence'))).toBeLessThan(0.01);
 });
@@ -178,11 +231,18 @@ async function downloaded(page: Page, action: () => Promise<void>): Promise<{ na
 }
 
 /** Channel `c` of an image at texture point (tx, ty) in [0, 1] (ty from the top), interpolated between pixel centres. */
-function bilinear(img: { width: number; height: number; data: Uint8Array | Buffer }, tx: number, ty: number, c: number): number {
+function bilinear(
+  img: { width: number; height: number; data: Uint8Array | Buffer },
+  tx: number,
+  ty: number,
+  c: number,
+): number {
   const fx = Math.min(img.width - 1, Math.max(0, tx * img.width - 0.5));
   const fy = Math.min(img.height - 1, Math.max(0, ty * img.height - 0.5));
-  const x0 = Math.floor(fx), y0 = Math.floor(fy);
-  const x1 = Math.min(img.width - 1, x0 + 1), y1 = Math.min(img.height - 1, y0 + 1);
+  const x0 = Math.floor(fx),
+    y0 = Math.floor(fy);
+  const x1 = Math.min(img.width - 1, x0 + 1),
+    y1 = Math.min(img.height - 1, y0 + 1);
   const at = (x: number, y: number) => img.data[(y * img.width + x) * 4 + c];
   const top = at(x0, y0) + (at(x1, y0) - at(x0, y0)) * (fx - x0);
   const bottom = at(x0, y1) + (at(x1, y1) - at(x0, y1)) * (fx - x0);
@@ -201,7 +261,9 @@ async function exportPng(page: Page, w: number, h: number): Promise<{ name: stri
   return { name: file.name, png: PNG.sync.read(file.bytes) };
 }
 
-test('Export PNG renders the 2D view at the size asked for; Export GLSL saves the compiled shader', async ({ page }) => {
+test('Export PNG renders the 2D view at the size asked for; Export GLSL saves the compiled shader', async ({
+  page,
+}) => {
   test.setTimeout(240_000);
   await page.goto('/');
   await settle(page);
@@ -222,7 +284,8 @@ test('Export PNG renders the 2D view at the size asked for; Export GLSL saves th
   writeFileSync(test.info().outputPath('export-1024.png'), PNG.sync.write(big.png));
   const { width: W, height: H } = view;
   const s = Math.min(W, H);
-  let compared = 0, off = 0;
+  let compared = 0,
+    off = 0;
   for (let j = 0; j < H; j += 3) {
     for (let i = 0; i < W; i += 3) {
       // texture coordinates of the view pixel's centre (the view shows [0, 1] along its shorter side, centred)
@@ -237,7 +300,7 @@ test('Export PNG renders the 2D view at the size asked for; Export GLSL saves th
   expect(compared).toBeGreaterThan(5000);
   expect(off / compared).toBeLessThan(0.01);
   // a texture, not a flat fill
-  const lum = Array.from({ length: 64 }, (_, k) => big.png.data[((k * 16) * 1024 + k * 16) * 4]);
+  const lum = Array.from({ length: 64 }, (_, k) => big.png.data[(k * 16 * 1024 + k * 16) * 4]);
   expect(Math.max(...lum) - Math.min(...lum)).toBeGreaterThan(40);
 
   // GLSL: exactly what the compiler makes of the document
@@ -254,19 +317,24 @@ test('Export PNG renders the 2D view at the size asked for; Export GLSL saves th
 
 /** Drops a file on the graph canvas through a synthetic DataTransfer, as a file manager would. */
 async function dropFile(page: Page, name: string, text: string): Promise<void> {
-  await page.evaluate(({ name, text }) => {
-    const target = document.querySelector('.tg-graph-canvas')!;
-    const dt = new DataTransfer();
-    dt.items.add(new File([text], name, { type: 'application/json' }));
-    const r = target.getBoundingClientRect();
-    const init = { dataTransfer: dt, bubbles: true, cancelable: true, clientX: r.left + 200, clientY: r.top + 200 };
-    target.dispatchEvent(new DragEvent('dragenter', init));
-    target.dispatchEvent(new DragEvent('dragover', init));
-    target.dispatchEvent(new DragEvent('drop', init));
-  }, { name, text });
+  await page.evaluate(
+    ({ name, text }) => {
+      const target = document.querySelector('.tg-graph-canvas')!;
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], name, { type: 'application/json' }));
+      const r = target.getBoundingClientRect();
+      const init = { dataTransfer: dt, bubbles: true, cancelable: true, clientX: r.left + 200, clientY: r.top + 200 };
+      target.dispatchEvent(new DragEvent('dragenter', init));
+      target.dispatchEvent(new DragEvent('dragover', init));
+      target.dispatchEvent(new DragEvent('drop', init));
+    },
+    { name, text },
+  );
 }
 
-test('open a graph file by dropping it or with Ctrl+O; a broken drop shows why and keeps the graph', async ({ page }) => {
+test('open a graph file by dropping it or with Ctrl+O; a broken drop shows why and keeps the graph', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
   const wood = readFileSync('public/examples/wood.json', 'utf8');
@@ -274,7 +342,12 @@ test('open a graph file by dropping it or with Ctrl+O; a broken drop shows why a
   const start = await docJson(page);
 
   // a broken file: the dialog lists the JSON paths, the graph stays
-  const broken = JSON.stringify({ format: 'texgraph/1', nodes: [{ id: 'a', type: 'noise/perlin3', position: ['x', 0], params: {} }], edges: [], groups: {} });
+  const broken = JSON.stringify({
+    format: 'texgraph/1',
+    nodes: [{ id: 'a', type: 'noise/perlin3', position: ['x', 0], params: {} }],
+    edges: [],
+    groups: {},
+  });
   await dropFile(page, 'broken.json', broken);
   const dialog = page.locator('.tg-dialog');
   await expect(dialog).toBeVisible();
@@ -314,11 +387,19 @@ test('ctrl+wheel (a trackpad pinch) zooms around the cursor; a two-finger scroll
   const canvas = (await page.locator('.tg-graph-canvas').boundingBox())!;
   // whole pixels: wheel events carry the pointer's position rounded
   const at = { x: Math.round(canvas.x + canvas.width * 0.3), y: Math.round(canvas.y + canvas.height * 0.6) };
-  const state = () => page.evaluate(({ x, y }) => {
-    const ed = (window as any).__texgraph.editor;
-    const c = ed.camera, r = ed.canvas.element.getBoundingClientRect();
-    return { zoom: c.zoom, cx: c.x, cy: c.y, wx: (x - r.left - c.width / 2) / c.zoom + c.x, wy: (y - r.top - c.height / 2) / c.zoom + c.y };
-  }, at);
+  const state = () =>
+    page.evaluate(({ x, y }) => {
+      const ed = (window as any).__texgraph.editor;
+      const c = ed.camera,
+        r = ed.canvas.element.getBoundingClientRect();
+      return {
+        zoom: c.zoom,
+        cx: c.x,
+        cy: c.y,
+        wx: (x - r.left - c.width / 2) / c.zoom + c.x,
+        wy: (y - r.top - c.height / 2) / c.zoom + c.y,
+      };
+    }, at);
   await page.mouse.move(at.x, at.y);
   const before = await state();
   // a pinch opening: Chromium sends ctrl+wheel with deltaY = -100 ln(scale)
@@ -344,7 +425,9 @@ test('ctrl+wheel (a trackpad pinch) zooms around the cursor; a two-finger scroll
   await expect.poll(async () => (await state()).zoom).toBeLessThan(panned.zoom * 0.9);
 });
 
-test('code boxes: a placeholder until the code is readable, real text from 9 px, an editor from 10 px', async ({ page }) => {
+test('code boxes: a placeholder until the code is readable, real text from 9 px, an editor from 10 px', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
   const font = await page.evaluate(() => (window as any).__texgraph.editor.layouts.get('stripes').code.font as number);
@@ -353,7 +436,12 @@ test('code boxes: a placeholder until the code is readable, real text from 9 px,
     await page.evaluate((zoom) => {
       const ed = (window as any).__texgraph.editor;
       const l = ed.layouts.get('stripes');
-      ed.setCamera({ ...ed.camera, zoom, x: l.code.rect.x + l.code.rect.w / 2, y: l.code.rect.y + Math.min(l.code.rect.h / 2, ed.camera.height / zoom / 2 - 10) });
+      ed.setCamera({
+        ...ed.camera,
+        zoom,
+        x: l.code.rect.x + l.code.rect.w / 2,
+        y: l.code.rect.y + Math.min(l.code.rect.h / 2, ed.camera.height / zoom / 2 - 10),
+      });
     }, zoom);
     await settle(page);
     await page.screenshot({ path: test.info().outputPath(`code-${px}px.png`) });
@@ -370,33 +458,39 @@ test('code boxes: a placeholder until the code is readable, real text from 9 px,
   }
 });
 
-test('a conversion pill between two cards close side by side is drawn over them, not hidden under the card', async ({ page }) => {
+test('a conversion pill between two cards close side by side is drawn over them, not hidden under the card', async ({
+  page,
+}) => {
   await page.goto('/');
   await settle(page);
   /** The graph canvas's pixel inside the Output card, level with the middle of the wire into its colour, with and without that wire. */
-  const pixelBesideWire = (wired: boolean) => page.evaluate(async (wired) => {
-    const ed = (window as any).__texgraph.editor;
-    const nodes = [
-      { id: 'cell', type: 'noise/cellular3', position: [0, 0], params: {} },
-      { id: 'out', type: 'output/surface', position: [0, 0], params: {} },
-    ];
-    ed.load({ format: 'texgraph/1', nodes, edges: [], groups: {} });
-    // the Output card 10 units right of the cellular card: less than the float-to-vec4 pill is wide
-    const w = ed.layouts.get('cell').rect.w;
-    nodes[1].position = [w + 10, 0];
-    const edges = wired ? [{ id: 'e', from: { node: 'cell', port: 'f2_minus_f1' }, to: { node: 'out', port: 'color' } }] : [];
-    ed.load({ format: 'texgraph/1', nodes, edges, groups: {} });
-    const a = ed.layouts.get('cell').outputs.find((p: any) => p.name === 'f2_minus_f1').socket;
-    const b = ed.layouts.get('out').inputs.find((p: any) => p.name === 'color').socket;
-    ed.setCamera({ ...ed.camera, zoom: 1.6, x: b.x, y: (a.y + b.y) / 2 });
-    for (let i = 0; i < 3; i++) await new Promise((r) => requestAnimationFrame(() => r(null)));
-    ed.canvas.drawNow();
-    const c = ed.canvas.element as HTMLCanvasElement;
-    const dpr = c.width / c.getBoundingClientRect().width;
-    // 4 world units into the card, at the wire's middle (a symmetric cubic's midpoint is its ends' midpoint)
-    const x = Math.round((ed.camera.width / 2 + 4 * ed.camera.zoom) * dpr), y = Math.round((ed.camera.height / 2) * dpr);
-    return Array.from(c.getContext('2d')!.getImageData(x, y, 1, 1).data);
-  }, wired);
+  const pixelBesideWire = (wired: boolean) =>
+    page.evaluate(async (wired) => {
+      const ed = (window as any).__texgraph.editor;
+      const nodes = [
+        { id: 'cell', type: 'noise/cellular3', position: [0, 0], params: {} },
+        { id: 'out', type: 'output/surface', position: [0, 0], params: {} },
+      ];
+      ed.load({ format: 'texgraph/1', nodes, edges: [], groups: {} });
+      // the Output card 10 units right of the cellular card: less than the float-to-vec4 pill is wide
+      const w = ed.layouts.get('cell').rect.w;
+      nodes[1].position = [w + 10, 0];
+      const edges = wired
+        ? [{ id: 'e', from: { node: 'cell', port: 'f2_minus_f1' }, to: { node: 'out', port: 'color' } }]
+        : [];
+      ed.load({ format: 'texgraph/1', nodes, edges, groups: {} });
+      const a = ed.layouts.get('cell').outputs.find((p: any) => p.name === 'f2_minus_f1').socket;
+      const b = ed.layouts.get('out').inputs.find((p: any) => p.name === 'color').socket;
+      ed.setCamera({ ...ed.camera, zoom: 1.6, x: b.x, y: (a.y + b.y) / 2 });
+      for (let i = 0; i < 3; i++) await new Promise((r) => requestAnimationFrame(() => r(null)));
+      ed.canvas.drawNow();
+      const c = ed.canvas.element as HTMLCanvasElement;
+      const dpr = c.width / c.getBoundingClientRect().width;
+      // 4 world units into the card, at the wire's middle (a symmetric cubic's midpoint is its ends' midpoint)
+      const x = Math.round((ed.camera.width / 2 + 4 * ed.camera.zoom) * dpr),
+        y = Math.round((ed.camera.height / 2) * dpr);
+      return Array.from(c.getContext('2d')!.getImageData(x, y, 1, 1).data);
+    }, wired);
   const bare = await pixelBesideWire(false);
   const wired = await pixelBesideWire(true);
   expect(wired, `card ${bare}, with the wire ${wired}`).not.toEqual(bare);

@@ -11,7 +11,18 @@ import { spawn } from 'node:child_process';
 import { expect, test, type Browser } from '@playwright/test';
 import { settle } from './app';
 
-const MILESTONES = ['tg:main', 'tg:document', 'tg:app', 'tg:main-compile', 'tg:preview-compile', 'tg:main-linked', 'tg:preview-linked', 'tg:preview-draw', 'tg:preview-shown', 'tg:main-shown'];
+const MILESTONES = [
+  'tg:main',
+  'tg:document',
+  'tg:app',
+  'tg:main-compile',
+  'tg:preview-compile',
+  'tg:main-linked',
+  'tg:preview-linked',
+  'tg:preview-draw',
+  'tg:preview-shown',
+  'tg:main-shown',
+];
 
 async function load(browser: Browser, baseURL: string): Promise<Record<string, number>> {
   const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
@@ -24,7 +35,14 @@ async function load(browser: Browser, baseURL: string): Promise<Record<string, n
       const m = performance.getEntriesByName(n)[0];
       if (m) out[n] = m.startTime;
     }
-    const scripts = performance.getEntriesByType('resource').filter((r) => (r as PerformanceResourceTiming).initiatorType === 'script' || r.name.endsWith('.js') || r.name.includes('/src/'));
+    const scripts = performance
+      .getEntriesByType('resource')
+      .filter(
+        (r) =>
+          (r as PerformanceResourceTiming).initiatorType === 'script' ||
+          r.name.endsWith('.js') ||
+          r.name.includes('/src/'),
+      );
     out['modules'] = scripts.length;
     out['modules loaded'] = Math.max(0, ...scripts.map((r) => (r as PerformanceResourceTiming).responseEnd));
     const app = (window as any).__texgraph.app;
@@ -40,14 +58,32 @@ async function load(browser: Browser, baseURL: string): Promise<Record<string, n
 }
 
 /** Loads each target `n` times, interleaved so a change in the machine's load hits every target alike, and prints each milestone's median. */
-async function compare(browser: Browser, targets: readonly [string, string][], n: number): Promise<Map<string, Record<string, number>[]>> {
+async function compare(
+  browser: Browser,
+  targets: readonly [string, string][],
+  n: number,
+): Promise<Map<string, Record<string, number>[]>> {
   for (const [, url] of targets) await load(browser, url); // warm-up: the dev server transforms every module once
   const runs = new Map<string, Record<string, number>[]>(targets.map(([label]) => [label, []]));
   for (let i = 0; i < n; i++) for (const [label, url] of targets) runs.get(label)!.push(await load(browser, url));
-  const keys = ['modules', 'modules loaded', ...MILESTONES, 'first preview (app)', 'main preview (app)', 'node preview (app)'];
+  const keys = [
+    'modules',
+    'modules loaded',
+    ...MILESTONES,
+    'first preview (app)',
+    'main preview (app)',
+    'node preview (app)',
+  ];
   for (const [label, rs] of runs) {
     console.log(`--- ${label} (ms from navigation start; ${n} loads, then the median)`);
-    console.log(keys.map((k) => `${k.padEnd(22)} ${rs.map((r) => (r[k] ?? NaN).toFixed(0).padStart(6)).join(' ')}   median ${median(rs, k).toFixed(0)}`).join('\n'));
+    console.log(
+      keys
+        .map(
+          (k) =>
+            `${k.padEnd(22)} ${rs.map((r) => (r[k] ?? NaN).toFixed(0).padStart(6)).join(' ')}   median ${median(rs, k).toFixed(0)}`,
+        )
+        .join('\n'),
+    );
   }
   return runs;
 }
@@ -64,7 +100,9 @@ function median(rs: Record<string, number>[], k: string): number {
  */
 test('first preview after load: where the time goes', async ({ browser, baseURL }) => {
   test.setTimeout(600_000);
-  const targets = (process.env.STARTUP_URLS ?? `dev=${baseURL}`).split(',').map((t) => t.split('=') as [string, string]);
+  const targets = (process.env.STARTUP_URLS ?? `dev=${baseURL}`)
+    .split(',')
+    .map((t) => t.split('=') as [string, string]);
   const runs = await compare(browser, targets, Number(process.env.STARTUP_RUNS ?? 1));
   for (const rs of runs.values()) expect(median(rs, 'first preview (app)')).toBeGreaterThan(0);
 });
@@ -78,17 +116,44 @@ test('first preview after load: where the time goes', async ({ browser, baseURL 
 test('first preview after load: npm start (the build) against the dev server', async ({ browser, baseURL }) => {
   test.setTimeout(600_000);
   const port = Number(process.env.START_PORT ?? 4179);
-  const server = spawn(process.execPath, ['scripts/start.mjs', '--no-open', '--port', String(port), '--strictPort'], { stdio: ['ignore', 'pipe', 'pipe'] });
+  const server = spawn(process.execPath, ['scripts/start.mjs', '--no-open', '--port', String(port), '--strictPort'], {
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
   let log = '';
   server.stdout.on('data', (d) => (log += d));
   server.stderr.on('data', (d) => (log += d));
   try {
     const url = `http://127.0.0.1:${port}/`;
     const t0 = Date.now();
-    await expect.poll(async () => fetch(url).then((r) => r.ok, () => false), { timeout: 300_000, message: `scripts/start.mjs did not serve ${url}:\n${log}` }).toBe(true);
-    console.log(`npm start served the app after ${((Date.now() - t0) / 1000).toFixed(1)} s (${log.includes('up to date') ? 'build reused' : 'built first'})`);
-    const runs = await compare(browser, [['npm start (build)', url], ['dev server', baseURL!]], Number(process.env.STARTUP_RUNS ?? 1));
-    console.log([...runs].map(([label, rs]) => `${label}: first main preview ${median(rs, 'main preview (app)').toFixed(0)} ms, first node preview ${median(rs, 'node preview (app)').toFixed(0)} ms (medians)`).join('\n'));
+    await expect
+      .poll(
+        async () =>
+          fetch(url).then(
+            (r) => r.ok,
+            () => false,
+          ),
+        { timeout: 300_000, message: `scripts/start.mjs did not serve ${url}:\n${log}` },
+      )
+      .toBe(true);
+    console.log(
+      `npm start served the app after ${((Date.now() - t0) / 1000).toFixed(1)} s (${log.includes('up to date') ? 'build reused' : 'built first'})`,
+    );
+    const runs = await compare(
+      browser,
+      [
+        ['npm start (build)', url],
+        ['dev server', baseURL!],
+      ],
+      Number(process.env.STARTUP_RUNS ?? 1),
+    );
+    console.log(
+      [...runs]
+        .map(
+          ([label, rs]) =>
+            `${label}: first main preview ${median(rs, 'main preview (app)').toFixed(0)} ms, first node preview ${median(rs, 'node preview (app)').toFixed(0)} ms (medians)`,
+        )
+        .join('\n'),
+    );
     for (const rs of runs.values()) {
       expect(median(rs, 'main preview (app)')).toBeGreaterThan(0);
       expect(median(rs, 'node preview (app)')).toBeGreaterThan(0);

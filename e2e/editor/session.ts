@@ -23,8 +23,17 @@ export interface Session {
 export async function openSession(options: { width?: number; height?: number } = {}): Promise<Session> {
   // the built app: stable while other files change, and what users get
   const outDir = 'dist/e2e-session';
-  await build({ configFile: 'vite.config.ts', logLevel: 'error', build: { outDir, emptyOutDir: true, sourcemap: false } });
-  const server = await preview({ configFile: 'vite.config.ts', logLevel: 'error', build: { outDir }, preview: { port: 0, host: '127.0.0.1', strictPort: false } });
+  await build({
+    configFile: 'vite.config.ts',
+    logLevel: 'error',
+    build: { outDir, emptyOutDir: true, sourcemap: false },
+  });
+  const server = await preview({
+    configFile: 'vite.config.ts',
+    logLevel: 'error',
+    build: { outDir },
+    preview: { port: 0, host: '127.0.0.1', strictPort: false },
+  });
   const address = server.httpServer?.address();
   const port = typeof address === 'object' && address ? address.port : 5173;
   const url = `http://127.0.0.1:${port}/`;
@@ -57,9 +66,19 @@ export async function openSession(options: { width?: number; height?: number } =
 
 /** Waits until the app is up and its previews have nothing left to render. */
 export async function waitForIdle(page: Page, timeout = 60_000): Promise<void> {
-  await page.waitForFunction(() => (window as unknown as { __texgraph?: unknown }).__texgraph !== undefined, undefined, { timeout });
+  await page.waitForFunction(
+    () => (window as unknown as { __texgraph?: unknown }).__texgraph !== undefined,
+    undefined,
+    { timeout },
+  );
   await page.evaluate(async () => {
-    const tg = (window as unknown as { __texgraph: { app: { previews: { whenIdle(): Promise<void> } | null; main: { whenIdle(): Promise<void> } | null } } }).__texgraph;
+    const tg = (
+      window as unknown as {
+        __texgraph: {
+          app: { previews: { whenIdle(): Promise<void> } | null; main: { whenIdle(): Promise<void> } | null };
+        };
+      }
+    ).__texgraph;
     await new Promise((r) => requestAnimationFrame(() => r(null)));
     await tg.app.previews?.whenIdle();
     await tg.app.main?.whenIdle();

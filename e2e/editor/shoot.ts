@@ -7,11 +7,37 @@ try {
   await s.page.goto(s.url);
   await waitForIdle(s.page);
   await s.page.screenshot({ path: `${out}/app.png` });
-  for (const [name, zoom] of [['far', 0.3], ['mid', 0.75], ['close', 2.2], ['code', 4.5]] as const) {
+  for (const [name, zoom] of [
+    ['far', 0.3],
+    ['mid', 0.75],
+    ['close', 2.2],
+    ['code', 4.5],
+  ] as const) {
     await s.page.evaluate((z) => {
-      const ed = (window as unknown as { __texgraph: { editor: { camera: { x: number; y: number; width: number; height: number }; layouts: Map<string, { rect: { x: number; y: number; w: number; h: number }; code: { rect: { x: number; y: number; w: number; h: number } } | null }>; setCamera(c: unknown): void } } }).__texgraph.editor;
+      const ed = (
+        window as unknown as {
+          __texgraph: {
+            editor: {
+              camera: { x: number; y: number; width: number; height: number };
+              layouts: Map<
+                string,
+                {
+                  rect: { x: number; y: number; w: number; h: number };
+                  code: { rect: { x: number; y: number; w: number; h: number } } | null;
+                }
+              >;
+              setCamera(c: unknown): void;
+            };
+          };
+        }
+      ).__texgraph.editor;
       const l = ed.layouts.get('stripes1');
-      const target = z > 2 && l?.code ? { x: l.code.rect.x + l.code.rect.w / 2, y: l.code.rect.y + 20 } : z > 1 && l ? { x: l.rect.x + l.rect.w / 2, y: l.rect.y + l.rect.h / 2 } : { x: ed.camera.x, y: ed.camera.y };
+      const target =
+        z > 2 && l?.code
+          ? { x: l.code.rect.x + l.code.rect.w / 2, y: l.code.rect.y + 20 }
+          : z > 1 && l
+            ? { x: l.rect.x + l.rect.w / 2, y: l.rect.y + l.rect.h / 2 }
+            : { x: ed.camera.x, y: ed.camera.y };
       ed.setCamera({ ...ed.camera, zoom: z, ...target });
     }, zoom);
     await waitForIdle(s.page);

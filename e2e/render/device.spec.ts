@@ -35,7 +35,8 @@ test('uploads every uniform kind, reads RGBA32F unclamped, and looks each locati
     let lookups = 0;
     const lookup = gl.getUniformLocation.bind(gl);
     gl.getUniformLocation = (p: WebGLProgram, n: string) => (lookups++, lookup(p, n));
-    const vs = '#version 300 es\nin vec3 a_position;\nin vec2 a_uv;\nout vec2 uv;\nvoid main() { uv = a_uv; gl_Position = vec4(a_position, 1.0); }';
+    const vs =
+      '#version 300 es\nin vec3 a_position;\nin vec2 a_uv;\nout vec2 uv;\nvoid main() { uv = a_uv; gl_Position = vec4(a_position, 1.0); }';
     const fs = `#version 300 es
 precision highp float;
 precision highp int;
@@ -95,17 +96,27 @@ void main() {
 test('draws points and non-indexed triangles, and reads RGBA8 rows bottom to top', async ({ page }) => {
   const r = await page.evaluate(() => {
     const device = new window.renderModules.WebGL2Device(new OffscreenCanvas(4, 4));
-    const vs = '#version 300 es\nin vec3 a_position;\nin vec3 a_normal;\nout vec3 n;\nvoid main() { n = a_normal; gl_Position = vec4(a_position, 1.0); gl_PointSize = 1.0; }';
+    const vs =
+      '#version 300 es\nin vec3 a_position;\nin vec3 a_normal;\nout vec3 n;\nvoid main() { n = a_normal; gl_Position = vec4(a_position, 1.0); gl_PointSize = 1.0; }';
     const fs = '#version 300 es\nprecision highp float;\nin vec3 n;\nout vec4 c;\nvoid main() { c = vec4(n, 1.0); }';
     const p = device.createProgram(vs, fs);
     if (!p.ok) throw new Error(p.error.log);
     const target = device.createTarget(4, 4, 'rgba8');
     // The bottom-left pixel's centre in clip space is (-0.75, -0.75).
-    const points = device.createMesh({ positions: new Float32Array([-0.75, -0.75, 0]), normals: new Float32Array([1, 0, 0]), uvs: new Float32Array(2), mode: 'points' });
+    const points = device.createMesh({
+      positions: new Float32Array([-0.75, -0.75, 0]),
+      normals: new Float32Array([1, 0, 0]),
+      uvs: new Float32Array(2),
+      mode: 'points',
+    });
     device.draw({ program: p.program, mesh: points, target, uniforms: {}, clear: [0, 0, 1, 1] });
     const afterPoint = Array.from(device.readPixels(target));
     // A triangle over the top half only.
-    const tri = device.createMesh({ positions: new Float32Array([-1, 0, 0, 3, 0, 0, -1, 4, 0]), normals: new Float32Array([0, 1, 0, 0, 1, 0, 0, 1, 0]), uvs: new Float32Array(6) });
+    const tri = device.createMesh({
+      positions: new Float32Array([-1, 0, 0, 3, 0, 0, -1, 4, 0]),
+      normals: new Float32Array([0, 1, 0, 0, 1, 0, 0, 1, 0]),
+      uvs: new Float32Array(6),
+    });
     device.draw({ program: p.program, mesh: tri, target, uniforms: {}, clear: [0, 0, 0, 1] });
     const afterTri = Array.from(device.readPixels(target));
     return { afterPoint, afterTri };
@@ -127,9 +138,14 @@ test('keeps handles valid across a context loss and rebuilds what they need', as
     const fs = '#version 300 es\nprecision highp float;\nuniform vec4 col;\nout vec4 c;\nvoid main() { c = col; }';
     const p = device.createProgram(vs, fs);
     if (!p.ok) throw new Error(p.error.log);
-    const mesh = device.createMesh({ positions: new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), normals: new Float32Array(9), uvs: new Float32Array(6) });
+    const mesh = device.createMesh({
+      positions: new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]),
+      normals: new Float32Array(9),
+      uvs: new Float32Array(6),
+    });
     const target = device.createTarget(2, 2, 'rgba8');
-    const draw = (g: number) => device.draw({ program: p.program, mesh, target, uniforms: { col: { type: 'vec4', value: [0, g, 0, 1] } } });
+    const draw = (g: number) =>
+      device.draw({ program: p.program, mesh, target, uniforms: { col: { type: 'vec4', value: [0, g, 0, 1] } } });
     draw(1);
     const before = Array.from(device.readPixels(target, [0, 0, 1, 1]));
     const ext = device.gl.getExtension('WEBGL_lose_context')!;
@@ -148,7 +164,15 @@ test('keeps handles valid across a context loss and rebuilds what they need', as
     });
     draw(0.5);
     const after = Array.from(device.readPixels(target, [0, 0, 1, 1]));
-    return { before, after, lost, events, failed, linksRebuilt: device.stats.programLinks - links, lostNow: device.lost };
+    return {
+      before,
+      after,
+      lost,
+      events,
+      failed,
+      linksRebuilt: device.stats.programLinks - links,
+      lostNow: device.lost,
+    };
   });
   expect(r.before).toEqual([0, 255, 0, 255]);
   expect(r.lost).toBe(true);

@@ -1,9 +1,23 @@
 /** Small documents with outputs that can be predicted exactly (independent references for the pixel checks). */
 import type { Edge, GraphDocument, NodeInstance } from '../../src/graph/types';
 
-const node = (id: string, type: string, params: NodeInstance['params'] = {}, extra: Partial<NodeInstance> = {}): NodeInstance => ({ id, type, position: [0, 0], params, ...extra });
-const edge = (from: string, to: string, port: string, fromPort = 'out'): Edge => ({ id: `${from}.${fromPort}-${to}.${port}`, from: { node: from, port: fromPort }, to: { node: to, port } });
-const doc = (nodes: NodeInstance[], edges: Edge[]): GraphDocument => ({ format: 'texgraph/1', nodes, edges, groups: {} });
+const node = (
+  id: string,
+  type: string,
+  params: NodeInstance['params'] = {},
+  extra: Partial<NodeInstance> = {},
+): NodeInstance => ({ id, type, position: [0, 0], params, ...extra });
+const edge = (from: string, to: string, port: string, fromPort = 'out'): Edge => ({
+  id: `${from}.${fromPort}-${to}.${port}`,
+  from: { node: from, port: fromPort },
+  to: { node: to, port },
+});
+const doc = (nodes: NodeInstance[], edges: Edge[]): GraphDocument => ({
+  format: 'texgraph/1',
+  nodes,
+  edges,
+  groups: {},
+});
 
 /** Colour = texture position (x, y, z): a slice pixel at image (u, v-from-top) shows (u, 1 - v, 0). */
 export function positionDoc(): GraphDocument {
@@ -28,7 +42,10 @@ export function colorDoc(color: readonly [number, number, number, number], displ
 
 /** Position through a code node `k` to the output. */
 export function codeDoc(code: string): GraphDocument {
-  return doc([node('p', 'input/position'), node('k', 'code', {}, { code }), node('out', 'output/surface')], [edge('p', 'k', 'p'), edge('k', 'out', 'color')]);
+  return doc(
+    [node('p', 'input/position'), node('k', 'code', {}, { code }), node('out', 'output/surface')],
+    [edge('p', 'k', 'p'), edge('k', 'out', 'color')],
+  );
 }
 
 /** Grey = animation time. */
@@ -51,7 +68,12 @@ export function marbleDoc(): GraphDocument {
       node('p', 'input/position'),
       node('s', 'coord/scale', { uniform_factor: 4 }),
       node('n', 'fractal/fbm', { octaves: 5 }),
-      node('m', 'code', {}, { code: 'float veins(vec3 p, float warp) {\n  return 0.5 + 0.5 * sin(p.x * 6.0 + 4.0 * warp);\n}' }),
+      node(
+        'm',
+        'code',
+        {},
+        { code: 'float veins(vec3 p, float warp) {\n  return 0.5 + 0.5 * sin(p.x * 6.0 + 4.0 * warp);\n}' },
+      ),
       node('r', 'color/ramp', {
         ramp: {
           interpolation: 'smooth',
@@ -65,13 +87,26 @@ export function marbleDoc(): GraphDocument {
       node('d', 'math/multiply', { b: 0.06 }),
       node('out', 'output/surface'),
     ],
-    [edge('p', 's', 'p'), edge('s', 'n', 'p'), edge('p', 'm', 'p'), edge('n', 'm', 'warp'), edge('m', 'r', 't'), edge('r', 'out', 'color'), edge('n', 'd', 'a'), edge('d', 'out', 'displacement')],
+    [
+      edge('p', 's', 'p'),
+      edge('s', 'n', 'p'),
+      edge('p', 'm', 'p'),
+      edge('n', 'm', 'warp'),
+      edge('m', 'r', 't'),
+      edge('r', 'out', 'color'),
+      edge('n', 'd', 'a'),
+      edge('d', 'out', 'displacement'),
+    ],
   );
 }
 
 /** A long chain for the cost checks: position -> scale -> fBm -> `adds` Add nodes -> output. */
 export function chainDoc(adds: number): GraphDocument {
-  const nodes: NodeInstance[] = [node('p', 'input/position'), node('s', 'coord/scale', { uniform_factor: 3 }), node('n', 'fractal/fbm', { octaves: 3 })];
+  const nodes: NodeInstance[] = [
+    node('p', 'input/position'),
+    node('s', 'coord/scale', { uniform_factor: 3 }),
+    node('n', 'fractal/fbm', { octaves: 3 }),
+  ];
   const edges: Edge[] = [edge('p', 's', 'p'), edge('s', 'n', 'p')];
   let prev = 'n';
   for (let i = 0; i < adds; i++) {

@@ -37,7 +37,15 @@ async function readPng(path: string): Promise<PNG | null> {
   }
 }
 
-async function writeFailure(name: string, suffix: string, actual: Uint8Array, expected: Uint8Array | null, diff: Uint8Array | null, w: number, h: number) {
+async function writeFailure(
+  name: string,
+  suffix: string,
+  actual: Uint8Array,
+  expected: Uint8Array | null,
+  diff: Uint8Array | null,
+  w: number,
+  h: number,
+) {
   await mkdir(RESULTS, { recursive: true });
   await writeFile(join(RESULTS, `${name}.${suffix}.actual.png`), encodePng(w, h, actual));
   if (expected) await writeFile(join(RESULTS, `${name}.${suffix}.expected.png`), encodePng(w, h, expected));
@@ -54,7 +62,9 @@ test.beforeAll(async ({ browser }) => {
   cases = [...(await graphCases('public/examples', 'example-')), ...libraryCases()];
   const page: Page = await browser.newPage();
   await openHarness(page);
-  const jobs = cases.filter((c) => c.doc).map((c) => ({ name: c.name, doc: c.doc!, options: { ...c.options, onProgress: undefined } }));
+  const jobs = cases
+    .filter((c) => c.doc)
+    .map((c) => ({ name: c.name, doc: c.doc!, options: { ...c.options, onProgress: undefined } }));
   // Batches keep each evaluate short (and its reply small).
   for (let i = 0; i < jobs.length; i += 8) {
     const out = await page.evaluate((batch) => window.harness.renderCases(batch), jobs.slice(i, i + 8));
@@ -82,28 +92,48 @@ test('matches the Chromium goldens, and the Mesa goldens within cross-renderer t
     const actual = new Uint8Array(Buffer.from(image.base64, 'base64'));
     const path = join(DIR, `${c.name}.${RENDERER}.png`);
     const golden = await readPng(path);
-    const same = golden && golden.width === width && golden.height === height ? comparePixels(actual, new Uint8Array(golden.data), width, height) : null;
+    const same =
+      golden && golden.width === width && golden.height === height
+        ? comparePixels(actual, new Uint8Array(golden.data), width, height)
+        : null;
     if (!same || !same.pass) {
       if (UPDATE) {
         await writeFile(`${path}.tmp`, encodePng(width, height, actual));
         await rename(`${path}.tmp`, path);
       } else {
-        await writeFailure(c.name, RENDERER, actual, golden ? new Uint8Array(golden.data) : null, same?.diff ?? null, width, height);
-        problems.push(golden ? `${path}: ${same ? `${same.failedPixels}/${same.totalPixels} pixels differ (max ${same.maxChannelDiff}/255)` : 'size differs'}; images in ${RESULTS}` : `${path} is missing (actual in ${RESULTS}); GOLDEN_UPDATE=1 writes it`);
+        await writeFailure(
+          c.name,
+          RENDERER,
+          actual,
+          golden ? new Uint8Array(golden.data) : null,
+          same?.diff ?? null,
+          width,
+          height,
+        );
+        problems.push(
+          golden
+            ? `${path}: ${same ? `${same.failedPixels}/${same.totalPixels} pixels differ (max ${same.maxChannelDiff}/255)` : 'size differs'}; images in ${RESULTS}`
+            : `${path} is missing (actual in ${RESULTS}); GOLDEN_UPDATE=1 writes it`,
+        );
       }
     }
     const mesa = await readPng(join(DIR, `${c.name}.${MESA}.png`));
     if (mesa && mesa.width === width && mesa.height === height) {
       const solid = (c.options.shape ?? 'plane') !== 'plane';
       const vs = comparePixels(actual, new Uint8Array(mesa.data), width, height, solid ? CROSS_SOLID : CROSS);
-      if (solid && vs.failedPixels > vs.totalPixels * CROSS.maxFailFraction) solidNotes.push(`${c.name} ${((100 * vs.failedPixels) / vs.totalPixels).toFixed(1)}%`);
+      if (solid && vs.failedPixels > vs.totalPixels * CROSS.maxFailFraction)
+        solidNotes.push(`${c.name} ${((100 * vs.failedPixels) / vs.totalPixels).toFixed(1)}%`);
       if (!vs.pass) {
         await writeFailure(c.name, `${RENDERER}-vs-${MESA}`, actual, new Uint8Array(mesa.data), vs.diff, width, height);
-        cross.push(`${c.name}: ${vs.failedPixels}/${vs.totalPixels} pixels beyond 4/255 of Mesa (max ${vs.maxChannelDiff}/255)`);
+        cross.push(
+          `${c.name}: ${vs.failedPixels}/${vs.totalPixels} pixels beyond 4/255 of Mesa (max ${vs.maxChannelDiff}/255)`,
+        );
       }
     }
   }
-  console.log(`[golden] ${cases.length} cases; ${problems.length} Chromium golden problems; ${cross.length} beyond cross-renderer tolerance${cross.length ? `:\n  ${cross.join('\n  ')}` : ''}; solids past the flat-image 0.5%: ${solidNotes.join(', ') || 'none'}`);
+  console.log(
+    `[golden] ${cases.length} cases; ${problems.length} Chromium golden problems; ${cross.length} beyond cross-renderer tolerance${cross.length ? `:\n  ${cross.join('\n  ')}` : ''}; solids past the flat-image 0.5%: ${solidNotes.join(', ') || 'none'}`,
+  );
   expect(problems, problems.join('\n')).toEqual([]);
   expect(cross, cross.join('\n')).toEqual([]);
 });

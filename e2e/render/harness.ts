@@ -49,7 +49,8 @@ function drawGrid(): void {
     if (image?.diagnostics.length) lines.push(`${r.node}: ${image.diagnostics.map((d) => d.message).join('; ')}`);
   });
   const s = service?.stats;
-  document.getElementById('info')!.textContent = `${s ? `compiles ${s.shaderCompiles} links ${s.programLinks} draws ${s.draws} programs ${s.cachedPrograms}\n` : ''}${lines.join('\n')}`;
+  document.getElementById('info')!.textContent =
+    `${s ? `compiles ${s.shaderCompiles} links ${s.programLinks} draws ${s.draws} programs ${s.cachedPrograms}\n` : ''}${lines.join('\n')}`;
 }
 
 function imagePixels(key: string) {
@@ -62,7 +63,14 @@ function imagePixels(key: string) {
     ctx.drawImage(image.source, 0, 0);
     pixels = Array.from(ctx.getImageData(0, 0, image.width, image.height).data);
   }
-  return { width: image.width, height: image.height, version: image.version, stale: image.stale, diagnostics: image.diagnostics, pixels };
+  return {
+    width: image.width,
+    height: image.height,
+    version: image.version,
+    stale: image.stale,
+    diagnostics: image.diagnostics,
+    pixels,
+  };
 }
 
 const harness = {
@@ -76,12 +84,23 @@ const harness = {
     fresh.id = 'main';
     mainCanvas.replaceWith(fresh);
     mainCanvas = fresh;
-    if (options.main === false) return { renderer: device.info.renderer, floatTargets: device.floatTargets, parallelCompile: device.parallelCompile };
+    if (options.main === false)
+      return {
+        renderer: device.info.renderer,
+        floatTargets: device.floatTargets,
+        parallelCompile: device.parallelCompile,
+      };
     main = new MainPreview(mainCanvas, options.shared ? device : undefined);
     main.onChange(() => {
-      document.getElementById('mainInfo')!.textContent = main!.lastError.map((d) => d.message).join('\n') || `${main!.shape} t=${main!.time.toFixed(2)} frames ${main!.framesDrawn}`;
+      document.getElementById('mainInfo')!.textContent =
+        main!.lastError.map((d) => d.message).join('\n') ||
+        `${main!.shape} t=${main!.time.toFixed(2)} frames ${main!.framesDrawn}`;
     });
-    return { renderer: device.info.renderer, floatTargets: device.floatTargets, parallelCompile: device.parallelCompile };
+    return {
+      renderer: device.info.renderer,
+      floatTargets: device.floatTargets,
+      parallelCompile: device.parallelCompile,
+    };
   },
   teardown(): void {
     main?.dispose();
@@ -124,7 +143,10 @@ const harness = {
     let last = performance.now();
     for (const value of values) {
       const doc = need(currentDoc, 'document');
-      const next = { ...doc, nodes: doc.nodes.map((n) => (n.id === node ? { ...n, params: { ...n.params, [param]: value } } : n)) };
+      const next = {
+        ...doc,
+        nodes: doc.nodes.map((n) => (n.id === node ? { ...n, params: { ...n.params, [param]: value } } : n)),
+      };
       const t0 = performance.now();
       harness.setDocument(next);
       setDocMs.push(performance.now() - t0);
@@ -147,7 +169,9 @@ const harness = {
     };
   },
   /** Golden cases rendered as the Mesa batch renderer renders them (see renderCase.ts). */
-  renderCases(cases: { name: string; doc: GraphDocument; options: CaseOptions }[]): { name: string; image: CaseImage }[] {
+  renderCases(
+    cases: { name: string; doc: GraphDocument; options: CaseOptions }[],
+  ): { name: string; image: CaseImage }[] {
     const own = new WebGL2Device(new OffscreenCanvas(1, 1));
     try {
       return cases.map((c) => {
@@ -168,14 +192,28 @@ const harness = {
   /** Where the work stands (for debugging slow runs). */
   progress() {
     const s = need(service, 'preview service');
-    return { busy: s.busy, stats: s.stats, images: visible.map((r) => ({ node: r.node, version: s.get(r.key)?.version ?? 0, errors: s.get(r.key)?.diagnostics.length ?? 0 })), main: main ? { frames: main.framesDrawn, errors: main.lastError.length } : null };
+    return {
+      busy: s.busy,
+      stats: s.stats,
+      images: visible.map((r) => ({
+        node: r.node,
+        version: s.get(r.key)?.version ?? 0,
+        errors: s.get(r.key)?.diagnostics.length ?? 0,
+      })),
+      main: main ? { frames: main.framesDrawn, errors: main.lastError.length } : null,
+    };
   },
   stats() {
-    return { previews: need(service, 'preview service').stats, main: need(main, 'main preview').stats, device: need(device, 'device').stats };
+    return {
+      previews: need(service, 'preview service').stats,
+      main: need(main, 'main preview').stats,
+      device: need(device, 'device').stats,
+    };
   },
   /** Loses the previews' context (WEBGL_lose_context) and resolves once the device has reported it. */
   loseContext(which: 'previews' | 'main'): Promise<void> {
-    const gl = which === 'previews' ? need(device, 'device').gl : (mainCanvas.getContext('webgl2') as WebGL2RenderingContext);
+    const gl =
+      which === 'previews' ? need(device, 'device').gl : (mainCanvas.getContext('webgl2') as WebGL2RenderingContext);
     const ext = gl.getExtension('WEBGL_lose_context');
     if (!ext) throw new Error('WEBGL_lose_context is not available');
     loseExtensions.set(which, ext);
@@ -185,7 +223,8 @@ const harness = {
     });
   },
   restoreContext(which: 'previews' | 'main'): Promise<void> {
-    const gl = which === 'previews' ? need(device, 'device').gl : (mainCanvas.getContext('webgl2') as WebGL2RenderingContext);
+    const gl =
+      which === 'previews' ? need(device, 'device').gl : (mainCanvas.getContext('webgl2') as WebGL2RenderingContext);
     const ext = loseExtensions.get(which);
     return new Promise((resolve) => {
       gl.canvas.addEventListener('webglcontextrestored', () => setTimeout(resolve, 0), { once: true });
@@ -209,7 +248,15 @@ const harness = {
   },
   mainState() {
     const m = need(main, 'main preview');
-    return { errors: m.lastError, animated: m.animated, playing: m.isPlaying, time: m.time, frames: m.framesDrawn, camera: m.camera, shape: m.shape };
+    return {
+      errors: m.lastError,
+      animated: m.animated,
+      playing: m.isPlaying,
+      time: m.time,
+      frames: m.framesDrawn,
+      camera: m.camera,
+      shape: m.shape,
+    };
   },
   mainPixels() {
     const { width, height, data } = need(main, 'main preview').readPixels();
@@ -232,7 +279,15 @@ if (new URLSearchParams(location.search).has('demo')) {
   harness.setup({ shared: true });
   const doc = marbleDoc();
   harness.setDocument(doc);
-  harness.show(doc.nodes.map((n, i) => ({ key: `|${n.id}`, path: [], node: n.id, size: 96, mode: i === 4 ? 'sphere' : i === 3 ? 'plot' : 'slice' })));
+  harness.show(
+    doc.nodes.map((n, i) => ({
+      key: `|${n.id}`,
+      path: [],
+      node: n.id,
+      size: 96,
+      mode: i === 4 ? 'sphere' : i === 3 ? 'plot' : 'slice',
+    })),
+  );
   const bar = document.createElement('div');
   for (const shape of ['sphere', 'cube', 'cylinder', 'plane', '2d'] as const) {
     const button = document.createElement('button');

@@ -4,7 +4,6 @@ import { BROKEN, SWIZZLE, codeDoc, colorDoc, positionDoc, timeDoc } from './docs
 import { openHarness } from './openHarness';
 import { at, byte, countUnlike, maxError } from './pixels';
 
-
 async function open(page: Page, shared = false) {
   await openHarness(page);
   await page.evaluate((s) => window.harness.setup({ shared: s }), shared);
@@ -13,7 +12,9 @@ const settle = (page: Page) => page.evaluate(() => window.harness.idle());
 const pixels = (page: Page) => page.evaluate(() => window.harness.mainPixels());
 
 for (const shared of [false, true]) {
-  test(`the 2D view shows texture position exactly${shared ? ' (device shared with the previews)' : ''}`, async ({ page }) => {
+  test(`the 2D view shows texture position exactly${shared ? ' (device shared with the previews)' : ''}`, async ({
+    page,
+  }) => {
     await open(page, shared);
     await page.evaluate(() => window.harness.setShape('2d'));
     await page.evaluate((doc) => window.harness.setDocument(doc), positionDoc());
@@ -21,7 +22,9 @@ for (const shared of [false, true]) {
     const image = await pixels(page);
     expect(image.width).toBe(384);
     expect(image.height).toBe(384);
-    expect(maxError(image, (x, y) => [byte((x + 0.5) / 384), byte(1 - (y + 0.5) / 384), 0, 255])).toBeLessThanOrEqual(2);
+    expect(maxError(image, (x, y) => [byte((x + 0.5) / 384), byte(1 - (y + 0.5) / 384), 0, 255])).toBeLessThanOrEqual(
+      2,
+    );
   });
 }
 
@@ -82,7 +85,9 @@ test('every shape renders something different, and dragging orbits the camera', 
   await page.mouse.move(box.x + 192, box.y + 192);
   await page.mouse.wheel(0, 200);
   await settle(page);
-  expect((await page.evaluate(() => window.harness.mainState())).camera.distance).toBeGreaterThan(after.camera.distance);
+  expect((await page.evaluate(() => window.harness.mainState())).camera.distance).toBeGreaterThan(
+    after.camera.distance,
+  );
 });
 
 test('time animates only graphs that read tg_time, and play/pause drive it', async ({ page }) => {
@@ -128,7 +133,9 @@ test('a GLSL error keeps the last good picture and names the node', async ({ pag
   expect((await page.evaluate(() => window.harness.mainState())).errors).toEqual([]);
 });
 
-test('a graph the compiler refuses while an earlier one is still linking keeps its error and the last good picture', async ({ page }) => {
+test('a graph the compiler refuses while an earlier one is still linking keeps its error and the last good picture', async ({
+  page,
+}) => {
   await open(page);
   await page.evaluate(() => window.harness.setShape('2d'));
   await page.evaluate((doc) => window.harness.setDocument(doc), codeDoc(SWIZZLE));

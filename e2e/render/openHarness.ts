@@ -9,7 +9,8 @@ export async function openHarness(page: Page): Promise<void> {
     if (frame === page.mainFrame()) console.error(`[page navigated] ${frame.url()}`);
   });
   page.on('console', (message) => {
-    if (message.type() === 'error' || message.type() === 'warning') console.error(`[page ${message.type()}] ${message.text()}`);
+    if (message.type() === 'error' || message.type() === 'warning')
+      console.error(`[page ${message.type()}] ${message.text()}`);
   });
   await page.goto('/e2e/render/preview-harness.html');
   // On a cold dependency cache Vite may optimise a dependency late and reload the page once.

@@ -8,16 +8,24 @@ import { expect, test } from '@playwright/test';
 import { chainDoc } from './docs';
 import { openHarness } from './openHarness';
 
-test('a slider drag on a 200-node graph: 0 links, 0 compiles, only the previews downstream redrawn (frame work printed)', async ({ page }) => {
+test('a slider drag on a 200-node graph: 0 links, 0 compiles, only the previews downstream redrawn (frame work printed)', async ({
+  page,
+}) => {
   test.setTimeout(300_000);
   await openHarness(page);
-  await page.evaluate((withMain) => window.harness.setup({ shared: true, main: withMain }), process.env.PERF_MAIN !== '0');
+  await page.evaluate(
+    (withMain) => window.harness.setup({ shared: true, main: withMain }),
+    process.env.PERF_MAIN !== '0',
+  );
   const doc = chainDoc(196);
   expect(doc.nodes.length).toBe(200);
   // What a zoomed-out editor shows: 48 previews of 48 px.
   const shown = doc.nodes.filter((_, i) => i % 4 === 0).slice(0, 48);
   await page.evaluate((d) => window.harness.setDocument(d), doc);
-  await page.evaluate((r) => window.harness.show(r), shown.map((n) => ({ key: `|${n.id}`, path: [], node: n.id, size: 48, mode: 'slice' as const })));
+  await page.evaluate(
+    (r) => window.harness.show(r),
+    shown.map((n) => ({ key: `|${n.id}`, path: [], node: n.id, size: 48, mode: 'slice' as const })),
+  );
   const t0 = Date.now();
   await page.evaluate(() => window.harness.idle());
   const firstAll = Date.now() - t0;
@@ -29,7 +37,9 @@ test('a slider drag on a 200-node graph: 0 links, 0 compiles, only the previews 
   const frames = [...drag.timing.recentMs].sort((a, b) => a - b);
   const p95 = frames[Math.floor(frames.length * 0.95)];
   const { recentMs: _, ...timing } = drag.timing;
-  console.log(`[perf] 200 nodes, ${shown.length} previews: first render of all ${firstAll} ms; drag of 30 steps: preview work per frame p95 ${p95.toFixed(1)} ms, ${JSON.stringify({ ...drag, timing })}`);
+  console.log(
+    `[perf] 200 nodes, ${shown.length} previews: first render of all ${firstAll} ms; drag of 30 steps: preview work per frame p95 ${p95.toFixed(1)} ms, ${JSON.stringify({ ...drag, timing })}`,
+  );
   expect(drag.links).toBe(0);
   expect(drag.compiles).toBe(0);
   const final = await page.evaluate(() => window.harness.progress());

@@ -5,7 +5,13 @@ import { openHarness } from './openHarness';
 import { at, byte, maxError } from './pixels';
 
 const key = (node: string) => `|${node}`;
-const req = (node: string, mode: 'slice' | 'sphere' | 'plot' = 'slice', size = 64) => ({ key: key(node), path: [], node, size, mode });
+const req = (node: string, mode: 'slice' | 'sphere' | 'plot' = 'slice', size = 64) => ({
+  key: key(node),
+  path: [],
+  node,
+  size,
+  mode,
+});
 
 async function open(page: Page) {
   await openHarness(page);
@@ -129,7 +135,9 @@ test('valueAt reads unclamped values from a float target', async ({ page }) => {
   expect(v[2]).toBeCloseTo(0, 6);
 });
 
-test('sphere mode lights a solid-colour sphere on a transparent background; plot mode draws the curve', async ({ page }) => {
+test('sphere mode lights a solid-colour sphere on a transparent background; plot mode draws the curve', async ({
+  page,
+}) => {
   await open(page);
   await page.evaluate((doc) => window.harness.setDocument(doc), colorDoc([1, 0.5, 0.25, 1]));
   await page.evaluate((r) => window.harness.show(r), [req('c', 'sphere')]);
@@ -146,7 +154,10 @@ test('sphere mode lights a solid-colour sphere on a transparent background; plot
   expect(centre[2] / centre[0]).toBeCloseTo(0.25, 1);
 
   await page.evaluate((doc) => window.harness.setDocument(doc), positionDoc());
-  await page.evaluate((r) => window.harness.show(r), [{ key: '|p:x', path: [], node: 'p', port: 'x', size: 64, mode: 'plot' as const }]);
+  await page.evaluate(
+    (r) => window.harness.show(r),
+    [{ key: '|p:x', path: [], node: 'p', port: 'x', size: 64, mode: 'plot' as const }],
+  );
   await page.evaluate(() => window.harness.idle());
   const plot = (await page.evaluate((k) => window.harness.image(k), '|p:x'))!;
   // The plot of x over x is the diagonal: at column c the curve sits at row margin + (1 - x) * (63 - 2 margin).

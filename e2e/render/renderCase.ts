@@ -25,12 +25,19 @@ export interface CaseOptions {
 }
 
 /** RGBA8 rows top to bottom as base64 (compact across page.evaluate), or why it did not render. */
-export type CaseImage = { readonly ok: true; readonly width: number; readonly height: number; readonly base64: string } | { readonly ok: false; readonly message: string };
+export type CaseImage =
+  | { readonly ok: true; readonly width: number; readonly height: number; readonly base64: string }
+  | { readonly ok: false; readonly message: string };
 
 export function renderCase(device: WebGL2Device, doc: GraphDocument, options: CaseOptions): CaseImage {
   const target = options.target ?? { kind: 'output' as const };
   const shape = options.shape ?? 'plane';
-  const view: SurfaceView = { shape, time: options.time ?? 0, ...(options.camera ? { camera: options.camera } : {}), ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}) };
+  const view: SurfaceView = {
+    shape,
+    time: options.time ?? 0,
+    ...(options.camera ? { camera: options.camera } : {}),
+    ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}),
+  };
   const program = viewProgram(doc, view, target, { fixedDepth: true });
   if ('failed' in program) return { ok: false, message: program.failed.diagnostics.map((d) => d.message).join('; ') };
   const { fragment, vertex, shading } = program;
@@ -45,7 +52,12 @@ export function renderCase(device: WebGL2Device, doc: GraphDocument, options: Ca
     program: linked.program,
     mesh,
     target: rt,
-    uniforms: { ...uniformInputs(vertex?.uniforms ?? []), ...uniformInputs(fragment.uniforms), ...shading, ...viewUniforms(view, width, height) },
+    uniforms: {
+      ...uniformInputs(vertex?.uniforms ?? []),
+      ...uniformInputs(fragment.uniforms),
+      ...shading,
+      ...viewUniforms(view, width, height),
+    },
     clear: solid ? (options.background ?? [0, 0, 0, 0]) : [0, 0, 0, 0],
     depthTest: solid,
   });

@@ -9,7 +9,13 @@ test('the marble graph renders in every preview and on the displaced sphere', as
   await page.evaluate(() => window.harness.setup({ shared: true }));
   const doc = marbleDoc();
   await page.evaluate((d) => window.harness.setDocument(d), doc);
-  const requests = doc.nodes.map((n) => ({ key: `|${n.id}`, path: [], node: n.id, size: 96, mode: n.id === 'r' ? ('sphere' as const) : n.id === 'm' ? ('plot' as const) : ('slice' as const) }));
+  const requests = doc.nodes.map((n) => ({
+    key: `|${n.id}`,
+    path: [],
+    node: n.id,
+    size: 96,
+    mode: n.id === 'r' ? ('sphere' as const) : n.id === 'm' ? ('plot' as const) : ('slice' as const),
+  }));
   await page.evaluate((r) => window.harness.show(r), requests);
   await page.evaluate(() => window.harness.idle());
   for (const r of requests) {

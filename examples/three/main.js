@@ -34,7 +34,10 @@ const fixedTime = query.has('time') ? Number(query.get('time')) : null;
 const texgraph = createRenderer(three.getContext(), { graph: graph(fireJson, 'fire.json') });
 const fireTexture = new THREE.ExternalTexture(texgraph.renderToTexture({ width: size, height: size }));
 fireTexture.colorSpace = THREE.SRGBColorSpace;
-const fireMesh = new THREE.Mesh(new THREE.TorusKnotGeometry(0.62, 0.22, 256, 32), new THREE.MeshStandardMaterial({ map: fireTexture, roughness: 0.55 }));
+const fireMesh = new THREE.Mesh(
+  new THREE.TorusKnotGeometry(0.62, 0.22, 256, 32),
+  new THREE.MeshStandardMaterial({ map: fireTexture, roughness: 0.55 }),
+);
 fireMesh.position.x = -1.25;
 scene.add(fireMesh);
 
@@ -80,7 +83,10 @@ if (fixedTime !== null) play.checked = false;
 
 function resize() {
   const { clientWidth: w, clientHeight: h } = canvas;
-  if (canvas.width !== Math.floor(w * three.getPixelRatio()) || canvas.height !== Math.floor(h * three.getPixelRatio())) {
+  if (
+    canvas.width !== Math.floor(w * three.getPixelRatio()) ||
+    canvas.height !== Math.floor(h * three.getPixelRatio())
+  ) {
     three.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
@@ -104,5 +110,9 @@ three.setAnimationLoop((now) => {
   three.render(scene, camera);
   // What the last drawn frame showed: a test waits for the frame it asked for.
   const drawn = window.texgraphDrawn;
-  window.texgraphDrawn = { frames: (drawn?.frames ?? 0) + 1, time, strength: Number(document.getElementById('strength').value) };
+  window.texgraphDrawn = {
+    frames: (drawn?.frames ?? 0) + 1,
+    time,
+    strength: Number(document.getElementById('strength').value),
+  };
 });

@@ -11,14 +11,36 @@
 
 /** File names per preset: base colour, ORM, normal, emission. */
 export const SET_FILES = {
-  gltf: { baseColor: '{name}_baseColor.png', orm: '{name}_occlusionRoughnessMetallic.png', normal: '{name}_normal.png', emission: '{name}_emissive.png', directX: false },
-  godot4: { baseColor: '{name}_albedo.png', orm: '{name}_orm.png', normal: '{name}_normal.png', emission: '{name}_emission.png', directX: false },
-  unreal: { baseColor: 'T_{Name}_BC.png', orm: 'T_{Name}_ORM.png', normal: 'T_{Name}_N.png', emission: 'T_{Name}_E.png', directX: true },
+  gltf: {
+    baseColor: '{name}_baseColor.png',
+    orm: '{name}_occlusionRoughnessMetallic.png',
+    normal: '{name}_normal.png',
+    emission: '{name}_emissive.png',
+    directX: false,
+  },
+  godot4: {
+    baseColor: '{name}_albedo.png',
+    orm: '{name}_orm.png',
+    normal: '{name}_normal.png',
+    emission: '{name}_emission.png',
+    directX: false,
+  },
+  unreal: {
+    baseColor: 'T_{Name}_BC.png',
+    orm: 'T_{Name}_ORM.png',
+    normal: 'T_{Name}_N.png',
+    emission: 'T_{Name}_E.png',
+    directX: true,
+  },
 };
 
 /** A preset file name pattern filled in for a set name (as texgraph names the files). */
 export function setFile(pattern, name) {
-  const pascal = name.split(/[-_]+/).filter(Boolean).map((w) => w[0].toUpperCase() + w.slice(1)).join('');
+  const pascal = name
+    .split(/[-_]+/)
+    .filter(Boolean)
+    .map((w) => w[0].toUpperCase() + w.slice(1))
+    .join('');
   return pattern.replaceAll('{name}', name).replaceAll('{Name}', pascal || 'Material');
 }
 
@@ -60,6 +82,11 @@ export async function loadTextureSet(THREE, base, name, { preset = 'gltf', tilea
   if (!files) throw new Error(`loadTextureSet: no preset "${preset}" (one of ${Object.keys(SET_FILES).join(', ')})`);
   const loader = new THREE.TextureLoader();
   const load = (pattern) => loader.loadAsync(base + setFile(pattern, name));
-  const [baseColor, orm, normal, emission] = await Promise.all([load(files.baseColor), load(files.orm), load(files.normal), load(files.emission).catch(() => undefined)]);
+  const [baseColor, orm, normal, emission] = await Promise.all([
+    load(files.baseColor),
+    load(files.orm),
+    load(files.normal),
+    load(files.emission).catch(() => undefined),
+  ]);
   return textureSetMaterial(THREE, { baseColor, orm, normal, emission }, { directX: files.directX, tileable });
 }

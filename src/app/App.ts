@@ -49,7 +49,6 @@ export interface AppOptions {
   readonly autosave?: Autosave;
 }
 
-
 export class App implements AppCommandTarget {
   readonly root: HTMLElement;
   /** The document, its previews and errors. */
@@ -116,19 +115,33 @@ export class App implements AppCommandTarget {
     this.main = this.session.main;
     if (this.session.deviceError) this.status(this.session.deviceError, 'error');
     this.notices = new Notices(root.querySelector('.tg-graph')!);
-    this.trust = new CodeTrust(this.gate, this.notices, () => this.editor, () => {
-      this.recompilePreviews();
-      // the autosave forgets that the code was held back
-      this.save();
-    });
-    this.recovery = new AutosaveRecovery(this.autosave, this.notices, root, (m, k) => this.status(m, k), (text, trusted) => {
-      // the dialog that lists the records may still be open over the graph
-      this.root.querySelector('.tg-modal-backdrop')?.remove();
-      void this.openText(text, 'the set-aside autosave', trusted ? 'trusted' : 'untrusted');
-    });
+    this.trust = new CodeTrust(
+      this.gate,
+      this.notices,
+      () => this.editor,
+      () => {
+        this.recompilePreviews();
+        // the autosave forgets that the code was held back
+        this.save();
+      },
+    );
+    this.recovery = new AutosaveRecovery(
+      this.autosave,
+      this.notices,
+      root,
+      (m, k) => this.status(m, k),
+      (text, trusted) => {
+        // the dialog that lists the records may still be open over the graph
+        this.root.querySelector('.tg-modal-backdrop')?.remove();
+        void this.openText(text, 'the set-aside autosave', trusted ? 'trusted' : 'untrusted');
+      },
+    );
     void this.recovery.refresh();
     this.autosave.onStatus((s) => this.onAutosave(s));
-    this.inspector.saved = { save: (def) => void this.saveGroup(def), savedFor: (def) => (def.origin ? this.myNodes.get(def.origin.id) : undefined) };
+    this.inspector.saved = {
+      save: (def) => void this.saveGroup(def),
+      savedFor: (def) => (def.origin ? this.myNodes.get(def.origin.id) : undefined),
+    };
     this.editor.setSavedEntries(() => this.myNodes.all.map(savedEntry));
     this.myNodes.onChange(() => this.inspector.update());
     this.help = new HelpOverlay(root);
@@ -140,7 +153,8 @@ export class App implements AppCommandTarget {
       this.updateMainError();
     });
     this.previews?.onChange((keys) => {
-      if (this.firstNodePreviewMs === null && keys.some((k) => (this.previews?.get(k)?.version ?? 0) > 0)) this.firstNodePreviewMs = performance.now();
+      if (this.firstNodePreviewMs === null && keys.some((k) => (this.previews?.get(k)?.version ?? 0) > 0))
+        this.firstNodePreviewMs = performance.now();
       this.firstPreviewMs ??= this.firstNodePreviewMs;
       this.updateStats();
     });
@@ -165,9 +179,29 @@ export class App implements AppCommandTarget {
   }
 
   /** Compile/link/draw counts (the debug overlay and the tests read them). */
-  stats(): { shaderCompiles: number; programLinks: number; draws: number; cachedPrograms: number; frames: number; lastFrameMs: number; autosaves: number; autosaveFailures: number; heldTargets: number } {
+  stats(): {
+    shaderCompiles: number;
+    programLinks: number;
+    draws: number;
+    cachedPrograms: number;
+    frames: number;
+    lastFrameMs: number;
+    autosaves: number;
+    autosaveFailures: number;
+    heldTargets: number;
+  } {
     const s = this.previews?.stats ?? { shaderCompiles: 0, programLinks: 0, draws: 0, cachedPrograms: 0 };
-    return { shaderCompiles: s.shaderCompiles, programLinks: s.programLinks, draws: s.draws, cachedPrograms: s.cachedPrograms, frames: this.editor.canvas.frames, lastFrameMs: this.editor.canvas.lastFrameMs, autosaves: this.autosave.saves, autosaveFailures: this.autosave.failures, heldTargets: this.gate.refused };
+    return {
+      shaderCompiles: s.shaderCompiles,
+      programLinks: s.programLinks,
+      draws: s.draws,
+      cachedPrograms: s.cachedPrograms,
+      frames: this.editor.canvas.frames,
+      lastFrameMs: this.editor.canvas.lastFrameMs,
+      autosaves: this.autosave.saves,
+      autosaveFailures: this.autosave.failures,
+      heldTargets: this.gate.refused,
+    };
   }
 
   /** Autosave failures stay on screen (a notice) until a save works again. */
@@ -178,7 +212,12 @@ export class App implements AppCommandTarget {
       return;
     }
     this.status(s.message, 'error');
-    this.notices.show({ id: 'autosave', kind: 'error', message: `${s.message} It is tried again on your next change.`, actions: [{ label: 'Save to a file', primary: true, keepOpen: true, run: () => this.saveFile() }] });
+    this.notices.show({
+      id: 'autosave',
+      kind: 'error',
+      message: `${s.message} It is tried again on your next change.`,
+      actions: [{ label: 'Save to a file', primary: true, keepOpen: true, run: () => this.saveFile() }],
+    });
   }
 
   /** Compiles every preview again (after Run code): programs already linked come from the cache. */
@@ -197,10 +236,19 @@ export class App implements AppCommandTarget {
     // code already in this (trusted) graph is the user's: duplicating it is not someone else's code
     const own = new Set(codeNodesOf(this.editor.doc).map((c) => c.code));
     if (!this.gate.holding) this.trust.untrusted(data, 'The pasted nodes contain', (c) => !own.has(c.code));
-    const unknown = [...new Set([...data.nodes, ...Object.values(data.groups ?? {}).flatMap((g) => g.nodes)].filter((n) => isPlaceholderNode(n)).map((n) => n.type))];
-    if (unknown.length) this.status(`Pasted nodes of types this version does not know (${unknown.join(', ')}): kept as placeholders, saved unchanged`, 'info');
+    const unknown = [
+      ...new Set(
+        [...data.nodes, ...Object.values(data.groups ?? {}).flatMap((g) => g.nodes)]
+          .filter((n) => isPlaceholderNode(n))
+          .map((n) => n.type),
+      ),
+    ];
+    if (unknown.length)
+      this.status(
+        `Pasted nodes of types this version does not know (${unknown.join(', ')}): kept as placeholders, saved unchanged`,
+        'info',
+      );
   }
-
 
   private updateStats(): void {
     const s = this.stats();
@@ -237,12 +285,22 @@ export class App implements AppCommandTarget {
   /** Schedules an autosave of the graph and view. */
   save(): void {
     const c = this.editor.camera;
-    this.autosave.schedule({ doc: this.editor.doc, view: withPath({ x: c.x, y: c.y, zoom: c.zoom }, c.path), ...(this.gate.holding ? { codeHeld: true } : {}) });
+    this.autosave.schedule({
+      doc: this.editor.doc,
+      view: withPath({ x: c.x, y: c.y, zoom: c.zoom }, c.path),
+      ...(this.gate.holding ? { codeHeld: true } : {}),
+    });
   }
 
   private docWithView(): GraphDocument {
     const c = this.editor.camera;
-    return { ...this.editor.doc, view: withPath({ x: Math.round(c.x * 100) / 100, y: Math.round(c.y * 100) / 100, zoom: Math.round(c.zoom * 1000) / 1000 }, c.path) };
+    return {
+      ...this.editor.doc,
+      view: withPath(
+        { x: Math.round(c.x * 100) / 100, y: Math.round(c.y * 100) / 100, zoom: Math.round(c.zoom * 1000) / 1000 },
+        c.path,
+      ),
+    };
   }
 
   // ---- My nodes ------------------------------------------------------------------------
@@ -252,13 +310,20 @@ export class App implements AppCommandTarget {
     const node = await this.myNodes.save(def, this.editor.doc);
     const current = this.editor.doc.groups[def.id];
     if (current && (current.origin?.id !== node.id || current.origin.version !== node.version)) {
-      this.editor.store.dispatch({ ops: [{ kind: 'replaceGroup', group: { ...current, origin: { id: node.id, version: node.version } } }], label: 'Save to My nodes' });
+      this.editor.store.dispatch({
+        ops: [{ kind: 'replaceGroup', group: { ...current, origin: { id: node.id, version: node.version } } }],
+        label: 'Save to My nodes',
+      });
     }
-    this.status(`Saved “${node.name}” to My nodes${node.version > 1 ? ` (version ${node.version})` : ''}: Shift A lists it under My nodes, in every graph`, 'info');
+    this.status(
+      `Saved “${node.name}” to My nodes${node.version > 1 ? ` (version ${node.version})` : ''}: Shift A lists it under My nodes, in every graph`,
+      'info',
+    );
   }
 
   private exportMyNodes(): void {
-    if (this.myNodes.all.length === 0) return this.status('My nodes is empty: select a group node and use “Save to My nodes” in the inspector', 'info');
+    if (this.myNodes.all.length === 0)
+      return this.status('My nodes is empty: select a group node and use “Save to My nodes” in the inspector', 'info');
     download('my-nodes.texgraph-nodes.json', this.myNodes.exportText());
     this.status(`Exported ${this.myNodes.all.length} saved node${this.myNodes.all.length > 1 ? 's' : ''}`, 'info');
   }
@@ -271,9 +336,15 @@ export class App implements AppCommandTarget {
   async importMyNodesText(text: string, source: string): Promise<void> {
     const r = await this.myNodes.importText(text);
     const what = `${r.added} added, ${r.updated} updated${r.kept ? `, ${r.kept} already there` : ''}`;
-    if (r.problems.length) this.status(`${source}: ${what}; ${r.problems.length} not imported: ${r.problems[0]}`, 'error');
+    if (r.problems.length)
+      this.status(`${source}: ${what}; ${r.problems.length} not imported: ${r.problems[0]}`, 'error');
     else this.status(`Imported My nodes from ${source}: ${what}`, 'info');
-    if (r.warnings.length) this.notices.show({ id: 'my-nodes-import', kind: 'warning', message: `${source}: ${r.warnings.length} node${r.warnings.length > 1 ? 's' : ''} of unknown types, kept as placeholders: ${r.warnings[0]}${r.warnings.length > 1 ? ` (and ${r.warnings.length - 1} more)` : ''}` });
+    if (r.warnings.length)
+      this.notices.show({
+        id: 'my-nodes-import',
+        kind: 'warning',
+        message: `${source}: ${r.warnings.length} node${r.warnings.length > 1 ? 's' : ''} of unknown types, kept as placeholders: ${r.warnings[0]}${r.warnings.length > 1 ? ` (and ${r.warnings.length - 1} more)` : ''}`,
+      });
   }
 
   // ---- files -------------------------------------------------------------------------
@@ -309,9 +380,20 @@ export class App implements AppCommandTarget {
     if (summary) {
       // "the shared link" starts the sentence; a file name stays as it is
       const what = /^(the|your) /.test(source) ? source.charAt(0).toUpperCase() + source.slice(1) : source;
-      this.notices.show({ id: 'placeholders', kind: 'warning', message: `${what}: ${summary}`, details: diagnosticList(warnings.filter((d) => d.code === 'unknown-node-type'), 8) });
+      this.notices.show({
+        id: 'placeholders',
+        kind: 'warning',
+        message: `${what}: ${summary}`,
+        details: diagnosticList(
+          warnings.filter((d) => d.code === 'unknown-node-type'),
+          8,
+        ),
+      });
     } else if (warnings.length) {
-      this.status(`Opened ${source} with ${warnings.length} warning${warnings.length > 1 ? 's' : ''}: ${warnings[0].message}`, 'info');
+      this.status(
+        `Opened ${source} with ${warnings.length} warning${warnings.length > 1 ? 's' : ''}: ${warnings[0].message}`,
+        'info',
+      );
     }
   }
 
@@ -336,18 +418,29 @@ export class App implements AppCommandTarget {
 
   async exportPngDialog(): Promise<void> {
     if (!this.device) return this.status('PNG export needs WebGL2', 'error');
-    if (this.trust.holding && codeNodesOf(this.editor.doc).length) return this.status('Export PNG: the graph has code nodes whose code has not run; choose Run code in the notice first', 'error');
+    if (this.trust.holding && codeNodesOf(this.editor.doc).length)
+      return this.status(
+        'Export PNG: the graph has code nodes whose code has not run; choose Run code in the notice first',
+        'error',
+      );
     const form = document.createElement('div');
     form.className = 'tg-form';
     form.innerHTML = `<label>Width <input name="w" type="number" min="16" max="8192" value="1024"></label><label>Height <input name="h" type="number" min="16" max="8192" value="1024"></label>`;
-    const choice = await showDialog(this.root, 'Export PNG', form, [{ label: 'Cancel', value: 'cancel' }, { label: 'Export', primary: true, value: 'ok' }]);
+    const choice = await showDialog(this.root, 'Export PNG', form, [
+      { label: 'Cancel', value: 'cancel' },
+      { label: 'Export', primary: true, value: 'ok' },
+    ]);
     if (choice !== 'ok') return;
     const w = Math.round(Number(form.querySelector<HTMLInputElement>('[name=w]')!.value));
     const h = Math.round(Number(form.querySelector<HTMLInputElement>('[name=h]')!.value));
-    if (!(w >= 1 && h >= 1)) return this.status('Export PNG: width and height must be whole numbers of at least 1 pixel', 'error');
+    if (!(w >= 1 && h >= 1))
+      return this.status('Export PNG: width and height must be whole numbers of at least 1 pixel', 'error');
     this.status(`Rendering a ${w}×${h} PNG…`, 'info');
     // what the 2D view shows (its pan and zoom), at the time the main preview is at
-    const png = await renderPng(this.device, this.editor.doc, w, h, { slice: this.main?.slice, time: this.main?.time ?? 0 });
+    const png = await renderPng(this.device, this.editor.doc, w, h, {
+      slice: this.main?.slice,
+      time: this.main?.time ?? 0,
+    });
     if (typeof png === 'string') return this.status(`Export PNG: ${png}`, 'error');
     download(`${fileBase(this.editor.doc.name)}-${w}x${h}.png`, png);
     this.status(`Exported a ${w}×${h} PNG`, 'info');
@@ -367,14 +460,21 @@ export class App implements AppCommandTarget {
 
   private async openExample(e: ExampleEntry): Promise<void> {
     const text = await fetchExample(e.file);
-    if (text === null) return this.status(`The example ${e.title} is not available (examples/${e.file} is missing)`, 'error');
+    if (text === null)
+      return this.status(`The example ${e.title} is not available (examples/${e.file} is missing)`, 'error');
     await this.openText(text, `the example ${e.title}`, 'trusted');
   }
 
   private newDocument(): void {
     this.trust.trusted();
     this.notices.close('placeholders');
-    this.editor.load({ format: 'texgraph/1', name: 'Untitled', nodes: [{ id: 'output1', type: 'output/surface', position: [0, 0], params: {} }], edges: [], groups: {} });
+    this.editor.load({
+      format: 'texgraph/1',
+      name: 'Untitled',
+      nodes: [{ id: 'output1', type: 'output/surface', position: [0, 0], params: {} }],
+      edges: [],
+      groups: {},
+    });
     this.save();
   }
 
@@ -397,7 +497,11 @@ export class App implements AppCommandTarget {
     // a command's entry: its label and keys from the registry, greyed out where it does not apply
     const entry = <T>(commands: readonly Command<T>[], target: T, id: string): MenuItem => {
       const c = commandById(commands, id);
-      return { label: c.label, shortcut: keyLabel(c), ...(c.enabled?.(target) ?? true ? { action: () => c.run(target) } : {}) };
+      return {
+        label: c.label,
+        shortcut: keyLabel(c),
+        ...((c.enabled?.(target) ?? true) ? { action: () => c.run(target) } : {}),
+      };
     };
     const app = (id: string) => entry(APP_COMMANDS, this as AppCommandTarget, id);
     const edit = (id: string) => entry(EDITOR_COMMANDS, ed, id);
@@ -415,13 +519,29 @@ export class App implements AppCommandTarget {
           { label: '-' },
           { label: 'Export My nodes…', action: () => this.exportMyNodes() },
           { label: 'Import My nodes…', action: () => this.importMyNodes() },
-          ...(this.recovery.available ? [{ label: '-' }, { label: RECOVER_LABEL, id: 'recover-autosave', action: () => void this.recovery.openDialog() }] : []),
+          ...(this.recovery.available
+            ? [
+                { label: '-' },
+                { label: RECOVER_LABEL, id: 'recover-autosave', action: () => void this.recovery.openDialog() },
+              ]
+            : []),
         ],
       },
       {
         title: 'Edit',
         // from the menu, the palette opens in the view (not at the pointer, which is on the menu)
-        items: () => [edit('undo'), edit('redo'), { label: '-' }, { ...edit('add-node'), action: () => ed.openPalette({ x: ed.camera.width / 2, y: ed.camera.height / 3 }) }, edit('duplicate'), edit('copy'), edit('paste'), edit('delete'), { label: '-' }, edit('select-all')],
+        items: () => [
+          edit('undo'),
+          edit('redo'),
+          { label: '-' },
+          { ...edit('add-node'), action: () => ed.openPalette({ x: ed.camera.width / 2, y: ed.camera.height / 3 }) },
+          edit('duplicate'),
+          edit('copy'),
+          edit('paste'),
+          edit('delete'),
+          { label: '-' },
+          edit('select-all'),
+        ],
       },
       {
         title: 'View',
@@ -431,10 +551,16 @@ export class App implements AppCommandTarget {
           edit('zoom-in'),
           edit('zoom-out'),
           { label: '-' },
-          { label: 'Debug overlay', action: () => this.root.querySelector<HTMLButtonElement>('[data-action=debug]')!.click() },
+          {
+            label: 'Debug overlay',
+            action: () => this.root.querySelector<HTMLButtonElement>('[data-action=debug]')!.click(),
+          },
         ],
       },
-      { title: 'Examples', items: () => this.examples.map((e) => ({ label: e.title, id: e.file, action: () => void this.openExample(e) })) },
+      {
+        title: 'Examples',
+        items: () => this.examples.map((e) => ({ label: e.title, id: e.file, action: () => void this.openExample(e) })),
+      },
       { title: 'Help', items: () => [app('help')] },
     ]);
     this.root.querySelector('.tg-menus')!.appendChild(bar.element);
@@ -459,7 +585,8 @@ export class App implements AppCommandTarget {
       }
     });
     this.root.addEventListener('dragleave', (e) => {
-      if (e.target === this.root || !this.root.contains(e.relatedTarget as Node)) this.root.classList.remove('tg-dropping');
+      if (e.target === this.root || !this.root.contains(e.relatedTarget as Node))
+        this.root.classList.remove('tg-dropping');
     });
     this.root.addEventListener('drop', (e) => {
       e.preventDefault();

@@ -66,14 +66,24 @@ export class AutosaveRecovery {
   }
 
   /** A notice for a record that could not be set aside: autosave stays paused so it is not overwritten. */
-  announceUnkept(text: string, problems: readonly string[], reason: string, what = 'Your autosaved graph could not be opened'): void {
+  announceUnkept(
+    text: string,
+    problems: readonly string[],
+    reason: string,
+    what = 'Your autosaved graph could not be opened',
+  ): void {
     this.notices.show({
       id: 'recovered',
       kind: 'error',
       message: `${what}, and keeping a copy failed (${reason}). Autosave is paused so it does not overwrite it: download it, then resume autosave.`,
       details: problemList(problems, 6),
       actions: [
-        { label: 'Download it', primary: true, keepOpen: true, run: () => download('autosave-recovered.texgraph.json', text) },
+        {
+          label: 'Download it',
+          primary: true,
+          keepOpen: true,
+          run: () => download('autosave-recovered.texgraph.json', text),
+        },
         {
           label: 'Resume autosave',
           run: () => {
@@ -91,7 +101,9 @@ export class AutosaveRecovery {
     await this.refresh();
     const body = document.createElement('div');
     const intro = document.createElement('p');
-    intro.textContent = this.records.length ? 'These autosaved graphs were set aside: they did not open, or a shared link opened in their place. They stay here until you discard them.' : 'No autosave is set aside.';
+    intro.textContent = this.records.length
+      ? 'These autosaved graphs were set aside: they did not open, or a shared link opened in their place. They stay here until you discard them.'
+      : 'No autosave is set aside.';
     body.appendChild(intro);
     for (const record of this.records) body.appendChild(this.entry(record));
     await showDialog(this.root, 'Unreadable autosaves', body);
@@ -105,7 +117,10 @@ export class AutosaveRecovery {
     title.textContent = `Autosaved ${new Date(record.savedAt ?? record.recoveredAt).toLocaleString()} (${Math.ceil(record.text.length / 1024)} KB)`;
     const row = document.createElement('div');
     row.className = 'tg-recovered-actions';
-    const get = Object.assign(document.createElement('button'), { className: 'tg-btn primary', textContent: 'Download' });
+    const get = Object.assign(document.createElement('button'), {
+      className: 'tg-btn primary',
+      textContent: 'Download',
+    });
     get.addEventListener('click', () => this.download(record));
     const drop = Object.assign(document.createElement('button'), { className: 'tg-btn', textContent: 'Discard' });
     drop.addEventListener('click', () => void this.discard(record).then((gone) => gone && box.remove()));
@@ -127,10 +142,15 @@ export class AutosaveRecovery {
 
   /** Discards a record once the user confirms; true when it is gone. */
   private async discard(record: RecoveredRecord): Promise<boolean> {
-    const choice = await showDialog(this.root, 'Discard the set-aside autosave?', 'It is deleted from this browser and cannot be recovered afterwards.', [
-      { label: 'Cancel', value: 'cancel' },
-      { label: 'Discard', primary: true, value: 'discard' },
-    ]);
+    const choice = await showDialog(
+      this.root,
+      'Discard the set-aside autosave?',
+      'It is deleted from this browser and cannot be recovered afterwards.',
+      [
+        { label: 'Cancel', value: 'cancel' },
+        { label: 'Discard', primary: true, value: 'discard' },
+      ],
+    );
     if (choice !== 'discard') return false;
     try {
       await this.autosave.discard(record.key);

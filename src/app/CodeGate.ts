@@ -23,7 +23,11 @@ export class CodeGate {
   readonly compiler: PreviewCompiler;
 
   constructor(private readonly base: PreviewCompiler = defaultPreviewCompiler) {
-    this.compiler = { compile: (doc, options) => this.compile(doc, options), uniformValues: base.uniformValues, mapGlslLog: base.mapGlslLog };
+    this.compiler = {
+      compile: (doc, options) => this.compile(doc, options),
+      uniformValues: base.uniformValues,
+      mapGlslLog: base.mapGlslLog,
+    };
   }
 
   /** Whether code nodes are held back now. */
@@ -53,11 +57,23 @@ export class CodeGate {
       const key = `${r.path.join('/')}|${r.node}`;
       if (seen.has(key)) continue;
       seen.add(key);
-      diagnostics.push({ severity: 'error', code: CODE_NOT_RUN, node: r.node, path: r.path, message: `code not run: code node "${r.node}" came with the graph and its GLSL has not run; choose Run code in the notice above the graph to run it` });
+      diagnostics.push({
+        severity: 'error',
+        code: CODE_NOT_RUN,
+        node: r.node,
+        path: r.path,
+        message: `code not run: code node "${r.node}" came with the graph and its GLSL has not run; choose Run code in the notice above the graph to run it`,
+      });
     }
     const target = options.target;
     if (target?.kind === 'node' && !seen.has(`${(target.path ?? []).join('/')}|${target.node}`)) {
-      diagnostics.push({ severity: 'error', code: CODE_NOT_RUN, node: target.node, path: target.path ?? [], message: `code not run: this preview needs code node "${code[0].node}", whose GLSL has not run yet (Run code in the notice runs it)` });
+      diagnostics.push({
+        severity: 'error',
+        code: CODE_NOT_RUN,
+        node: target.node,
+        path: target.path ?? [],
+        message: `code not run: this preview needs code node "${code[0].node}", whose GLSL has not run yet (Run code in the notice runs it)`,
+      });
     }
     return { source: '', uniforms: [], nodeLines: [], diagnostics };
   }

@@ -27,11 +27,19 @@ export class CodeTrust {
    * Before `doc` from someone else reaches the previews: holds its code back and shows the
    * notice (`what` begins its sentence; `only` picks the code nodes that count); false when it has none.
    */
-  untrusted(doc: { readonly nodes: readonly NodeInstance[]; readonly groups?: Readonly<Record<string, GroupDefinition>> }, what = 'This graph contains', only: (ref: CodeNodeRef) => boolean = () => true): boolean {
+  untrusted(
+    doc: { readonly nodes: readonly NodeInstance[]; readonly groups?: Readonly<Record<string, GroupDefinition>> },
+    what = 'This graph contains',
+    only: (ref: CodeNodeRef) => boolean = () => true,
+  ): boolean {
     const code = codeNodesOf(doc).filter(only);
     if (code.length === 0) return false;
     this.gate.hold();
-    const labels = code.slice(0, 5).map((c) => c.label).join(', ') + (code.length > 5 ? ` and ${code.length - 5} more` : '');
+    const labels =
+      code
+        .slice(0, 5)
+        .map((c) => c.label)
+        .join(', ') + (code.length > 5 ? ` and ${code.length - 5} more` : '');
     this.notices.show({
       id: CODE_NOTICE,
       kind: 'warning',
@@ -59,7 +67,11 @@ export class CodeTrust {
   review(): void {
     const ed = this.editor();
     const first = codeNodesOf(ed.doc).find((c) => c.path !== null);
-    if (!first || first.path === null) return ed.notify('The code nodes are inside group definitions with no instance: save the file and read it in a text editor', 'info');
+    if (!first || first.path === null)
+      return ed.notify(
+        'The code nodes are inside group definitions with no instance: save the file and read it in a text editor',
+        'info',
+      );
     ed.setSelection([first.node], first.node, first.path);
     ed.zoomToCode(first.node, true, first.path);
   }

@@ -1,7 +1,14 @@
 /** Modal dialogs: messages (e.g. why a file did not open) and small forms (export size). */
 
 /** Shows a modal with a title and body; resolves when closed. */
-export function showDialog(parent: HTMLElement, title: string, body: HTMLElement | string, buttons: readonly { label: string; primary?: boolean; value: string }[] = [{ label: 'Close', primary: true, value: 'close' }]): Promise<string> {
+export function showDialog(
+  parent: HTMLElement,
+  title: string,
+  body: HTMLElement | string,
+  buttons: readonly { label: string; primary?: boolean; value: string }[] = [
+    { label: 'Close', primary: true, value: 'close' },
+  ],
+): Promise<string> {
   return new Promise((resolve) => {
     const backdrop = document.createElement('div');
     backdrop.className = 'tg-modal-backdrop';
@@ -34,7 +41,8 @@ export function showDialog(parent: HTMLElement, title: string, body: HTMLElement
     backdrop.addEventListener('keydown', (e) => {
       e.stopPropagation();
       if (e.key === 'Escape') close('cancel');
-      if (e.key === 'Enter' && !(e.target instanceof HTMLTextAreaElement)) close(buttons.find((b) => b.primary)?.value ?? 'close');
+      if (e.key === 'Enter' && !(e.target instanceof HTMLTextAreaElement))
+        close(buttons.find((b) => b.primary)?.value ?? 'close');
     });
     parent.appendChild(backdrop);
     (box.querySelector('input, button.primary') as HTMLElement | null)?.focus();

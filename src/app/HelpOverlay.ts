@@ -27,12 +27,17 @@ const GESTURES: Readonly<Record<string, readonly (readonly [string, string])[]>>
 const SECTIONS = ['Add and edit', 'Select', 'View', 'Groups', 'Widgets', 'File'];
 
 /** The help overlay's sections: each command's keys (and other ways to do it), then the gestures. */
-export function shortcutSections(): { readonly group: string; readonly keys: readonly (readonly [string, string])[] }[] {
+export function shortcutSections(): {
+  readonly group: string;
+  readonly keys: readonly (readonly [string, string])[];
+}[] {
   const commands: readonly Command<never>[] = [...EDITOR_COMMANDS, ...APP_COMMANDS] as readonly Command<never>[];
   return SECTIONS.map((group) => ({
     group,
     keys: [
-      ...commands.filter((c) => c.section === group && c.id !== 'close-help').map((c) => [[keyLabel(c, true), c.also].filter(Boolean).join('  ·  '), c.label] as const),
+      ...commands
+        .filter((c) => c.section === group && c.id !== 'close-help')
+        .map((c) => [[keyLabel(c, true), c.also].filter(Boolean).join('  ·  '), c.label] as const),
       ...(GESTURES[group] ?? []),
     ],
   }));

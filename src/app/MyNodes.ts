@@ -99,7 +99,14 @@ export class MyNodes {
     const { origin: _origin, ...plain } = def;
     void _origin;
     const groups = { ...groupClosure(doc.groups, plain.nodes), [def.id]: plain };
-    const node: SavedNode = { id, name: def.name, version: (previous?.version ?? 0) + 1, savedAt: Date.now(), root: def.id, groups };
+    const node: SavedNode = {
+      id,
+      name: def.name,
+      version: (previous?.version ?? 0) + 1,
+      savedAt: Date.now(),
+      root: def.id,
+      groups,
+    };
     await this.put([node]);
     return node;
   }
@@ -129,15 +136,38 @@ export class MyNodes {
     try {
       value = JSON.parse(text);
     } catch (e) {
-      return { added: 0, updated: 0, kept: 0, warnings: [], problems: [`the file is not JSON (${e instanceof Error ? e.message : String(e)}): choose a file exported with “Export My nodes”`] };
+      return {
+        added: 0,
+        updated: 0,
+        kept: 0,
+        warnings: [],
+        problems: [
+          `the file is not JSON (${e instanceof Error ? e.message : String(e)}): choose a file exported with “Export My nodes”`,
+        ],
+      };
     }
     const file = value as { format?: unknown; nodes?: unknown };
-    if (typeof value !== 'object' || value === null || file.format !== SAVED_NODES_FORMAT || !Array.isArray(file.nodes)) {
-      return { added: 0, updated: 0, kept: 0, warnings: [], problems: [`the file is not a texgraph nodes file (format "${SAVED_NODES_FORMAT}"): choose a file exported with “Export My nodes”`] };
+    if (
+      typeof value !== 'object' ||
+      value === null ||
+      file.format !== SAVED_NODES_FORMAT ||
+      !Array.isArray(file.nodes)
+    ) {
+      return {
+        added: 0,
+        updated: 0,
+        kept: 0,
+        warnings: [],
+        problems: [
+          `the file is not a texgraph nodes file (format "${SAVED_NODES_FORMAT}"): choose a file exported with “Export My nodes”`,
+        ],
+      };
     }
     const problems: string[] = [];
     const incoming: SavedNode[] = [];
-    let added = 0, updated = 0, kept = 0;
+    let added = 0,
+      updated = 0,
+      kept = 0;
     file.nodes.forEach((n, i) => {
       const problem = savedNodeProblem(n);
       if (problem) return void problems.push(`node ${i + 1}: ${problem}`);
@@ -149,7 +179,16 @@ export class MyNodes {
       incoming.push(node);
     });
     await this.put(incoming);
-    const warnings = incoming.flatMap((n) => Object.values(n.groups).flatMap((g) => g.nodes.filter((x) => typeof x === 'object' && x !== null && typeof x.type === 'string' && isPlaceholderNode(x)).map((x) => `“${n.name}”: node "${x.id}" in group "${g.id}" has unknown type "${x.type}": kept as a placeholder, saved unchanged`)));
+    const warnings = incoming.flatMap((n) =>
+      Object.values(n.groups).flatMap((g) =>
+        g.nodes
+          .filter((x) => typeof x === 'object' && x !== null && typeof x.type === 'string' && isPlaceholderNode(x))
+          .map(
+            (x) =>
+              `“${n.name}”: node "${x.id}" in group "${g.id}" has unknown type "${x.type}": kept as a placeholder, saved unchanged`,
+          ),
+      ),
+    );
     return { added, updated, kept, problems, warnings };
   }
 }

@@ -42,7 +42,10 @@ export class Workspace {
   constructor(root: HTMLElement, doc: GraphDocument, options: WorkspaceOptions = {}) {
     const preview = options.preview ?? true;
     const shape = options.shape ?? 'sphere';
-    this.session = new DocumentSession(doc, { ...options, mainCanvas: preview ? root.querySelector<HTMLCanvasElement>('.tg-main-canvas') : null });
+    this.session = new DocumentSession(doc, {
+      ...options,
+      mainCanvas: preview ? root.querySelector<HTMLCanvasElement>('.tg-main-canvas') : null,
+    });
     let inspector: Inspector | null = null;
     this.editor = new Editor(root.querySelector<HTMLElement>('.tg-graph')!, this.session, {
       ...options,
@@ -51,7 +54,10 @@ export class Workspace {
         options.onSelection?.(ids, active, path);
       },
     });
-    this.inspector = inspector = options.inspector ?? true ? new Inspector(root.querySelector<HTMLElement>('.tg-inspector-panel')!, this.editor) : null;
+    this.inspector = inspector =
+      (options.inspector ?? true)
+        ? new Inspector(root.querySelector<HTMLElement>('.tg-inspector-panel')!, this.editor)
+        : null;
     const main = this.session.main;
     main?.setShape(shape);
     if (main) this.cleanups.push(main.onChange(() => showPreviewState(root, main)));

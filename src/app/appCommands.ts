@@ -20,7 +20,20 @@ const app = (c: Omit<Command<AppCommandTarget>, 'scope'>): Command<AppCommandTar
 export const APP_COMMANDS: readonly Command<AppCommandTarget>[] = [
   app({ id: 'open', label: 'Open…', keys: ['Ctrl+O'], section: 'File', run: (a) => a.openFileDialog() }),
   app({ id: 'save', label: 'Save', keys: ['Ctrl+S'], section: 'File', run: (a) => a.saveFile() }),
-  app({ id: 'export-png', label: 'Export PNG…', keys: ['Ctrl+Shift+E'], section: 'File', run: (a) => void a.exportPngDialog() }),
+  app({
+    id: 'export-png',
+    label: 'Export PNG…',
+    keys: ['Ctrl+Shift+E'],
+    section: 'File',
+    run: (a) => void a.exportPngDialog(),
+  }),
   app({ id: 'help', label: 'Keyboard shortcuts', keys: ['?'], section: 'File', run: (a) => a.toggleHelp() }),
-  app({ id: 'close-help', label: 'Close this help', keys: ['Escape'], section: 'File', enabled: (a) => a.helpOpen, run: (a) => a.hideHelp() }),
+  app({
+    id: 'close-help',
+    label: 'Close this help',
+    keys: ['Escape'],
+    section: 'File',
+    enabled: (a) => a.helpOpen,
+    run: (a) => a.hideHelp(),
+  }),
 ];

@@ -35,23 +35,31 @@ export interface RecoveredRecord {
 }
 
 /** What the last write did: 'failed' carries a message for the user. */
-export type AutosaveStatus = { readonly kind: 'saved' } | { readonly kind: 'failed'; readonly message: string; readonly error: unknown };
+export type AutosaveStatus =
+  { readonly kind: 'saved' } | { readonly kind: 'failed'; readonly message: string; readonly error: unknown };
 
 /** What `load` found: nothing, a record (unchecked: it may be anything), or a database that cannot be read. */
-export type LoadResult = { readonly kind: 'none' } | { readonly kind: 'record'; readonly value: unknown } | { readonly kind: 'unreadable'; readonly message: string };
+export type LoadResult =
+  | { readonly kind: 'none' }
+  | { readonly kind: 'record'; readonly value: unknown }
+  | { readonly kind: 'unreadable'; readonly message: string };
 
 const DB_NAME = 'texgraph';
 /** Version 2 adds the "recovered" store (version 1 databases are upgraded in place). */
 const DB_VERSION = 2;
 
 function upgrade(db: IDBDatabase): void {
-  for (const name of ['states', 'meta', 'recovered']) if (!db.objectStoreNames.contains(name)) db.createObjectStore(name);
+  for (const name of ['states', 'meta', 'recovered'])
+    if (!db.objectStoreNames.contains(name)) db.createObjectStore(name);
 }
 
 /** The message shown when a write fails. */
 export function autosaveFailureMessage(error: unknown): string {
   const name = error instanceof DOMException || error instanceof Error ? error.name : '';
-  const what = name === 'QuotaExceededError' ? 'storage is full' : `the browser refused to store it (${error instanceof Error || error instanceof DOMException ? `${error.name}: ${error.message}` : String(error)})`;
+  const what =
+    name === 'QuotaExceededError'
+      ? 'storage is full'
+      : `the browser refused to store it (${error instanceof Error || error instanceof DOMException ? `${error.name}: ${error.message}` : String(error)})`;
   return `Autosave failed: ${what}. Your graph is still open: save it to a file with Ctrl+S.`;
 }
 
@@ -60,7 +68,10 @@ export function recordText(record: unknown): string {
   try {
     const r = record as { doc?: unknown; view?: unknown } | null;
     const doc = r && typeof r === 'object' && 'doc' in r ? r.doc : record;
-    const value = doc && typeof doc === 'object' && !Array.isArray(doc) && r?.view !== undefined && !('view' in doc) ? { ...doc, view: r.view } : doc;
+    const value =
+      doc && typeof doc === 'object' && !Array.isArray(doc) && r?.view !== undefined && !('view' in doc)
+        ? { ...doc, view: r.view }
+        : doc;
     return JSON.stringify(value, null, 2) ?? String(value);
   } catch (e) {
     // structured clones can hold what JSON cannot (BigInt, cycles): keep what can be said
@@ -127,9 +138,20 @@ export class Autosave {
   }
 
   /** Sets a record aside where saves never write; resolves once it is stored (before any new save may run). */
-  async quarantine(record: unknown, problems: readonly string[], reason: RecoveredRecord['reason'] = 'unreadable'): Promise<RecoveredRecord> {
+  async quarantine(
+    record: unknown,
+    problems: readonly string[],
+    reason: RecoveredRecord['reason'] = 'unreadable',
+  ): Promise<RecoveredRecord> {
     const savedAt = (record as { savedAt?: unknown } | null)?.savedAt;
-    const kept: RecoveredRecord = { key: `r${Date.now().toString(36)}-${(this.seq++).toString(36)}`, text: recordText(record), problems, ...(typeof savedAt === 'number' ? { savedAt } : {}), recoveredAt: Date.now(), reason };
+    const kept: RecoveredRecord = {
+      key: `r${Date.now().toString(36)}-${(this.seq++).toString(36)}`,
+      text: recordText(record),
+      problems,
+      ...(typeof savedAt === 'number' ? { savedAt } : {}),
+      recoveredAt: Date.now(),
+      reason,
+    };
     const db = await this.database();
     const tx = db.transaction('recovered', 'readwrite');
     tx.objectStore('recovered').put(kept, kept.key);
@@ -171,10 +193,12 @@ export class Autosave {
     const state = this.pending;
     this.pending = null;
     if (!state) return this.writing;
-    this.writing = this.writing.then(() => this.write(state)).then(
-      () => this.succeeded(),
-      (error: unknown) => this.failed(state, error),
-    );
+    this.writing = this.writing
+      .then(() => this.write(state))
+      .then(
+        () => this.succeeded(),
+        (error: unknown) => this.failed(state, error),
+      );
     return this.writing;
   }
 

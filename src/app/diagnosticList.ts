@@ -4,7 +4,12 @@ import type { Diagnostic } from '../graph/diagnostic';
 /** A diagnostic's JSON path as people write it: nodes[0].params.scale. */
 export function jsonPathText(d: Diagnostic): string {
   const path = d.jsonPath ?? [];
-  return path.length ? path.map((p) => (typeof p === 'number' ? `[${p}]` : `.${p}`)).join('').replace(/^\./, '') : '(document)';
+  return path.length
+    ? path
+        .map((p) => (typeof p === 'number' ? `[${p}]` : `.${p}`))
+        .join('')
+        .replace(/^\./, '')
+    : '(document)';
 }
 
 /** The message without the path it starts with (graph messages name their path first). */

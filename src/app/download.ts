@@ -15,5 +15,11 @@ export function download(name: string, data: Blob | string, type = 'application/
 
 /** A file name from a document name: letters, digits and dashes. */
 export function fileBase(name: string | undefined): string {
-  return (name ?? 'texture').trim().toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '') || 'texture';
+  return (
+    (name ?? 'texture')
+      .trim()
+      .toLowerCase()
+      .replace(/[^a-z0-9]+/g, '-')
+      .replace(/^-|-$/g, '') || 'texture'
+  );
 }

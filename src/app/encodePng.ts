@@ -37,8 +37,15 @@ async function deflate(data: Uint8Array): Promise<Uint8Array> {
 }
 
 /** The PNG file of width x height RGBA8 `pixels` (top row first, not premultiplied). */
-export async function encodePng(pixels: Uint8Array | Uint8ClampedArray, width: number, height: number): Promise<Uint8Array> {
-  if (pixels.length !== width * height * 4) throw new RangeError(`encodePng: ${pixels.length} bytes is not ${width}x${height} RGBA pixels (${width * height * 4} bytes)`);
+export async function encodePng(
+  pixels: Uint8Array | Uint8ClampedArray,
+  width: number,
+  height: number,
+): Promise<Uint8Array> {
+  if (pixels.length !== width * height * 4)
+    throw new RangeError(
+      `encodePng: ${pixels.length} bytes is not ${width}x${height} RGBA pixels (${width * height * 4} bytes)`,
+    );
   const header = new Uint8Array(13);
   const hv = new DataView(header.buffer);
   hv.setUint32(0, width);
@@ -47,7 +54,12 @@ export async function encodePng(pixels: Uint8Array | Uint8ClampedArray, width: n
   const row = width * 4;
   const raw = new Uint8Array((row + 1) * height);
   for (let y = 0; y < height; y++) raw.set(pixels.subarray(y * row, (y + 1) * row), y * (row + 1) + 1); // filter byte 0: none
-  const parts = [new Uint8Array([137, 80, 78, 71, 13, 10, 26, 10]), chunk('IHDR', header), chunk('IDAT', await deflate(raw)), chunk('IEND', new Uint8Array(0))];
+  const parts = [
+    new Uint8Array([137, 80, 78, 71, 13, 10, 26, 10]),
+    chunk('IHDR', header),
+    chunk('IDAT', await deflate(raw)),
+    chunk('IEND', new Uint8Array(0)),
+  ];
   const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
   let at = 0;
   for (const p of parts) {

@@ -23,14 +23,20 @@ export async function listExamples(base = 'examples/'): Promise<ExampleEntry[]> 
     const res = await fetch(`${base.replace(/\/$/, '')}.json`);
     if (res.ok) {
       const data = (await res.json()) as unknown;
-      const list = Array.isArray(data) ? data : data && typeof data === 'object' && Array.isArray((data as { examples?: unknown }).examples) ? (data as { examples: unknown[] }).examples : [];
+      const list = Array.isArray(data)
+        ? data
+        : data && typeof data === 'object' && Array.isArray((data as { examples?: unknown }).examples)
+          ? (data as { examples: unknown[] }).examples
+          : [];
       const out = list.flatMap((e): ExampleEntry[] => {
         if (typeof e === 'string') return [{ file: e.endsWith('.json') ? e : `${e}.json`, title: titleOf(e) }];
         if (e && typeof e === 'object') {
           const o = e as Record<string, unknown>;
           const file = String(o.file ?? o.path ?? o.name ?? '');
           if (!file) return [];
-          return [{ file: file.endsWith('.json') ? file : `${file}.json`, title: String(o.title ?? o.name ?? titleOf(file)) }];
+          return [
+            { file: file.endsWith('.json') ? file : `${file}.json`, title: String(o.title ?? o.name ?? titleOf(file)) },
+          ];
         }
         return [];
       });

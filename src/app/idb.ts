@@ -12,7 +12,13 @@ export function openDatabase(name: string, version: number, upgrade: (db: IDBDat
     };
     req.onerror = () => reject(req.error ?? new Error(`IndexedDB database "${name}" could not be opened`));
     // an older page in another tab keeps the old version open: waiting would hang this page's start
-    req.onblocked = () => reject(new DOMException(`IndexedDB database "${name}" is held open by another texgraph tab of an older version: close that tab and reload`, 'VersionError'));
+    req.onblocked = () =>
+      reject(
+        new DOMException(
+          `IndexedDB database "${name}" is held open by another texgraph tab of an older version: close that tab and reload`,
+          'VersionError',
+        ),
+      );
   });
 }
 
@@ -20,7 +26,8 @@ export function openDatabase(name: string, version: number, upgrade: (db: IDBDat
 export function transactionDone(tx: IDBTransaction): Promise<void> {
   return new Promise((resolve, reject) => {
     tx.oncomplete = () => resolve();
-    tx.onabort = tx.onerror = () => reject(tx.error ?? new DOMException('the IndexedDB transaction was aborted', 'AbortError'));
+    tx.onabort = tx.onerror = () =>
+      reject(tx.error ?? new DOMException('the IndexedDB transaction was aborted', 'AbortError'));
   });
 }
 

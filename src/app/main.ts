@@ -24,14 +24,20 @@ async function restore(autosave: Autosave): Promise<Restored> {
   if (found.kind === 'none') return { kind: 'none' };
   let problems: string[];
   let record: unknown = null;
-  if (found.kind === 'unreadable') problems = [`(autosave): the browser could not read the autosaved state (${found.message})`];
+  if (found.kind === 'unreadable')
+    problems = [`(autosave): the browser could not read the autosaved state (${found.message})`];
   else {
     record = found.value;
     const saved = record as { doc?: unknown; view?: unknown; codeHeld?: unknown } | null;
     const result = saved && typeof saved === 'object' && 'doc' in saved ? readDocument(saved.doc) : null;
     if (result?.ok) {
       const view = saved?.view as GraphDocument['view'];
-      return { kind: 'ok', doc: view ? { ...result.doc, view } : result.doc, result, codeHeld: saved?.codeHeld === true };
+      return {
+        kind: 'ok',
+        doc: view ? { ...result.doc, view } : result.doc,
+        result,
+        codeHeld: saved?.codeHeld === true,
+      };
     }
     problems = result ? diagnosticLines(result.diagnostics) : ['(autosave): the autosaved record holds no document'];
   }
@@ -63,7 +69,11 @@ function sameGraph(a: GraphDocument, b: GraphDocument): boolean {
 /** Keeps the autosaved graph a shared link replaces; when it cannot be kept, autosave pauses and the reason is returned. */
 async function setAside(autosave: Autosave, doc: GraphDocument): Promise<RecoveredRecord | string> {
   try {
-    return await autosave.quarantine({ doc }, ['(document): set aside when a shared link opened in its place'], 'replaced');
+    return await autosave.quarantine(
+      { doc },
+      ['(document): set aside when a shared link opened in its place'],
+      'replaced',
+    );
   } catch (e) {
     autosave.paused = true;
     return e instanceof Error ? e.message : String(e);
@@ -79,7 +89,10 @@ async function start(): Promise<void> {
   const link = shared.result?.ok ? shared.result : null;
   const doc = link ? link.doc : restored.kind === 'ok' ? restored.doc : await startingDocument();
   // a link opening over the user's own graph: that graph is set aside before anything saves over it
-  const replaced = link && restored.kind === 'ok' && !sameGraph(restored.doc, link.doc) ? await setAside(autosave, restored.doc) : null;
+  const replaced =
+    link && restored.kind === 'ok' && !sameGraph(restored.doc, link.doc)
+      ? await setAside(autosave, restored.doc)
+      : null;
   performance.mark('tg:document');
   const app = new App(root, doc, { autosave });
   performance.mark('tg:app');
@@ -91,7 +104,13 @@ async function start(): Promise<void> {
   if (restored.kind === 'kept') app.recovery.announce(restored.record, instead);
   if (restored.kind === 'unkept') app.recovery.announceUnkept(restored.text, restored.problems, restored.reason);
   if (replaced && restored.kind === 'ok') {
-    if (typeof replaced === 'string') app.recovery.announceUnkept(recordText({ doc: restored.doc }), [], replaced, 'A shared link opened in place of your autosaved graph');
+    if (typeof replaced === 'string')
+      app.recovery.announceUnkept(
+        recordText({ doc: restored.doc }),
+        [],
+        replaced,
+        'A shared link opened in place of your autosaved graph',
+      );
     else app.recovery.announceReplaced(replaced, restored.doc.name ? `“${restored.doc.name}”` : '', !restored.codeHeld);
   }
   // a link that does not open says why (and the graph stays the user's own)

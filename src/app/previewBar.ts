@@ -2,14 +2,25 @@
 import type { MainPreview, MainShape } from '../render/preview/MainPreview';
 
 /** The shapes the main preview offers, in button order, with their labels. */
-export const PREVIEW_SHAPES: readonly (readonly [MainShape, string])[] = [['sphere', 'Sphere'], ['cube', 'Cube'], ['cylinder', 'Cylinder'], ['plane', 'Plane'], ['2d', '2D']];
+export const PREVIEW_SHAPES: readonly (readonly [MainShape, string])[] = [
+  ['sphere', 'Sphere'],
+  ['cube', 'Cube'],
+  ['cylinder', 'Cylinder'],
+  ['plane', 'Plane'],
+  ['2d', '2D'],
+];
 
 /**
  * Fills `root`'s `.tg-shapes` with one button per shape (the `initial` one active) and
  * wires its `.tg-play` button to play/pause `main`; `onPlayToggled` runs after each toggle
  * (to refresh the button and the error line).
  */
-export function buildPreviewBar(root: ParentNode, main: MainPreview | null, initial: MainShape, onPlayToggled: () => void): void {
+export function buildPreviewBar(
+  root: ParentNode,
+  main: MainPreview | null,
+  initial: MainShape,
+  onPlayToggled: () => void,
+): void {
   const holder = root.querySelector('.tg-shapes')!;
   const doc = holder.ownerDocument;
   for (const [shape, label] of PREVIEW_SHAPES) {

@@ -11,7 +11,8 @@ import { editorPortResolver } from '../session/EditorStore';
 import { isPlaceholderNode } from '../session/placeholderNode';
 
 /** The editor's resolver, except that unknown types are unknown (so parseDocument keeps them as placeholders). */
-const readResolver: PortResolver = (node, scope, doc) => (isPlaceholderNode(node) ? undefined : editorPortResolver(node, scope, doc));
+const readResolver: PortResolver = (node, scope, doc) =>
+  isPlaceholderNode(node) ? undefined : editorPortResolver(node, scope, doc);
 
 /** Parses JSON text or a value as the app opens it. */
 export function readDocument(input: string | unknown): ParseResult {
@@ -23,7 +24,9 @@ export function placeholderSummary(result: ParseResult): string | null {
   if (!result.ok || !result.placeholders?.length) return null;
   const list = result.placeholders;
   const doc = result.doc;
-  const types = [...new Set(list.map((p) => scopeGraph(doc, p.scope)?.nodes.find((n) => n.id === p.node)?.type ?? '?'))];
+  const types = [
+    ...new Set(list.map((p) => scopeGraph(doc, p.scope)?.nodes.find((n) => n.id === p.node)?.type ?? '?')),
+  ];
   const n = list.length;
   return `${n} node${n > 1 ? 's have types' : ' has a type'} this version of texgraph does not know (${types.join(', ')}): kept as placeholder${n > 1 ? 's' : ''} and saved unchanged; what depends on ${n > 1 ? 'them' : 'it'} is not computed.`;
 }

@@ -25,13 +25,22 @@ export interface PngView {
 }
 
 /** RGBA8 pixels of `doc` rendered at width x height, top row first, or an error message saying why not. */
-export async function renderPixels(device: Device, doc: GraphDocument, width: number, height: number, view: PngView = {}): Promise<Uint8ClampedArray | string> {
-  if (!(Number.isInteger(width) && Number.isInteger(height) && width >= 1 && height >= 1)) return `${width}x${height} is not a size in whole pixels; choose a width and height of at least 1`;
+export async function renderPixels(
+  device: Device,
+  doc: GraphDocument,
+  width: number,
+  height: number,
+  view: PngView = {},
+): Promise<Uint8ClampedArray | string> {
+  if (!(Number.isInteger(width) && Number.isInteger(height) && width >= 1 && height >= 1))
+    return `${width}x${height} is not a size in whole pixels; choose a width and height of at least 1`;
   const result = compile(doc);
   const error = result.diagnostics.find((d) => d.severity === 'error');
-  if (!result.source || error) return `the graph does not compile: ${error?.message ?? 'no output'}; fix the errors shown on the nodes first`;
+  if (!result.source || error)
+    return `the graph does not compile: ${error?.message ?? 'no output'}; fix the errors shown on the nodes first`;
   const max = device.info.maxRenderbufferSize;
-  if (width > max || height > max) return `${width}x${height} is larger than this GPU allows (${max}x${max}); choose a smaller size`;
+  if (width > max || height > max)
+    return `${width}x${height} is larger than this GPU allows (${max}x${max}); choose a smaller size`;
   const made = device.createProgram(planeVertexShader(), result.source);
   if (!made.ok) return `the GPU refused the shader: ${made.error.log.split('\n')[0]}`;
   const mesh = device.createMesh(planeMesh());
@@ -44,8 +53,20 @@ export async function renderPixels(device: Device, doc: GraphDocument, width: nu
     for (let y = 0; y < height; y += side) {
       for (let x = 0; x < width; x += side) {
         const tile: [number, number, number, number] = [x, y, Math.min(side, width - x), Math.min(side, height - y)];
-        const tileUniforms = viewUniforms({ shape: 'plane', sliceRect: rect, time: view.time ?? 0 }, width, height, tile);
-        device.draw({ program: made.program, mesh, target, uniforms: { ...uniforms, ...tileUniforms }, viewport: tile, clear: [0, 0, 0, 1] });
+        const tileUniforms = viewUniforms(
+          { shape: 'plane', sliceRect: rect, time: view.time ?? 0 },
+          width,
+          height,
+          tile,
+        );
+        device.draw({
+          program: made.program,
+          mesh,
+          target,
+          uniforms: { ...uniforms, ...tileUniforms },
+          viewport: tile,
+          clear: [0, 0, 0, 1],
+        });
         // let the page paint between tiles of a large export
         if (width * height > side * side) await new Promise((r) => setTimeout(r, 0));
       }
@@ -64,7 +85,13 @@ export async function renderPixels(device: Device, doc: GraphDocument, width: nu
 }
 
 /** A PNG blob of `doc` rendered at width x height (see renderPixels), or an error message saying why not. */
-export async function renderPng(device: Device, doc: GraphDocument, width: number, height: number, view: PngView = {}): Promise<Blob | string> {
+export async function renderPng(
+  device: Device,
+  doc: GraphDocument,
+  width: number,
+  height: number,
+  view: PngView = {},
+): Promise<Blob | string> {
   const pixels = await renderPixels(device, doc, width, height, view);
   if (typeof pixels === 'string') return pixels;
   return new Blob([(await encodePng(pixels, width, height)) as Uint8Array<ArrayBuffer>], { type: 'image/png' });

@@ -13,7 +13,12 @@ export interface ParsedArgs {
 /** Parses `argv` for `command`; unknown options and missing values become usage errors. */
 export function parse(command: string, argv: readonly string[], options: Options): ParsedArgs {
   try {
-    const { values, positionals } = parseArgs({ args: [...argv], options: { ...options, help: { type: 'boolean', short: 'h' } }, allowPositionals: true, strict: true });
+    const { values, positionals } = parseArgs({
+      args: [...argv],
+      options: { ...options, help: { type: 'boolean', short: 'h' } },
+      allowPositionals: true,
+      strict: true,
+    });
     return { values: values as ParsedArgs['values'], positionals };
   } catch (e) {
     // parseArgs words its errors well; drop its advice about "--" for positionals starting with "-".
@@ -38,10 +43,17 @@ export function num(args: ParsedArgs, name: string, fallback: number, command: s
 }
 
 /** One of `choices`, or `fallback` when absent. */
-export function choice<T extends string>(args: ParsedArgs, name: string, choices: readonly T[], fallback: T, command: string): T {
+export function choice<T extends string>(
+  args: ParsedArgs,
+  name: string,
+  choices: readonly T[],
+  fallback: T,
+  command: string,
+): T {
   const v = str(args, name);
   if (v === undefined) return fallback;
-  if (!(choices as readonly string[]).includes(v)) throw usageError(`--${name} must be one of ${choices.join(', ')}; got "${v}"`, command);
+  if (!(choices as readonly string[]).includes(v))
+    throw usageError(`--${name} must be one of ${choices.join(', ')}; got "${v}"`, command);
   return v as T;
 }
 
@@ -50,6 +62,10 @@ export function size(text: string, max: number, command: string): [number, numbe
   const m = /^(\d+)(?:x(\d+))?$/i.exec(text.trim());
   const w = m ? Number(m[1]) : NaN;
   const h = m ? Number(m[2] ?? m[1]) : NaN;
-  if (!m || w < 1 || h < 1 || w > max || h > max) throw usageError(`--size must be WIDTHxHEIGHT with whole numbers from 1 to ${max} (e.g. 1024x1024), got "${text}"`, command);
+  if (!m || w < 1 || h < 1 || w > max || h > max)
+    throw usageError(
+      `--size must be WIDTHxHEIGHT with whole numbers from 1 to ${max} (e.g. 1024x1024), got "${text}"`,
+      command,
+    );
   return [w, h];
 }

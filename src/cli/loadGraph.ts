@@ -25,6 +25,7 @@ export async function loadGraph(file: string): Promise<LoadedGraph> {
   // Unknown node types are kept as placeholders: a graph with a node from a newer library
   // still renders whatever does not depend on it (the compiler names the node otherwise).
   const parsed = parseGraph(text, { keepUnknown: true });
-  if (!parsed.ok) throw new CliError(parsed.diagnostics.map((d) => formatDiagnostic(file, d)).join('\n'), EXIT.input, true);
+  if (!parsed.ok)
+    throw new CliError(parsed.diagnostics.map((d) => formatDiagnostic(file, d)).join('\n'), EXIT.input, true);
   return { file, doc: parsed.doc, warnings: parsed.diagnostics.filter((d) => d.severity === 'warning') };
 }

@@ -15,7 +15,14 @@ import { write, type CliIo } from './io';
 import { reportError } from './reportError';
 import { printable } from './printable';
 
-const commands: readonly Command[] = [validateCommand, compileCommand, renderCommand, exportCommand, sampleCommand, goldenCommand];
+const commands: readonly Command[] = [
+  validateCommand,
+  compileCommand,
+  renderCommand,
+  exportCommand,
+  sampleCommand,
+  goldenCommand,
+];
 
 const help = `Usage: texgraph COMMAND [options]
 
@@ -42,7 +49,10 @@ export async function main(argv: readonly string[], io: CliIo): Promise<ExitCode
     }
     const command = commands.find((c) => c.name === name);
     if (!command) {
-      await write(io.stderr, `texgraph: unknown command "${printable(name, true)}"; commands: ${commands.map((c) => c.name).join(', ')}\nRun \`texgraph --help\` for usage.\n`);
+      await write(
+        io.stderr,
+        `texgraph: unknown command "${printable(name, true)}"; commands: ${commands.map((c) => c.name).join(', ')}\nRun \`texgraph --help\` for usage.\n`,
+      );
       return EXIT.usage;
     }
     return await command.run(rest, io);

@@ -8,6 +8,9 @@ export function openDevice(): EglDevice {
   try {
     return sharedDevice();
   } catch (e) {
-    throw new CliError(`cannot start the headless renderer: ${(e instanceof Error ? e.message : String(e)).replace(/^texgraph: /, '')}`, EXIT.environment);
+    throw new CliError(
+      `cannot start the headless renderer: ${(e instanceof Error ? e.message : String(e)).replace(/^texgraph: /, '')}`,
+      EXIT.environment,
+    );
   }
 }

@@ -2,7 +2,10 @@
 import type { Writable } from 'node:stream';
 
 /** Returns a progress callback drawing on `stream`, and a function that clears the line. */
-export function progressBar(stream: Writable & { columns?: number }, label: string): { update: (done: number, total: number) => void; finish: () => void } {
+export function progressBar(
+  stream: Writable & { columns?: number },
+  label: string,
+): { update: (done: number, total: number) => void; finish: () => void } {
   const start = Date.now();
   let last = -1;
   return {

@@ -17,7 +17,11 @@ function literal(type: string, value: number | boolean | readonly number[]): str
   if (type.endsWith('[16]')) {
     const base = type.slice(0, -4);
     const n = base === 'float' ? 1 : 4;
-    const items = Array.from({ length: 16 }, (_, i) => (n === 1 ? f(values[i] ?? 0) : `vec4(${Array.from({ length: 4 }, (_, k) => f(values[i * 4 + k] ?? 0)).join(', ')})`));
+    const items = Array.from({ length: 16 }, (_, i) =>
+      n === 1
+        ? f(values[i] ?? 0)
+        : `vec4(${Array.from({ length: 4 }, (_, k) => f(values[i * 4 + k] ?? 0)).join(', ')})`,
+    );
     return `${base}[16](${items.join(', ')})`;
   }
   return `${type}(${values.map(f).join(', ')})`;

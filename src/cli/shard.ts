@@ -15,11 +15,13 @@ export interface Shard {
 /** Parses "K/N"; a usage error for anything but whole numbers with 1 <= K <= N. */
 export function parseShard(text: string, command: string): Shard {
   const m = /^\s*(\d+)\s*\/\s*(\d+)\s*$/.exec(text);
-  if (!m) throw usageError(`--shard must be K/N with whole numbers, the K-th of N parts (e.g. 2/4), got "${text}"`, command);
+  if (!m)
+    throw usageError(`--shard must be K/N with whole numbers, the K-th of N parts (e.g. 2/4), got "${text}"`, command);
   const index = Number(m[1]);
   const total = Number(m[2]);
   if (total < 1) throw usageError(`--shard ${text}: N must be at least 1`, command);
-  if (index < 1 || index > total) throw usageError(`--shard ${text}: K must be from 1 to ${total} (parts are counted from 1)`, command);
+  if (index < 1 || index > total)
+    throw usageError(`--shard ${text}: K must be from 1 to ${total} (parts are counted from 1)`, command);
   return { index, total };
 }
 

@@ -25,7 +25,7 @@ export const PIXEL_DERIVATIVES: readonly string[] = [
   'float tg_footprint(vec3 p) { return length(fwidth(p)); }',
   'float tg_footprint(vec2 p) { return length(fwidth(p)); }',
   'float tg_footprint(float p) { return fwidth(p); }',
-  '// How p changes from this pixel to the next in x and in y: the pixel footprint\'s axes.',
+  "// How p changes from this pixel to the next in x and in y: the pixel footprint's axes.",
   'vec3 tg_pixel_dx(vec3 p) { return dFdx(p); }',
   'vec3 tg_pixel_dy(vec3 p) { return dFdy(p); }',
 ];
@@ -44,7 +44,12 @@ const FRAGMENT_HEADER = [
 ];
 
 /** The vertex stage's attributes and matrix, left out when the renderer writes its own main(). */
-const VERTEX_INPUTS = ['in vec3 a_position;', 'in vec3 a_normal;', 'in vec2 a_uv;', 'uniform mat4 tg_modelViewProjection;'];
+const VERTEX_INPUTS = [
+  'in vec3 a_position;',
+  'in vec3 a_normal;',
+  'in vec2 a_uv;',
+  'uniform mat4 tg_modelViewProjection;',
+];
 
 const VERTEX_INTERFACE = [
   // Written by main() before tg_displacement() runs; they are the fragment stage's inputs.
@@ -74,11 +79,22 @@ export const VERTEX_MAIN = [
 /** The header lines of a stage. */
 export function headerOf(stage: CompileStage, vertexMain: boolean): string[] {
   if (stage === 'fragment') return FRAGMENT_HEADER;
-  return ['#version 300 es', 'precision highp float;', 'precision highp int;', ...(vertexMain ? VERTEX_INPUTS : []), ...VERTEX_INTERFACE];
+  return [
+    '#version 300 es',
+    'precision highp float;',
+    'precision highp int;',
+    ...(vertexMain ? VERTEX_INPUTS : []),
+    ...VERTEX_INTERFACE,
+  ];
 }
 
 /** Joins everything into the source and absolute node line ranges. `tail` holds the entry function(s). */
-export function assemble(c: Compilation, header: readonly string[], entry: Block, tail: readonly string[]): { source: string; nodeLines: NodeLineRange[] } {
+export function assemble(
+  c: Compilation,
+  header: readonly string[],
+  entry: Block,
+  tail: readonly string[],
+): { source: string; nodeLines: NodeLineRange[] } {
   const lines: string[] = header.slice();
   for (const binding of c.uniforms) lines.push(declaration(binding));
   const nodeLines: NodeLineRange[] = [];
@@ -100,5 +116,7 @@ function absolute(r: BlockRange, offset: number): NodeLineRange {
 
 function declaration(binding: UniformBinding): string {
   const array = binding.type.endsWith('[16]');
-  return array ? `uniform ${binding.type.slice(0, -4)} ${binding.name}[16];` : `uniform ${binding.type} ${binding.name};`;
+  return array
+    ? `uniform ${binding.type.slice(0, -4)} ${binding.name}[16];`
+    : `uniform ${binding.type} ${binding.name};`;
 }

@@ -18,7 +18,12 @@ export function checkedScope(graph: ScopeGraph, path: readonly string[]): Checke
 }
 
 /** Orders `set` topologically and types it; returns the order (nodes on cycles left out). */
-export function checkScope(c: Compilation, scope: CheckedScope, set: ReadonlySet<string>, sorted?: Parameters<typeof topologicalOrder>[2]): readonly string[] {
+export function checkScope(
+  c: Compilation,
+  scope: CheckedScope,
+  set: ReadonlySet<string>,
+  sorted?: Parameters<typeof topologicalOrder>[2],
+): readonly string[] {
   const { graph, path, reported } = scope;
   graph.problems.forEach((problem, i) => {
     const key = `problem:${i}`;
@@ -34,7 +39,13 @@ export function checkScope(c: Compilation, scope: CheckedScope, set: ReadonlySet
     const text = [...cycle, cycle[0]].map((id) => `"${id}"`).join(' -> ');
     for (const id of cycle) {
       scope.failed.add(id);
-      c.error({ code: 'cycle', node: id, path, jsonPath: [...graph.jsonBase, 'nodes', graph.nodeIndex(id)], message: `nodes ${text} form a cycle: a node cannot depend on its own output; delete one of these edges` });
+      c.error({
+        code: 'cycle',
+        node: id,
+        path,
+        jsonPath: [...graph.jsonBase, 'nodes', graph.nodeIndex(id)],
+        message: `nodes ${text} form a cycle: a node cannot depend on its own output; delete one of these edges`,
+      });
     }
   }
   typecheck(graph, order, path, scope, c.diagnostics);

@@ -20,7 +20,8 @@ import type { CodeProgram, Expr, FunctionDef, Stmt } from './codeSyntax';
 /** The most loop iterations one call of a code node's function may run (nested loops and calls multiply). */
 export const MAX_LOOP_ITERATIONS = 1024;
 
-const FORM = 'write it as for (int i = A; i < B; i++) where A and B are whole-number literals, const int locals or an array\'s .length() (or <=, >, >=, i--, i += S, i -= S)';
+const FORM =
+  "write it as for (int i = A; i < B; i++) where A and B are whole-number literals, const int locals or an array's .length() (or <=, >, >=, i--, i += S, i -= S)";
 
 type Node = Stmt | Expr;
 type ForLoop = Stmt & { readonly kind: 'for' };
@@ -44,14 +45,25 @@ export function loopProblems(program: CodeProgram, signatures: readonly Signatur
 }
 
 /** Walks one function: checks its loops and calls, returns its largest iteration product. */
-function functionCost(fn: FunctionDef, name: string, earlierOverload: boolean, cost: ReadonlyMap<string, number>, outParams: ReadonlyMap<string, ReadonlySet<number>>, problems: CodeProblem[]): number {
+function functionCost(
+  fn: FunctionDef,
+  name: string,
+  earlierOverload: boolean,
+  cost: ReadonlyMap<string, number>,
+  outParams: ReadonlyMap<string, ReadonlySet<number>>,
+  problems: CodeProblem[],
+): number {
   let worst = 1;
   const reported = new Set<Node>();
   const tooMany = (node: Node, product: number) => {
     worst = Math.max(worst, product);
     if (product > MAX_LOOP_ITERATIONS && !reported.has(node)) {
       reported.add(node);
-      problems.push({ code: 'code-forbidden', line: node.at.line, message: `this runs up to ${product} loop iterations per call, more than the ${MAX_LOOP_ITERATIONS} a code node may (nested loops and calls multiply): lower the loop bounds` });
+      problems.push({
+        code: 'code-forbidden',
+        line: node.at.line,
+        message: `this runs up to ${product} loop iterations per call, more than the ${MAX_LOOP_ITERATIONS} a code node may (nested loops and calls multiply): lower the loop bounds`,
+      });
     }
   };
   // The constants are looked up only in functions with a for loop.
@@ -63,17 +75,31 @@ function functionCost(fn: FunctionDef, name: string, earlierOverload: boolean, c
     const { node, factor } = work.pop()!;
     let childFactor = factor;
     if (node.kind === 'while' || node.kind === 'do') {
-      problems.push({ code: 'code-forbidden', line: node.at.line, message: `a ${node.kind === 'while' ? 'while' : 'do-while'} loop is not allowed in a code node: its end cannot be checked, and a loop that never ends hangs the GPU of whoever opens the graph; ${FORM}` });
+      problems.push({
+        code: 'code-forbidden',
+        line: node.at.line,
+        message: `a ${node.kind === 'while' ? 'while' : 'do-while'} loop is not allowed in a code node: its end cannot be checked, and a loop that never ends hangs the GPU of whoever opens the graph; ${FORM}`,
+      });
     } else if (node.kind === 'for') {
       const loop = countedLoop(node, outParams, resolve);
-      if (typeof loop === 'string') problems.push({ code: 'code-forbidden', line: node.at.line, message: `this for loop cannot be shown to end: ${loop}; ${FORM}` });
+      if (typeof loop === 'string')
+        problems.push({
+          code: 'code-forbidden',
+          line: node.at.line,
+          message: `this for loop cannot be shown to end: ${loop}; ${FORM}`,
+        });
       else {
         childFactor = factor * Math.max(1, loop);
         tooMany(node, childFactor);
       }
     } else if (node.kind === 'call') {
       const callee = node.callee;
-      if (callee === name && !earlierOverload) problems.push({ code: 'code-forbidden', line: node.at.line, message: `${name}() calls itself: recursion is not allowed in GLSL ES; use a bounded for loop instead` });
+      if (callee === name && !earlierOverload)
+        problems.push({
+          code: 'code-forbidden',
+          line: node.at.line,
+          message: `${name}() calls itself: recursion is not allowed in GLSL ES; use a bounded for loop instead`,
+        });
       else if (cost.has(callee)) tooMany(node, factor * (cost.get(callee) as number));
     }
     for (const child of children(node)) work.push({ node: child, factor: childFactor });
@@ -82,21 +108,28 @@ function functionCost(fn: FunctionDef, name: string, earlierOverload: boolean, c
 }
 
 /** The iteration count of a counted for loop, or why it is not one. */
-function countedLoop(loop: ForLoop, outParams: ReadonlyMap<string, ReadonlySet<number>>, resolve: (node: Expr | undefined) => number | null): number | string {
+function countedLoop(
+  loop: ForLoop,
+  outParams: ReadonlyMap<string, ReadonlySet<number>>,
+  resolve: (node: Expr | undefined) => number | null,
+): number | string {
   const init = loop.init;
   if (init?.kind !== 'decl' || init.vars.length !== 1) return 'it does not declare its counter (int i = A)';
-  if (init.type.name !== 'int' || init.type.array !== undefined || init.vars[0].array !== undefined) return 'its counter is not an int';
+  if (init.type.name !== 'int' || init.type.array !== undefined || init.vars[0].array !== undefined)
+    return 'its counter is not an int';
   const counter = init.vars[0].name;
   const start = resolve(init.vars[0].init);
   if (start === null) return `${counter} does not start at a constant whole number`;
   const cond = loop.cond;
   const op = cond?.kind === 'binary' ? cond.op : undefined;
-  if (cond?.kind !== 'binary' || !op || !['<', '<=', '>', '>='].includes(op) || identifierName(cond.left) !== counter) return `its condition is not ${counter} < B, <= B, > B or >= B`;
+  if (cond?.kind !== 'binary' || !op || !['<', '<=', '>', '>='].includes(op) || identifierName(cond.left) !== counter)
+    return `its condition is not ${counter} < B, <= B, > B or >= B`;
   const end = resolve(cond.right);
   if (end === null) return `its bound is not a constant whole number`;
   const step = stepOf(loop.step, counter, resolve);
-  if (step === null) return `its step is not ${counter}++, ${counter}--, ${counter} += S or ${counter} -= S with a literal S > 0`;
-  if ((step > 0) !== (op === '<' || op === '<=')) return `${counter} moves away from its bound`;
+  if (step === null)
+    return `its step is not ${counter}++, ${counter}--, ${counter} += S or ${counter} -= S with a literal S > 0`;
+  if (step > 0 !== (op === '<' || op === '<=')) return `${counter} moves away from its bound`;
   const written = writes(loop.body, counter, outParams);
   if (written) return `the body changes ${counter} (line ${written})`;
   const span = step > 0 ? end - start : start - end;
@@ -106,7 +139,8 @@ function countedLoop(loop: ForLoop, outParams: ReadonlyMap<string, ReadonlySet<n
 
 /** +S, -S for the counter's step, or null. */
 function stepOf(op: Expr | null, counter: string, resolve: (node: Expr | undefined) => number | null): number | null {
-  if ((op?.kind === 'postfix' || op?.kind === 'unary') && identifierName(op.operand) === counter) return op.op === '++' ? 1 : op.op === '--' ? -1 : null;
+  if ((op?.kind === 'postfix' || op?.kind === 'unary') && identifierName(op.operand) === counter)
+    return op.op === '++' ? 1 : op.op === '--' ? -1 : null;
   if (op?.kind === 'assign' && identifierName(op.left) === counter) {
     const s = resolve(op.right);
     if (s === null || s <= 0) return null;
@@ -121,7 +155,12 @@ function writes(body: Stmt, counter: string, outParams: ReadonlyMap<string, Read
   while (work.length) {
     const n = work.pop()!;
     if (n.kind === 'assign' && identifierName(n.left) === counter) return n.at.line;
-    if ((n.kind === 'postfix' || n.kind === 'unary') && identifierName(n.operand) === counter && (n.op === '++' || n.op === '--')) return n.at.line;
+    if (
+      (n.kind === 'postfix' || n.kind === 'unary') &&
+      identifierName(n.operand) === counter &&
+      (n.op === '++' || n.op === '--')
+    )
+      return n.at.line;
     if (n.kind === 'call') {
       const outs = outParams.get(n.callee);
       if (outs && n.args.some((a, i) => outs.has(i) && identifierName(a) === counter)) return n.at.line;
@@ -163,7 +202,8 @@ function constants(fn: FunctionDef): (node: Expr | undefined) => number | null {
     }
     work.push(...children(n));
   }
-  const all = (list: (number | null)[] | undefined) => (list && list.every((v) => v !== null) ? Math.max(...(list as number[])) : null);
+  const all = (list: (number | null)[] | undefined) =>
+    list && list.every((v) => v !== null) ? Math.max(...(list as number[])) : null;
   return (node) => {
     const literal = intLiteral(node);
     if (literal !== null) return literal;
@@ -182,7 +222,11 @@ function intLiteral(node: Expr | undefined): number | null {
   if (node?.kind === 'int') {
     const t = node.text;
     if (!/^(?:0[xX][0-9a-fA-F]+|\d+)$/.test(t)) return null;
-    const v = /^0[xX]/.test(t) ? Number.parseInt(t.slice(2), 16) : /^0[0-7]+$/.test(t) ? Number.parseInt(t, 8) : Number(t);
+    const v = /^0[xX]/.test(t)
+      ? Number.parseInt(t.slice(2), 16)
+      : /^0[0-7]+$/.test(t)
+        ? Number.parseInt(t, 8)
+        : Number(t);
     return Number.isSafeInteger(v) ? v : null;
   }
   if (node?.kind === 'unary' && (node.op === '-' || node.op === '+')) {

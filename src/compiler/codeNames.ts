@@ -78,7 +78,12 @@ class Resolver {
       }
       const read = interfaceRead(path);
       if (read !== null) {
-        this.problems.push({ code: 'code-forbidden', line: call.line, offset: Number.MAX_SAFE_INTEGER, message: `${call.name}() reads the shader input ${read}, which a code node may not use: ${ADVICE[read] ?? ADVICE.tg_position}` });
+        this.problems.push({
+          code: 'code-forbidden',
+          line: call.line,
+          offset: Number.MAX_SAFE_INTEGER,
+          message: `${call.name}() reads the shader input ${read}, which a code node may not use: ${ADVICE[read] ?? ADVICE.tg_position}`,
+        });
         continue;
       }
       libraryCalls.add(path);
@@ -88,11 +93,24 @@ class Resolver {
       if (path === undefined || !libraryCalls.has(path)) continue;
       const signatures = librarySignatures(path, call.name);
       if (signatures.length && !signatures.some((sig) => sig.params.length === call.args)) {
-        this.problems.push({ code: 'code-arguments', line: call.line, offset: call.offset, message: argumentsMessage(call.name, signatures.map((sig) => sig.params.map((p) => `${p.type} ${p.name}`)), call.args) });
+        this.problems.push({
+          code: 'code-arguments',
+          line: call.line,
+          offset: call.offset,
+          message: argumentsMessage(
+            call.name,
+            signatures.map((sig) => sig.params.map((p) => `${p.type} ${p.name}`)),
+            call.args,
+          ),
+        });
       }
     }
     this.problems.sort((a, b) => a.line - b.line || a.offset - b.offset);
-    return { libraryCalls: [...libraryCalls].sort(), problems: this.problems.map(({ code, line, message }) => ({ code, line, message })), ownNames: this.ownNames };
+    return {
+      libraryCalls: [...libraryCalls].sort(),
+      problems: this.problems.map(({ code, line, message }) => ({ code, line, message })),
+      ownNames: this.ownNames,
+    };
   }
 
   private add(code: CodeProblem['code'], key: string, line: number, offset: number, message: string): void {
@@ -116,7 +134,14 @@ class Resolver {
   }
 
   private declare(name: string, kind: 'var' | 'type', line: number, offset: number): void {
-    if (kind === 'var' && GENERATED_FUNCTION.test(name)) this.add('code-forbidden', `decl ${name}`, line, offset, `"${name}" is a name the compiler gives to generated functions; rename this variable`);
+    if (kind === 'var' && GENERATED_FUNCTION.test(name))
+      this.add(
+        'code-forbidden',
+        `decl ${name}`,
+        line,
+        offset,
+        `"${name}" is a name the compiler gives to generated functions; rename this variable`,
+      );
     this.scopes[this.scopes.length - 1].set(name, kind);
   }
 
@@ -146,7 +171,13 @@ class Resolver {
     }
     if (type.builtin || this.lookup(type.name) === 'type' || this.reported.has(`type ${type.name}`)) return;
     const guess = closest(type.name, [...TYPE_KEYWORDS, ...this.visible('type')]);
-    this.add('code-undeclared', `type ${type.name}`, type.at.line, type.at.offset, `unknown type "${type.name}"${guess ? ` (did you mean ${guess}?)` : ''}: a code node can use GLSL types and structs it declares inside its functions`);
+    this.add(
+      'code-undeclared',
+      `type ${type.name}`,
+      type.at.line,
+      type.at.offset,
+      `unknown type "${type.name}"${guess ? ` (did you mean ${guess}?)` : ''}: a code node can use GLSL types and structs it declares inside its functions`,
+    );
   }
 
   /** A sub-statement of if/for/while/do: a scope of its own. */
@@ -274,7 +305,13 @@ class Resolver {
       this.add('code-forbidden', `name ${name}`, line, offset, variableMessage(name, null));
       return;
     }
-    this.add('code-undeclared', `name ${name}`, line, offset, variableMessage(name, closest(name, this.visible('var'))));
+    this.add(
+      'code-undeclared',
+      `name ${name}`,
+      line,
+      offset,
+      variableMessage(name, closest(name, this.visible('var'))),
+    );
   }
 
   private call(name: string, line: number, offset: number, args: number): void {
@@ -282,7 +319,8 @@ class Resolver {
     if (this.functions.has(name)) {
       this.ownNames.push({ name, offset });
       const overloads = this.overloads.get(name) ?? [];
-      if (!overloads.some((params) => params.length === args)) this.problems.push({ code: 'code-arguments', line, offset, message: argumentsMessage(name, overloads, args) });
+      if (!overloads.some((params) => params.length === args))
+        this.problems.push({ code: 'code-arguments', line, offset, message: argumentsMessage(name, overloads, args) });
       return;
     }
     if (FN_BUILT_INS.has(name) || PRELUDE.has(name)) return;
@@ -318,11 +356,12 @@ const ADVICE: Readonly<Record<string, string>> = {
   tg_uv: 'add a parameter (e.g. `vec2 uv`) and connect a UV node to it',
   tg_normal: 'add a parameter (e.g. `vec3 normal`) and connect a Normal node to it',
   tg_time: 'add a parameter (e.g. `float time`) and connect a Time node to it',
-  tg_fragColor: 'return the value instead: the return value is the node\'s output',
+  tg_fragColor: "return the value instead: the return value is the node's output",
 };
 
 function variableMessage(name: string, guess: string | null): string {
   if (name in ADVICE) return `${name} is part of the shader interface, which a code node may not use: ${ADVICE[name]}`;
-  if (GENERATED.test(name)) return `"${name}" is a name the compiler generates, which a code node may not use: pass the value through a parameter (a parameter is an input port)`;
+  if (GENERATED.test(name))
+    return `"${name}" is a name the compiler generates, which a code node may not use: pass the value through a parameter (a parameter is an input port)`;
   return `unknown identifier "${name}"${guess ? ` (did you mean ${guess}?)` : ''}: it is not a parameter or local variable of this code (or it is used before its declaration); declare it, or add it as a parameter to make it an input`;
 }

@@ -73,13 +73,31 @@ function analyseSafely(code: string): CodeAnalysis {
     return analyse(code);
   } catch (e) {
     const what = e instanceof Error ? `${e.name}: ${e.message.slice(0, 300)}` : String(e);
-    return { ok: false, problems: [{ code: 'code-internal', line: 1, message: `texgraph failed while checking this code (an internal error, not a mistake in the GLSL: ${what}); the last good picture is kept; please report it with the code` }] };
+    return {
+      ok: false,
+      problems: [
+        {
+          code: 'code-internal',
+          line: 1,
+          message: `texgraph failed while checking this code (an internal error, not a mistake in the GLSL: ${what}); the last good picture is kept; please report it with the code`,
+        },
+      ],
+    };
   }
 }
 
 function analyse(code: string): CodeAnalysis {
   if (code.length > MAX_CODE_LENGTH) {
-    return { ok: false, problems: [{ code: 'code-too-large', line: 1, message: `this code is ${sizeText(code.length)} (${countLines(code)} lines), more than the ${sizeText(MAX_CODE_LENGTH)} a code node may hold: split it into several code nodes` }] };
+    return {
+      ok: false,
+      problems: [
+        {
+          code: 'code-too-large',
+          line: 1,
+          message: `this code is ${sizeText(code.length)} (${countLines(code)} lines), more than the ${sizeText(MAX_CODE_LENGTH)} a code node may hold: split it into several code nodes`,
+        },
+      ],
+    };
   }
   // Text a GLSL compiler would read differently from the checks (line continuations, lone
   // CRs, NUL): the checks below would not see what runs (graph/codeText.ts).
@@ -89,13 +107,17 @@ function analyse(code: string): CodeAnalysis {
   // identifiers, so no directives are allowed.
   const problems: CodeProblem[] = [];
   let line = 1;
-  for (let at = 0; at <= code.length; ) {
+  for (let at = 0; at <= code.length;) {
     const stop = code.indexOf('\n', at);
     const end = stop < 0 ? code.length : stop;
     const hash = /^[ \t\v\f\r]*#/.exec(code.slice(at, Math.min(end, at + 256)));
     if (hash) {
       const directive = code.slice(at, end).trim();
-      problems.push({ code: 'code-forbidden', line, message: `preprocessor directive "${directive.length > 80 ? `${directive.slice(0, 80)}...` : directive}" is not allowed in a code node: the compiler writes #version and precision; use a function or a constant inside a function instead` });
+      problems.push({
+        code: 'code-forbidden',
+        line,
+        message: `preprocessor directive "${directive.length > 80 ? `${directive.slice(0, 80)}...` : directive}" is not allowed in a code node: the compiler writes #version and precision; use a function or a constant inside a function instead`,
+      });
     }
     if (stop < 0) break;
     at = stop + 1;
@@ -108,19 +130,30 @@ function analyse(code: string): CodeAnalysis {
     program = readCode(code);
   } catch (e) {
     if (!(e instanceof GlslSyntaxError)) throw e;
-    return { ok: false, problems: [{ code: 'code-syntax', line: e.line, message: `${e.message} (column ${e.column})` }] };
+    return {
+      ok: false,
+      problems: [{ code: 'code-syntax', line: e.line, message: `${e.message} (column ${e.column})` }],
+    };
   }
   const functions: FunctionDef[] = [];
   for (const statement of program.statements) {
     if (statement.kind === 'function') {
       if (statement.name === 'main') {
-        problems.push({ code: 'code-forbidden', line: statement.at.line, message: 'a code node may not define main(): the compiler writes main(); rename the function' });
+        problems.push({
+          code: 'code-forbidden',
+          line: statement.at.line,
+          message: 'a code node may not define main(): the compiler writes main(); rename the function',
+        });
       }
       functions.push(statement);
       continue;
     }
     const what = statement.what;
-    problems.push({ code: 'code-forbidden', line: statement.at.line, message: `${what} is not allowed in a code node, only function definitions: move it inside a function${what.startsWith('a uniform') ? ' or make it an `in` parameter so it becomes an input of the node' : ''}` });
+    problems.push({
+      code: 'code-forbidden',
+      line: statement.at.line,
+      message: `${what} is not allowed in a code node, only function definitions: move it inside a function${what.startsWith('a uniform') ? ' or make it an `in` parameter so it becomes an input of the node' : ''}`,
+    });
   }
   if (problems.length) return { ok: false, problems };
   if (functions.length === 0) return { ok: false, problems: [EMPTY] };
@@ -130,11 +163,25 @@ function analyse(code: string): CodeAnalysis {
   const notes = annotations(code, entry);
   // Unbounded loops and recursion, like forbidden names, keep the ports (and the wires) but fail the compile.
   const loops = loopProblems(program, signatures);
-  const nameProblems = notes.problems.length || loops.length ? [...names.problems, ...notes.problems, ...loops].sort((a, b) => a.line - b.line) : names.problems;
+  const nameProblems =
+    notes.problems.length || loops.length
+      ? [...names.problems, ...notes.problems, ...loops].sort((a, b) => a.line - b.line)
+      : names.problems;
   const defined = [...new Set(functions.map((f) => f.name))];
   const index = new Map(defined.map((name, i) => [name, i]));
-  const functionNames = names.ownNames.map((n) => ({ offset: n.offset, index: index.get(n.name) as number })).sort((a, b) => a.offset - b.offset);
-  return { ok: true, entry, defined, generic: /\bgenType\b/.test(code), libraryCalls: names.libraryCalls, nameProblems, inputSpecs: notes.specs, functionNames };
+  const functionNames = names.ownNames
+    .map((n) => ({ offset: n.offset, index: index.get(n.name) as number }))
+    .sort((a, b) => a.offset - b.offset);
+  return {
+    ok: true,
+    entry,
+    defined,
+    generic: /\bgenType\b/.test(code),
+    libraryCalls: names.libraryCalls,
+    nameProblems,
+    inputSpecs: notes.specs,
+    functionNames,
+  };
 }
 
 /** A function's signature as the node library describes ports (nodes/signature.ts). */
@@ -142,10 +189,18 @@ function signatureOf(fn: FunctionDef): Signature {
   const params: SignatureParam[] = [];
   for (const p of fn.params) {
     if (p.type.name === 'void' && !p.name) continue; // f(void)
-    const qualifier: ParamQualifier = p.qualifiers.includes('inout') ? 'inout' : p.qualifiers.includes('out') ? 'out' : 'in';
+    const qualifier: ParamQualifier = p.qualifiers.includes('inout')
+      ? 'inout'
+      : p.qualifiers.includes('out')
+        ? 'out'
+        : 'in';
     const size = p.array !== undefined ? p.array : p.type.array;
     const arraySize = size ? arrayLength(size) : undefined;
-    params.push(arraySize === undefined ? { name: p.name, type: p.type.name, qualifier } : { name: p.name, type: p.type.name, qualifier, arraySize });
+    params.push(
+      arraySize === undefined
+        ? { name: p.name, type: p.type.name, qualifier }
+        : { name: p.name, type: p.type.name, qualifier, arraySize },
+    );
   }
   return { name: fn.name, returnType: fn.returnType.name, params, line: fn.at.line };
 }
@@ -167,17 +222,30 @@ function countLines(code: string): number {
 /** The `// @input` annotations of the text that name inputs of its entry function; the others are problems at their lines. */
 function annotations(code: string, entry: Signature): { specs: Record<string, InputSpec>; problems: CodeProblem[] } {
   const notes = parseInputAnnotations(code);
-  const problems: CodeProblem[] = notes.problems.map((p) => ({ code: 'code-annotation', line: p.line, message: p.message }));
+  const problems: CodeProblem[] = notes.problems.map((p) => ({
+    code: 'code-annotation',
+    line: p.line,
+    message: p.message,
+  }));
   const specs: Record<string, InputSpec> = {};
   const inputs = new Set(portsOfSignature(entry).inputs.map((p) => p.name));
   for (const [name, spec] of Object.entries(notes.specs)) {
     if (inputs.has(name)) specs[name] = spec;
-    else problems.push({ code: 'code-annotation', line: notes.lines[name], message: `@input annotation: ${entry.name}() has no input "${name}"; its inputs are ${[...inputs].join(', ') || 'none'}` });
+    else
+      problems.push({
+        code: 'code-annotation',
+        line: notes.lines[name],
+        message: `@input annotation: ${entry.name}() has no input "${name}"; its inputs are ${[...inputs].join(', ') || 'none'}`,
+      });
   }
   return { specs, problems };
 }
 
-const EMPTY: CodeProblem = { code: 'code-empty', line: 1, message: 'a code node needs at least one function definition; its last function is the node' };
+const EMPTY: CodeProblem = {
+  code: 'code-empty',
+  line: 1,
+  message: 'a code node needs at least one function definition; its last function is the node',
+};
 
 const emitted = new LruCache<string>(512, 32 * 1024 * 1024);
 

@@ -37,7 +37,13 @@ export type Expr =
   /** A constructor: vec3(...), float[3](...), S(...) of a struct S. */
   | { readonly kind: 'construct'; readonly type: TypeRef; readonly args: readonly Expr[]; readonly at: At }
   /** A method: only `a.length()` in GLSL ES 3.00. */
-  | { readonly kind: 'method'; readonly object: Expr; readonly name: string; readonly args: readonly Expr[]; readonly at: At }
+  | {
+      readonly kind: 'method';
+      readonly object: Expr;
+      readonly name: string;
+      readonly args: readonly Expr[];
+      readonly at: At;
+    }
   | { readonly kind: 'member'; readonly object: Expr; readonly name: string; readonly at: At }
   | { readonly kind: 'index'; readonly object: Expr; readonly index: Expr; readonly at: At }
   /** Prefix operators, ++ and -- included. */
@@ -60,15 +66,33 @@ export interface Declarator {
 
 export type Stmt =
   | { readonly kind: 'block'; readonly body: readonly Stmt[]; readonly at: At }
-  | { readonly kind: 'decl'; readonly qualifiers: readonly string[]; readonly type: TypeRef; readonly vars: readonly Declarator[]; readonly at: At }
+  | {
+      readonly kind: 'decl';
+      readonly qualifiers: readonly string[];
+      readonly type: TypeRef;
+      readonly vars: readonly Declarator[];
+      readonly at: At;
+    }
   | { readonly kind: 'expr'; readonly expr: Expr; readonly at: At }
   | { readonly kind: 'if'; readonly cond: Expr; readonly then: Stmt; readonly otherwise?: Stmt; readonly at: At }
-  | { readonly kind: 'for'; readonly init: Stmt | null; readonly cond: Expr | null; readonly step: Expr | null; readonly body: Stmt; readonly at: At }
+  | {
+      readonly kind: 'for';
+      readonly init: Stmt | null;
+      readonly cond: Expr | null;
+      readonly step: Expr | null;
+      readonly body: Stmt;
+      readonly at: At;
+    }
   | { readonly kind: 'while'; readonly cond: Expr; readonly body: Stmt; readonly at: At }
   | { readonly kind: 'do'; readonly body: Stmt; readonly cond: Expr; readonly at: At }
   | { readonly kind: 'switch'; readonly subject: Expr; readonly body: readonly Stmt[]; readonly at: At }
   | { readonly kind: 'case'; readonly value: Expr | null; readonly at: At }
-  | { readonly kind: 'jump'; readonly word: 'return' | 'break' | 'continue' | 'discard'; readonly value?: Expr; readonly at: At }
+  | {
+      readonly kind: 'jump';
+      readonly word: 'return' | 'break' | 'continue' | 'discard';
+      readonly value?: Expr;
+      readonly at: At;
+    }
   | { readonly kind: 'precision' | 'empty'; readonly at: At };
 
 export interface Param {

@@ -6,7 +6,13 @@
 import type { Diagnostic } from '../graph/diagnostic';
 import type { GraphDocument, PortType } from '../graph/types';
 import { analyseCode, renamedCode } from './codeNode';
-import { defaultChoice, isGeneric, libraryFunction, type LibraryFunction, type SettingsChoice } from './libraryFunctions';
+import {
+  defaultChoice,
+  isGeneric,
+  libraryFunction,
+  type LibraryFunction,
+  type SettingsChoice,
+} from './libraryFunctions';
 import type { CompileStage, NodeLineRange, UniformBinding } from './types';
 
 /** A line range of a block, relative to the block's first line (0-based, inclusive). */
@@ -56,11 +62,17 @@ export class Compilation {
       this.libraryKeys.add(fn.globals.key);
       this.dependencies(fn.globals.deps, null, user);
       const lines = splitLines(fn.globals.text);
-      this.blocks.push({ lines, ranges: [{ kind: 'library', path: user.path, node: user.node, start: 0, end: lines.length - 1 }] });
+      this.blocks.push({
+        lines,
+        ranges: [{ kind: 'library', path: user.path, node: user.node, start: 0, end: lines.length - 1 }],
+      });
     }
     this.dependencies(fn.deps, genType, user);
     const lines = splitLines(fn.text);
-    this.blocks.push({ lines, ranges: [{ kind: 'library', path: user.path, node: user.node, start: 0, end: lines.length - 1 }] });
+    this.blocks.push({
+      lines,
+      ranges: [{ kind: 'library', path: user.path, node: user.node, start: 0, end: lines.length - 1 }],
+    });
     return fn.name;
   }
 
@@ -94,14 +106,24 @@ export class Compilation {
       this.blocks.push(hit.block);
     }
     const { block } = hit;
-    block.ranges.push({ kind: 'code', path: user.path, node: user.node, start: 0, end: block.lines.length - 1, codeLine: 1 });
+    block.ranges.push({
+      kind: 'code',
+      path: user.path,
+      node: user.node,
+      start: 0,
+      end: block.lines.length - 1,
+      codeLine: 1,
+    });
     return `c${hit.k}_${entry}`;
   }
 
   /** Reports an error. */
   error(d: Omit<Diagnostic, 'severity'>): void {
     // Absent rather than undefined fields, so diagnostics compare and serialise cleanly.
-    const clean = Object.fromEntries(Object.entries(d).filter(([, v]) => v !== undefined)) as Omit<Diagnostic, 'severity'>;
+    const clean = Object.fromEntries(Object.entries(d).filter(([, v]) => v !== undefined)) as Omit<
+      Diagnostic,
+      'severity'
+    >;
     this.diagnostics.push({ severity: 'error', ...clean });
   }
 

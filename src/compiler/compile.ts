@@ -41,7 +41,12 @@ export function compile(doc: GraphDocument, options: CompileOptions = {}): Compi
   } catch (e) {
     const what = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
     const message = `texgraph failed while compiling this graph (an internal error, not a mistake in the graph or its GLSL: ${what.slice(0, 300)}); the last good picture is kept; please report it with the graph`;
-    return { source: '', uniforms: [], nodeLines: [], diagnostics: [{ severity: 'error', code: 'internal-error', message }] };
+    return {
+      source: '',
+      uniforms: [],
+      nodeLines: [],
+      diagnostics: [{ severity: 'error', code: 'internal-error', message }],
+    };
   }
 }
 
@@ -62,7 +67,15 @@ function compileUnguarded(doc: GraphDocument, options: CompileOptions): CompileR
   const order = checkScope(c, scope, plan.numbered, { ids: sorted, rank: number });
   const probe = plan.probe ? probeOf(c, definitions, root, plan.probe) : undefined;
   if (probe === null) return failed(c);
-  const ctx: ScopeContext = { graph: root, typed: scope.typed, number, prefix: 'u_', path: [], locals: new Map(), ...(probe ? { probe } : {}) };
+  const ctx: ScopeContext = {
+    graph: root,
+    typed: scope.typed,
+    number,
+    prefix: 'u_',
+    path: [],
+    locals: new Map(),
+    ...(probe ? { probe } : {}),
+  };
   // The entry function's lines from its header on, so call ranges are relative to it as they are emitted.
   const entry: string[] = [stage === 'fragment' ? 'void main() {' : 'float tg_displacement() {'];
   const ranges: BlockRange[] = [];
@@ -70,7 +83,12 @@ function compileUnguarded(doc: GraphDocument, options: CompileOptions): CompileR
   const value = plan.value(ctx, scope);
   if (!value || c.diagnostics.some((d) => d.severity === 'error')) return failed(c);
   const vertexMain = options.vertexMain ?? true;
-  entry.push(stage === 'fragment' ? `    tg_fragColor = ${toVec4(value.expr, value.type)};` : `    return ${convertExpr(value.expr, value.type, 'float') ?? '0.0'};`, '}');
+  entry.push(
+    stage === 'fragment'
+      ? `    tg_fragColor = ${toVec4(value.expr, value.type)};`
+      : `    return ${convertExpr(value.expr, value.type, 'float') ?? '0.0'};`,
+    '}',
+  );
   const tail = stage === 'vertex' && vertexMain ? VERTEX_MAIN : [];
   const { source, nodeLines } = assemble(c, headerOf(stage, vertexMain), { lines: entry, ranges }, tail);
   return { source, uniforms: c.uniforms, nodeLines, diagnostics: c.diagnostics, outputType: value.type };
@@ -80,7 +98,12 @@ function compileUnguarded(doc: GraphDocument, options: CompileOptions): CompileR
 export function tooDeep(c: Compilation, doc: GraphDocument): boolean {
   const deepest = deepestGroup(doc);
   if (!deepest || deepest.depth <= MAX_GROUP_DEPTH) return false;
-  c.error({ code: 'group-too-deep', path: [], jsonPath: ['groups', deepest.id], message: `group "${deepest.id}" nests groups ${deepest.depth} levels deep, more than the ${MAX_GROUP_DEPTH} texgraph supports: ungroup some of the inner groups` });
+  c.error({
+    code: 'group-too-deep',
+    path: [],
+    jsonPath: ['groups', deepest.id],
+    message: `group "${deepest.id}" nests groups ${deepest.depth} levels deep, more than the ${MAX_GROUP_DEPTH} texgraph supports: ungroup some of the inner groups`,
+  });
   return true;
 }
 
@@ -91,7 +114,12 @@ interface RootPlan {
   /** Whether this stage emits the call of a node. */
   readonly emits: (id: string) => boolean;
   /** A target inside a group: the root instance on its path and the rest of the way. */
-  readonly probe?: { readonly instance: string; readonly rest: readonly string[]; readonly node: string; readonly port?: string };
+  readonly probe?: {
+    readonly instance: string;
+    readonly rest: readonly string[];
+    readonly node: string;
+    readonly port?: string;
+  };
   /** The value the stage writes, once the calls are emitted. */
   value(ctx: ScopeContext, scope: CheckedScope): { readonly expr: string; readonly type: PortType } | null;
 }
@@ -102,12 +130,27 @@ function planRoot(c: Compilation, root: ScopeGraph, target: CompileTarget): Root
   const id = path.length ? path[0] : target.node;
   const node = root.byId.get(id);
   if (!node || (path.length > 0 && node.type !== GROUP_TYPE)) {
-    c.error({ code: 'unknown-target', node: id, path: [], message: `the preview target "${id}" is not ${path.length ? 'a group node' : 'a node'} of the graph; pick the target again` });
+    c.error({
+      code: 'unknown-target',
+      node: id,
+      path: [],
+      message: `the preview target "${id}" is not ${path.length ? 'a group node' : 'a node'} of the graph; pick the target again`,
+    });
     return null;
   }
   const set = upstream(root, [id]);
   if (path.length) {
-    return { numbered: set, emits: all, probe: { instance: id, rest: path.slice(1), node: target.node, ...(target.port !== undefined ? { port: target.port } : {}) }, value: (ctx) => ({ expr: localOf(ctx, id, 0), type: (ctx.probe as { type: PortType }).type }) };
+    return {
+      numbered: set,
+      emits: all,
+      probe: {
+        instance: id,
+        rest: path.slice(1),
+        node: target.node,
+        ...(target.port !== undefined ? { port: target.port } : {}),
+      },
+      value: (ctx) => ({ expr: localOf(ctx, id, 0), type: (ctx.probe as { type: PortType }).type }),
+    };
   }
   return {
     numbered: set,
@@ -131,7 +174,9 @@ export function outputNode(c: Compilation, root: ScopeGraph): NodeInstance | nul
       node: outputs[1]?.id,
       path: [],
       jsonPath: ['nodes'],
-      message: outputs.length ? `the graph has ${outputs.length} Output nodes (${outputs.map((n) => `"${n.id}"`).join(', ')}); keep one` : 'the graph has no Output node; add one (output/surface) and connect the texture to its color input',
+      message: outputs.length
+        ? `the graph has ${outputs.length} Output nodes (${outputs.map((n) => `"${n.id}"`).join(', ')}); keep one`
+        : 'the graph has no Output node; add one (output/surface) and connect the texture to its color input',
     });
     return null;
   }
@@ -147,7 +192,8 @@ function planOutput(c: Compilation, root: ScopeGraph): RootPlan | null {
   const numbered = upstream(root, [output.id]);
   let emits: (id: string) => boolean;
   if (!edge) emits = () => false;
-  else if (incoming?.length === 1) emits = (id) => id !== output.id; // the stage's input is all that feeds the output
+  else if (incoming?.length === 1)
+    emits = (id) => id !== output.id; // the stage's input is all that feeds the output
   else {
     const needed = upstream(root, [edge.from.node]);
     emits = (id) => needed.has(id);
@@ -160,13 +206,19 @@ function planOutput(c: Compilation, root: ScopeGraph): RootPlan | null {
       if (!typed) return null;
       const index = typed.inputs.findIndex((input) => input.port.name === port);
       const source = typed.inputs[index].source;
-      if (c.stage === 'fragment' && source) return { expr: localOf(ctx, source.node, source.output), type: source.type };
+      if (c.stage === 'fragment' && source)
+        return { expr: localOf(ctx, source.node, source.output), type: source.type };
       return { expr: inputExpr(c, ctx, typed, index), type: c.stage === 'fragment' ? 'vec4' : 'float' };
     },
   };
 }
 
-function probeOf(c: Compilation, definitions: Definitions, root: ScopeGraph, probe: NonNullable<RootPlan['probe']>): ScopeContext['probe'] | null {
+function probeOf(
+  c: Compilation,
+  definitions: Definitions,
+  root: ScopeGraph,
+  probe: NonNullable<RootPlan['probe']>,
+): ScopeContext['probe'] | null {
   const instance = root.byId.get(probe.instance) as NodeInstance;
   if (!root.ports(instance.id)) return null; // missing group: already reported by checkScope
   const fn = definitions.probe(instance.group as string, [instance.id], probe.rest, probe.node, probe.port);
@@ -174,7 +226,11 @@ function probeOf(c: Compilation, definitions: Definitions, root: ScopeGraph, pro
 }
 
 /** Rank by id of every group definition reachable from the numbered root nodes. */
-export function definitionIndex(doc: GraphDocument, root: ScopeGraph, numbered: ReadonlySet<string>): Map<string, number> {
+export function definitionIndex(
+  doc: GraphDocument,
+  root: ScopeGraph,
+  numbered: ReadonlySet<string>,
+): Map<string, number> {
   const found = new Set<string>();
   const visit = (nodes: Iterable<NodeInstance>) => {
     for (const node of nodes) {

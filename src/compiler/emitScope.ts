@@ -63,7 +63,9 @@ function localNames(ctx: ScopeContext, id: string): string[] {
 }
 
 /** The shader inputs an unconnected input can read (InputSpec.implicit). */
-const IMPLICIT: Readonly<Record<NonNullable<InputSpec['implicit']>, { readonly expr: string; readonly type: PortType }>> = {
+const IMPLICIT: Readonly<
+  Record<NonNullable<InputSpec['implicit']>, { readonly expr: string; readonly type: PortType }>
+> = {
   position: { expr: 'tg_position', type: 'vec3' },
   uv: { expr: 'tg_uv', type: 'vec2' },
   normal: { expr: 'tg_normal', type: 'vec3' },
@@ -100,14 +102,23 @@ function uniformSuffix(typed: TypedNode, index: number): string {
   return typed.ports.kind === 'library' ? typed.inputs[index].port.name : `i${index}`;
 }
 
-const RAMP_TYPES: Readonly<Record<RampPart, UniformType>> = { colors: 'vec4[16]', positions: 'float[16]', count: 'int', mode: 'int' };
+const RAMP_TYPES: Readonly<Record<RampPart, UniformType>> = {
+  colors: 'vec4[16]',
+  positions: 'float[16]',
+  count: 'int',
+  mode: 'int',
+};
 
 /** Declares (once) and names the uniform of an unconnected input; `part` selects a ramp's colors/positions/count/mode. */
 function uniformOf(c: Compilation, ctx: ScopeContext, typed: TypedNode, index: number, part: RampPart | null): string {
   // Declared once per typed node and slot: a group's probe function reuses its definition's
   // typed nodes, and so its uniforms. Keyed by object, not by the (freshly built) name.
   let slots = c.uniformSlots.get(typed);
-  if (!slots) c.uniformSlots.set(typed, (slots = { prefix: uniformPrefix(ctx, typed), names: new Array<string | undefined>(typed.inputs.length) }));
+  if (!slots)
+    c.uniformSlots.set(
+      typed,
+      (slots = { prefix: uniformPrefix(ctx, typed), names: new Array<string | undefined>(typed.inputs.length) }),
+    );
   // Plain inputs by index; ramp parts after them, four per input.
   const slot = part === null ? index : typed.inputs.length + index * 4 + RAMP_PARTS.indexOf(part);
   const known = slots.names[slot];
@@ -118,16 +129,20 @@ function uniformOf(c: Compilation, ctx: ScopeContext, typed: TypedNode, index: n
   const raw = typed.node.params[input.port.name] ?? input.port.default;
   const type = part === null ? (input.type as UniformType) : RAMP_TYPES[part];
   const value = part === null ? uniformValue(type, raw, input.port.spec) : rampUniforms(raw)[part];
-  const binding: UniformBinding = ctx.group === undefined
-    ? { name, type, path: ctx.path, node: typed.id, param: input.port.name, value }
-    : { name, type, path: ctx.path, node: typed.id, param: input.port.name, group: ctx.group, value };
+  const binding: UniformBinding =
+    ctx.group === undefined
+      ? { name, type, path: ctx.path, node: typed.id, param: input.port.name, value }
+      : { name, type, path: ctx.path, node: typed.id, param: input.port.name, group: ctx.group, value };
   c.uniforms.push(binding);
   slots.names[slot] = name;
   return name;
 }
 
 /** How each parameter of a signature is passed: an input, a ramp part, or an output local. */
-type ArgPlan = { readonly kind: 'in'; readonly input: number } | { readonly kind: 'ramp'; readonly input: number; readonly part: RampPart } | { readonly kind: 'out'; readonly output: number };
+type ArgPlan =
+  | { readonly kind: 'in'; readonly input: number }
+  | { readonly kind: 'ramp'; readonly input: number; readonly part: RampPart }
+  | { readonly kind: 'out'; readonly output: number };
 
 const argPlans = new WeakMap<Signature, readonly ArgPlan[]>();
 
@@ -149,13 +164,20 @@ function argPlan(signature: Signature, typed: TypedNode): readonly ArgPlan[] {
 }
 
 /** Appends the calls of `ids` (in order) to `lines`, with a 'call' range per node. */
-export function emitCalls(c: Compilation, ctx: ScopeContext, ids: readonly string[], lines: string[], ranges: BlockRange[]): void {
+export function emitCalls(
+  c: Compilation,
+  ctx: ScopeContext,
+  ids: readonly string[],
+  lines: string[],
+  ranges: BlockRange[],
+): void {
   for (const id of ids) {
     const typed = ctx.typed.get(id);
     if (!typed || typed.ports.kind === 'group-input' || typed.ports.kind === 'group-output') continue;
     const start = lines.length;
     const ok = typed.ports.kind === 'group' ? groupCall(c, ctx, typed, lines) : functionCall(c, ctx, typed, lines);
-    if (ok && lines.length > start) ranges.push({ kind: 'call', path: ctx.path, node: id, start, end: lines.length - 1 });
+    if (ok && lines.length > start)
+      ranges.push({ kind: 'call', path: ctx.path, node: id, start, end: lines.length - 1 });
   }
 }
 
@@ -169,7 +191,14 @@ function functionCall(c: Compilation, ctx: ScopeContext, typed: TypedNode, lines
     const choice = settingsChoice(ports.definition, node);
     if (Array.isArray(choice)) {
       const at = [...ctx.graph.jsonBase, 'nodes', ctx.graph.nodeIndex(node.id), 'settings'];
-      for (const p of choice) c.error({ code: 'unknown-setting', node: node.id, path: ctx.path, jsonPath: [...at, p.setting], message: p.message });
+      for (const p of choice)
+        c.error({
+          code: 'unknown-setting',
+          node: node.id,
+          path: ctx.path,
+          jsonPath: [...at, p.setting],
+          message: p.message,
+        });
       return false;
     }
     fn = c.library(ports.definition.shader, choice as SettingsChoice, typed.genType, user);
@@ -206,7 +235,15 @@ function namesAllowed(c: Compilation, ctx: ScopeContext, id: string, code: strin
   if (!problems.length) return true;
   const jsonPath = [...ctx.graph.jsonBase, 'nodes', ctx.graph.nodeIndex(id), 'code'];
   // The line goes into the message too, as for GLSL errors mapped to code (mapGlslLog.ts).
-  for (const p of problems) c.error({ code: p.code, node: id, path: ctx.path, line: p.line, jsonPath, message: `line ${p.line} of the node's code: ${p.message}` });
+  for (const p of problems)
+    c.error({
+      code: p.code,
+      node: id,
+      path: ctx.path,
+      line: p.line,
+      jsonPath,
+      message: `line ${p.line} of the node's code: ${p.message}`,
+    });
   return false;
 }
 

@@ -31,7 +31,27 @@ export class GlslSyntaxError extends Error {
 
 const SINGLE = new Set('()[]{}.,;:?+-*/%<>=!~&|^');
 // Two-character operators; `<<=` and `>>=` are `<<` and `>>` followed by `=`.
-const DOUBLE = new Set(['++', '--', '<<', '>>', '<=', '>=', '==', '!=', '&&', '||', '^^', '+=', '-=', '*=', '/=', '%=', '&=', '^=', '|=']);
+const DOUBLE = new Set([
+  '++',
+  '--',
+  '<<',
+  '>>',
+  '<=',
+  '>=',
+  '==',
+  '!=',
+  '&&',
+  '||',
+  '^^',
+  '+=',
+  '-=',
+  '*=',
+  '/=',
+  '%=',
+  '&=',
+  '^=',
+  '|=',
+]);
 
 const isDigit = (c: number) => c >= 48 && c <= 57;
 const isWordStart = (c: number) => (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95;
@@ -64,7 +84,12 @@ export function tokenize(text: string): Token[] {
     }
     if (c === 47 && text.charCodeAt(i + 1) === 42) {
       const close = text.indexOf('*/', i + 2);
-      if (close < 0) throw new GlslSyntaxError('this /* comment is never closed: add */ where it should end', line, i - lineStart + 1);
+      if (close < 0)
+        throw new GlslSyntaxError(
+          'this /* comment is never closed: add */ where it should end',
+          line,
+          i - lineStart + 1,
+        );
       for (let k = i; k < close; k++) {
         if (text.charCodeAt(k) === 10) {
           line++;
@@ -105,12 +130,20 @@ export function tokenize(text: string): Token[] {
       // Suffixes (u for unsigned ints, f for floats) and any letters glued on: the GLSL compiler judges them.
       while (i < n && isWord(text.charCodeAt(i))) i++;
     } else {
-      if (DOUBLE.has(text.slice(i, i + 2))) i += (c === 60 || c === 62) && text.charCodeAt(i + 1) === c && text.charCodeAt(i + 2) === 61 ? 3 : 2;
+      if (DOUBLE.has(text.slice(i, i + 2)))
+        i += (c === 60 || c === 62) && text.charCodeAt(i + 1) === c && text.charCodeAt(i + 2) === 61 ? 3 : 2;
       else if (SINGLE.has(text[i])) i++;
       else {
         const ch = text.codePointAt(i) ?? c;
-        const shown = ch >= 33 && ch < 127 ? `"${String.fromCodePoint(ch)}"` : `U+${ch.toString(16).toUpperCase().padStart(4, '0')}`;
-        throw new GlslSyntaxError(`unexpected character ${shown}: GLSL has no use for it outside a comment`, line, column);
+        const shown =
+          ch >= 33 && ch < 127
+            ? `"${String.fromCodePoint(ch)}"`
+            : `U+${ch.toString(16).toUpperCase().padStart(4, '0')}`;
+        throw new GlslSyntaxError(
+          `unexpected character ${shown}: GLSL has no use for it outside a comment`,
+          line,
+          column,
+        );
       }
       kind = 'op';
     }

@@ -54,7 +54,13 @@ export class Definitions {
   }
 
   /** The probe function of definition `id` for the node at `rest` + `node` inside it. */
-  probe(id: string, instancePath: readonly string[], rest: readonly string[], node: string, port: string | undefined): ProbeFunction | null {
+  probe(
+    id: string,
+    instancePath: readonly string[],
+    rest: readonly string[],
+    node: string,
+    port: string | undefined,
+  ): ProbeFunction | null {
     const plan = this.enter(id, instancePath);
     if (!plan) return null;
     const result = this.emitProbe(plan, rest, node, port);
@@ -65,7 +71,13 @@ export class Definitions {
   private enter(id: string, instancePath: readonly string[]): DefinitionPlan | null {
     if (this.active.includes(id)) {
       const chain = [...this.active.slice(this.active.indexOf(id)), id].map((g) => `"${g}"`).join(' -> ');
-      this.c.error({ code: 'group-recursion', node: instancePath[instancePath.length - 1], path: instancePath.slice(0, -1), jsonPath: ['groups', id], message: `group definitions ${chain} contain themselves; a group cannot contain an instance of itself: ungroup one of them` });
+      this.c.error({
+        code: 'group-recursion',
+        node: instancePath[instancePath.length - 1],
+        path: instancePath.slice(0, -1),
+        jsonPath: ['groups', id],
+        message: `group definitions ${chain} contain themselves; a group cannot contain an instance of itself: ungroup one of them`,
+      });
       return null;
     }
     const plan = this.plan(id, instancePath);
@@ -88,7 +100,16 @@ export class Definitions {
 
   private context(plan: DefinitionPlan, probe?: ScopeContext['probe']): ScopeContext {
     const { scope } = plan;
-    return { graph: scope.graph, typed: scope.typed, number: plan.number, prefix: `u_g${plan.d}_`, path: scope.path, group: plan.def.id, locals: new Map(), ...(probe ? { probe } : {}) };
+    return {
+      graph: scope.graph,
+      typed: scope.typed,
+      number: plan.number,
+      prefix: `u_g${plan.d}_`,
+      path: scope.path,
+      group: plan.def.id,
+      locals: new Map(),
+      ...(probe ? { probe } : {}),
+    };
   }
 
   private emitFunction(plan: DefinitionPlan): GroupFunction | null {
@@ -100,7 +121,9 @@ export class Definitions {
         node: scope.path[scope.path.length - 1],
         path: scope.path.slice(0, -1),
         jsonPath: ['groups', def.id, 'nodes'],
-        message: outputs.length ? `group "${def.name}" has ${outputs.length} group/output nodes; keep one` : `group "${def.name}" has outputs but no group/output node to set them; add one inside the group`,
+        message: outputs.length
+          ? `group "${def.name}" has ${outputs.length} group/output nodes; keep one`
+          : `group "${def.name}" has outputs but no group/output node to set them; add one inside the group`,
       });
       return null;
     }
@@ -112,18 +135,31 @@ export class Definitions {
     const out = outputs.length ? scope.typed.get(outputs[0]) : undefined;
     if (outputs.length && !out) return null;
     if (out) def.outputs.forEach((_, j) => body.push(`    o${j} = ${inputExpr(this.c, ctx, out, j)};`));
-    const params = [...def.inputs.map((p, j) => `in ${p.type} i${j}`), ...def.outputs.map((p, j) => `out ${p.type} o${j}`)];
+    const params = [
+      ...def.inputs.map((p, j) => `in ${p.type} i${j}`),
+      ...def.outputs.map((p, j) => `out ${p.type} o${j}`),
+    ];
     const name = `g${plan.d}`;
     this.push(plan, `void ${name}(${params.join(', ')}) {`, body, ranges);
     return { name };
   }
 
-  private emitProbe(plan: DefinitionPlan, rest: readonly string[], node: string, port: string | undefined): ProbeFunction | null {
+  private emitProbe(
+    plan: DefinitionPlan,
+    rest: readonly string[],
+    node: string,
+    port: string | undefined,
+  ): ProbeFunction | null {
     const { def, scope } = plan;
     const here = rest.length ? rest[0] : node;
     const inner = scope.graph.byId.get(here);
     if (!inner || (rest.length > 0 && inner.type !== GROUP_TYPE)) {
-      this.c.error({ code: 'unknown-target', node: here, path: scope.path, message: `the preview target "${here}" is not ${rest.length ? 'a group node' : 'a node'} inside group "${def.name}"; pick the target again` });
+      this.c.error({
+        code: 'unknown-target',
+        node: here,
+        path: scope.path,
+        message: `the preview target "${here}" is not ${rest.length ? 'a group node' : 'a node'} inside group "${def.name}"; pick the target again`,
+      });
       return null;
     }
     const order = checkScope(this.c, scope, upstream(scope.graph, [here]));
@@ -153,16 +189,32 @@ export class Definitions {
     const lines = [header, ...body, '}'];
     this.c.blocks.push({
       lines,
-      ranges: [{ kind: 'group', path: path.slice(0, -1), node: path[path.length - 1], start: 0, end: lines.length - 1 }, ...ranges.map((r) => ({ ...r, start: r.start + 1, end: r.end + 1 }))],
+      ranges: [
+        { kind: 'group', path: path.slice(0, -1), node: path[path.length - 1], start: 0, end: lines.length - 1 },
+        ...ranges.map((r) => ({ ...r, start: r.start + 1, end: r.end + 1 })),
+      ],
     });
   }
 }
 
 /** The output a target names (the first when `port` is absent), or an 'unknown-target' error. */
-export function targetOutput(c: Compilation, outputs: readonly { readonly name: string }[], types: readonly PortType[], node: string, port: string | undefined, path: readonly string[]): { readonly type: PortType; readonly output: number } | null {
+export function targetOutput(
+  c: Compilation,
+  outputs: readonly { readonly name: string }[],
+  types: readonly PortType[],
+  node: string,
+  port: string | undefined,
+  path: readonly string[],
+): { readonly type: PortType; readonly output: number } | null {
   const output = port === undefined ? 0 : outputs.findIndex((o) => o.name === port);
   if (output < 0 || output >= types.length) {
-    c.error({ code: 'unknown-target', node, path, port, message: `node "${node}" has no output ${port === undefined ? 'to preview' : `"${port}"`} (outputs: ${outputs.map((o) => o.name).join(', ') || 'none'}); pick another port` });
+    c.error({
+      code: 'unknown-target',
+      node,
+      path,
+      port,
+      message: `node "${node}" has no output ${port === undefined ? 'to preview' : `"${port}"`} (outputs: ${outputs.map((o) => o.name).join(', ') || 'none'}); pick another port`,
+    });
     return null;
   }
   return { type: types[output], output };

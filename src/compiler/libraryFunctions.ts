@@ -86,7 +86,9 @@ let placeholders: Set<string> | null = null;
 export function settingPlaceholders(): ReadonlySet<string> {
   if (!placeholders) {
     placeholders = new Set();
-    for (const def of libraryNodes) for (const spec of def.settings ?? []) for (const o of spec.options) for (const key of Object.keys(o.bind)) placeholders.add(key);
+    for (const def of libraryNodes)
+      for (const spec of def.settings ?? [])
+        for (const o of spec.options) for (const key of Object.keys(o.bind)) placeholders.add(key);
   }
   return placeholders;
 }
@@ -122,7 +124,10 @@ function choose(def: NodeDefinition, node: NodeInstance): SettingsChoice | Setti
     const value = node.settings?.[spec.name] ?? spec.default;
     const index = spec.options.findIndex((o) => o.value === value);
     if (index < 0) {
-      problems.push({ setting: spec.name, message: `setting "${spec.name}" is "${value}", which ${def.type} does not offer; choose one of ${spec.options.map((o) => o.value).join(', ')}` });
+      problems.push({
+        setting: spec.name,
+        message: `setting "${spec.name}" is "${value}", which ${def.type} does not offer; choose one of ${spec.options.map((o) => o.value).join(', ')}`,
+      });
       continue;
     }
     const option = spec.options[index];
@@ -165,12 +170,17 @@ function prepare(path: string, choice: SettingsChoice, genType: string | null, k
   const result = { key, name, text, deps: dependencies(text, path, name) };
   if (!split) return result;
   const globals = substitute(split.globals, choice.bind);
-  return { ...result, globals: { key: `${path}|${choice.suffix}|globals`, name, text: globals, deps: dependencies(globals, path, name) } };
+  return {
+    ...result,
+    globals: { key: `${path}|${choice.suffix}|globals`, name, text: globals, deps: dependencies(globals, path, name) },
+  };
 }
 
 function substitute(text: string, replacements: Readonly<Record<string, string>>): string {
   const words = Object.keys(replacements);
-  const out = words.length ? text.replace(new RegExp(`\\b(?:${words.join('|')})\\b`, 'g'), (word) => replacements[word]) : text;
+  const out = words.length
+    ? text.replace(new RegExp(`\\b(?:${words.join('|')})\\b`, 'g'), (word) => replacements[word])
+    : text;
   return out.endsWith('\n') ? out : `${out}\n`;
 }
 

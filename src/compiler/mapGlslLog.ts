@@ -22,12 +22,20 @@ export function parseGlslLog(log: string): GlslLogEntry[] {
     const khronos = /^(ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$/.exec(line);
     if (khronos) {
       if (/^'' : compilation terminated/.test(khronos[3])) continue;
-      entries.push({ severity: khronos[1] === 'ERROR' ? 'error' : 'warning', line: Number(khronos[2]), message: khronos[3].trim() });
+      entries.push({
+        severity: khronos[1] === 'ERROR' ? 'error' : 'warning',
+        line: Number(khronos[2]),
+        message: khronos[3].trim(),
+      });
       continue;
     }
     const mesa = /^\d+:(\d+)\(\d+\):\s*(error|warning):\s*(.*)$/.exec(line);
     if (mesa) {
-      entries.push({ severity: mesa[2] === 'error' ? 'error' : 'warning', line: Number(mesa[1]), message: mesa[3].trim() });
+      entries.push({
+        severity: mesa[2] === 'error' ? 'error' : 'warning',
+        line: Number(mesa[1]),
+        message: mesa[3].trim(),
+      });
       continue;
     }
     if (/^ERROR:/.test(line) && !/compilation errors?\.|No code generated/.test(line)) {
@@ -45,7 +53,12 @@ export function rangeAt(nodeLines: readonly NodeLineRange[], line: number): Node
   let best: NodeLineRange | undefined;
   for (const r of nodeLines) {
     if (line < r.start || line > r.end) continue;
-    if (!best || PRIORITY[r.kind] < PRIORITY[best.kind] || (PRIORITY[r.kind] === PRIORITY[best.kind] && r.end - r.start < best.end - best.start)) best = r;
+    if (
+      !best ||
+      PRIORITY[r.kind] < PRIORITY[best.kind] ||
+      (PRIORITY[r.kind] === PRIORITY[best.kind] && r.end - r.start < best.end - best.start)
+    )
+      best = r;
   }
   return best;
 }
@@ -55,13 +68,39 @@ export function mapGlslLog(log: string, result: Pick<CompileResult, 'nodeLines'>
   return parseGlslLog(log).map((entry) => {
     const range = entry.line > 0 ? rangeAt(result.nodeLines, entry.line) : undefined;
     if (!range) {
-      return { severity: entry.severity, code: 'glsl', message: entry.line > 0 ? `generated shader line ${entry.line}: ${entry.message}` : entry.message, ...(entry.line > 0 ? { line: entry.line } : {}) };
+      return {
+        severity: entry.severity,
+        code: 'glsl',
+        message: entry.line > 0 ? `generated shader line ${entry.line}: ${entry.message}` : entry.message,
+        ...(entry.line > 0 ? { line: entry.line } : {}),
+      };
     }
-    const where = range.kind === 'code' ? 'in its code' : range.kind === 'call' ? 'where the node is called' : range.kind === 'library' ? 'in its library function' : 'in its group function';
+    const where =
+      range.kind === 'code'
+        ? 'in its code'
+        : range.kind === 'call'
+          ? 'where the node is called'
+          : range.kind === 'library'
+            ? 'in its library function'
+            : 'in its group function';
     if (range.kind === 'code') {
       const line = (range.codeLine ?? 1) + entry.line - range.start;
-      return { severity: entry.severity, code: 'glsl', node: range.node, path: range.path, line, message: `line ${line} of the node's code: ${entry.message}` };
+      return {
+        severity: entry.severity,
+        code: 'glsl',
+        node: range.node,
+        path: range.path,
+        line,
+        message: `line ${line} of the node's code: ${entry.message}`,
+      };
     }
-    return { severity: entry.severity, code: 'glsl', node: range.node, path: range.path, line: entry.line, message: `${where} (generated line ${entry.line}): ${entry.message}` };
+    return {
+      severity: entry.severity,
+      code: 'glsl',
+      node: range.node,
+      path: range.path,
+      line: entry.line,
+      message: `${where} (generated line ${entry.line}): ${entry.message}`,
+    };
   });
 }

@@ -34,7 +34,16 @@ import { assemble, PIXEL_DERIVATIVES } from './assemble';
 import type { CompileResult } from './types';
 
 /** The channels of a material, in the Output node's order. */
-export const MATERIAL_CHANNELS = ['baseColor', 'roughness', 'metallic', 'normal', 'height', 'occlusion', 'emission', 'opacity'] as const;
+export const MATERIAL_CHANNELS = [
+  'baseColor',
+  'roughness',
+  'metallic',
+  'normal',
+  'height',
+  'occlusion',
+  'emission',
+  'opacity',
+] as const;
 export type MaterialChannel = (typeof MATERIAL_CHANNELS)[number];
 
 /** The Output node inputs each channel reads. */
@@ -50,7 +59,16 @@ const CHANNEL_PORTS: Readonly<Record<MaterialChannel, readonly string[]>> = {
 };
 
 /** The Output node inputs that make a graph a material (beyond a colour and a displacement). */
-export const MATERIAL_PORTS: readonly string[] = ['roughness', 'metallic', 'normal', 'height', 'bump_strength', 'occlusion', 'emission', 'opacity'];
+export const MATERIAL_PORTS: readonly string[] = [
+  'roughness',
+  'metallic',
+  'normal',
+  'height',
+  'bump_strength',
+  'occlusion',
+  'emission',
+  'opacity',
+];
 
 export interface MaterialOptions {
   /** The channels tg_material() computes; all when absent. */
@@ -155,7 +173,9 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
   set('vec3 n = normalize(tg_normal);');
   const color = edgeOnPort(incoming, 'color');
   const source = typed.inputs[index('color')].source;
-  set(`m.baseColor = ${!channels.has('baseColor') ? 'vec4(1.0)' : color && source ? toVec4(localOf(ctx, source.node, source.output), source.type) : expr('color')};`);
+  set(
+    `m.baseColor = ${!channels.has('baseColor') ? 'vec4(1.0)' : color && source ? toVec4(localOf(ctx, source.node, source.output), source.type) : expr('color')};`,
+  );
   set(`m.roughness = ${channels.has('roughness') ? `clamp(${expr('roughness')}, 0.0, 1.0)` : '1.0'};`);
   set(`m.metallic = ${channels.has('metallic') ? `clamp(${expr('metallic')}, 0.0, 1.0)` : '0.0'};`);
   set(`m.occlusion = ${channels.has('occlusion') ? `clamp(${expr('occlusion')}, 0.0, 1.0)` : '1.0'};`);
@@ -164,7 +184,7 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
   set(`m.height = ${channels.has('height') ? 'tg_height()' : '0.0'};`);
   if (channels.has('normal')) {
     set('mat3 frame = tg_tangentFrame(n);');
-    set('// The normal input as a surface gradient: n\' ~ x t + y b + z n = z (n - sg).');
+    set("// The normal input as a surface gradient: n' ~ x t + y b + z n = z (n - sg).");
     set(`vec3 nt = ${expr('normal')};`);
     set('vec3 sg = -(nt.x * frame[0] + nt.y * frame[1]) / max(nt.z, 1e-3);');
     if (bumped) {

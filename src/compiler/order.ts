@@ -16,7 +16,11 @@ export interface Ordering {
  * Orders the nodes of `set` so every node comes after the nodes feeding it. `sorted` may
  * pass `set` already sorted by id with each id's rank (the caller numbers nodes that way).
  */
-export function topologicalOrder(graph: ScopeGraph, set: ReadonlySet<string>, sorted?: { readonly ids: readonly string[]; readonly rank: ReadonlyMap<string, number> }): Ordering {
+export function topologicalOrder(
+  graph: ScopeGraph,
+  set: ReadonlySet<string>,
+  sorted?: { readonly ids: readonly string[]; readonly rank: ReadonlyMap<string, number> },
+): Ordering {
   const ids = sorted?.ids ?? [...set].sort();
   let rank = sorted?.rank;
   if (!rank) {
@@ -47,7 +51,13 @@ export function topologicalOrder(graph: ScopeGraph, set: ReadonlySet<string>, so
     if (next) for (const j of next) if (--pending[j] === 0) ready.push(j);
   }
   if (order.length === ids.length) return { order, cycles: [] };
-  return { order, cycles: findCycles(graph, ids.filter((_, i) => pending[i] > 0)) };
+  return {
+    order,
+    cycles: findCycles(
+      graph,
+      ids.filter((_, i) => pending[i] > 0),
+    ),
+  };
 }
 
 /** Cycles among nodes that could not be ordered (each such node is on or behind a cycle). */
@@ -64,7 +74,10 @@ function findCycles(graph: ScopeGraph, stuck: readonly string[]): string[][] {
     while (id !== undefined && !position.has(id) && !done.has(id)) {
       position.set(id, trail.length);
       trail.push(id);
-      id = incomingOf(graph, id).map((e) => e.from.node).filter((n) => inStuck.has(n)).sort()[0];
+      id = incomingOf(graph, id)
+        .map((e) => e.from.node)
+        .filter((n) => inStuck.has(n))
+        .sort()[0];
     }
     if (id !== undefined && position.has(id)) {
       const cycle = trail.slice(position.get(id)).reverse();

@@ -8,7 +8,18 @@
  * fix: `missing ";" at the end of line 12`. Nesting is bounded (MAX_NESTING), so hostile
  * text cannot overflow the stack.
  */
-import type { At, CodeProgram, Declarator, Expr, FunctionDef, GlobalDecl, Param, Stmt, StructDecl, TypeRef } from './codeSyntax';
+import type {
+  At,
+  CodeProgram,
+  Declarator,
+  Expr,
+  FunctionDef,
+  GlobalDecl,
+  Param,
+  Stmt,
+  StructDecl,
+  TypeRef,
+} from './codeSyntax';
 import { GlslSyntaxError, tokenize, type Token } from './glslTokens';
 
 export { GlslSyntaxError };
@@ -18,18 +29,73 @@ export const MAX_NESTING = 256;
 
 /** GLSL ES 3.00 type keywords, and genType (texgraph's generic placeholder). */
 export const TYPE_KEYWORDS: ReadonlySet<string> = new Set([
-  'void', 'bool', 'int', 'uint', 'float', 'genType',
+  'void',
+  'bool',
+  'int',
+  'uint',
+  'float',
+  'genType',
   ...['vec', 'bvec', 'ivec', 'uvec'].flatMap((v) => [2, 3, 4].map((n) => `${v}${n}`)),
-  'mat2', 'mat3', 'mat4', ...[2, 3, 4].flatMap((a) => [2, 3, 4].map((b) => `mat${a}x${b}`)),
+  'mat2',
+  'mat3',
+  'mat4',
+  ...[2, 3, 4].flatMap((a) => [2, 3, 4].map((b) => `mat${a}x${b}`)),
   ...['', 'i', 'u'].flatMap((p) => ['2D', '3D', 'Cube', '2DArray'].map((s) => `${p}sampler${s}`)),
-  'sampler2DShadow', 'samplerCubeShadow', 'sampler2DArrayShadow',
+  'sampler2DShadow',
+  'samplerCubeShadow',
+  'sampler2DArrayShadow',
 ]);
 
-const QUALIFIERS = new Set(['const', 'in', 'out', 'inout', 'uniform', 'centroid', 'flat', 'smooth', 'invariant', 'highp', 'mediump', 'lowp', 'attribute', 'varying', 'layout']);
-const STATEMENT_WORDS = new Set(['if', 'else', 'for', 'while', 'do', 'switch', 'case', 'default', 'break', 'continue', 'return', 'discard', 'struct', 'precision', 'true', 'false']);
+const QUALIFIERS = new Set([
+  'const',
+  'in',
+  'out',
+  'inout',
+  'uniform',
+  'centroid',
+  'flat',
+  'smooth',
+  'invariant',
+  'highp',
+  'mediump',
+  'lowp',
+  'attribute',
+  'varying',
+  'layout',
+]);
+const STATEMENT_WORDS = new Set([
+  'if',
+  'else',
+  'for',
+  'while',
+  'do',
+  'switch',
+  'case',
+  'default',
+  'break',
+  'continue',
+  'return',
+  'discard',
+  'struct',
+  'precision',
+  'true',
+  'false',
+]);
 const ASSIGN = new Set(['=', '+=', '-=', '*=', '/=', '%=', '<<=', '>>=', '&=', '^=', '|=']);
 // Binary operators by precedence, loosest first (GLSL ES 3.00 section 5.1).
-const BINARY: readonly (readonly string[])[] = [['||'], ['^^'], ['&&'], ['|'], ['^'], ['&'], ['==', '!='], ['<', '>', '<=', '>='], ['<<', '>>'], ['+', '-'], ['*', '/', '%']];
+const BINARY: readonly (readonly string[])[] = [
+  ['||'],
+  ['^^'],
+  ['&&'],
+  ['|'],
+  ['^'],
+  ['&'],
+  ['==', '!='],
+  ['<', '>', '<=', '>='],
+  ['<<', '>>'],
+  ['+', '-'],
+  ['*', '/', '%'],
+];
 const PRECEDENCE = new Map<string, number>(BINARY.flatMap((ops, level) => ops.map((op) => [op, level] as const)));
 
 /** Reads `text`; throws GlslSyntaxError at the first mistake. */
@@ -90,11 +156,23 @@ class Reader {
     if (t.kind === 'op' && t.text === text) return this.next();
     const prev = this.tokens[this.i - 1];
     if (text === ';' && prev && (t.kind === 'end' || t.line > prev.line)) {
-      throw new GlslSyntaxError(`missing ";" at the end of line ${prev.line}`, prev.line, prev.column + prev.text.length);
+      throw new GlslSyntaxError(
+        `missing ";" at the end of line ${prev.line}`,
+        prev.line,
+        prev.column + prev.text.length,
+      );
     }
-    if (open) this.fail(`missing "${text}" to close the "${open.text}" at line ${open.line}, column ${open.column}: found ${shown(t)} ${context}`, t);
+    if (open)
+      this.fail(
+        `missing "${text}" to close the "${open.text}" at line ${open.line}, column ${open.column}: found ${shown(t)} ${context}`,
+        t,
+      );
     if (prev && t.kind !== 'end' && t.line > prev.line) {
-      throw new GlslSyntaxError(`missing "${text}" ${context}, at the end of line ${prev.line}`, prev.line, prev.column + prev.text.length);
+      throw new GlslSyntaxError(
+        `missing "${text}" ${context}, at the end of line ${prev.line}`,
+        prev.line,
+        prev.column + prev.text.length,
+      );
     }
     this.fail(`expected "${text}" ${context} but found ${shown(t)}`, t);
   }
@@ -107,7 +185,11 @@ class Reader {
   }
 
   private enter(t: Token): void {
-    if (++this.depth > MAX_NESTING) this.fail(`the code nests deeper than ${MAX_NESTING} levels (blocks, parentheses and operators) here; split it into functions`, t);
+    if (++this.depth > MAX_NESTING)
+      this.fail(
+        `the code nests deeper than ${MAX_NESTING} levels (blocks, parentheses and operators) here; split it into functions`,
+        t,
+      );
   }
 
   private leave(): void {
@@ -128,16 +210,30 @@ class Reader {
         return { kind: 'global', what: 'a stray ";"', at: this.at(first) };
       }
       if (first.text === '}') this.fail('unexpected "}": there is no "{" for it to close', first);
-      this.fail(`unexpected ${shown(first)}: a code node holds function definitions, such as float f(vec3 p) { ... }`, first);
+      this.fail(
+        `unexpected ${shown(first)}: a code node holds function definitions, such as float f(vec3 p) { ... }`,
+        first,
+      );
     }
-    if (first.kind !== 'word') this.fail(`unexpected ${shown(first)}: a code node holds function definitions, such as float f(vec3 p) { ... }`, first);
+    if (first.kind !== 'word')
+      this.fail(
+        `unexpected ${shown(first)}: a code node holds function definitions, such as float f(vec3 p) { ... }`,
+        first,
+      );
     if (first.text === 'precision') {
       this.skipTo(';');
       return { kind: 'global', what: 'a precision statement', at: this.at(first) };
     }
     const qualifiers = this.qualifiers();
     const t = this.peek();
-    if (qualifiers.length && t.kind === 'word' && !TYPE_KEYWORDS.has(t.text) && !this.structs.has(t.text) && t.text !== 'struct' && this.isOp('{', 1)) {
+    if (
+      qualifiers.length &&
+      t.kind === 'word' &&
+      !TYPE_KEYWORDS.has(t.text) &&
+      !this.structs.has(t.text) &&
+      t.text !== 'struct' &&
+      this.isOp('{', 1)
+    ) {
       this.skipTo(';');
       return { kind: 'global', what: 'an interface block', at: this.at(first) };
     }
@@ -154,7 +250,13 @@ class Reader {
     if (this.isOp('(') && !type.struct) return this.functionRest(first, type, nameTok, qualifiers);
     this.declarators(nameTok);
     this.expect(';', 'after the declaration');
-    const what = type.struct ? 'a struct declaration' : qualifiers.includes('uniform') ? 'a uniform declaration' : qualifiers.some((q) => q === 'in' || q === 'out' || q === 'attribute' || q === 'varying') ? 'a shader input/output declaration' : 'a global variable';
+    const what = type.struct
+      ? 'a struct declaration'
+      : qualifiers.includes('uniform')
+        ? 'a uniform declaration'
+        : qualifiers.some((q) => q === 'in' || q === 'out' || q === 'attribute' || q === 'varying')
+          ? 'a shader input/output declaration'
+          : 'a global variable';
     return { kind: 'global', what, at: this.at(first) };
   }
 
@@ -164,8 +266,15 @@ class Reader {
     for (;;) {
       const t = this.next();
       if (t.kind === 'end') {
-        if (open.length) this.fail(`missing "${{ '{': '}', '(': ')', '[': ']' }[open[open.length - 1].text]}" to close the "${open[open.length - 1].text}" at line ${open[open.length - 1].line}`, t);
-        this.fail(`missing "${what}" at the end of line ${this.tokens[this.i - 1]?.line ?? t.line}`, this.tokens[this.i - 1] ?? t);
+        if (open.length)
+          this.fail(
+            `missing "${{ '{': '}', '(': ')', '[': ']' }[open[open.length - 1].text]}" to close the "${open[open.length - 1].text}" at line ${open[open.length - 1].line}`,
+            t,
+          );
+        this.fail(
+          `missing "${what}" at the end of line ${this.tokens[this.i - 1]?.line ?? t.line}`,
+          this.tokens[this.i - 1] ?? t,
+        );
       }
       if (t.kind !== 'op') continue;
       if (t.text === '{' || t.text === '(' || t.text === '[') open.push(t);
@@ -174,7 +283,12 @@ class Reader {
     }
   }
 
-  private functionRest(first: Token, returnType: TypeRef, nameTok: Token, qualifiers: readonly string[]): FunctionDef | GlobalDecl {
+  private functionRest(
+    first: Token,
+    returnType: TypeRef,
+    nameTok: Token,
+    qualifiers: readonly string[],
+  ): FunctionDef | GlobalDecl {
     const open = this.next(); // (
     const params: Param[] = [];
     if (this.isWord('void') && this.isOp(')', 1)) this.next();
@@ -196,11 +310,25 @@ class Reader {
     if (qualifiers.length) this.fail(`a function cannot be declared ${qualifiers.join(' ')}`, first);
     if (!this.isOp('{')) {
       const prev = this.tokens[this.i - 1];
-      if (this.peek().line > prev.line || this.peek().kind === 'end') throw new GlslSyntaxError(`missing "{" after ${nameTok.text}(...) at the end of line ${prev.line}: a function's body is in braces`, prev.line, prev.column + 1);
+      if (this.peek().line > prev.line || this.peek().kind === 'end')
+        throw new GlslSyntaxError(
+          `missing "{" after ${nameTok.text}(...) at the end of line ${prev.line}: a function's body is in braces`,
+          prev.line,
+          prev.column + 1,
+        );
       this.fail(`expected "{" to start the body of ${nameTok.text}() but found ${shown(this.peek())}`);
     }
     const body = this.block();
-    return { kind: 'function', name: nameTok.text, nameAt: this.at(nameTok), returnType, params, body, at: this.at(first), end: this.tokens[this.i - 1].end };
+    return {
+      kind: 'function',
+      name: nameTok.text,
+      nameAt: this.at(nameTok),
+      returnType,
+      params,
+      body,
+      at: this.at(first),
+      end: this.tokens[this.i - 1].end,
+    };
   }
 
   private param(): Param {
@@ -247,21 +375,29 @@ class Reader {
       struct = this.struct();
       name = struct.name;
     } else {
-      if (isReserved(t.text) && !TYPE_KEYWORDS.has(t.text)) this.fail(`expected a type (float, vec3, ...) but found "${t.text}"`, t);
+      if (isReserved(t.text) && !TYPE_KEYWORDS.has(t.text))
+        this.fail(`expected a type (float, vec3, ...) but found "${t.text}"`, t);
       this.next();
       name = t.text;
     }
     const array = this.isOp('[') ? this.arraySize() : undefined;
-    return { name, builtin: TYPE_KEYWORDS.has(name), ...(array !== undefined ? { array } : {}), ...(struct ? { struct } : {}), at: this.at(t) };
+    return {
+      name,
+      builtin: TYPE_KEYWORDS.has(name),
+      ...(array !== undefined ? { array } : {}),
+      ...(struct ? { struct } : {}),
+      at: this.at(t),
+    };
   }
 
   private struct(): StructDecl {
     const kw = this.next();
     const name = this.peek().kind === 'word' ? this.name('a struct name').text : '';
-    const open = this.expect('{', 'to start the struct\'s fields');
+    const open = this.expect('{', "to start the struct's fields");
     const fields: { type: TypeRef; names: string[] }[] = [];
     while (!this.isOp('}')) {
-      if (this.peek().kind === 'end') this.fail(`missing "}" to close the struct's "{" at line ${open.line}`, this.peek());
+      if (this.peek().kind === 'end')
+        this.fail(`missing "}" to close the struct's "{" at line ${open.line}`, this.peek());
       this.qualifiers();
       const type = this.type();
       const names: string[] = [];
@@ -300,7 +436,12 @@ class Reader {
         this.next();
         init = this.assignment();
       }
-      vars.push({ name: nameTok.text, at: this.at(nameTok), ...(array !== undefined ? { array } : {}), ...(init ? { init } : {}) });
+      vars.push({
+        name: nameTok.text,
+        at: this.at(nameTok),
+        ...(array !== undefined ? { array } : {}),
+        ...(init ? { init } : {}),
+      });
       if (!this.isOp(',')) return vars;
       this.next();
       nameTok = this.name('a variable name');
@@ -317,7 +458,11 @@ class Reader {
       if (t.kind === 'end' || this.looksLikeFunction()) {
         const prev = this.tokens[this.i - 1];
         const unclosed = this.braces[this.braces.length - 1];
-        throw new GlslSyntaxError(`missing "}" at the end of line ${prev.line}: the "{" at line ${unclosed.line} is never closed`, prev.line, prev.column + prev.text.length);
+        throw new GlslSyntaxError(
+          `missing "}" at the end of line ${prev.line}: the "{" at line ${unclosed.line} is never closed`,
+          prev.line,
+          prev.column + prev.text.length,
+        );
       }
       body.push(this.statement());
     }
@@ -470,13 +615,15 @@ class Reader {
     let init: Stmt | null = null;
     if (this.isOp(';')) this.next();
     else {
-      init = this.startsDeclaration() ? this.declaration() : { kind: 'expr', expr: this.expression(), at: this.at(this.peek()) };
-      this.expect(';', 'after the for loop\'s start');
+      init = this.startsDeclaration()
+        ? this.declaration()
+        : { kind: 'expr', expr: this.expression(), at: this.at(this.peek()) };
+      this.expect(';', "after the for loop's start");
     }
     const cond = this.isOp(';') ? null : this.expression();
-    this.expect(';', 'after the for loop\'s condition');
+    this.expect(';', "after the for loop's condition");
     const step = this.isOp(')') ? null : this.expression();
-    this.expect(')', 'after the for loop\'s step', open);
+    this.expect(')', "after the for loop's step", open);
     return { kind: 'for', init, cond, step, body: this.nested(), at: this.at(t) };
   }
 
@@ -499,7 +646,7 @@ class Reader {
   private switchStatement(): Stmt {
     const t = this.next();
     const subject = this.condition('switch');
-    const open = this.expect('{', 'to start the switch\'s cases');
+    const open = this.expect('{', "to start the switch's cases");
     this.enter(open);
     this.braces.push(open);
     const body: Stmt[] = [];
@@ -574,7 +721,10 @@ class Reader {
 
   private unary(): Expr {
     const t = this.peek();
-    if (t.kind === 'op' && (t.text === '+' || t.text === '-' || t.text === '!' || t.text === '~' || t.text === '++' || t.text === '--')) {
+    if (
+      t.kind === 'op' &&
+      (t.text === '+' || t.text === '-' || t.text === '!' || t.text === '~' || t.text === '++' || t.text === '--')
+    ) {
       this.next();
       this.enter(t);
       const operand = this.unary();
@@ -645,7 +795,10 @@ class Reader {
       }
       if (TYPE_KEYWORDS.has(t.text) || this.structs.has(t.text)) {
         const type = this.type();
-        if (!this.isOp('(')) this.fail(`expected "(" after the type ${type.name} (a constructor such as ${type.name}(...)) but found ${shown(this.peek())}`);
+        if (!this.isOp('('))
+          this.fail(
+            `expected "(" after the type ${type.name} (a constructor such as ${type.name}(...)) but found ${shown(this.peek())}`,
+          );
         return { kind: 'construct', type, args: this.args(), at: this.at(t) };
       }
       if (isReserved(t.text)) this.fail(`unexpected "${t.text}" in an expression`, t);
@@ -663,7 +816,12 @@ class Reader {
     }
     const prev = this.tokens[this.i - 1];
     if (prev && prev.kind === 'op' && prev.text !== ')' && prev.text !== ']') {
-      if (t.kind === 'end' || t.line > prev.line) throw new GlslSyntaxError(`missing a value after "${prev.text}" at the end of line ${prev.line}`, prev.line, prev.column + prev.text.length);
+      if (t.kind === 'end' || t.line > prev.line)
+        throw new GlslSyntaxError(
+          `missing a value after "${prev.text}" at the end of line ${prev.line}`,
+          prev.line,
+          prev.column + prev.text.length,
+        );
       this.fail(`missing a value after "${prev.text}": found ${shown(t)}`, t);
     }
     this.fail(`expected a value or expression but found ${shown(t)}`, t);

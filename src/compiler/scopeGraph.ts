@@ -66,7 +66,16 @@ function buildScopeGraph(doc: GraphDocument, scope: Scope): ScopeGraph {
   for (let i = 0; i < nodes.length; i++) {
     const node = nodes[i];
     if (byId.has(node.id)) {
-      report({ severity: 'error', code: 'duplicate-id', node: node.id, jsonPath: [...jsonBase, 'nodes', i, 'id'], message: `two nodes have the id "${node.id}"; ids must be unique within a graph: rename one` }, node.id);
+      report(
+        {
+          severity: 'error',
+          code: 'duplicate-id',
+          node: node.id,
+          jsonPath: [...jsonBase, 'nodes', i, 'id'],
+          message: `two nodes have the id "${node.id}"; ids must be unique within a graph: rename one`,
+        },
+        node.id,
+      );
       continue;
     }
     byId.set(node.id, node);
@@ -77,13 +86,33 @@ function buildScopeGraph(doc: GraphDocument, scope: Scope): ScopeGraph {
     for (const end of ENDS) {
       const ref = edge[end];
       if (byId.has(ref.node)) continue;
-      report({ severity: 'error', code: 'missing-node', node: ref.node, jsonPath: [...jsonBase, 'edges', i, end, 'node'], message: `edge "${edge.id}" ${end === 'from' ? 'starts at' : 'ends at'} node "${ref.node}", which does not exist in this graph; delete the edge` }, edge.from.node, edge.to.node);
+      report(
+        {
+          severity: 'error',
+          code: 'missing-node',
+          node: ref.node,
+          jsonPath: [...jsonBase, 'edges', i, end, 'node'],
+          message: `edge "${edge.id}" ${end === 'from' ? 'starts at' : 'ends at'} node "${ref.node}", which does not exist in this graph; delete the edge`,
+        },
+        edge.from.node,
+        edge.to.node,
+      );
     }
     let into = incoming.get(edge.to.node);
     if (!into) incoming.set(edge.to.node, (into = []));
     const previous = edgeOnPort(into, edge.to.port);
     if (previous) {
-      report({ severity: 'error', code: 'duplicate-input', node: edge.to.node, port: edge.to.port, jsonPath: [...jsonBase, 'edges', i], message: `input "${edge.to.port}" of node "${edge.to.node}" is fed by two edges ("${previous.id}" and "${edge.id}"); an input takes one wire: delete one` }, edge.to.node);
+      report(
+        {
+          severity: 'error',
+          code: 'duplicate-input',
+          node: edge.to.node,
+          port: edge.to.port,
+          jsonPath: [...jsonBase, 'edges', i],
+          message: `input "${edge.to.port}" of node "${edge.to.node}" is fed by two edges ("${previous.id}" and "${edge.id}"); an input takes one wire: delete one`,
+        },
+        edge.to.node,
+      );
       continue;
     }
     into.push(edge);

@@ -53,7 +53,13 @@ const BY_WIDTH: readonly PortType[] = ['float', 'float', 'vec2', 'vec3', 'vec4']
  * diagnostics name. A node whose ports cannot be resolved, or that is fed by such a node,
  * ends in `failed`; only the first cause is reported, and nodes already known are skipped.
  */
-export function typecheck(graph: ScopeGraph, order: readonly string[], path: readonly string[], state: TypeState, diagnostics: Diagnostic[]): void {
+export function typecheck(
+  graph: ScopeGraph,
+  order: readonly string[],
+  path: readonly string[],
+  state: TypeState,
+  diagnostics: Diagnostic[],
+): void {
   const { typed, failed } = state;
   const where = { path };
   for (const id of order) {
@@ -63,7 +69,16 @@ export function typecheck(graph: ScopeGraph, order: readonly string[], path: rea
     if (!ports) {
       const nodeAt = [...graph.jsonBase, 'nodes', graph.nodeIndex(id)];
       for (const p of graph.portProblems(id)) {
-        diagnostics.push({ severity: 'error', code: p.code, message: p.message, node: id, path: where.path, ...(p.port !== undefined ? { port: p.port } : {}), ...(p.line !== undefined ? { line: p.line } : {}), jsonPath: [...nodeAt, ...(p.at ?? [])] });
+        diagnostics.push({
+          severity: 'error',
+          code: p.code,
+          message: p.message,
+          node: id,
+          path: where.path,
+          ...(p.port !== undefined ? { port: p.port } : {}),
+          ...(p.line !== undefined ? { line: p.line } : {}),
+          jsonPath: [...nodeAt, ...(p.at ?? [])],
+        });
       }
       failed.add(id);
       continue;
@@ -74,7 +89,15 @@ export function typecheck(graph: ScopeGraph, order: readonly string[], path: rea
   }
 }
 
-function typeNode(graph: ScopeGraph, node: NodeInstance, ports: ResolvedPorts, typed: ReadonlyMap<string, TypedNode>, failed: ReadonlySet<string>, where: { readonly path: readonly string[] }, diagnostics: Diagnostic[]): TypedNode | null {
+function typeNode(
+  graph: ScopeGraph,
+  node: NodeInstance,
+  ports: ResolvedPorts,
+  typed: ReadonlyMap<string, TypedNode>,
+  failed: ReadonlySet<string>,
+  where: { readonly path: readonly string[] },
+  diagnostics: Diagnostic[],
+): TypedNode | null {
   const declared = ports.inputs;
   const sources: (InputSource | undefined)[] = new Array<InputSource | undefined>(declared.length);
   let ok = true;
@@ -87,9 +110,19 @@ function typeNode(graph: ScopeGraph, node: NodeInstance, ports: ResolvedPorts, t
       const index = indexOfName(declared, portName);
       const input = index < 0 ? undefined : declared[index];
       if (!input || !input.connectable) {
-        edgeError(graph, edge, 'to', where, diagnostics, input ? 'not-connectable' : 'missing-port', node.id, portName, input
-          ? `input "${portName}" of node "${node.id}" is a parameter (${input.type}) and cannot take a wire; delete edge "${edge.id}" and set the value on the node`
-          : `edge "${edge.id}" ends at input "${portName}" of node "${node.id}", which has no such input (inputs: ${names(declared)}); reconnect or delete the edge`);
+        edgeError(
+          graph,
+          edge,
+          'to',
+          where,
+          diagnostics,
+          input ? 'not-connectable' : 'missing-port',
+          node.id,
+          portName,
+          input
+            ? `input "${portName}" of node "${node.id}" is a parameter (${input.type}) and cannot take a wire; delete edge "${edge.id}" and set the value on the node`
+            : `edge "${edge.id}" ends at input "${portName}" of node "${node.id}", which has no such input (inputs: ${names(declared)}); reconnect or delete the edge`,
+        );
         ok = false;
         continue;
       }
@@ -102,7 +135,17 @@ function typeNode(graph: ScopeGraph, node: NodeInstance, ports: ResolvedPorts, t
       if (!source) continue; // a dangling edge, reported by scopeGraph
       const output = indexOfName(source.ports.outputs, edge.from.port);
       if (output < 0) {
-        edgeError(graph, edge, 'from', where, diagnostics, 'missing-port', from, edge.from.port, `edge "${edge.id}" starts at output "${edge.from.port}" of node "${from}", which has no such output (outputs: ${names(source.ports.outputs)}); reconnect or delete the edge`);
+        edgeError(
+          graph,
+          edge,
+          'from',
+          where,
+          diagnostics,
+          'missing-port',
+          from,
+          edge.from.port,
+          `edge "${edge.id}" starts at output "${edge.from.port}" of node "${from}", which has no such output (outputs: ${names(source.ports.outputs)}); reconnect or delete the edge`,
+        );
         ok = false;
         continue;
       }
@@ -120,7 +163,17 @@ function typeNode(graph: ScopeGraph, node: NodeInstance, ports: ResolvedPorts, t
     inputs[i] = source ? { port, type, source } : { port, type };
     if (source && source.type !== type && !canConvert(source.type, type as PortType)) {
       const edge = edgeOnPort(incoming ?? [], port.name) as Edge;
-      edgeError(graph, edge, null, where, diagnostics, 'impossible-conversion', node.id, port.name, `cannot feed ${source.type} output "${edge.from.port}" of node "${source.node}" into ${type} input "${port.name}" of node "${node.id}": there is no conversion between ${source.type} and ${type}${hint(source.type, type as PortType)}`);
+      edgeError(
+        graph,
+        edge,
+        null,
+        where,
+        diagnostics,
+        'impossible-conversion',
+        node.id,
+        port.name,
+        `cannot feed ${source.type} output "${edge.from.port}" of node "${source.node}" into ${type} input "${port.name}" of node "${node.id}": there is no conversion between ${source.type} and ${type}${hint(source.type, type as PortType)}`,
+      );
       ok = false;
     }
   }
@@ -148,7 +201,17 @@ function isGeneric(ports: ResolvedPorts): boolean {
   return hit;
 }
 
-function edgeError(graph: ScopeGraph, edge: Edge, end: 'from' | 'to' | null, where: { readonly path: readonly string[] }, diagnostics: Diagnostic[], code: string, node: string, port: string, message: string): void {
+function edgeError(
+  graph: ScopeGraph,
+  edge: Edge,
+  end: 'from' | 'to' | null,
+  where: { readonly path: readonly string[] },
+  diagnostics: Diagnostic[],
+  code: string,
+  node: string,
+  port: string,
+  message: string,
+): void {
   const jsonPath = [...graph.jsonBase, 'edges', graph.edgeIndex(edge), ...(end ? [end] : [])];
   diagnostics.push({ severity: 'error', code, message, node, path: where.path, port, jsonPath });
 }
@@ -158,6 +221,7 @@ function names(ports: readonly { name: string }[]): string {
 }
 
 function hint(from: PortType, to: PortType): string {
-  if (conversionKind(from, 'float') !== null && conversionKind('float', to) !== null) return `; insert a node that turns the ${from} into a float first`;
+  if (conversionKind(from, 'float') !== null && conversionKind('float', to) !== null)
+    return `; insert a node that turns the ${from} into a float first`;
   return '; use a node that produces the needed type';
 }

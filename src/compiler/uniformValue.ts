@@ -110,5 +110,7 @@ export function rampUniforms(value: ParamValue | undefined): RampUniforms {
 }
 
 function isRamp(value: ParamValue | undefined): value is RampValue {
-  return typeof value === 'object' && value !== null && !Array.isArray(value) && Array.isArray((value as RampValue).stops);
+  return (
+    typeof value === 'object' && value !== null && !Array.isArray(value) && Array.isArray((value as RampValue).stops)
+  );
 }

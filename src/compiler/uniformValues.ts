@@ -39,7 +39,8 @@ export function uniformValues(doc: GraphDocument, result: Pick<CompileResult, 'u
     const input = portsOf(node, scope)?.inputs.find((p) => p.name === binding.param);
     if (!input) return binding;
     const raw = node.params[binding.param] ?? input.default;
-    const value: UniformData = input.type === 'ramp' ? rampPart(binding.name, raw) : uniformValue(binding.type, raw, input.spec);
+    const value: UniformData =
+      input.type === 'ramp' ? rampPart(binding.name, raw) : uniformValue(binding.type, raw, input.spec);
     return { ...binding, value };
   });
 }

@@ -89,9 +89,23 @@ export class ClipboardCommands {
     const scope = ed.scopeOf(path);
     const groups = ed.groups.pasteGroups(data, scope);
     if (typeof groups === 'string') return ed.notify(groups, 'error');
-    const { nodes, edges } = instantiate(groups.data, g.nodes.map((n) => n.id), g.edges.map((e) => e.id), at);
-    const ops: Operation[] = [...groups.ops, ...nodes.map((node) => ({ kind: 'addNode' as const, scope, node })), ...edges.map((edge) => ({ kind: 'addEdge' as const, scope, edge }))];
+    const { nodes, edges } = instantiate(
+      groups.data,
+      g.nodes.map((n) => n.id),
+      g.edges.map((e) => e.id),
+      at,
+    );
+    const ops: Operation[] = [
+      ...groups.ops,
+      ...nodes.map((node) => ({ kind: 'addNode' as const, scope, node })),
+      ...edges.map((edge) => ({ kind: 'addEdge' as const, scope, edge })),
+    ];
     if (!ed.store.dispatch({ ops, label })) ed.notify(ed.store.lastError ?? 'could not paste', 'error');
-    else ed.setSelection(nodes.map((n) => n.id), undefined, path);
+    else
+      ed.setSelection(
+        nodes.map((n) => n.id),
+        undefined,
+        path,
+      );
   }
 }

@@ -61,8 +61,14 @@ const theme = EditorView.theme(
     '.cm-line': { padding: '0' },
     '&.cm-focused': { outline: 'none' },
     '.cm-cursor': { borderLeftColor: '#fff' },
-    '.cm-selectionBackground, &.cm-focused .cm-selectionBackground, ::selection': { backgroundColor: 'rgba(90, 130, 220, 0.45) !important' },
-    '.cm-lintRange-error': { backgroundImage: 'none', textDecoration: 'underline wavy #e5484d', textUnderlineOffset: '0.2em' },
+    '.cm-selectionBackground, &.cm-focused .cm-selectionBackground, ::selection': {
+      backgroundColor: 'rgba(90, 130, 220, 0.45) !important',
+    },
+    '.cm-lintRange-error': {
+      backgroundImage: 'none',
+      textDecoration: 'underline wavy #e5484d',
+      textUnderlineOffset: '0.2em',
+    },
     '.cm-tooltip': { fontFamily: 'system-ui, sans-serif', fontSize: '12px' },
   },
   { dark: true },
@@ -76,7 +82,6 @@ export interface CodeCandidate {
   /** screen = world * zoom + (x, y) for the node's graph. */
   readonly transform: { readonly zoom: number; readonly x: number; readonly y: number };
 }
-
 
 /** The errors of a node of the graph at `path`. */
 type ErrorsOf = (path: readonly string[], node: string) => readonly Diagnostic[];
@@ -133,7 +138,9 @@ export class CodeOverlay {
     const screen = { x: 0, y: 0, w: cam.width, h: cam.height };
     const centre = { x: cam.width / 2, y: cam.height / 2 };
     const wanted = shown
-      .filter((c) => c.layout.code && codeEditable(c.layout.code.font, c.transform.zoom) && intersects(screenRect(c), screen))
+      .filter(
+        (c) => c.layout.code && codeEditable(c.layout.code.font, c.transform.zoom) && intersects(screenRect(c), screen),
+      )
       .sort((a, b) => dist(a, centre) - dist(b, centre))
       .slice(0, MAX_MOUNTED);
     const keep = new Set(wanted.map((c) => c.key));
@@ -177,7 +184,16 @@ export class CodeOverlay {
     element.dataset.node = id;
     if (c.path.length) element.dataset.path = c.path.join('/');
     this.layer.appendChild(element);
-    const m: Mounted = { key: c.key, path: c.path, node: id, view: null as unknown as EditorView, element, editable: code.editable, pending: null, diagnosticsKey: '' };
+    const m: Mounted = {
+      key: c.key,
+      path: c.path,
+      node: id,
+      view: null as unknown as EditorView,
+      element,
+      editable: code.editable,
+      pending: null,
+      diagnosticsKey: '',
+    };
     const extensions: Extension[] = [
       glslLanguage,
       syntaxHighlighting(highlight),
@@ -212,10 +228,14 @@ export class CodeOverlay {
       button.addEventListener('click', () => this.host.convert(c.path, id));
       element.appendChild(button);
     }
-    element.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      this.host.wheel(e);
-    }, { passive: false });
+    element.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        this.host.wheel(e);
+      },
+      { passive: false },
+    );
     this.mounted.set(c.key, m);
     this.applyDiagnostics(m);
     return m;

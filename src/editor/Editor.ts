@@ -10,7 +10,16 @@ import type { GraphDocument, NodeInstance, ParamValue, PortRef, Scope } from '..
 import { CODE_TYPE } from '../graph/types';
 import { newId } from '../graph/newId';
 import { previewKey, type PreviewRequest, type PreviewService } from '../render/preview/PreviewService';
-import { cameraFromView, frameRect, lerpCamera, screenToWorld, viewOf, visibleWorld, zoomAt, type Camera } from './camera';
+import {
+  cameraFromView,
+  frameRect,
+  lerpCamera,
+  screenToWorld,
+  viewOf,
+  visibleWorld,
+  zoomAt,
+  type Camera,
+} from './camera';
 import type { ClipboardData } from './clipboard';
 import { CodeOverlay } from './CodeOverlay';
 import { nodeKey } from '../graph/nodeKey';
@@ -138,32 +147,41 @@ export class Editor {
     this.diagnostics = session.diagnostics;
     this.cam = cameraFromView(doc.view, 800, 600);
     const ctx = this.toolContext();
-    this.tools = new ToolManager(ctx, { renameNode: (n) => this.renameNode(n, this.toolPath), convertToCode: (n) => this.convertToCode(n, this.toolPath), openNode: (n) => this.openGroup(n, this.toolPath) });
+    this.tools = new ToolManager(ctx, {
+      renameNode: (n) => this.renameNode(n, this.toolPath),
+      convertToCode: (n) => this.convertToCode(n, this.toolPath),
+      openNode: (n) => this.openGroup(n, this.toolPath),
+    });
     this.groups = new GroupCommands(this);
-    this.canvas = new GraphCanvas(this.element, {
-      camera: () => this.cam,
-      setCamera: (c) => this.setCamera(c),
-      pointerDown: (p) => {
-        if (this.tools.spaceHeld) this.spaceUsed = true;
-        this.tools.down(this.localPointer(p, true));
+    this.canvas = new GraphCanvas(
+      this.element,
+      {
+        camera: () => this.cam,
+        setCamera: (c) => this.setCamera(c),
+        pointerDown: (p) => {
+          if (this.tools.spaceHeld) this.spaceUsed = true;
+          this.tools.down(this.localPointer(p, true));
+        },
+        pointerMove: (p) => {
+          this.tools.move(this.localPointer(p, !this.tools.active));
+          // a pan moves the camera (a frame of its own); other tools change what is drawn
+          if (this.tools.active && !(this.tools.active instanceof PanTool)) this.redraw();
+        },
+        pointerUp: (p) => this.tools.up(this.localPointer(p, false)),
+        pointerCancel: () => this.tools.cancel(),
+        pointerLeave: () => this.readout.hide(),
+        draw: (c2d, dpr) => this.draw(c2d, dpr),
+        cursor: () => this.tools.cursor,
       },
-      pointerMove: (p) => {
-        this.tools.move(this.localPointer(p, !this.tools.active));
-        // a pan moves the camera (a frame of its own); other tools change what is drawn
-        if (this.tools.active && !(this.tools.active instanceof PanTool)) this.redraw();
-      },
-      pointerUp: (p) => this.tools.up(this.localPointer(p, false)),
-      pointerCancel: () => this.tools.cancel(),
-      pointerLeave: () => this.readout.hide(),
-      draw: (c2d, dpr) => this.draw(c2d, dpr),
-      cursor: () => this.tools.cursor,
-    }, session.raster);
+      session.raster,
+    );
     this.panLayer = new PanLayer(this.canvas.element, this.canvas.raster);
     this.palette = new Palette(this.element);
     this.popups = new WidgetPopups(this.element, this.store, () => this.scopeOf(this.popupPath));
     this.readout = new HoverReadout(this.element);
     this.code = new CodeOverlay(this.element, {
-      setCode: (path, node, code) => this.store.dispatch({ ops: [{ kind: 'setCode', scope: this.scopeOf(path), node, code }], label: 'Edit code' }),
+      setCode: (path, node, code) =>
+        this.store.dispatch({ ops: [{ kind: 'setCode', scope: this.scopeOf(path), node, code }], label: 'Edit code' }),
       convert: (path, node) => this.convertToCode(node, path),
       nodeAt: (path, node) => graphAtPath(this.store.doc, path)?.nodes.find((n) => n.id === node),
       undo: () => this.undo(),
@@ -176,14 +194,15 @@ export class Editor {
       // the previews' errors come with pictures, which the previews' listener below draws
       if (source === 'compile') this.redraw();
     });
-    this.unsubscribePreviews = this.previews?.onChange((keys) => {
-      this.diagnostics.previewsChanged();
-      // mid-pan, a preview that lands is drawn again in the pan layer's tiles under its node, not
-      // the whole layer; while the pan rests, the graph canvas is drawn exactly, keeping the layer
-      const landed = new Set(keys);
-      if (!this.panLayer.invalidate((s) => landed.has(previewKey(s.path, s.id)))) this.redraw();
-      else if (!this.panLayer.showing) this.drawExact();
-    }) ?? null;
+    this.unsubscribePreviews =
+      this.previews?.onChange((keys) => {
+        this.diagnostics.previewsChanged();
+        // mid-pan, a preview that lands is drawn again in the pan layer's tiles under its node, not
+        // the whole layer; while the pan rests, the graph canvas is drawn exactly, keeping the layer
+        const landed = new Set(keys);
+        if (!this.panLayer.invalidate((s) => landed.has(previewKey(s.path, s.id)))) this.redraw();
+        else if (!this.panLayer.showing) this.drawExact();
+      }) ?? null;
     this.breadcrumb = new Breadcrumb(this.element, (path) => this.groups.goTo(path));
     this.listenKeys();
     this.canvas.element.addEventListener('dragover', (e) => e.preventDefault());
@@ -249,7 +268,15 @@ export class Editor {
     const own = this.diagnostics.errorsOf(path, node);
     const d = this.diagnostics.firstInside([...path, node]);
     if (!d) return own;
-    return [...own, { severity: 'error', code: 'inside-group', message: `inside the group, node "${d.node ?? ''}": ${d.message}`, ...(d.node !== undefined ? { node: d.node } : {}) }];
+    return [
+      ...own,
+      {
+        severity: 'error',
+        code: 'inside-group',
+        message: `inside the group, node "${d.node ?? ''}": ${d.message}`,
+        ...(d.node !== undefined ? { node: d.node } : {}),
+      },
+    ];
   }
 
   /** Every node-attached error (the status bar counts them). */
@@ -272,8 +299,14 @@ export class Editor {
   setSelection(ids: Iterable<string>, active?: string | null, path: ScopePath = ROOT_PATH): void {
     const next = new Set(ids);
     const samePlace = samePath(path, this.selPath);
-    const act = active !== undefined ? active : samePlace && next.has(this.activeId ?? '') ? this.activeId : ([...next].at(-1) ?? null);
-    const same = samePlace && next.size === this.sel.size && [...next].every((id) => this.sel.has(id)) && act === this.activeId;
+    const act =
+      active !== undefined
+        ? active
+        : samePlace && next.has(this.activeId ?? '')
+          ? this.activeId
+          : ([...next].at(-1) ?? null);
+    const same =
+      samePlace && next.size === this.sel.size && [...next].every((id) => this.sel.has(id)) && act === this.activeId;
     this.sel = next;
     this.activeId = act;
     this.selPath = path;
@@ -306,8 +339,14 @@ export class Editor {
     // drop selected ids that no longer exist (undo of an add, delete, a group gone)
     const path = validPrefix(doc, this.selPath);
     const ids = new Set(this.graphAt(path).nodes.map((n) => n.id));
-    if (!samePath(path, this.selPath) || [...this.sel].some((id) => !ids.has(id))) this.setSelection([...this.sel].filter((id) => ids.has(id) && samePath(path, this.selPath)), undefined, path);
-    if (this.toolHit && !this.tools.active && !samePath(validPrefix(doc, this.toolHit.path), this.toolHit.path)) this.toolHit = null;
+    if (!samePath(path, this.selPath) || [...this.sel].some((id) => !ids.has(id)))
+      this.setSelection(
+        [...this.sel].filter((id) => ids.has(id) && samePath(path, this.selPath)),
+        undefined,
+        path,
+      );
+    if (this.toolHit && !this.tools.active && !samePath(validPrefix(doc, this.toolHit.path), this.toolHit.path))
+      this.toolHit = null;
     if (!samePath(validPrefix(doc, this.viewPath), this.viewPath)) this.setCamera(this.cam);
     this.code.sync();
     this.breadcrumb.show(doc, this.viewPath);
@@ -322,30 +361,38 @@ export class Editor {
     const tool = this.tools.active;
     const toolPath = this.toolPath;
     const empty = new Set<string>();
-    const frame = this.panLayer.frame(ctx, this.cam, dpr, this.contentVersion, (c2d, camera, damage) => drawScene(c2d, {
-      camera,
+    const frame = this.panLayer.frame(
+      ctx,
+      this.cam,
       dpr,
-      damage,
-      scene: this.scene,
-      graph: (path) => {
-        const g = graphAtPath(doc, path);
-        if (!g) return null;
-        const here = samePath(path, this.selPath);
-        const tooled = samePath(path, toolPath);
-        return {
-          edges: g.edges,
-          order: this.drawOrder(path),
-          selection: here ? this.sel : empty,
-          active: here ? this.activeId : null,
-          overlay: tooled ? this.tools.overlay() : null,
-          hiddenEdge: tooled && tool instanceof WireTool ? tool.detachedEdge : null,
-          hot: tooled ? this.hot : null,
-        };
-      },
-      preview: (path, id) => this.previews?.get(previewKey(path, id)) ?? null,
-      errors: (path, id) => this.errorsOf(id, path),
-      codeMounted: (path, id) => this.code.isMounted(nodeKey(path, id)),
-    }), this.exactFrame);
+      this.contentVersion,
+      (c2d, camera, damage) =>
+        drawScene(c2d, {
+          camera,
+          dpr,
+          damage,
+          scene: this.scene,
+          graph: (path) => {
+            const g = graphAtPath(doc, path);
+            if (!g) return null;
+            const here = samePath(path, this.selPath);
+            const tooled = samePath(path, toolPath);
+            return {
+              edges: g.edges,
+              order: this.drawOrder(path),
+              selection: here ? this.sel : empty,
+              active: here ? this.activeId : null,
+              overlay: tooled ? this.tools.overlay() : null,
+              hiddenEdge: tooled && tool instanceof WireTool ? tool.detachedEdge : null,
+              hot: tooled ? this.hot : null,
+            };
+          },
+          preview: (path, id) => this.previews?.get(previewKey(path, id)) ?? null,
+          errors: (path, id) => this.errorsOf(id, path),
+          codeMounted: (path, id) => this.code.isMounted(nodeKey(path, id)),
+        }),
+      this.exactFrame,
+    );
     this.exactFrame = false;
     this.shownNodes = frame.shown;
     this.shown = this.shownNodes.filter((n) => n.path.length === 0).map((n) => n.id);
@@ -353,11 +400,21 @@ export class Editor {
     // previews render once the camera rests (the exact frame), so the pan is not held up by shaders
     if (!frame.cached) this.requestPreviews(dpr);
     const mounted = this.code.mountedCount;
-    this.code.update(this.cam, this.shownNodes.map((n) => ({ key: nodeKey(n.path, n.id), path: n.path, layout: n.layout, transform: n.transform })), (path, node) => this.diagnostics.errorsOf(path, node));
+    this.code.update(
+      this.cam,
+      this.shownNodes.map((n) => ({
+        key: nodeKey(n.path, n.id),
+        path: n.path,
+        layout: n.layout,
+        transform: n.transform,
+      })),
+      (path, node) => this.diagnostics.errorsOf(path, node),
+    );
     // code editors that came mid-pan change their nodes' pictures: the pan layer draws those
     // tiles again; a moved picture is offset by whole device pixels: draw it exactly once the pan rests
     const editorsCame = this.code.mountedCount !== mounted;
-    if (editorsCame && !(frame.cached && this.panLayer.invalidate((s) => this.code.isMounted(nodeKey(s.path, s.id))))) this.redraw();
+    if (editorsCame && !(frame.cached && this.panLayer.invalidate((s) => this.code.isMounted(nodeKey(s.path, s.id)))))
+      this.redraw();
     else if (frame.cached) this.armPanRest();
   }
 
@@ -399,14 +456,20 @@ export class Editor {
 
   /** A canvas pointer in the units of the graph under it (`retarget`: pick that graph again) or of the active tool's graph. */
   private localPointer(p: ToolPointer, retarget: boolean): ToolPointer {
-    const graphs = { order: (path: ScopePath) => this.drawOrder(path), edges: (path: ScopePath) => this.graphAt(path).edges };
+    const graphs = {
+      order: (path: ScopePath) => this.drawOrder(path),
+      edges: (path: ScopePath) => this.graphAt(path).edges,
+    };
     if (retarget || !this.toolHit) this.toolHit = hitScene(this.scene, this.cam, p.screen, graphs);
     const t = this.scene.screenTransform(this.cam, this.toolHit.path);
     return { ...p, world: { x: (p.screen.x - t.x) / t.zoom, y: (p.screen.y - t.y) / t.zoom } };
   }
 
   /** Screen rectangle of a world rectangle of the graph at `path`. */
-  screenRectOf(rect: { x: number; y: number; w: number; h: number }, path: ScopePath): { x: number; y: number; w: number; h: number } {
+  screenRectOf(
+    rect: { x: number; y: number; w: number; h: number },
+    path: ScopePath,
+  ): { x: number; y: number; w: number; h: number } {
     const t = this.scene.screenTransform(this.cam, path);
     return { x: rect.x * t.zoom + t.x, y: rect.y * t.zoom + t.y, w: rect.w * t.zoom, h: rect.h * t.zoom };
   }
@@ -427,9 +490,16 @@ export class Editor {
       hit: (world) => this.hitAt(world, this.toolPath),
       selection: () => (samePath(this.selPath, this.toolPath) ? this.sel : new Set<string>()),
       setSelection: (ids, active) => this.setSelection(ids, active, this.toolPath),
-      actions: this.frozenDuringGestures(editorActions(this.store, () => this.scopeOf(this.toolPath), () => this.graphAt(this.toolPath).edges)),
+      actions: this.frozenDuringGestures(
+        editorActions(
+          this.store,
+          () => this.scopeOf(this.toolPath),
+          () => this.graphAt(this.toolPath).edges,
+        ),
+      ),
       ui,
-      edgesInto: (node, port) => this.graphAt(this.toolPath).edges.filter((e) => e.to.node === node && e.to.port === port),
+      edgesInto: (node, port) =>
+        this.graphAt(this.toolPath).edges.filter((e) => e.to.node === node && e.to.port === port),
       connectProblem: (from, to) => this.connectProblem(from, to, this.toolPath),
       redraw: () => this.redraw(),
     };
@@ -460,7 +530,13 @@ export class Editor {
   }
 
   private hitAt(world: Point, path: ScopePath = ROOT_PATH): Hit {
-    return hitTest(this.scene.layouts(path), this.drawOrder(path), this.graphAt(path).edges, world, this.scene.screenTransform(this.cam, path).zoom);
+    return hitTest(
+      this.scene.layouts(path),
+      this.drawOrder(path),
+      this.graphAt(path).edges,
+      world,
+      this.scene.screenTransform(this.cam, path).zoom,
+    );
   }
 
   /** Why a wire from `from` to `to` (in the graph at `path`) is not allowed, or null. */
@@ -476,7 +552,10 @@ export class Editor {
     }
     // far away the preview fills the card (shownPreviewRect), beyond the layout's preview rectangle
     const path = this.toolPath;
-    const l = 'node' in hit && hit.kind !== 'socket' && hit.kind !== 'widget' ? this.scene.layouts(path).get(hit.node) : undefined;
+    const l =
+      'node' in hit && hit.kind !== 'socket' && hit.kind !== 'widget'
+        ? this.scene.layouts(path).get(hit.node)
+        : undefined;
     const t = this.scene.screenTransform(this.cam, path);
     const r = l ? shownPreviewRect(l, detailAlpha(t.zoom)) : null;
     const world = { x: (screen.x - t.x) / t.zoom, y: (screen.y - t.y) / t.zoom };
@@ -506,18 +585,35 @@ export class Editor {
 
   /** The graph under a screen point (where a new or pasted node goes). */
   pathAt(screen: Point): ScopePath {
-    return hitScene(this.scene, this.cam, screen, { order: (p) => this.drawOrder(p), edges: (p) => this.graphAt(p).edges }).path;
+    return hitScene(this.scene, this.cam, screen, {
+      order: (p) => this.drawOrder(p),
+      edges: (p) => this.graphAt(p).edges,
+    }).path;
   }
 
   /** Adds a node from a palette entry at a world point of the graph at `path`, connecting a wire to it when asked; one undo step. */
-  addNode(entry: PaletteEntry, at: Point, connect?: { from: PortRef; input: string }, path: ScopePath = ROOT_PATH): string | null {
+  addNode(
+    entry: PaletteEntry,
+    at: Point,
+    connect?: { from: PortRef; input: string },
+    path: ScopePath = ROOT_PATH,
+  ): string | null {
     const g = this.graphAt(path);
     const scope = this.scopeOf(path);
     const base = entry.type === CODE_TYPE ? 'code' : entry.type.slice(entry.type.lastIndexOf('/') + 1);
-    const id = newId(g.nodes.map((n) => n.id), base);
+    const id = newId(
+      g.nodes.map((n) => n.id),
+      base,
+    );
     const position: [number, number] = [Math.round(at.x - (connect ? 0 : NODE_WIDTH / 2)), Math.round(at.y - 12)];
     const ops: Operation[] = [];
-    let node: NodeInstance = { id, type: entry.type, position, params: {}, ...(entry.code !== undefined ? { code: entry.code } : {}) };
+    let node: NodeInstance = {
+      id,
+      type: entry.type,
+      position,
+      params: {},
+      ...(entry.code !== undefined ? { code: entry.code } : {}),
+    };
     if (entry.saved) {
       const inserted = this.groups.insertSaved(entry.saved, scope);
       if (typeof inserted === 'string') {
@@ -525,10 +621,31 @@ export class Editor {
         return null;
       }
       ops.push(...inserted.ops);
-      node = { id: newId(g.nodes.map((n) => n.id), 'group'), type: 'group', group: inserted.group, position, params: {} };
+      node = {
+        id: newId(
+          g.nodes.map((n) => n.id),
+          'group',
+        ),
+        type: 'group',
+        group: inserted.group,
+        position,
+        params: {},
+      };
     }
     ops.push({ kind: 'addNode', scope, node });
-    if (connect) ops.push({ kind: 'connect', scope, edge: { id: newId(g.edges.map((e) => e.id), 'e'), from: connect.from, to: { node: node.id, port: connect.input } } });
+    if (connect)
+      ops.push({
+        kind: 'connect',
+        scope,
+        edge: {
+          id: newId(
+            g.edges.map((e) => e.id),
+            'e',
+          ),
+          from: connect.from,
+          to: { node: node.id, port: connect.input },
+        },
+      });
     if (!this.store.dispatch({ ops, label: `Add ${entry.title}` })) {
       this.status(this.store.lastError ?? 'could not add the node', 'error');
       return null;
@@ -572,22 +689,36 @@ export class Editor {
 
   /** Sets a node's label (empty: back to the type's title); the node is in the selection's graph unless `path` says otherwise. */
   relabel(node: string, label: string, path: ScopePath = this.selPath): void {
-    this.store.dispatch({ ops: [{ kind: 'relabel', scope: this.scopeOf(path), node, ...(label.trim() ? { label: label.trim() } : {}) }], label: 'Rename' });
+    this.store.dispatch({
+      ops: [{ kind: 'relabel', scope: this.scopeOf(path), node, ...(label.trim() ? { label: label.trim() } : {}) }],
+      label: 'Rename',
+    });
   }
 
   /** Sets a node's colour (undefined: back to its category colour). */
   recolour(node: string, color: string | undefined, path: ScopePath = this.selPath): void {
-    this.store.dispatch({ ops: [{ kind: 'recolour', scope: this.scopeOf(path), node, ...(color ? { color } : {}) }], label: 'Colour' });
+    this.store.dispatch({
+      ops: [{ kind: 'recolour', scope: this.scopeOf(path), node, ...(color ? { color } : {}) }],
+      label: 'Colour',
+    });
   }
 
   /** Sets a parameter as one undo step. */
   setParam(node: string, name: string, value: ParamValue, path: ScopePath = this.selPath): void {
-    this.store.dispatch({ ops: [{ kind: 'setParam', scope: this.scopeOf(path), node, name, value }], label: 'Change parameter' });
+    this.store.dispatch({
+      ops: [{ kind: 'setParam', scope: this.scopeOf(path), node, name, value }],
+      label: 'Change parameter',
+    });
   }
 
   /** Sets a node's preview mode. */
   setPreviewMode(node: string, preview: NodeInstance['preview'], path: ScopePath = this.selPath): void {
-    this.store.dispatch({ ops: [{ kind: 'setPreview', scope: this.scopeOf(path), node, ...(preview && preview !== 'slice' ? { preview } : {}) }], label: 'Preview mode' });
+    this.store.dispatch({
+      ops: [
+        { kind: 'setPreview', scope: this.scopeOf(path), node, ...(preview && preview !== 'slice' ? { preview } : {}) },
+      ],
+      label: 'Preview mode',
+    });
   }
 
   /** Turns a library node into a code node computing the same thing (codeConversion.ts), keeping id, wires and values. */
@@ -596,7 +727,13 @@ export class Editor {
     if (!node) return;
     const replaced = toCodeNode(node);
     if (typeof replaced === 'string') return this.status(replaced, 'error');
-    if (this.store.dispatch({ ops: [{ kind: 'replaceNode', scope: this.scopeOf(path), node: replaced }], label: 'Edit as code' })) this.status(`${replaced.label} is now a code node: edit its GLSL in place`, 'info');
+    if (
+      this.store.dispatch({
+        ops: [{ kind: 'replaceNode', scope: this.scopeOf(path), node: replaced }],
+        label: 'Edit as code',
+      })
+    )
+      this.status(`${replaced.label} is now a code node: edit its GLSL in place`, 'info');
     else this.status(this.store.lastError ?? 'could not convert the node', 'error');
   }
 
@@ -612,7 +749,9 @@ export class Editor {
     const r = this.screenRectOf(l.header, path);
     this.popupPath = path;
     if (this.groups.renameFromHeader(l.node, path, r)) return;
-    this.popups.textEntry({ x: r.x, y: r.y, w: Math.max(140, r.w), h: Math.max(22, r.h) }, l.title, (text) => this.relabel(id, text === nodeTitleOfType(this.store.doc, l.node) ? '' : text, path));
+    this.popups.textEntry({ x: r.x, y: r.y, w: Math.max(140, r.w), h: Math.max(22, r.h) }, l.title, (text) =>
+      this.relabel(id, text === nodeTitleOfType(this.store.doc, l.node) ? '' : text, path),
+    );
   }
 
   /** Zooms into a group node of the graph at `path` (double-click); false for other nodes. */
@@ -655,7 +794,10 @@ export class Editor {
     const here = this.scene.convert(this.cam, path);
     const zoom = Math.min(14, Math.max(10.5 / l.code.font, here.zoom));
     const r = l.code.rect;
-    this.animateTo({ ...here, zoom, x: r.x + r.w / 2, y: r.y + Math.min(r.h / 2, this.cam.height / zoom / 2 - 10) }, animate);
+    this.animateTo(
+      { ...here, zoom, x: r.x + r.w / 2, y: r.y + Math.min(r.h / 2, this.cam.height / zoom / 2 - 10) },
+      animate,
+    );
   }
 
   /** Zooms by a factor around the view's centre (keyboard +/-). */
@@ -675,7 +817,8 @@ export class Editor {
       this.setCamera(target);
       return;
     }
-    const a = this.cam.path ?? ROOT_PATH, b = target.path ?? ROOT_PATH;
+    const a = this.cam.path ?? ROOT_PATH,
+      b = target.path ?? ROOT_PATH;
     let common = 0;
     while (common < a.length && common < b.length && a[common] === b[common]) common++;
     const shared = a.slice(0, common);
@@ -781,7 +924,11 @@ export class Editor {
 
   /** Selects every node of the graph in view (the A key, Edit > Select all). */
   selectAll(): void {
-    this.setSelection(this.graphAt(this.viewPath).nodes.map((n) => n.id), undefined, this.viewPath);
+    this.setSelection(
+      this.graphAt(this.viewPath).nodes.map((n) => n.id),
+      undefined,
+      this.viewPath,
+    );
   }
 
   /** Escape: cancels the gesture of the active tool, else clears the selection. */
@@ -803,12 +950,24 @@ export class Editor {
 
   /** What is under a screen point at any depth: the graph's path, the hit and the point in its units. */
   hitAtScreen(screen: Point): SceneHit {
-    return hitScene(this.scene, this.cam, screen, { order: (p) => this.drawOrder(p), edges: (p) => this.graphAt(p).edges });
+    return hitScene(this.scene, this.cam, screen, {
+      order: (p) => this.drawOrder(p),
+      edges: (p) => this.graphAt(p).edges,
+    });
   }
 
   /** A tool pointer for a screen point (tests drive the tools without a mouse). */
   pointerAt(screen: Point, extra: Partial<ToolPointer> = {}): ToolPointer {
-    return { screen, world: screenToWorld(this.cam, screen), button: 0, shift: false, ctrl: false, alt: false, time: performance.now(), ...extra };
+    return {
+      screen,
+      world: screenToWorld(this.cam, screen),
+      button: 0,
+      shift: false,
+      ctrl: false,
+      alt: false,
+      time: performance.now(),
+      ...extra,
+    };
   }
 
   /** Whether a world point is inside a node's code box. */
@@ -824,5 +983,10 @@ function nodeTitleOfType(doc: GraphDocument, node: NodeInstance): string {
 
 function isTyping(target: EventTarget | null): boolean {
   if (!(target instanceof HTMLElement)) return false;
-  return target.isContentEditable || target.tagName === 'INPUT' || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT';
+  return (
+    target.isContentEditable ||
+    target.tagName === 'INPUT' ||
+    target.tagName === 'TEXTAREA' ||
+    target.tagName === 'SELECT'
+  );
 }

@@ -95,7 +95,15 @@ export class GraphCanvas {
     const r = this.element.getBoundingClientRect();
     const screen = { x: e.clientX - r.left, y: e.clientY - r.top };
     this.lastPointer = screen;
-    return { screen, world: screenToWorld(this.host.camera(), screen), button: e.button, shift: e.shiftKey, ctrl: e.ctrlKey || e.metaKey, alt: e.altKey, time: e.timeStamp };
+    return {
+      screen,
+      world: screenToWorld(this.host.camera(), screen),
+      button: e.button,
+      shift: e.shiftKey,
+      ctrl: e.ctrlKey || e.metaKey,
+      alt: e.altKey,
+      time: e.timeStamp,
+    };
   }
 
   private listen(): void {
@@ -151,7 +159,15 @@ export class GraphCanvas {
     const r = this.element.getBoundingClientRect();
     const at = { x: e.clientX - r.left, y: e.clientY - r.top };
     const legacy = (e as WheelEvent & { wheelDeltaY?: number }).wheelDeltaY;
-    const g = this.wheel.classify({ deltaX: e.deltaX, deltaY: e.deltaY, deltaMode: e.deltaMode, ctrlKey: e.ctrlKey, shiftKey: e.shiftKey, timeStamp: e.timeStamp, ...(e.isTrusted && legacy !== undefined ? { wheelDeltaY: legacy } : {}) });
+    const g = this.wheel.classify({
+      deltaX: e.deltaX,
+      deltaY: e.deltaY,
+      deltaMode: e.deltaMode,
+      ctrlKey: e.ctrlKey,
+      shiftKey: e.shiftKey,
+      timeStamp: e.timeStamp,
+      ...(e.isTrusted && legacy !== undefined ? { wheelDeltaY: legacy } : {}),
+    });
     const c = this.host.camera();
     this.host.setCamera(g.kind === 'pan' ? panBy(c, g.dx, g.dy) : zoomAt(c, at, g.factor));
   }

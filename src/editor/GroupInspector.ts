@@ -16,13 +16,23 @@ import { button, el, heading, row, textInput } from './inspectorDom';
 const TYPES: readonly PortType[] = ['float', 'vec2', 'vec3', 'vec4', 'int', 'bool'];
 
 /** The group section of a group node's inspector. */
-export function groupSection(editor: Editor, node: NodeInstance, path: ScopePath, saved: SavedNodesHost | null): HTMLElement | null {
-  if (node.type !== GROUP_TYPE || node.group === undefined || !Object.hasOwn(editor.doc.groups, node.group)) return null;
+export function groupSection(
+  editor: Editor,
+  node: NodeInstance,
+  path: ScopePath,
+  saved: SavedNodesHost | null,
+): HTMLElement | null {
+  if (node.type !== GROUP_TYPE || node.group === undefined || !Object.hasOwn(editor.doc.groups, node.group))
+    return null;
   const def = editor.doc.groups[node.group];
   const g = editor.groups;
   const box = el('div', 'tg-insp-section tg-insp-group');
   box.appendChild(heading('Group'));
-  const name = textInput(def.name, 'Group name', (v) => v.trim() && v.trim() !== def.name && g.rename(def.id, v.trim()));
+  const name = textInput(
+    def.name,
+    'Group name',
+    (v) => v.trim() && v.trim() !== def.name && g.rename(def.id, v.trim()),
+  );
   box.appendChild(row('Name', name));
   const uses = countInstances(editor, def.id);
   const info = el('p', 'tg-insp-desc');
@@ -31,20 +41,32 @@ export function groupSection(editor: Editor, node: NodeInstance, path: ScopePath
   const actions = el('div', 'tg-insp-actions');
   actions.append(
     button('Enter', () => g.enter([...path, node.id]), 'Zoom into the group (Tab)'),
-    button('Ungroup', () => {
-      editor.setSelection([node.id], node.id, path);
-      g.ungroupSelection();
-    }, 'Put its nodes back in place of the group node (Ctrl+Alt+G)'),
+    button(
+      'Ungroup',
+      () => {
+        editor.setSelection([node.id], node.id, path);
+        g.ungroupSelection();
+      },
+      'Put its nodes back in place of the group node (Ctrl+Alt+G)',
+    ),
   );
   if (saved) {
     const from = saved.savedFor(def);
-    const save = button(from ? 'Save again to My nodes' : 'Save to My nodes', () => saved.save(def), 'Keep this group as a reusable node in the palette’s My nodes, across reloads');
+    const save = button(
+      from ? 'Save again to My nodes' : 'Save to My nodes',
+      () => saved.save(def),
+      'Keep this group as a reusable node in the palette’s My nodes, across reloads',
+    );
     save.dataset.action = 'save-group';
     actions.append(save);
     if (from && def.origin && from.version > def.origin.version) {
       const note = el('p', 'tg-insp-note');
       note.textContent = `“${from.name}” in My nodes is newer (version ${from.version}; this one is version ${def.origin.version}).`;
-      const update = button('Update', () => g.updateFromSaved(def.id, from), 'Replace this group, in every group node that uses it, by the saved version');
+      const update = button(
+        'Update',
+        () => g.updateFromSaved(def.id, from),
+        'Replace this group, in every group node that uses it, by the saved version',
+      );
       update.dataset.action = 'update-group';
       note.appendChild(update);
       box.appendChild(note);
@@ -56,12 +78,21 @@ export function groupSection(editor: Editor, node: NodeInstance, path: ScopePath
 }
 
 /** The "promote" button for one parameter of a node inside a group; null when it cannot be promoted. */
-export function promoteButton(editor: Editor, node: NodeInstance, param: string, path: ScopePath): HTMLButtonElement | null {
+export function promoteButton(
+  editor: Editor,
+  node: NodeInstance,
+  param: string,
+  path: ScopePath,
+): HTMLButtonElement | null {
   if (path.length === 0) return null;
   const l = editor.layoutsAt(path).get(node.id);
   if (!l?.inputs.some((p) => p.name === param)) return null;
   const group = graphAtPath(editor.doc, path)?.group;
-  const b = button('⇡', () => editor.groups.promote(path, node.id, param), `Make “${param}” a parameter of ${group?.name ?? 'the group'}: each group node then sets its own value`);
+  const b = button(
+    '⇡',
+    () => editor.groups.promote(path, node.id, param),
+    `Make “${param}” a parameter of ${group?.name ?? 'the group'}: each group node then sets its own value`,
+  );
   b.className = 'tg-promote';
   b.dataset.promote = param;
   return b;
@@ -78,7 +109,11 @@ function portList(editor: Editor, def: GroupDefinition, side: 'input' | 'output'
   ports.forEach((p, i) => {
     const r = el('div', 'tg-insp-port');
     r.dataset.port = p.name;
-    const name = textInput(p.name, `${side} name`, (v) => v.trim() && v.trim() !== p.name && g.renamePort(def.id, side, p.name, v.trim()));
+    const name = textInput(
+      p.name,
+      `${side} name`,
+      (v) => v.trim() && v.trim() !== p.name && g.renamePort(def.id, side, p.name, v.trim()),
+    );
     const type = el('span', 'tg-insp-type');
     type.textContent = p.type;
     const up = button('↑', () => g.movePort(def.id, side, p.name, i - 1), 'Move up');
@@ -93,7 +128,10 @@ function portList(editor: Editor, def: GroupDefinition, side: 'input' | 'output'
   const select = document.createElement('select');
   select.setAttribute('aria-label', `New ${side} type`);
   for (const t of TYPES) select.add(new Option(t, t, undefined, t === 'float'));
-  add.append(select, button(`+ Add ${side}`, () => g.addPort(def.id, side, select.value as PortType)));
+  add.append(
+    select,
+    button(`+ Add ${side}`, () => g.addPort(def.id, side, select.value as PortType)),
+  );
   list.appendChild(add);
   return list;
 }
@@ -101,6 +139,7 @@ function portList(editor: Editor, def: GroupDefinition, side: 'input' | 'output'
 function countInstances(editor: Editor, group: string): number {
   const doc = editor.doc;
   let n = doc.nodes.filter((x) => x.type === GROUP_TYPE && x.group === group).length;
-  for (const id of Object.keys(doc.groups)) n += doc.groups[id].nodes.filter((x) => x.type === GROUP_TYPE && x.group === group).length;
+  for (const id of Object.keys(doc.groups))
+    n += doc.groups[id].nodes.filter((x) => x.type === GROUP_TYPE && x.group === group).length;
   return n;
 }

@@ -63,12 +63,20 @@ export class Inspector {
   }
 
   private refresh(): void {
-    const node = this.nodeId ? graphAtPath(this.editor.doc, this.path)?.nodes.find((n) => n.id === this.nodeId) : undefined;
+    const node = this.nodeId
+      ? graphAtPath(this.editor.doc, this.path)?.nodes.find((n) => n.id === this.nodeId)
+      : undefined;
     // keep controls (and focus) while the user drags one of them: only re-render on real change
     // (a group node also shows its definition, which changes without the node changing)
     if (node === this.renderedFor && node !== undefined && this.renderedGroups === this.editor.doc.groups) return;
     this.renderedGroups = this.editor.doc.groups;
-    if (this.element.contains(document.activeElement) && node && this.renderedFor && (this.renderedFor as { id: string }).id === node.id && this.editor.store.inGesture) {
+    if (
+      this.element.contains(document.activeElement) &&
+      node &&
+      this.renderedFor &&
+      (this.renderedFor as { id: string }).id === node.id &&
+      this.editor.store.inGesture
+    ) {
       this.renderedFor = node;
       return;
     }
@@ -114,7 +122,13 @@ export class Inspector {
     reset.title = 'Back to the category colour';
     sec.appendChild(row('Colour', color, reset));
     const mode = document.createElement('select');
-    for (const [v, t] of [['slice', '2D slice'], ['sphere', 'Sphere'], ['plot', 'Plot'], ['off', 'Off']]) mode.add(new Option(t, v, undefined, (node.preview ?? 'slice') === v));
+    for (const [v, t] of [
+      ['slice', '2D slice'],
+      ['sphere', 'Sphere'],
+      ['plot', 'Plot'],
+      ['off', 'Off'],
+    ])
+      mode.add(new Option(t, v, undefined, (node.preview ?? 'slice') === v));
     mode.addEventListener('change', () => this.editor.setPreviewMode(node.id, mode.value as 'slice', path));
     sec.appendChild(row('Preview', mode));
     const group = groupSection(this.editor, node, path, this.saved);
@@ -183,10 +197,15 @@ export class Inspector {
           range.max = String(hi);
           range.step = String(w.spec.step ?? (integer ? 1 : (hi - lo) / 1000));
           this.gestureOn(range);
-          range.addEventListener('input', () => this.setParam(node, w.param, withComponent(w.value, 0, clampValue(Number(range.value), w.spec, integer))));
+          range.addEventListener('input', () =>
+            this.setParam(node, w.param, withComponent(w.value, 0, clampValue(Number(range.value), w.spec, integer))),
+          );
           wrap.append(range, num);
         } else wrap.append(num);
-        if (w.kind === 'seed') wrap.append(button('🎲', () => this.setParam(node, w.param, Math.floor(Math.random() * 100000)), 'Random seed'));
+        if (w.kind === 'seed')
+          wrap.append(
+            button('🎲', () => this.setParam(node, w.param, Math.floor(Math.random() * 100000)), 'Random seed'),
+          );
         return row(w.label, wrap);
       }
       case 'vector': {
@@ -218,7 +237,11 @@ export class Inspector {
         wrap.appendChild(swatch);
         const r = row(w.label, wrap);
         if (this.openPicker === key) {
-          const picker = new ColorPicker(value, (c) => this.setParam(node, w.param, value.length === 3 ? c.slice(0, 3) : c), value.length !== 3);
+          const picker = new ColorPicker(
+            value,
+            (c) => this.setParam(node, w.param, value.length === 3 ? c.slice(0, 3) : c),
+            value.length !== 3,
+          );
           this.gestureOn(picker.element);
           const box = el('div', 'tg-insp-picker');
           box.appendChild(picker.element);
@@ -240,10 +263,18 @@ export class Inspector {
       }
       case 'enum': {
         const sel = document.createElement('select');
-        const options = w.setting ? w.setting.options.map((o) => [o.value, o.label]) : (w.spec.options ?? []).map((o) => [String(o.value), o.label]);
+        const options = w.setting
+          ? w.setting.options.map((o) => [o.value, o.label])
+          : (w.spec.options ?? []).map((o) => [String(o.value), o.label]);
         for (const [v, t] of options) sel.add(new Option(t, v, undefined, v === String(w.value)));
         sel.addEventListener('change', () => {
-          if (w.target === 'setting') this.editor.store.dispatch({ ops: [{ kind: 'setSetting', scope: this.editor.scopeOf(this.path), node, name: w.param, value: sel.value }], label: 'Change setting' });
+          if (w.target === 'setting')
+            this.editor.store.dispatch({
+              ops: [
+                { kind: 'setSetting', scope: this.editor.scopeOf(this.path), node, name: w.param, value: sel.value },
+              ],
+              label: 'Change setting',
+            });
           else this.setParam(node, w.param, Number(sel.value));
         });
         return row(w.label, sel);

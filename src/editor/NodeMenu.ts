@@ -9,12 +9,13 @@ import { commandById, keyLabel } from './commands/command';
 import { EDITOR_COMMANDS } from './commands/editorCommands';
 
 /** The preview modes a node can show, in menu order. */
-export const PREVIEW_MODES: readonly { readonly mode: NonNullable<NodeInstance['preview']>; readonly label: string }[] = [
-  { mode: 'slice', label: '2D slice' },
-  { mode: 'sphere', label: 'Sphere' },
-  { mode: 'plot', label: 'Plot (value along x)' },
-  { mode: 'off', label: 'No preview' },
-];
+export const PREVIEW_MODES: readonly { readonly mode: NonNullable<NodeInstance['preview']>; readonly label: string }[] =
+  [
+    { mode: 'slice', label: '2D slice' },
+    { mode: 'sphere', label: 'Sphere' },
+    { mode: 'plot', label: 'Plot (value along x)' },
+    { mode: 'off', label: 'No preview' },
+  ];
 
 /** A menu entry that runs an editor command; greyed out when `run` is null (it does not apply here). */
 export interface MenuCommand {
@@ -64,7 +65,9 @@ export class NodeMenu {
     heading.textContent = 'Preview';
     list.appendChild(heading);
     for (const { mode, label } of PREVIEW_MODES) {
-      list.appendChild(this.item(`${mode === current ? '●' : '○'}  ${label}`, () => actions.setPreview(mode), { mode }));
+      list.appendChild(
+        this.item(`${mode === current ? '●' : '○'}  ${label}`, () => actions.setPreview(mode), { mode }),
+      );
     }
     list.appendChild(Object.assign(document.createElement('div'), { className: 'tg-dropdown-sep' }));
     if (actions.convertToCode) list.appendChild(this.item('Edit as code', actions.convertToCode));

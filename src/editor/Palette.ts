@@ -90,7 +90,8 @@ export class Palette {
     this.element.hidden = false;
     this.render();
     const parent = this.parentRect();
-    const w = this.element.offsetWidth, h = this.element.offsetHeight;
+    const w = this.element.offsetWidth,
+      h = this.element.offsetHeight;
     const x = Math.min(Math.max(8, req.clientX - parent.left - 40), parent.width - w - 8);
     const y = Math.min(Math.max(8, req.clientY - parent.top - 20), parent.height - h - 8);
     this.element.style.left = `${x}px`;
@@ -99,7 +100,9 @@ export class Palette {
   }
 
   private parentRect(): { left: number; top: number; width: number; height: number } {
-    return this.element.offsetParent?.getBoundingClientRect() ?? { left: 0, top: 0, width: innerWidth, height: innerHeight };
+    return (
+      this.element.offsetParent?.getBoundingClientRect() ?? { left: 0, top: 0, width: innerWidth, height: innerHeight }
+    );
   }
 
   /** Moves the palette up when it has grown past the bottom (a longer description, another list). */
@@ -158,7 +161,11 @@ export class Palette {
         el.innerHTML = `<span class="tg-dot" style="background:${colorOf(entry.category)}"></span><span class="tg-palette-title"></span>${query ? `<span class="tg-palette-chip"></span>` : ''}`;
         el.querySelector('.tg-palette-title')!.textContent = entry.title;
         const chip = el.querySelector('.tg-palette-chip');
-        if (chip) chip.textContent = categoryTitle(entry.category, categories.find((c) => c.id === entry.category)?.title ?? '');
+        if (chip)
+          chip.textContent = categoryTitle(
+            entry.category,
+            categories.find((c) => c.id === entry.category)?.title ?? '',
+          );
         el.addEventListener('pointermove', () => {
           if (this.index !== i) {
             this.index = i;

@@ -25,7 +25,8 @@ export function codeConversionProblem(node: NodeInstance): string | null {
   const def = nodeDefinition(node.type);
   if (!def || shaderSources[def.shader] === undefined) return `${node.type} has no library GLSL to edit`;
   const read = interfaceRead(def.shader);
-  if (read !== null) return `${def.title} reads the shader input ${read}, which a code node may not; connect a ${def.title} node to a parameter of a code node instead`;
+  if (read !== null)
+    return `${def.title} reads the shader input ${read}, which a code node may not; connect a ${def.title} node to a parameter of a code node instead`;
   return null;
 }
 
@@ -50,7 +51,13 @@ export function toCodeNode(node: NodeInstance): NodeInstance | string {
   const { settings: _settings, code: _code, ...rest } = node;
   void _settings;
   void _code;
-  return { ...rest, type: CODE_TYPE, code: withAnnotations(text, notes), label: node.label ?? def.title, params: { ...values, ...node.params } };
+  return {
+    ...rest,
+    type: CODE_TYPE,
+    code: withAnnotations(text, notes),
+    label: node.label ?? def.title,
+    params: { ...values, ...node.params },
+  };
 }
 
 /** The metadata an annotation carries: a ramp's default and widget are implied by its parameters (and long). */

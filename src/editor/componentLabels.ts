@@ -45,6 +45,11 @@ export function portMeaning(graph: MeaningGraph, nodeId: string, port?: string, 
 /** Component labels for a value of `count` components (none for a scalar); without a meaning, 3 or 4 components read as a colour (what a preview shows). */
 export function componentLabels(meaning: PortMeaning | null, count: number): readonly string[] {
   if (count <= 1) return [''];
-  const names = meaning === 'uv' && count === 2 ? ['u', 'v'] : meaning === 'vector' || (meaning === null && count === 2) ? ['x', 'y', 'z', 'w'] : ['r', 'g', 'b', 'a'];
+  const names =
+    meaning === 'uv' && count === 2
+      ? ['u', 'v']
+      : meaning === 'vector' || (meaning === null && count === 2)
+        ? ['x', 'y', 'z', 'w']
+        : ['r', 'g', 'b', 'a'];
   return names.slice(0, count);
 }

@@ -3,7 +3,12 @@ import { portCompatible } from '../graph/portCompatible';
 import type { NodeLayout } from './layout';
 
 /** Why a wire from `from` to `to` is not allowed in a graph (its layouts and edges), or null. */
-export function connectProblem(layouts: ReadonlyMap<string, NodeLayout>, edges: readonly Edge[], from: PortRef, to: PortRef): string | null {
+export function connectProblem(
+  layouts: ReadonlyMap<string, NodeLayout>,
+  edges: readonly Edge[],
+  from: PortRef,
+  to: PortRef,
+): string | null {
   if (from.node === to.node) return 'a node cannot feed itself';
   const out = layouts.get(from.node)?.outputs.find((p) => p.name === from.port);
   const inp = layouts.get(to.node)?.inputs.find((p) => p.name === to.port);

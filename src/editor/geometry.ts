@@ -31,7 +31,10 @@ export function inflate(r: Rect, pad: number): Rect {
 
 /** The smallest rectangle holding every rectangle given; null for none. */
 export function union(rects: Iterable<Rect>): Rect | null {
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
   for (const r of rects) {
     x0 = Math.min(x0, r.x);
     y0 = Math.min(y0, r.y);

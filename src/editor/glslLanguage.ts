@@ -6,13 +6,23 @@
 import { StreamLanguage, StringStream, type StreamParser } from '@codemirror/language';
 import { clike } from '@codemirror/legacy-modes/mode/clike';
 
-const words = (s: string): Record<string, boolean> => Object.fromEntries(s.split(/\s+/).filter(Boolean).map((w) => [w, true]));
+const words = (s: string): Record<string, boolean> =>
+  Object.fromEntries(
+    s
+      .split(/\s+/)
+      .filter(Boolean)
+      .map((w) => [w, true]),
+  );
 
 /** The GLSL ES 3.00 stream parser: keywords, types, built-in functions and the tg_ interface. */
 export const glslMode: StreamParser<unknown> = clike({
   name: 'glsl',
-  keywords: words('const uniform in out inout centroid flat smooth layout precision highp mediump lowp invariant break continue discard return for while do if else switch case default struct'),
-  types: words('float int uint bool void vec2 vec3 vec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4 bvec2 bvec3 bvec4 mat2 mat3 mat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4 sampler2D sampler3D samplerCube genType'),
+  keywords: words(
+    'const uniform in out inout centroid flat smooth layout precision highp mediump lowp invariant break continue discard return for while do if else switch case default struct',
+  ),
+  types: words(
+    'float int uint bool void vec2 vec3 vec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4 bvec2 bvec3 bvec4 mat2 mat3 mat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4 sampler2D sampler3D samplerCube genType',
+  ),
   blockKeywords: words('for while do if else switch struct'),
   builtin: words(
     'radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2 log2 sqrt inversesqrt ' +

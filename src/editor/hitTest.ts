@@ -26,7 +26,13 @@ const SOCKET_PICK_PX = 9;
 const WIRE_PICK_PX = 5;
 
 /** Hit-tests `p` (world) against nodes drawn in `order` (last on top) and wires. */
-export function hitTest(layouts: ReadonlyMap<string, NodeLayout>, order: readonly string[], edges: readonly Edge[], p: Point, zoom: number): Hit {
+export function hitTest(
+  layouts: ReadonlyMap<string, NodeLayout>,
+  order: readonly string[],
+  edges: readonly Edge[],
+  p: Point,
+  zoom: number,
+): Hit {
   // screen-sized when close, but never so wide far out that a socket swallows its node
   const socketR = Math.min(SOCKET_PICK_PX / zoom, 14);
   // sockets first: they straddle node edges and must win over the body beneath
@@ -47,7 +53,8 @@ export function hitTest(layouts: ReadonlyMap<string, NodeLayout>, order: readonl
     if (detailAlpha(zoom) > 0.5) {
       const widget = l.widgets.find((w) => w.kind !== 'label' && contains(w.rect, p));
       if (widget) return { kind: 'widget', node: id, widget };
-      if (l.code?.button && zoom * l.code.button.h >= 10 && contains(l.code.button, p)) return { kind: 'convert', node: id };
+      if (l.code?.button && zoom * l.code.button.h >= 10 && contains(l.code.button, p))
+        return { kind: 'convert', node: id };
       if (l.code && contains(l.code.rect, p)) return { kind: 'code', node: id };
     }
     if (contains(l.header, p)) return { kind: 'header', node: id };
@@ -59,7 +66,8 @@ export function hitTest(layouts: ReadonlyMap<string, NodeLayout>, order: readonl
     const a = socketOf(layouts, e.from.node, e.from.port, 'out');
     const b = socketOf(layouts, e.to.node, e.to.port, 'in');
     if (!a || !b) continue;
-    const minX = Math.min(a.socket.x, b.socket.x) - 200, maxX = Math.max(a.socket.x, b.socket.x) + 200;
+    const minX = Math.min(a.socket.x, b.socket.x) - 200,
+      maxX = Math.max(a.socket.x, b.socket.x) + 200;
     if (p.x < minX || p.x > maxX) continue;
     if (distanceToWire(a.socket, b.socket, p) <= wireR) return { kind: 'wire', edge: e };
   }
@@ -71,7 +79,10 @@ function nearRect(l: NodeLayout, p: Point, r: number): boolean {
 }
 
 /** Ids of nodes whose rectangles overlap the world rectangle (box select). */
-export function nodesInRect(layouts: ReadonlyMap<string, NodeLayout>, r: { x: number; y: number; w: number; h: number }): string[] {
+export function nodesInRect(
+  layouts: ReadonlyMap<string, NodeLayout>,
+  r: { x: number; y: number; w: number; h: number },
+): string[] {
   const out: string[] = [];
   for (const l of layouts.values()) {
     const a = l.rect;

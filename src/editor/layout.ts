@@ -13,7 +13,12 @@ import type { Point, Rect } from './geometry';
 import { nodePortsOf } from '../session/nodePorts';
 import { nodeColor, nodeTitle } from './nodeStyle';
 import { codeConversionProblem } from './codeConversion';
-import { isPlaceholderNode, PLACEHOLDER_COLOR, placeholderBoxHeight, placeholderRows } from '../session/placeholderNode';
+import {
+  isPlaceholderNode,
+  PLACEHOLDER_COLOR,
+  placeholderBoxHeight,
+  placeholderRows,
+} from '../session/placeholderNode';
 
 export const NODE_WIDTH = 176;
 export const HEADER_H = 26;
@@ -84,7 +89,10 @@ export interface NodeLayout {
   /** Group nodes: the frame the inner graph is drawn in (where other nodes have their code box). */
   readonly inner?: Rect | null;
   /** Placeholders (unknown types, placeholderNode.ts): the box that names the type and lists the stored values. */
-  readonly placeholder?: { readonly rect: Rect; readonly rows: readonly { readonly name: string; readonly value: string }[] } | null;
+  readonly placeholder?: {
+    readonly rect: Rect;
+    readonly rows: readonly { readonly name: string; readonly value: string }[];
+  } | null;
 }
 
 /** What laying out a graph needs beyond its nodes: which scope it is, and the extent of each group's inner graph. */
@@ -141,11 +149,19 @@ export function nodeCodeText(node: NodeInstance): { text: string; editable: bool
 export function codeFontFor(text: string, width: number): number {
   const lines = text.split('\n');
   const cols = Math.max(24, ...lines.map((l) => l.replace(/\t/g, '    ').length));
-  return Math.max(CODE_MIN_FONT, Math.min(CODE_FONT, width / (cols * MONO_ADVANCE), CODE_MAX_H / (Math.max(1, lines.length) * CODE_LINE)));
+  return Math.max(
+    CODE_MIN_FONT,
+    Math.min(CODE_FONT, width / (cols * MONO_ADVANCE), CODE_MAX_H / (Math.max(1, lines.length) * CODE_LINE)),
+  );
 }
 
 /** Lays out one node; `connected` holds the names of its inputs that have an incoming edge. */
-export function layoutNode(doc: GraphDocument, node: NodeInstance, connected: ReadonlySet<string>, context: LayoutContext = {}): NodeLayout {
+export function layoutNode(
+  doc: GraphDocument,
+  node: NodeInstance,
+  connected: ReadonlySet<string>,
+  context: LayoutContext = {},
+): NodeLayout {
   const ports = nodePortsOf(doc, node, context.scope);
   const [x, y] = node.position;
   const w = NODE_WIDTH;
@@ -170,7 +186,17 @@ export function layoutNode(doc: GraphDocument, node: NodeInstance, connected: Re
   }
   for (const setting of nodeDefinition(node.type)?.settings ?? []) {
     const value = node.settings?.[setting.name] ?? setting.default;
-    widgets.push({ param: setting.name, kind: 'enum', target: 'setting', label: setting.label, rect: { x: x + PAD, y: cy + 2, w: innerW, h: ROW_H - 4 }, spec: {}, value, size: 1, setting });
+    widgets.push({
+      param: setting.name,
+      kind: 'enum',
+      target: 'setting',
+      label: setting.label,
+      rect: { x: x + PAD, y: cy + 2, w: innerW, h: ROW_H - 4 },
+      spec: {},
+      value,
+      size: 1,
+      setting,
+    });
     cy += ROW_H;
   }
   for (const input of ports.inputs) {
@@ -182,16 +208,34 @@ export function layoutNode(doc: GraphDocument, node: NodeInstance, connected: Re
     if (kind === null) continue;
     const top = cy;
     const label = input.name;
-    const base = { param: input.name, target: 'param' as const, label, spec: input.spec, value, size: vectorSize(input, value) };
+    const base = {
+      param: input.name,
+      target: 'param' as const,
+      label,
+      spec: input.spec,
+      value,
+      size: vectorSize(input, value),
+    };
     if (kind === 'vector' || kind === 'ramp') {
       // a label row, then the fields or the ramp bar on their own row
-      widgets.push({ ...base, kind, rect: { x: x + PAD, y: cy + ROW_H, w: innerW, h: kind === 'ramp' ? ROW_H + 4 : ROW_H - 4 } });
+      widgets.push({
+        ...base,
+        kind,
+        rect: { x: x + PAD, y: cy + ROW_H, w: innerW, h: kind === 'ramp' ? ROW_H + 4 : ROW_H - 4 },
+      });
       cy += ROW_H * 2 + (kind === 'ramp' ? 8 : 0);
     } else {
       widgets.push({ ...base, kind, rect: { x: x + PAD, y: cy + 2, w: innerW, h: ROW_H - 4 } });
       cy += ROW_H;
     }
-    if (socketed) inputs.push({ name: input.name, side: 'in', type, row: { x, y: top, w, h: cy - top }, socket: { x, y: top + ROW_H / 2 } });
+    if (socketed)
+      inputs.push({
+        name: input.name,
+        side: 'in',
+        type,
+        row: { x, y: top, w, h: cy - top },
+        socket: { x, y: top + ROW_H / 2 },
+      });
   }
   let placeholder: NodeLayout['placeholder'] = null;
   if (unknown) {
@@ -207,7 +251,10 @@ export function layoutNode(doc: GraphDocument, node: NodeInstance, connected: Re
     const h = Math.min(CODE_MAX_H, lines * font * CODE_LINE) + 8;
     const rect = { x: x + PAD, y: cy + 6, w: innerW, h };
     // only where Edit as code works (not the output, nor nodes that read the shader inputs)
-    const button = codeText.editable || codeConversionProblem(node) !== null ? null : { x: rect.x + rect.w - 34, y: rect.y + 2, w: 32, h: 7 };
+    const button =
+      codeText.editable || codeConversionProblem(node) !== null
+        ? null
+        : { x: rect.x + rect.w - 34, y: rect.y + 2, w: 32, h: 7 };
     code = { rect, text: codeText.text, font, editable: codeText.editable, button };
     cy += h + 12;
   }
@@ -222,11 +269,30 @@ export function layoutNode(doc: GraphDocument, node: NodeInstance, connected: Re
   }
   const rect = { x, y, w, h: Math.max(cy + 6 - y, HEADER_H + 20) };
   const color = unknown && node.color === undefined ? PLACEHOLDER_COLOR : nodeColor(node);
-  return { node, rect, header: { x, y, w, h: HEADER_H }, title: nodeTitle(doc, node), color, outputs, inputs, widgets, preview, code, inner, placeholder };
+  return {
+    node,
+    rect,
+    header: { x, y, w, h: HEADER_H },
+    title: nodeTitle(doc, node),
+    color,
+    outputs,
+    inputs,
+    widgets,
+    preview,
+    code,
+    inner,
+    placeholder,
+  };
 }
 
 /** Lays out every node of a graph (root or group inner graph), keyed by node id. */
-export function layoutGraph(doc: GraphDocument, nodes: readonly NodeInstance[], edges: readonly Edge[], previous?: ReadonlyMap<string, NodeLayout>, context: LayoutContext = {}): Map<string, NodeLayout> {
+export function layoutGraph(
+  doc: GraphDocument,
+  nodes: readonly NodeInstance[],
+  edges: readonly Edge[],
+  previous?: ReadonlyMap<string, NodeLayout>,
+  context: LayoutContext = {},
+): Map<string, NodeLayout> {
   const connected = new Map<string, Set<string>>();
   for (const e of edges) {
     let set = connected.get(e.to.node);
@@ -239,9 +305,19 @@ export function layoutGraph(doc: GraphDocument, nodes: readonly NodeInstance[], 
     const old = previous?.get(node.id);
     // re-use the layout when neither the node nor its connected inputs changed (500-node graphs);
     // a group node also depends on its definition (ports) and its inner graph's extent (frame)
-    const group = node.type === GROUP_TYPE && node.group !== undefined ? { def: doc.groups[node.group], bounds: context.innerBounds?.(node.group) ?? null } : null;
+    const group =
+      node.type === GROUP_TYPE && node.group !== undefined
+        ? { def: doc.groups[node.group], bounds: context.innerBounds?.(node.group) ?? null }
+        : null;
     // a placeholder's outputs come from the wires leaving it, which the connected set does not see
-    if (old && old.node === node && !old.placeholder && sameSet(connectedOf(old), set) && sameGroup(groupOf.get(old) ?? null, group)) out.set(node.id, old);
+    if (
+      old &&
+      old.node === node &&
+      !old.placeholder &&
+      sameSet(connectedOf(old), set) &&
+      sameGroup(groupOf.get(old) ?? null, group)
+    )
+      out.set(node.id, old);
     else {
       const l = withConnected(layoutNode(doc, node, set, context), set);
       if (group) groupOf.set(l, group);
@@ -253,10 +329,17 @@ export function layoutGraph(doc: GraphDocument, nodes: readonly NodeInstance[], 
 
 const connectedSets = new WeakMap<NodeLayout, ReadonlySet<string>>();
 const groupOf = new WeakMap<NodeLayout, { readonly def: unknown; readonly bounds: Rect | null }>();
-function sameGroup(a: { readonly def: unknown; readonly bounds: Rect | null } | null, b: { readonly def: unknown; readonly bounds: Rect | null } | null): boolean {
+function sameGroup(
+  a: { readonly def: unknown; readonly bounds: Rect | null } | null,
+  b: { readonly def: unknown; readonly bounds: Rect | null } | null,
+): boolean {
   if (a === null || b === null) return a === b;
-  const r = a.bounds, q = b.bounds;
-  return a.def === b.def && (r === q || (r !== null && q !== null && r.x === q.x && r.y === q.y && r.w === q.w && r.h === q.h));
+  const r = a.bounds,
+    q = b.bounds;
+  return (
+    a.def === b.def &&
+    (r === q || (r !== null && q !== null && r.x === q.x && r.y === q.y && r.w === q.w && r.h === q.h))
+  );
 }
 function withConnected(l: NodeLayout, set: ReadonlySet<string>): NodeLayout {
   connectedSets.set(l, set);
@@ -272,7 +355,12 @@ function sameSet(a: ReadonlySet<string>, b: ReadonlySet<string>): boolean {
 }
 
 /** The socket position of a node's port, or null when the node or port is absent. */
-export function socketOf(layouts: ReadonlyMap<string, NodeLayout>, node: string, port: string, side: 'in' | 'out'): PortLayout | null {
+export function socketOf(
+  layouts: ReadonlyMap<string, NodeLayout>,
+  node: string,
+  port: string,
+  side: 'in' | 'out',
+): PortLayout | null {
   const l = layouts.get(node);
   if (!l) return null;
   return (side === 'in' ? l.inputs : l.outputs).find((p) => p.name === port) ?? null;

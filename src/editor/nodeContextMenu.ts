@@ -38,7 +38,8 @@ export function openNodeMenu(editor: NodeMenuHost, menu: NodeMenu, clientX: numb
   const node = id === null ? undefined : editor.graphAt(path).nodes.find((n) => n.id === id);
   if (!node) return false;
   // a node of the selection keeps the selection (to group it); another node becomes the selection
-  if (editor.selection.has(node.id) && samePath(path, editor.selectionPath)) editor.setSelection(editor.selection, node.id, path);
+  if (editor.selection.has(node.id) && samePath(path, editor.selectionPath))
+    editor.setSelection(editor.selection, node.id, path);
   else editor.setSelection([node.id], node.id, path);
   menu.show(node, clientX, clientY, {
     setPreview: (mode) => editor.setPreviewMode(node.id, mode, path),
@@ -56,15 +57,42 @@ function groupMenuCommands(editor: NodeMenuHost, node: NodeInstance, screen: Poi
   const doc = editor.doc;
   const grouping = g.groupable().ids.length;
   const tab = g.tabTarget(screen);
-  const def = node.type === 'group' && node.group !== undefined && Object.hasOwn(doc.groups, node.group) ? doc.groups[node.group] : undefined;
+  const def =
+    node.type === 'group' && node.group !== undefined && Object.hasOwn(doc.groups, node.group)
+      ? doc.groups[node.group]
+      : undefined;
   const saved = editor.savedNodes;
   const keys = (id: string) => keyLabel(commandById(EDITOR_COMMANDS, id));
   return [
-    { id: 'group', label: grouping > 1 ? `Group ${grouping} nodes` : 'Group selection', shortcut: keys('group'), run: grouping ? () => g.groupSelection() : null, title: grouping ? '' : 'The output and a group’s inputs and outputs cannot be grouped' },
-    { id: 'ungroup', label: 'Ungroup', shortcut: keys('ungroup'), run: g.ungroupable().length ? () => g.ungroupSelection() : null, title: 'Put a group node’s nodes back in its place' },
+    {
+      id: 'group',
+      label: grouping > 1 ? `Group ${grouping} nodes` : 'Group selection',
+      shortcut: keys('group'),
+      run: grouping ? () => g.groupSelection() : null,
+      title: grouping ? '' : 'The output and a group’s inputs and outputs cannot be grouped',
+    },
+    {
+      id: 'ungroup',
+      label: 'Ungroup',
+      shortcut: keys('ungroup'),
+      run: g.ungroupable().length ? () => g.ungroupSelection() : null,
+      title: 'Put a group node’s nodes back in its place',
+    },
     tab?.action === 'leave'
       ? { id: 'leave-group', label: 'Leave group', shortcut: keys('enter-group'), run: () => g.goTo(tab.path) }
-      : { id: 'enter-group', label: 'Enter group', shortcut: keys('enter-group'), run: tab ? () => g.enter(tab.path) : null, title: tab ? 'Zoom into the group' : 'Not a group node' },
-    { id: 'save-group', label: def && saved?.savedFor(def) ? 'Save group again to My nodes' : 'Save group to My nodes', shortcut: '', run: def && saved ? () => saved.save(def) : null, title: saved ? 'Keep this group as a reusable node in the palette’s My nodes' : 'My nodes are not available here' },
+      : {
+          id: 'enter-group',
+          label: 'Enter group',
+          shortcut: keys('enter-group'),
+          run: tab ? () => g.enter(tab.path) : null,
+          title: tab ? 'Zoom into the group' : 'Not a group node',
+        },
+    {
+      id: 'save-group',
+      label: def && saved?.savedFor(def) ? 'Save group again to My nodes' : 'Save group to My nodes',
+      shortcut: '',
+      run: def && saved ? () => saved.save(def) : null,
+      title: saved ? 'Keep this group as a reusable node in the palette’s My nodes' : 'My nodes are not available here',
+    },
   ];
 }

@@ -24,7 +24,11 @@ export function nodeColor(node: NodeInstance): string {
 /** The title of the node's type (without the user's label). */
 export function typeTitle(doc: GraphDocument, node: NodeInstance): string {
   if (node.type === CODE_TYPE) return 'Code';
-  if (node.type === GROUP_TYPE) return (node.group !== undefined && Object.hasOwn(doc.groups, node.group) ? doc.groups[node.group].name : undefined) ?? 'Group';
+  if (node.type === GROUP_TYPE)
+    return (
+      (node.group !== undefined && Object.hasOwn(doc.groups, node.group) ? doc.groups[node.group].name : undefined) ??
+      'Group'
+    );
   if (node.type === GROUP_INPUT_TYPE) return 'Group inputs';
   if (node.type === GROUP_OUTPUT_TYPE) return 'Group outputs';
   return nodeDefinition(node.type)?.title ?? node.type;

@@ -32,8 +32,21 @@ let cached: PaletteEntry[] | null = null;
 export function paletteEntries(): readonly PaletteEntry[] {
   if (!cached) {
     cached = [
-      ...libraryNodes.map((d) => ({ type: d.type, title: d.title, category: d.category, keywords: d.keywords, description: d.description })),
-      { type: 'code', title: 'Code', category: 'code' as const, keywords: ['glsl', 'custom', 'function', 'shader', 'script'], description: 'Your own GLSL function: its parameters become ports. Zoom in to edit it.', code: DEFAULT_CODE },
+      ...libraryNodes.map((d) => ({
+        type: d.type,
+        title: d.title,
+        category: d.category,
+        keywords: d.keywords,
+        description: d.description,
+      })),
+      {
+        type: 'code',
+        title: 'Code',
+        category: 'code' as const,
+        keywords: ['glsl', 'custom', 'function', 'shader', 'script'],
+        description: 'Your own GLSL function: its parameters become ports. Zoom in to edit it.',
+        code: DEFAULT_CODE,
+      },
     ];
   }
   return cached;
@@ -42,14 +55,23 @@ export function paletteEntries(): readonly PaletteEntry[] {
 /** The connectable inputs of an entry, in order, with their declared types. */
 export function entryInputs(entry: PaletteEntry): { name: string; type: string }[] {
   try {
-    if (entry.saved) return entry.saved.groups[entry.saved.root]?.inputs.map((p) => ({ name: p.name, type: p.type })) ?? [];
+    if (entry.saved)
+      return entry.saved.groups[entry.saved.root]?.inputs.map((p) => ({ name: p.name, type: p.type })) ?? [];
     if (entry.code !== undefined) {
       const parsed = parseFunctions(entry.code);
       const sig = parsed.ok ? parsed.functions[parsed.functions.length - 1] : undefined;
-      return sig ? portsOfSignature(sig).inputs.filter((i) => i.connectable).map((i) => ({ name: i.name, type: i.type })) : [];
+      return sig
+        ? portsOfSignature(sig)
+            .inputs.filter((i) => i.connectable)
+            .map((i) => ({ name: i.name, type: i.type }))
+        : [];
     }
     const def = libraryNodes.find((d) => d.type === entry.type);
-    return def ? definitionPorts(def).inputs.filter((i) => i.connectable).map((i) => ({ name: i.name, type: i.type })) : [];
+    return def
+      ? definitionPorts(def)
+          .inputs.filter((i) => i.connectable)
+          .map((i) => ({ name: i.name, type: i.type }))
+      : [];
   } catch {
     return [];
   }
@@ -63,6 +85,15 @@ export function compatibleInput(entry: PaletteEntry, fromType: string): string |
 /** The palette entry of a saved node ("My nodes"). */
 export function savedEntry(saved: SavedNode): PaletteEntry {
   const def = saved.groups[saved.root];
-  const ports = def ? `${def.inputs.map((p) => p.name).join(', ') || 'no inputs'} → ${def.outputs.map((p) => p.name).join(', ') || 'no outputs'}` : '';
-  return { type: 'group', title: saved.name, category: 'group', keywords: ['my nodes', 'saved', 'group', 'reusable'], description: `${saved.description ?? 'Your saved group'} (${ports}; version ${saved.version}).`, saved };
+  const ports = def
+    ? `${def.inputs.map((p) => p.name).join(', ') || 'no inputs'} → ${def.outputs.map((p) => p.name).join(', ') || 'no outputs'}`
+    : '';
+  return {
+    type: 'group',
+    title: saved.name,
+    category: 'group',
+    keywords: ['my nodes', 'saved', 'group', 'reusable'],
+    description: `${saved.description ?? 'Your saved group'} (${ports}; version ${saved.version}).`,
+    saved,
+  };
 }

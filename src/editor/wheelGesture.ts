@@ -30,7 +30,9 @@ export interface WheelSample {
 }
 
 /** A camera move: pan by a screen delta (px), or zoom by a factor around the cursor. */
-export type WheelGesture = { readonly kind: 'pan'; readonly dx: number; readonly dy: number } | { readonly kind: 'zoom'; readonly factor: number };
+export type WheelGesture =
+  | { readonly kind: 'pan'; readonly dx: number; readonly dy: number }
+  | { readonly kind: 'zoom'; readonly factor: number };
 
 /** Events closer than this (ms) belong to one burst (one gesture). */
 export const WHEEL_BURST_MS = 220;

@@ -20,7 +20,11 @@ export function clampValue(v: number, spec: InputSpec, integer: boolean): number
 
 /** Whether a widget edits an integer. */
 export function isInteger(w: WidgetLayout): boolean {
-  return w.kind === 'seed' || w.kind === 'enum' || (typeof w.value === 'number' && w.spec.step !== undefined && Number.isInteger(w.spec.step) && w.spec.step >= 1);
+  return (
+    w.kind === 'seed' ||
+    w.kind === 'enum' ||
+    (typeof w.value === 'number' && w.spec.step !== undefined && Number.isInteger(w.spec.step) && w.spec.step >= 1)
+  );
 }
 
 /** Change of value per screen pixel dragged, for a widget `widthPx` wide on screen. Shift: ten times finer. */

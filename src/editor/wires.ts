@@ -11,7 +11,10 @@ export function wireControls(a: Point, b: Point): [Point, Point, Point, Point] {
 export function wirePoint(a: Point, b: Point, t: number): Point {
   const [p0, p1, p2, p3] = wireControls(a, b);
   const s = 1 - t;
-  const k0 = s * s * s, k1 = 3 * s * s * t, k2 = 3 * s * t * t, k3 = t * t * t;
+  const k0 = s * s * s,
+    k1 = 3 * s * s * t,
+    k2 = 3 * s * t * t,
+    k3 = t * t * t;
   return { x: k0 * p0.x + k1 * p1.x + k2 * p2.x + k3 * p3.x, y: k0 * p0.y + k1 * p1.y + k2 * p2.y + k3 * p3.y };
 }
 
@@ -28,7 +31,8 @@ export function distanceToWire(a: Point, b: Point, p: Point, samples = 32): numb
 }
 
 function distanceToSegment(p: Point, a: Point, b: Point): number {
-  const vx = b.x - a.x, vy = b.y - a.y;
+  const vx = b.x - a.x,
+    vy = b.y - a.y;
   const len2 = vx * vx + vy * vy;
   const t = len2 === 0 ? 0 : Math.max(0, Math.min(1, ((p.x - a.x) * vx + (p.y - a.y) * vy) / len2));
   return Math.hypot(p.x - (a.x + t * vx), p.y - (a.y + t * vy));

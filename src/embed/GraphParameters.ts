@@ -57,12 +57,19 @@ export class GraphParameters {
   set(node: string, param: string, value: ParamValue, where: ParameterScope = {}): SetParameterResult {
     const scope: Scope = where.group === undefined ? { kind: 'root' } : { kind: 'group', id: where.group };
     const nodes = where.group === undefined ? this.current.nodes : this.current.groups[where.group]?.nodes;
-    if (!nodes) return fail(`there is no group definition "${where.group}" in the graph; use one of: ${list(Object.keys(this.current.groups))}`);
+    if (!nodes)
+      return fail(
+        `there is no group definition "${where.group}" in the graph; use one of: ${list(Object.keys(this.current.groups))}`,
+      );
     const instance = nodes.find((n) => n.id === node);
-    if (!instance) return fail(`there is no node "${node}" in ${scopeName(where)}; node ids there: ${list(nodes.map((n) => n.id))}`);
+    if (!instance)
+      return fail(`there is no node "${node}" in ${scopeName(where)}; node ids there: ${list(nodes.map((n) => n.id))}`);
     const problem = this.check(instance, scope, param, value);
     if (problem) return fail(problem);
-    const applied = applyTransaction(this.current, { ops: [{ kind: 'setParam', scope, node, name: param, value }], origin: 'api' });
+    const applied = applyTransaction(this.current, {
+      ops: [{ kind: 'setParam', scope, node, name: param, value }],
+      origin: 'api',
+    });
     if (!applied.ok) return fail(applied.error.message);
     this.current = applied.doc;
     const indexes = (this.byNode.get(nodeKey(where.group, node)) ?? []).filter((i) => this.bindings[i].param === param);
@@ -73,11 +80,13 @@ export class GraphParameters {
 
   private check(instance: NodeInstance, scope: Scope, param: string, value: ParamValue): string | null {
     const resolved = resolvePorts(instance, this.current, scope);
-    if (!resolved.ok) return `node "${instance.id}" has errors (${resolved.problems.map((p) => p.message).join('; ')}); fix the graph and load it again`;
+    if (!resolved.ok)
+      return `node "${instance.id}" has errors (${resolved.problems.map((p) => p.message).join('; ')}); fix the graph and load it again`;
     const input = resolved.ports.inputs.find((p) => p.name === param);
     if (!input) {
       const settings = resolved.ports.definition?.settings?.map((s) => s.name) ?? [];
-      if (settings.includes(param)) return `"${param}" of node "${instance.id}" is a structural setting (it changes the shader source): change it in the graph and load the graph again`;
+      if (settings.includes(param))
+        return `"${param}" of node "${instance.id}" is a structural setting (it changes the shader source): change it in the graph and load the graph again`;
       return `node "${instance.id}" (${instance.type}) has no parameter "${param}"; its parameters: ${list(resolved.ports.inputs.map((p) => p.name))}`;
     }
     const wrong = checkParamValue(value, input.type);

@@ -156,19 +156,35 @@ export class Renderer {
     return this.report(this.load(this.loaded.params.doc, this.loaded.target, shape, []));
   }
 
-  private load(doc: GraphDocument, target: CompileTarget, shape: Shape, parseDiagnostics: readonly Diagnostic[]): LoadResult {
+  private load(
+    doc: GraphDocument,
+    target: CompileTarget,
+    shape: Shape,
+    parseDiagnostics: readonly Diagnostic[],
+  ): LoadResult {
     const compiled = compile(doc, { target });
     const diagnostics = [...parseDiagnostics, ...compiled.diagnostics];
     const failed = (r: CompileResult) => !r.source || r.diagnostics.some((d) => d.severity === 'error');
     if (failed(compiled)) return { ok: false, diagnostics };
     // Solids are displaced by the graph output's displacement (the compiler's vertex stage).
-    const vertexCompiled = shape !== 'plane' && target.kind === 'output' ? compile(doc, { target, stage: 'vertex', vertexMain: false }) : null;
-    if (vertexCompiled && failed(vertexCompiled)) return { ok: false, diagnostics: [...diagnostics, ...vertexCompiled.diagnostics] };
+    const vertexCompiled =
+      shape !== 'plane' && target.kind === 'output'
+        ? compile(doc, { target, stage: 'vertex', vertexMain: false })
+        : null;
+    if (vertexCompiled && failed(vertexCompiled))
+      return { ok: false, diagnostics: [...diagnostics, ...vertexCompiled.diagnostics] };
     const { vertexSource, fragmentSource } = viewSources({ shape }, compiled.source, vertexCompiled?.source);
-    const vertex = vertexCompiled ? { compiled: vertexCompiled, params: new GraphParameters(doc, vertexCompiled.uniforms) } : null;
+    const vertex = vertexCompiled
+      ? { compiled: vertexCompiled, params: new GraphParameters(doc, vertexCompiled.uniforms) }
+      : null;
     const params = new GraphParameters(doc, compiled.uniforms);
     const previous = this.loaded;
-    if (previous && previous.program && previous.vertexSource === vertexSource && previous.fragmentSource === fragmentSource) {
+    if (
+      previous &&
+      previous.program &&
+      previous.vertexSource === vertexSource &&
+      previous.fragmentSource === fragmentSource
+    ) {
       this.loaded = { ...previous, compiled, target, params, vertex, shape };
       this.shape = shape;
       return { ok: true, diagnostics };
@@ -210,7 +226,10 @@ export class Renderer {
     const viewport = options.viewport ?? this.guest.defaultViewport(framebuffer);
     const program = this.programOf(this.loaded);
     if (!program) return true;
-    this.guest.draw({ ...this.drawParams(this.loaded, program, viewport[2], viewport[3], options), viewport }, framebuffer);
+    this.guest.draw(
+      { ...this.drawParams(this.loaded, program, viewport[2], viewport[3], options), viewport },
+      framebuffer,
+    );
     return true;
   }
 
@@ -227,11 +246,16 @@ export class Renderer {
     const height = Math.floor(options.height);
     const limit = this.guest.maxTextureSize;
     if (!(width >= 1 && height >= 1 && width <= limit && height <= limit)) {
-      throw new RangeError(`renderToTexture: width and height must be whole numbers from 1 to ${limit} (this GPU's MAX_TEXTURE_SIZE), got ${options.width} x ${options.height}`);
+      throw new RangeError(
+        `renderToTexture: width and height must be whole numbers from 1 to ${limit} (this GPU's MAX_TEXTURE_SIZE), got ${options.width} x ${options.height}`,
+      );
     }
     const program = this.programOf(this.loaded);
     if (!program) return null;
-    return this.guest.drawToTexture(this.drawParams(this.loaded, program, width, height, options), width, height, { mipmaps: options.mipmaps ?? true, ...(options.texture ? { texture: options.texture } : {}) });
+    return this.guest.drawToTexture(this.drawParams(this.loaded, program, width, height, options), width, height, {
+      mipmaps: options.mipmaps ?? true,
+      ...(options.texture ? { texture: options.texture } : {}),
+    });
   }
 
   /**
@@ -240,8 +264,18 @@ export class Renderer {
    */
   glslFunction(name: string, options: Omit<GlslFunctionOptions, 'name'> = {}): TexgraphFunctionResult {
     this.live();
-    if (!this.loaded) return { ok: false, diagnostics: [{ severity: 'error', code: 'no-graph', message: 'no graph is loaded: call setGraph(graph) first' }] };
-    const result = TexgraphFunction.create(this.loaded.params.doc, { name, target: options.target ?? this.loaded.target, ...(options.stage ? { stage: options.stage } : {}) });
+    if (!this.loaded)
+      return {
+        ok: false,
+        diagnostics: [
+          { severity: 'error', code: 'no-graph', message: 'no graph is loaded: call setGraph(graph) first' },
+        ],
+      };
+    const result = TexgraphFunction.create(this.loaded.params.doc, {
+      name,
+      target: options.target ?? this.loaded.target,
+      ...(options.stage ? { stage: options.stage } : {}),
+    });
     if (result.ok) {
       result.fn.setTime(this.time);
       this.functions.add(result.fn);
@@ -269,7 +303,12 @@ export class Renderer {
   /** The loaded program, rebuilt after a context loss (the sources compiled before, so they compile again); null if that fails. */
   private programOf(loaded: Loaded): GuestProgram | null {
     if (!loaded.program) {
-      const built = this.buildProgram(loaded.vertexSource, loaded.fragmentSource, loaded.compiled, loaded.vertex?.compiled ?? null);
+      const built = this.buildProgram(
+        loaded.vertexSource,
+        loaded.fragmentSource,
+        loaded.compiled,
+        loaded.vertex?.compiled ?? null,
+      );
       loaded.program = built.ok ? built.program : null;
     }
     return loaded.program;
@@ -279,19 +318,54 @@ export class Renderer {
   private drawParams(loaded: Loaded, program: GuestProgram, width: number, height: number, options: SliceOptions) {
     const view: SurfaceView =
       loaded.shape === 'plane'
-        ? { shape: 'plane', time: this.time, ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}), ...(options.sliceDepth !== undefined ? { sliceDepth: options.sliceDepth } : {}) }
+        ? {
+            shape: 'plane',
+            time: this.time,
+            ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}),
+            ...(options.sliceDepth !== undefined ? { sliceDepth: options.sliceDepth } : {}),
+          }
         : { shape: loaded.shape, time: this.time, ...(options.camera ? { camera: options.camera } : {}) };
-    const uniforms = { ...uniformInputs(loaded.vertex?.params.uniforms ?? []), ...uniformInputs(loaded.params.uniforms), ...viewUniforms(view, width, height) };
-    return { program, shape: loaded.shape, uniforms, ...(loaded.shape === 'plane' ? {} : { clear: options.background ?? ([0, 0, 0, 0] as const) }) };
+    const uniforms = {
+      ...uniformInputs(loaded.vertex?.params.uniforms ?? []),
+      ...uniformInputs(loaded.params.uniforms),
+      ...viewUniforms(view, width, height),
+    };
+    return {
+      program,
+      shape: loaded.shape,
+      uniforms,
+      ...(loaded.shape === 'plane' ? {} : { clear: options.background ?? ([0, 0, 0, 0] as const) }),
+    };
   }
 
-  private buildProgram(vertexSource: string, fragmentSource: string, fragment: CompileResult, vertex: CompileResult | null): { ok: true; program: GuestProgram } | { ok: false; diagnostics: Diagnostic[] } {
+  private buildProgram(
+    vertexSource: string,
+    fragmentSource: string,
+    fragment: CompileResult,
+    vertex: CompileResult | null,
+  ): { ok: true; program: GuestProgram } | { ok: false; diagnostics: Diagnostic[] } {
     const built = this.guest.createProgram(vertexSource, fragmentSource);
     if (built.ok) return built;
-    if (built.stage === 'lost') return { ok: false, diagnostics: [{ severity: 'error', code: 'context-lost', message: 'the WebGL context is lost; load the graph again once the browser restores it' }] };
-    const lines = built.stage === 'fragment' ? fragment.nodeLines : built.stage === 'vertex' ? vertex?.nodeLines : undefined;
+    if (built.stage === 'lost')
+      return {
+        ok: false,
+        diagnostics: [
+          {
+            severity: 'error',
+            code: 'context-lost',
+            message: 'the WebGL context is lost; load the graph again once the browser restores it',
+          },
+        ],
+      };
+    const lines =
+      built.stage === 'fragment' ? fragment.nodeLines : built.stage === 'vertex' ? vertex?.nodeLines : undefined;
     const diagnostics = lines ? mapGlslLog(built.log, { nodeLines: lines }) : [];
-    if (!diagnostics.some((d) => d.severity === 'error')) diagnostics.push({ severity: 'error', code: 'glsl', message: `the shader failed to compile or link (${built.stage}): ${built.log.trim() || 'no log'}` });
+    if (!diagnostics.some((d) => d.severity === 'error'))
+      diagnostics.push({
+        severity: 'error',
+        code: 'glsl',
+        message: `the shader failed to compile or link (${built.stage}): ${built.log.trim() || 'no log'}`,
+      });
     return { ok: false, diagnostics };
   }
 

@@ -70,7 +70,11 @@ export interface EditorEvents {
   /** The graph's errors changed; an empty list means they are all fixed. */
   readonly error: readonly Diagnostic[];
   /** The selection changed. */
-  readonly selection: { readonly nodes: readonly string[]; readonly active: string | null; readonly path: readonly string[] };
+  readonly selection: {
+    readonly nodes: readonly string[];
+    readonly active: string | null;
+    readonly path: readonly string[];
+  };
 }
 
 /** The name of an editor event. */
@@ -101,7 +105,6 @@ export interface ExportPngOptions {
 
 type Listeners = { [K in EditorEventName]: Set<(event: EditorEvents[K]) => void> };
 
-
 /** The texgraph editor embedded in an element; see createEditor. */
 export class TexgraphEditor {
   /** The element everything is drawn in (a child of the element you gave). */
@@ -110,7 +113,12 @@ export class TexgraphEditor {
   private readonly session: DocumentSession;
   private readonly editor: Editor;
   private readonly readOnly: boolean;
-  private readonly listeners: Listeners = { change: new Set(), compile: new Set(), error: new Set(), selection: new Set() };
+  private readonly listeners: Listeners = {
+    change: new Set(),
+    compile: new Set(),
+    error: new Set(),
+    selection: new Set(),
+  };
   private readonly cleanups: (() => void)[] = [];
   private lastSource: string | null = null;
   private lastErrors = '[]';
@@ -121,15 +129,31 @@ export class TexgraphEditor {
     const doc = container.ownerDocument;
     this.readOnly = options.readOnly ?? false;
     // unknown node types open as placeholders (warnings), saved back unchanged: see app/readDocument
-    const initial = options.graph === undefined ? { ok: true as const, doc: defaultGraph(), diagnostics: [] } : readDocument(options.graph);
+    const initial =
+      options.graph === undefined
+        ? { ok: true as const, doc: defaultGraph(), diagnostics: [] }
+        : readDocument(options.graph);
     if (!initial.ok) {
-      throw new Error(`createEditor: the graph does not open: ${initial.diagnostics.slice(0, 3).map((d) => `${d.jsonPath?.join('.') ?? 'document'}: ${d.message}`).join('; ')}`);
+      throw new Error(
+        `createEditor: the graph does not open: ${initial.diagnostics
+          .slice(0, 3)
+          .map((d) => `${d.jsonPath?.join('.') ?? 'document'}: ${d.message}`)
+          .join('; ')}`,
+      );
     }
     this.opened = initial.diagnostics;
     this.cleanups.push(useEditorStyles(doc));
     const panels = { preview: options.panels?.preview ?? true, inspector: options.panels?.inspector ?? true };
     this.element = doc.createElement('div');
-    this.element.className = [EMBED_CLASS, !panels.preview && !panels.inspector ? 'tg-embed-no-side' : '', panels.preview ? '' : 'tg-embed-no-preview', panels.inspector ? '' : 'tg-embed-no-inspector', this.readOnly ? 'tg-embed-read-only' : ''].filter(Boolean).join(' ');
+    this.element.className = [
+      EMBED_CLASS,
+      !panels.preview && !panels.inspector ? 'tg-embed-no-side' : '',
+      panels.preview ? '' : 'tg-embed-no-preview',
+      panels.inspector ? '' : 'tg-embed-no-inspector',
+      this.readOnly ? 'tg-embed-read-only' : '',
+    ]
+      .filter(Boolean)
+      .join(' ');
     applyTheme(this.element, options.theme);
     this.element.innerHTML = WORKSPACE_HTML;
     container.appendChild(this.element);
@@ -177,7 +201,17 @@ export class TexgraphEditor {
   /** Opens a graph (a document or JSON text). On errors nothing changes and the diagnostics say why. */
   setGraph(graph: GraphDocument | string): LoadResult {
     this.live();
-    if (this.readOnly) return { ok: false, diagnostics: [{ severity: 'error', code: 'read-only', message: 'this editor is read-only (createEditor option readOnly): setGraph is refused' }] };
+    if (this.readOnly)
+      return {
+        ok: false,
+        diagnostics: [
+          {
+            severity: 'error',
+            code: 'read-only',
+            message: 'this editor is read-only (createEditor option readOnly): setGraph is refused',
+          },
+        ],
+      };
     const parsed = readDocument(graph);
     if (!parsed.ok) return { ok: false, diagnostics: parsed.diagnostics };
     this.editor.load(parsed.doc);
@@ -186,11 +220,20 @@ export class TexgraphEditor {
   }
 
   /** Adds a node of a library type (or "code") to the root graph, as one undo step; returns its id. */
-  addNode(type: string, options: AddNodeOptions = {}): ({ ok: true; id: string }) | { ok: false; message: string } {
+  addNode(type: string, options: AddNodeOptions = {}): { ok: true; id: string } | { ok: false; message: string } {
     this.live();
     const doc = this.editor.doc;
-    if (type !== CODE_TYPE && !nodeDefinition(type)) return { ok: false, message: `there is no node type "${type}": use a library type such as "noise/perlin3" (see libraryNodes) or "code"` };
-    const id = options.id ?? newId(doc.nodes.map((n) => n.id), type === CODE_TYPE ? 'code' : type.slice(type.lastIndexOf('/') + 1));
+    if (type !== CODE_TYPE && !nodeDefinition(type))
+      return {
+        ok: false,
+        message: `there is no node type "${type}": use a library type such as "noise/perlin3" (see libraryNodes) or "code"`,
+      };
+    const id =
+      options.id ??
+      newId(
+        doc.nodes.map((n) => n.id),
+        type === CODE_TYPE ? 'code' : type.slice(type.lastIndexOf('/') + 1),
+      );
     const c = this.editor.camera;
     const position = options.position ?? [Math.round(c.x - 80), Math.round(c.y - 40)];
     const node: NodeInstance = {
@@ -211,7 +254,14 @@ export class TexgraphEditor {
     this.live();
     const problem = this.editor.connectProblem(from, to);
     if (problem) return { ok: false, message: problem };
-    const edge = { id: newId(this.editor.doc.edges.map((e) => e.id), 'e'), from: { node: from.node, port: from.port }, to: { node: to.node, port: to.port } };
+    const edge = {
+      id: newId(
+        this.editor.doc.edges.map((e) => e.id),
+        'e',
+      ),
+      from: { node: from.node, port: from.port },
+      to: { node: to.node, port: to.port },
+    };
     return this.dispatch([{ kind: 'connect', scope: ROOT, edge }], 'Connect');
   }
 
@@ -223,7 +273,11 @@ export class TexgraphEditor {
     if (!instance) return { ok: false, message: `there is no node "${node}" in the graph` };
     const resolved = resolvePorts(instance, doc, ROOT);
     const input = resolved.ok ? resolved.ports.inputs.find((p) => p.name === param) : undefined;
-    if (!input) return { ok: false, message: `node "${node}" (${instance.type}) has no parameter "${param}"${resolved.ok ? `; its parameters: ${resolved.ports.inputs.map((p) => `"${p.name}"`).join(', ')}` : ''}` };
+    if (!input)
+      return {
+        ok: false,
+        message: `node "${node}" (${instance.type}) has no parameter "${param}"${resolved.ok ? `; its parameters: ${resolved.ports.inputs.map((p) => `"${p.name}"`).join(', ')}` : ''}`,
+      };
     const wrong = checkParamValue(value, input.type);
     if (wrong) return { ok: false, message: `parameter "${param}" of node "${node}" is ${input.type}: ${wrong}` };
     return this.dispatch([{ kind: 'setParam', scope: ROOT, node, name: param, value }], 'Change parameter');
@@ -253,7 +307,9 @@ export class TexgraphEditor {
     this.live();
     const device = this.session.device;
     if (!device) throw new Error('exportPNG needs WebGL2, which this browser does not offer');
-    const png = await renderPng(device, this.editor.doc, options.width, options.height, { time: options.time ?? this.session.main?.time ?? 0 });
+    const png = await renderPng(device, this.editor.doc, options.width, options.height, {
+      time: options.time ?? this.session.main?.time ?? 0,
+    });
     if (typeof png === 'string') throw new Error(`exportPNG: ${png}`);
     return png;
   }
@@ -308,7 +364,13 @@ export class TexgraphEditor {
 
 function applyTheme(element: HTMLElement, theme: EditorTheme | undefined): void {
   if (!theme) return;
-  const vars: Record<string, string | undefined> = { '--accent': theme.accent, '--bg': theme.background, '--panel': theme.panel, '--text': theme.text, '--sans': theme.font };
+  const vars: Record<string, string | undefined> = {
+    '--accent': theme.accent,
+    '--bg': theme.background,
+    '--panel': theme.panel,
+    '--text': theme.text,
+    '--sans': theme.font,
+  };
   for (const [name, value] of Object.entries(vars)) if (value !== undefined) element.style.setProperty(name, value);
 }
 

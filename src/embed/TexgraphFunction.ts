@@ -41,7 +41,14 @@ export class TexgraphFunction {
   private readonly names: readonly string[];
   private readonly locations = new WeakMap<WebGLProgram, Map<string, WebGLUniformLocation | null>>();
 
-  private constructor(doc: GraphDocument, uniforms: readonly FunctionUniform[], name: string, source: string, timeUniform: string, outputType: PortType | undefined) {
+  private constructor(
+    doc: GraphDocument,
+    uniforms: readonly FunctionUniform[],
+    name: string,
+    source: string,
+    timeUniform: string,
+    outputType: PortType | undefined,
+  ) {
     this.name = name;
     this.source = source;
     this.outputType = outputType;
@@ -55,7 +62,10 @@ export class TexgraphFunction {
     this.uniforms = slots;
     this.uniformTypes = types;
     this.names = uniforms.map((u) => u.name);
-    this.params = new GraphParameters(doc, uniforms.flatMap((u) => (u.binding ? [u.binding] : [])));
+    this.params = new GraphParameters(
+      doc,
+      uniforms.flatMap((u) => (u.binding ? [u.binding] : [])),
+    );
   }
 
   /** Compiles `graph` (see GlslFunctionOptions for the name, target and stage). */
@@ -63,7 +73,11 @@ export class TexgraphFunction {
     const built = buildGlslFunction(graph, options);
     if (!built.ok) return built;
     const { fn } = built;
-    return { ok: true, fn: new TexgraphFunction(graph, fn.uniforms, fn.name, fn.source, fn.timeUniform, fn.outputType), diagnostics: built.diagnostics };
+    return {
+      ok: true,
+      fn: new TexgraphFunction(graph, fn.uniforms, fn.name, fn.source, fn.timeUniform, fn.outputType),
+      diagnostics: built.diagnostics,
+    };
   }
 
   /** The document with every parameter set so far. */
@@ -100,7 +114,8 @@ export class TexgraphFunction {
       this.locations.set(program, locations);
     }
     const uniforms: Record<string, UniformInput> = {};
-    for (const name of this.names) uniforms[name] = { type: this.uniformTypes[name], value: (this.uniforms[name] as UniformSlot).value };
+    for (const name of this.names)
+      uniforms[name] = { type: this.uniformTypes[name], value: (this.uniforms[name] as UniformSlot).value };
     // Uniforms the caller's compiler optimised away have no location, and are skipped.
     uploadToHostProgram(gl, program, locations, uniforms);
   }

@@ -90,7 +90,8 @@ export function glslFunction(doc: GraphDocument, options: GlslFunctionOptions): 
     return { ok: false, diagnostics: [{ severity: 'error', code: 'function-name', message }] };
   }
   const compiled = compile(doc, { target: options.target ?? { kind: 'output' } });
-  if (!compiled.source || compiled.diagnostics.some((d) => d.severity === 'error')) return { ok: false, diagnostics: compiled.diagnostics };
+  if (!compiled.source || compiled.diagnostics.some((d) => d.severity === 'error'))
+    return { ok: false, diagnostics: compiled.diagnostics };
   const name = `texgraph_${options.name}`;
   const prefix = `${name}_`;
   const body = asFunctionBody(compiled.source, options.stage ?? 'fragment');
@@ -117,9 +118,20 @@ export function glslFunction(doc: GraphDocument, options: GlslFunctionOptions): 
   const timeUniform = `${prefix}tg_time`;
   const uniforms: FunctionUniform[] = [
     { name: timeUniform, type: 'float', value: 0 },
-    ...compiled.uniforms.map((binding) => ({ name: prefix + binding.name, type: binding.type, value: binding.value, binding })),
+    ...compiled.uniforms.map((binding) => ({
+      name: prefix + binding.name,
+      type: binding.type,
+      value: binding.value,
+      binding,
+    })),
   ];
-  const fn: GlslFunction = { name, source, uniforms, timeUniform, ...(compiled.outputType ? { outputType: compiled.outputType } : {}) };
+  const fn: GlslFunction = {
+    name,
+    source,
+    uniforms,
+    timeUniform,
+    ...(compiled.outputType ? { outputType: compiled.outputType } : {}),
+  };
   return { ok: true, fn, diagnostics: compiled.diagnostics };
 }
 
@@ -152,7 +164,12 @@ function asFunctionBody(source: string, stage: 'fragment' | 'vertex'): string | 
     out.push(line);
   }
   if (main < 0 || !returned) {
-    return { severity: 'error', code: 'function-shape', message: 'the compiled shader does not have the main() that glslFunction expects (void main() writing tg_fragColor); this is a texgraph bug: please report it with the graph' };
+    return {
+      severity: 'error',
+      code: 'function-shape',
+      message:
+        'the compiled shader does not have the main() that glslFunction expects (void main() writing tg_fragColor); this is a texgraph bug: please report it with the graph',
+    };
   }
   return out.join('\n');
 }

@@ -8,12 +8,23 @@ import { fileName } from './presets';
 
 /** Principled BSDF wiring per map: Python lines using `img` (the image node) and `bsdf`. */
 const WIRING: Partial<Record<PresetFile['map'], { readonly color: boolean; readonly lines: readonly string[] }>> = {
-  baseColor: { color: true, lines: ["links.new(img.outputs['Color'], bsdf.inputs['Base Color'])", "links.new(img.outputs['Alpha'], bsdf.inputs['Alpha'])"] },
+  baseColor: {
+    color: true,
+    lines: [
+      "links.new(img.outputs['Color'], bsdf.inputs['Base Color'])",
+      "links.new(img.outputs['Alpha'], bsdf.inputs['Alpha'])",
+    ],
+  },
   roughness: { color: false, lines: ["links.new(img.outputs['Color'], bsdf.inputs['Roughness'])"] },
   metallic: { color: false, lines: ["links.new(img.outputs['Color'], bsdf.inputs['Metallic'])"] },
   normalOpenGL: {
     color: false,
-    lines: ["nmap = nodes.new('ShaderNodeNormalMap')", 'nmap.location = (-300, -500)', "links.new(img.outputs['Color'], nmap.inputs['Color'])", "links.new(nmap.outputs['Normal'], bsdf.inputs['Normal'])"],
+    lines: [
+      "nmap = nodes.new('ShaderNodeNormalMap')",
+      'nmap.location = (-300, -500)',
+      "links.new(img.outputs['Color'], nmap.inputs['Color'])",
+      "links.new(nmap.outputs['Normal'], bsdf.inputs['Normal'])",
+    ],
   },
   height: {
     color: false,
@@ -63,7 +74,11 @@ export function blenderScript(name: string, files: readonly PresetFile[], displa
   files.forEach((f, i) => {
     const wiring = WIRING[f.map];
     if (!wiring) return;
-    lines.push(`img = image(${JSON.stringify(fileName(f.file, name))}, ${wiring.color ? 'True' : 'False'}, ${-300 * i})`, ...wiring.lines, '');
+    lines.push(
+      `img = image(${JSON.stringify(fileName(f.file, name))}, ${wiring.color ? 'True' : 'False'}, ${-300 * i})`,
+      ...wiring.lines,
+      '',
+    );
   });
   lines.push(
     "if hasattr(mat, 'blend_method'): mat.blend_method = 'HASHED'",

@@ -35,15 +35,41 @@ export async function materialGlb(maps: GlbMaps, options: GlbOptions): Promise<U
   const repeats = options.tileable ? 2 : 1;
   const half = repeats / 2;
   // Corners: top-left, top-right, bottom-left, bottom-right (seen from +Z).
-  const xy = [[-half, half], [half, half], [-half, -half], [half, -half]];
-  const position = doc.createAccessor().setType('VEC3').setArray(new Float32Array(xy.flatMap(([x, y]) => [x, y, 0]))).setBuffer(buffer);
-  const normal = doc.createAccessor().setType('VEC3').setArray(new Float32Array(xy.flatMap(() => [0, 0, 1]))).setBuffer(buffer);
-  const tangent = doc.createAccessor().setType('VEC4').setArray(new Float32Array(xy.flatMap(() => [1, 0, 0, 1]))).setBuffer(buffer);
-  const uv = doc.createAccessor().setType('VEC2').setArray(new Float32Array(xy.flatMap(([x, y]) => [x + half, half - y]))).setBuffer(buffer);
-  const indices = doc.createAccessor().setType('SCALAR').setArray(new Uint16Array([0, 2, 1, 1, 2, 3])).setBuffer(buffer);
+  const xy = [
+    [-half, half],
+    [half, half],
+    [-half, -half],
+    [half, -half],
+  ];
+  const position = doc
+    .createAccessor()
+    .setType('VEC3')
+    .setArray(new Float32Array(xy.flatMap(([x, y]) => [x, y, 0])))
+    .setBuffer(buffer);
+  const normal = doc
+    .createAccessor()
+    .setType('VEC3')
+    .setArray(new Float32Array(xy.flatMap(() => [0, 0, 1])))
+    .setBuffer(buffer);
+  const tangent = doc
+    .createAccessor()
+    .setType('VEC4')
+    .setArray(new Float32Array(xy.flatMap(() => [1, 0, 0, 1])))
+    .setBuffer(buffer);
+  const uv = doc
+    .createAccessor()
+    .setType('VEC2')
+    .setArray(new Float32Array(xy.flatMap(([x, y]) => [x + half, half - y])))
+    .setBuffer(buffer);
+  const indices = doc
+    .createAccessor()
+    .setType('SCALAR')
+    .setArray(new Uint16Array([0, 2, 1, 1, 2, 3]))
+    .setBuffer(buffer);
 
   const wrap = options.tileable ? REPEAT : CLAMP_TO_EDGE;
-  const texture = (name: string, png: Uint8Array) => doc.createTexture(`${options.name}_${name}`).setImage(png).setMimeType('image/png');
+  const texture = (name: string, png: Uint8Array) =>
+    doc.createTexture(`${options.name}_${name}`).setImage(png).setMimeType('image/png');
   const material = doc
     .createMaterial(options.name)
     .setBaseColorFactor([1, 1, 1, 1])
@@ -51,9 +77,19 @@ export async function materialGlb(maps: GlbMaps, options: GlbOptions): Promise<U
     .setRoughnessFactor(1)
     .setAlphaMode(options.translucent ? 'BLEND' : 'OPAQUE');
   const orm = texture('occlusionRoughnessMetallic', maps.orm);
-  material.setBaseColorTexture(texture('baseColor', maps.baseColor)).setMetallicRoughnessTexture(orm).setOcclusionTexture(orm).setNormalTexture(texture('normal', maps.normal));
+  material
+    .setBaseColorTexture(texture('baseColor', maps.baseColor))
+    .setMetallicRoughnessTexture(orm)
+    .setOcclusionTexture(orm)
+    .setNormalTexture(texture('normal', maps.normal));
   if (maps.emission) material.setEmissiveTexture(texture('emissive', maps.emission)).setEmissiveFactor([1, 1, 1]);
-  for (const info of [material.getBaseColorTextureInfo(), material.getMetallicRoughnessTextureInfo(), material.getOcclusionTextureInfo(), material.getNormalTextureInfo(), material.getEmissiveTextureInfo()]) {
+  for (const info of [
+    material.getBaseColorTextureInfo(),
+    material.getMetallicRoughnessTextureInfo(),
+    material.getOcclusionTextureInfo(),
+    material.getNormalTextureInfo(),
+    material.getEmissiveTextureInfo(),
+  ]) {
     info?.setWrapS(wrap).setWrapT(wrap);
   }
 

@@ -7,10 +7,23 @@ import type { MaterialChannel } from '../compiler/material';
 
 /** One value a map channel stores. Normal components are tangent-space, in [-1, 1]. */
 export type Component =
-  | 'baseR' | 'baseG' | 'baseB' | 'alpha'
-  | 'roughness' | 'smoothness' | 'metallic' | 'occlusion' | 'height' | 'opacity'
-  | 'normalX' | 'normalY' | 'normalYDown' | 'normalZ'
-  | 'emissionR' | 'emissionG' | 'emissionB';
+  | 'baseR'
+  | 'baseG'
+  | 'baseB'
+  | 'alpha'
+  | 'roughness'
+  | 'smoothness'
+  | 'metallic'
+  | 'occlusion'
+  | 'height'
+  | 'opacity'
+  | 'normalX'
+  | 'normalY'
+  | 'normalYDown'
+  | 'normalZ'
+  | 'emissionR'
+  | 'emissionG'
+  | 'emissionB';
 
 /** How a map's bytes are meant to be read: sRGB-encoded colour, or linear data. */
 export type ColorSpace = 'srgb' | 'linear';
@@ -33,7 +46,11 @@ export const MAPS = {
   baseColorRgb: { components: ['baseR', 'baseG', 'baseB'], bitDepth: 8, colorSpace: 'srgb' },
   orm: { components: ['occlusion', 'roughness', 'metallic'], bitDepth: 8, colorSpace: 'linear' },
   // Unity's metallic map: metallic in RGB, smoothness (1 - roughness) in alpha.
-  metallicSmoothness: { components: ['metallic', 'metallic', 'metallic', 'smoothness'], bitDepth: 8, colorSpace: 'linear' },
+  metallicSmoothness: {
+    components: ['metallic', 'metallic', 'metallic', 'smoothness'],
+    bitDepth: 8,
+    colorSpace: 'linear',
+  },
   normalOpenGL: { components: ['normalX', 'normalY', 'normalZ'], bitDepth: 8, colorSpace: 'linear', normal: true },
   normalDirectX: { components: ['normalX', 'normalYDown', 'normalZ'], bitDepth: 8, colorSpace: 'linear', normal: true },
   height: { components: ['height'], bitDepth: 16, colorSpace: 'linear' },
@@ -52,7 +69,12 @@ export function mapSpec(id: MapId): MapSpec {
 }
 
 /** Each component as GLSL over `m` (a TgMaterial), and the material channel it needs. */
-const COMPONENTS: Readonly<Record<Component, { readonly glsl: string; readonly channel: MaterialChannel; readonly signed?: boolean; readonly flip?: boolean }>> = {
+const COMPONENTS: Readonly<
+  Record<
+    Component,
+    { readonly glsl: string; readonly channel: MaterialChannel; readonly signed?: boolean; readonly flip?: boolean }
+  >
+> = {
   baseR: { glsl: 'm.baseColor.r', channel: 'baseColor' },
   baseG: { glsl: 'm.baseColor.g', channel: 'baseColor' },
   baseB: { glsl: 'm.baseColor.b', channel: 'baseColor' },

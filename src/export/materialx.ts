@@ -19,9 +19,18 @@ export function materialxDocument(name: string, files: readonly PresetFile[]): s
   const outputs: string[] = [];
   const wires: Wire[] = [];
   const image = (id: string, file: string, type: string, srgb: boolean) =>
-    nodes.push(`    <image name="${id}" type="${type}">`, `      <input name="file" type="filename" value="${xml(file)}"${srgb ? ' colorspace="srgb_texture"' : ''} />`, '    </image>');
+    nodes.push(
+      `    <image name="${id}" type="${type}">`,
+      `      <input name="file" type="filename" value="${xml(file)}"${srgb ? ' colorspace="srgb_texture"' : ''} />`,
+      '    </image>',
+    );
   const extract = (id: string, from: string, fromType: string, index: number) =>
-    nodes.push(`    <extract name="${id}" type="float">`, `      <input name="in" type="${fromType}" nodename="${from}" />`, `      <input name="index" type="integer" value="${index}" />`, '    </extract>');
+    nodes.push(
+      `    <extract name="${id}" type="float">`,
+      `      <input name="in" type="${fromType}" nodename="${from}" />`,
+      `      <input name="index" type="integer" value="${index}" />`,
+      '    </extract>',
+    );
   const out = (input: string, type: Wire[1], node: string) => {
     outputs.push(`    <output name="${input}_output" type="${type}" nodename="${node}" />`);
     wires.push([input, type, `${input}_output`]);
@@ -31,7 +40,11 @@ export function materialxDocument(name: string, files: readonly PresetFile[]): s
     switch (f.map) {
       case 'baseColor':
         image('base_color_image', file, 'color4', true);
-        nodes.push('    <convert name="base_color" type="color3">', '      <input name="in" type="color4" nodename="base_color_image" />', '    </convert>');
+        nodes.push(
+          '    <convert name="base_color" type="color3">',
+          '      <input name="in" type="color4" nodename="base_color_image" />',
+          '    </convert>',
+        );
         extract('alpha', 'base_color_image', 'color4', 3);
         out('base_color', 'color3', 'base_color');
         out('alpha', 'float', 'alpha');
@@ -53,7 +66,12 @@ export function materialxDocument(name: string, files: readonly PresetFile[]): s
         image('metallic_smoothness_image', file, 'vector4', false);
         extract('metallic', 'metallic_smoothness_image', 'vector4', 0);
         extract('smoothness', 'metallic_smoothness_image', 'vector4', 3);
-        nodes.push('    <subtract name="roughness" type="float">', '      <input name="in1" type="float" value="1.0" />', '      <input name="in2" type="float" nodename="smoothness" />', '    </subtract>');
+        nodes.push(
+          '    <subtract name="roughness" type="float">',
+          '      <input name="in1" type="float" value="1.0" />',
+          '      <input name="in2" type="float" nodename="smoothness" />',
+          '    </subtract>',
+        );
         out('metallic', 'float', 'metallic');
         out('roughness', 'float', 'roughness');
         break;
@@ -73,11 +91,25 @@ export function materialxDocument(name: string, files: readonly PresetFile[]): s
         let source = 'normal_image';
         if (f.map === 'normalDirectX') {
           // DirectX stores -Y: g' = 1 - g turns it into the OpenGL map normalmap reads.
-          nodes.push('    <multiply name="normal_flip" type="vector3">', '      <input name="in1" type="vector3" nodename="normal_image" />', '      <input name="in2" type="vector3" value="1.0, -1.0, 1.0" />', '    </multiply>');
-          nodes.push('    <add name="normal_opengl" type="vector3">', '      <input name="in1" type="vector3" nodename="normal_flip" />', '      <input name="in2" type="vector3" value="0.0, 1.0, 0.0" />', '    </add>');
+          nodes.push(
+            '    <multiply name="normal_flip" type="vector3">',
+            '      <input name="in1" type="vector3" nodename="normal_image" />',
+            '      <input name="in2" type="vector3" value="1.0, -1.0, 1.0" />',
+            '    </multiply>',
+          );
+          nodes.push(
+            '    <add name="normal_opengl" type="vector3">',
+            '      <input name="in1" type="vector3" nodename="normal_flip" />',
+            '      <input name="in2" type="vector3" value="0.0, 1.0, 0.0" />',
+            '    </add>',
+          );
           source = 'normal_opengl';
         }
-        nodes.push('    <normalmap name="normal" type="vector3">', `      <input name="in" type="vector3" nodename="${source}" />`, '    </normalmap>');
+        nodes.push(
+          '    <normalmap name="normal" type="vector3">',
+          `      <input name="in" type="vector3" nodename="${source}" />`,
+          '    </normalmap>',
+        );
         out('normal', 'vector3', 'normal');
         break;
       }
@@ -99,7 +131,10 @@ export function materialxDocument(name: string, files: readonly PresetFile[]): s
     ...outputs,
     '  </nodegraph>',
     `  <gltf_pbr name="${xml(`SR_${id}`)}" type="surfaceshader">`,
-    ...wires.map(([input, type, output]) => `    <input name="${input}" type="${type}" nodegraph="${xml(graph)}" output="${output}" />`),
+    ...wires.map(
+      ([input, type, output]) =>
+        `    <input name="${input}" type="${type}" nodegraph="${xml(graph)}" output="${output}" />`,
+    ),
     '  </gltf_pbr>',
     `  <surfacematerial name="${xml(`M_${id}`)}" type="material">`,
     `    <input name="surfaceshader" type="surfaceshader" nodename="${xml(`SR_${id}`)}" />`,

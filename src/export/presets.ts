@@ -36,7 +36,11 @@ export const PRESETS: Readonly<Record<PresetName, Preset>> = {
     description: 'glTF 2.0: base colour (alpha = opacity), occlusion-roughness-metallic, OpenGL normal, emissive',
     files: [
       { map: 'baseColor', file: '{name}_baseColor.png', slot: 'baseColorTexture' },
-      { map: 'orm', file: '{name}_occlusionRoughnessMetallic.png', slot: 'metallicRoughnessTexture + occlusionTexture' },
+      {
+        map: 'orm',
+        file: '{name}_occlusionRoughnessMetallic.png',
+        slot: 'metallicRoughnessTexture + occlusionTexture',
+      },
       { map: 'normalOpenGL', file: '{name}_normal.png', slot: 'normalTexture' },
       { map: 'emission', file: '{name}_emissive.png', slot: 'emissiveTexture' },
     ],
@@ -54,7 +58,8 @@ export const PRESETS: Readonly<Record<PresetName, Preset>> = {
   },
   'unity-urp': {
     name: 'unity-urp',
-    description: 'Unity URP Lit: base map, metallic with smoothness in alpha, OpenGL normal, occlusion, height, emission',
+    description:
+      'Unity URP Lit: base map, metallic with smoothness in alpha, OpenGL normal, occlusion, height, emission',
     files: [
       { map: 'baseColor', file: '{name}_BaseMap.png', slot: '_BaseMap' },
       { map: 'metallicSmoothness', file: '{name}_MetallicGlossMap.png', slot: '_MetallicGlossMap' },
@@ -112,6 +117,10 @@ export function setName(raw: string): string {
 
 /** A file name pattern filled in for `name`. */
 export function fileName(pattern: string, name: string): string {
-  const pascal = name.split(/[-_]+/).filter(Boolean).map((w) => w[0].toUpperCase() + w.slice(1)).join('');
+  const pascal = name
+    .split(/[-_]+/)
+    .filter(Boolean)
+    .map((w) => w[0].toUpperCase() + w.slice(1))
+    .join('');
   return pattern.replaceAll('{name}', name).replaceAll('{Name}', pascal || 'Material');
 }

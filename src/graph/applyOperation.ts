@@ -7,7 +7,13 @@ import { recolour, relabel, replaceNode, setCode, setParam, setPreview, setSetti
 import { addGroup, removeGroup, renameGroup } from './groupDefinitions';
 import { groupNodes } from './groupNodes';
 import { ungroupNode } from './ungroupNode';
-import { addInterfacePort, moveInterfacePort, removeInterfacePort, renameInterfacePort, replaceGroup } from './interfaceOperations';
+import {
+  addInterfacePort,
+  moveInterfacePort,
+  removeInterfacePort,
+  renameInterfacePort,
+  replaceGroup,
+} from './interfaceOperations';
 import { renameDocument, setView } from './documentProperties';
 import { failed, type OperationResult } from './operationResult';
 
@@ -19,7 +25,10 @@ export function applyOperation(doc: GraphDocument, op: Operation, context: Opera
     return dispatch(doc, op, context);
   } catch (error) {
     // Only a malformed operation object (wrong field types from untyped callers) gets here.
-    return failed('invalid-operation', `cannot apply ${describe(op)}: ${error instanceof Error ? error.message : String(error)}`);
+    return failed(
+      'invalid-operation',
+      `cannot apply ${describe(op)}: ${error instanceof Error ? error.message : String(error)}`,
+    );
   }
 }
 

@@ -26,7 +26,9 @@ export function checkParamValue(value: ParamValue, type: string): string | null 
     }
     case 'genType':
       if (typeof value === 'number') return null;
-      return Array.isArray(value) && value.length >= 2 && value.length <= 4 ? null : `expected a number or 2 to 4 numbers, got ${got}`;
+      return Array.isArray(value) && value.length >= 2 && value.length <= 4
+        ? null
+        : `expected a number or 2 to 4 numbers, got ${got}`;
     case 'ramp':
       return v.is(RampValueSchema, value) ? null : `expected a colour ramp { "interpolation", "stops" }, got ${got}`;
     case 'float[16]':

@@ -28,17 +28,29 @@ export function codeTextProblem(code: string): CodeTextProblem | null {
     if (c === 92) {
       const next = code.charCodeAt(i + 1);
       if (Number.isNaN(next) || next === 10 || next === 13) {
-        return { line, message: 'a backslash at the end of a line (a line continuation) is not allowed in a code node: GLSL compilers join the two lines, so what the checks read is not what would run; remove the backslash' };
+        return {
+          line,
+          message:
+            'a backslash at the end of a line (a line continuation) is not allowed in a code node: GLSL compilers join the two lines, so what the checks read is not what would run; remove the backslash',
+        };
       }
       continue;
     }
     if (c === 13) {
-      if (code.charCodeAt(i + 1) !== 10) return { line, message: 'a carriage return that is not part of a CR LF line break is not allowed in a code node: GLSL compilers end a line there, the checks do not; use LF or CR LF line breaks' };
+      if (code.charCodeAt(i + 1) !== 10)
+        return {
+          line,
+          message:
+            'a carriage return that is not part of a CR LF line break is not allowed in a code node: GLSL compilers end a line there, the checks do not; use LF or CR LF line breaks',
+        };
       continue;
     }
     // Tab, vertical tab and form feed are GLSL white space.
     if ((c < 32 && c !== 9 && c !== 11 && c !== 12) || c === 127) {
-      return { line, message: `control character U+${c.toString(16).padStart(4, '0').toUpperCase()} is not allowed in a code node${c === 0 ? ' (GLSL compilers stop reading at NUL)' : ''}: delete it` };
+      return {
+        line,
+        message: `control character U+${c.toString(16).padStart(4, '0').toUpperCase()} is not allowed in a code node${c === 0 ? ' (GLSL compilers stop reading at NUL)' : ''}: delete it`,
+      };
     }
   }
   return null;

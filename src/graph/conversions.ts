@@ -33,7 +33,8 @@ export function conversionKind(from: PortType, to: PortType): string | null {
     return b === 4 ? 'alpha 1' : 'z 0';
   }
   const scalar = (t: PortType) => t === 'float' || t === 'int' || t === 'bool';
-  if (scalar(from) && scalar(to)) return to === 'bool' ? 'nonzero' : from === 'bool' ? '0/1' : to === 'int' ? 'floor' : 'float';
+  if (scalar(from) && scalar(to))
+    return to === 'bool' ? 'nonzero' : from === 'bool' ? '0/1' : to === 'int' ? 'floor' : 'float';
   if (from === 'int' && b > 1) return 'splat';
   return null;
 }

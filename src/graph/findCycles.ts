@@ -59,7 +59,11 @@ export function findCycles(ids: readonly string[], successors: (id: string) => r
 }
 
 /** The shortest path from `start` back to itself inside one component (breadth-first). */
-function shortestCycle(start: string, members: ReadonlySet<string>, successors: (id: string) => readonly string[]): string[] {
+function shortestCycle(
+  start: string,
+  members: ReadonlySet<string>,
+  successors: (id: string) => readonly string[],
+): string[] {
   const previous = new Map<string, string>();
   const queue = [start];
   for (let head = 0; head < queue.length; head++) {

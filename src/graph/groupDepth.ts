@@ -16,7 +16,13 @@ const cache = new WeakMap<GraphDocument, { readonly id: string; readonly depth: 
 function innerGroups(doc: GraphDocument, id: string): string[] {
   const out: string[] = [];
   for (const node of groupDefinition(doc, id)?.nodes ?? []) {
-    if (node.type === GROUP_TYPE && node.group !== undefined && groupDefinition(doc, node.group) && !out.includes(node.group)) out.push(node.group);
+    if (
+      node.type === GROUP_TYPE &&
+      node.group !== undefined &&
+      groupDefinition(doc, node.group) &&
+      !out.includes(node.group)
+    )
+      out.push(node.group);
   }
   return out;
 }
@@ -30,7 +36,9 @@ export function deepestGroup(doc: GraphDocument): { readonly id: string; readonl
   let deepest: { id: string; depth: number } | null = null;
   for (const start of Object.keys(doc.groups)) {
     if (depth.has(start)) continue;
-    const work: { id: string; children: string[]; next: number }[] = [{ id: start, children: innerGroups(doc, start), next: 0 }];
+    const work: { id: string; children: string[]; next: number }[] = [
+      { id: start, children: innerGroups(doc, start), next: 0 },
+    ];
     onStack.add(start);
     while (work.length) {
       const top = work[work.length - 1];

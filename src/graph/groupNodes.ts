@@ -36,29 +36,51 @@ export interface GroupRequest {
 export function groupNodes(doc: GraphDocument, request: GroupRequest, context: OperationContext): OperationResult {
   const { scope } = request;
   const resolve = context.resolvePorts;
-  if (!resolve) return failed('needs-ports', 'grouping needs the port types of the grouped nodes: pass resolvePorts in the operation context');
+  if (!resolve)
+    return failed(
+      'needs-ports',
+      'grouping needs the port types of the grouped nodes: pass resolvePorts in the operation context',
+    );
   const graph = graphOf(doc, scope);
   if (isFailure(graph)) return graph;
-  if (!Array.isArray(request.nodes) || request.nodes.length === 0) return failed('empty-selection', 'cannot group: select at least one node');
+  if (!Array.isArray(request.nodes) || request.nodes.length === 0)
+    return failed('empty-selection', 'cannot group: select at least one node');
   const selected = new Set(request.nodes);
   if (selected.size !== request.nodes.length) return failed('duplicate-node', 'cannot group: a node is listed twice');
   for (const id of request.nodes) {
     const node = graph.nodes.find((n) => n.id === id);
     if (!node) return failed('missing-node', `cannot group: node "${id}" does not exist in ${scopeName(scope)}`);
     if (node.type === GROUP_INPUT_TYPE || node.type === GROUP_OUTPUT_TYPE || node.type === OUTPUT_TYPE) {
-      return failed('not-groupable', `cannot group node "${id}": a ${node.type} node must stay where it is; leave it out of the selection`);
+      return failed(
+        'not-groupable',
+        `cannot group node "${id}": a ${node.type} node must stay where it is; leave it out of the selection`,
+      );
     }
   }
   const groupId = request.group ?? newId(Object.keys(doc.groups), 'group');
-  if (!ID_PATTERN.test(groupId) || isReservedKey(groupId)) return failed('invalid-id', `cannot group: group id "${groupId}" is not valid: use 1 to 64 letters, digits, "_" or "-"`);
-  if (groupDefinition(doc, groupId)) return failed('duplicate-id', `cannot group: a group definition "${groupId}" already exists`);
-  const instanceId = request.instance ?? newId(graph.nodes.map((n) => n.id), 'group');
+  if (!ID_PATTERN.test(groupId) || isReservedKey(groupId))
+    return failed(
+      'invalid-id',
+      `cannot group: group id "${groupId}" is not valid: use 1 to 64 letters, digits, "_" or "-"`,
+    );
+  if (groupDefinition(doc, groupId))
+    return failed('duplicate-id', `cannot group: a group definition "${groupId}" already exists`);
+  const instanceId =
+    request.instance ??
+    newId(
+      graph.nodes.map((n) => n.id),
+      'group',
+    );
   if (!ID_PATTERN.test(instanceId)) return failed('invalid-id', `cannot group: node id "${instanceId}" is not valid`);
-  if (graph.nodes.some((n) => n.id === instanceId)) return failed('duplicate-id', `cannot group: node id "${instanceId}" is already used in ${scopeName(scope)}`);
+  if (graph.nodes.some((n) => n.id === instanceId))
+    return failed('duplicate-id', `cannot group: node id "${instanceId}" is already used in ${scopeName(scope)}`);
 
   const between = nodesBetween(graph.edges, selected);
   if (between.length > 0) {
-    return failed('cycle', `cannot group: ${between.map((id) => `"${id}"`).join(', ')} ${between.length === 1 ? 'is' : 'are'} fed by the selection and feed it, so the group would depend on itself: add ${between.length === 1 ? 'it' : 'them'} to the selection or leave out the nodes on one side`);
+    return failed(
+      'cycle',
+      `cannot group: ${between.map((id) => `"${id}"`).join(', ')} ${between.length === 1 ? 'is' : 'are'} fed by the selection and feed it, so the group would depend on itself: add ${between.length === 1 ? 'it' : 'them'} to the selection or leave out the nodes on one side`,
+    );
   }
   const inner = graph.nodes.filter((n) => selected.has(n.id));
   const typeOf = portTypes(doc, scope, graph.nodes, resolve);
@@ -75,7 +97,11 @@ export function groupNodes(doc: GraphDocument, request: GroupRequest, context: O
     const fromInside = selected.has(e.from.node);
     const toInside = selected.has(e.to.node);
     if (toInside && !fromInside) {
-      const type = interfaceType(typeOf(e.to.node, 'input', e.to.port), [typeOf(e.from.node, 'output', e.from.port)], 'input');
+      const type = interfaceType(
+        typeOf(e.to.node, 'input', e.to.port),
+        [typeOf(e.from.node, 'output', e.from.port)],
+        'input',
+      );
       const shared = inputOfSource.get(sourceKey(e));
       // the same type: the inner input converts from it exactly as it converted from the outside output
       if (shared && shared.type === type) {
@@ -92,7 +118,9 @@ export function groupNodes(doc: GraphDocument, request: GroupRequest, context: O
       if (!shared) inputOfSource.set(sourceKey(e), port);
     } else if (fromInside && !toInside && !outputOf.has(sourceKey(e))) {
       const name = uniqueName(outputs, e.from.port);
-      const consumers = graph.edges.filter((o) => sourceKey(o) === sourceKey(e) && !selected.has(o.to.node)).map((o) => typeOf(o.to.node, 'input', o.to.port));
+      const consumers = graph.edges
+        .filter((o) => sourceKey(o) === sourceKey(e) && !selected.has(o.to.node))
+        .map((o) => typeOf(o.to.node, 'input', o.to.port));
       outputs.push({ name, type: interfaceType(typeOf(e.from.node, 'output', e.from.port), consumers, 'output') });
       outputOf.set(sourceKey(e), name);
     }
@@ -104,7 +132,12 @@ export function groupNodes(doc: GraphDocument, request: GroupRequest, context: O
   const outputNode = freshId(innerIds, 'output');
   const xs = inner.map((n) => n.position[0]);
   const centre = nodesCentre(inner);
-  const ioNode = (id: string, type: string, x: number): NodeInstance => ({ id, type, position: [x, centre[1]], params: {} });
+  const ioNode = (id: string, type: string, x: number): NodeInstance => ({
+    id,
+    type,
+    position: [x, centre[1]],
+    params: {},
+  });
   const internal = graph.edges.filter((e) => selected.has(e.from.node) && selected.has(e.to.node));
   const edgeIds = new Set(internal.map((e) => e.id));
   const freshEdge = (from: Edge['from'], to: Edge['to']): Edge => {
@@ -133,7 +166,11 @@ export function groupNodes(doc: GraphDocument, request: GroupRequest, context: O
     name: request.name ?? 'Group',
     inputs,
     outputs,
-    nodes: [ioNode(inputNode, GROUP_INPUT_TYPE, xs.reduce((a, b) => Math.min(a, b)) - IO_MARGIN), ...inner, ioNode(outputNode, GROUP_OUTPUT_TYPE, xs.reduce((a, b) => Math.max(a, b)) + IO_MARGIN)],
+    nodes: [
+      ioNode(inputNode, GROUP_INPUT_TYPE, xs.reduce((a, b) => Math.min(a, b)) - IO_MARGIN),
+      ...inner,
+      ioNode(outputNode, GROUP_OUTPUT_TYPE, xs.reduce((a, b) => Math.max(a, b)) + IO_MARGIN),
+    ],
     edges: innerEdges,
   };
   const instance: NodeInstance = { id: instanceId, type: GROUP_TYPE, group: groupId, position: centre, params: {} };
@@ -193,12 +230,17 @@ function freshId(taken: ReadonlySet<string>, base: string): string {
  * for a genType (or unknown) inner port, the first outer type that suits every outer
  * end, else float (which converts to every type).
  */
-function interfaceType(inside: string | undefined, outside: readonly (string | undefined)[], side: 'input' | 'output'): PortType {
+function interfaceType(
+  inside: string | undefined,
+  outside: readonly (string | undefined)[],
+  side: 'input' | 'output',
+): PortType {
   if (inside !== undefined && isPortType(inside)) return inside;
   const ends = outside.filter((t): t is string => t !== undefined);
   const fits = (candidate: PortType) =>
     ends.every((t) => (side === 'output' ? portCompatible(candidate, t) : portCompatible(t, candidate))) &&
-    (inside === undefined || (side === 'output' ? portCompatible(inside, candidate) : portCompatible(candidate, inside)));
+    (inside === undefined ||
+      (side === 'output' ? portCompatible(inside, candidate) : portCompatible(candidate, inside)));
   const candidates = ends.filter(isPortType);
   return candidates.find(fits) ?? 'float';
 }

@@ -9,8 +9,12 @@ import type { ResolvedPorts } from './portResolver';
  */
 export function resolveGroupPorts(node: NodeInstance, scope: Scope, doc: GraphDocument): ResolvedPorts | undefined {
   if (node.type === GROUP_TYPE) {
-    const def = node.group === undefined ? undefined : Object.hasOwn(doc.groups, node.group) ? doc.groups[node.group] : undefined;
-    if (def === undefined) return { error: `group node "${node.id}" refers to group definition "${node.group ?? ''}", which does not exist` };
+    const def =
+      node.group === undefined ? undefined : Object.hasOwn(doc.groups, node.group) ? doc.groups[node.group] : undefined;
+    if (def === undefined)
+      return {
+        error: `group node "${node.id}" refers to group definition "${node.group ?? ''}", which does not exist`,
+      };
     return {
       inputs: def.inputs.map((p) => ({ name: p.name, type: p.type, connectable: true })),
       outputs: def.outputs.map((p) => ({ name: p.name, type: p.type })),
@@ -20,6 +24,7 @@ export function resolveGroupPorts(node: NodeInstance, scope: Scope, doc: GraphDo
   const def = scope.kind === 'group' && Object.hasOwn(doc.groups, scope.id) ? doc.groups[scope.id] : undefined;
   if (def === undefined) return { error: `${node.type} node "${node.id}" is only allowed inside a group definition` };
   // Inside, the interface is seen from the other side: group inputs are outputs of group/input.
-  if (node.type === GROUP_INPUT_TYPE) return { inputs: [], outputs: def.inputs.map((p) => ({ name: p.name, type: p.type })) };
+  if (node.type === GROUP_INPUT_TYPE)
+    return { inputs: [], outputs: def.inputs.map((p) => ({ name: p.name, type: p.type })) };
   return { inputs: def.outputs.map((p) => ({ name: p.name, type: p.type, connectable: true })), outputs: [] };
 }

@@ -30,14 +30,27 @@ function withPorts(def: GroupDefinition, side: InterfaceSide, ports: readonly In
 }
 
 /** The definition and the port, or why the operation cannot name them. */
-function find(doc: GraphDocument, group: string, side: InterfaceSide, name: string, what: string): { def: GroupDefinition; index: number } | OperationResult {
+function find(
+  doc: GraphDocument,
+  group: string,
+  side: InterfaceSide,
+  name: string,
+  what: string,
+): { def: GroupDefinition; index: number } | OperationResult {
   const def = groupDefinition(doc, group);
   if (!def) return failed('missing-group', `cannot ${what}: group definition "${group}" does not exist`);
-  if (!SIDES.includes(side)) return failed('invalid-value', `cannot ${what}: side must be "input" or "output", got ${JSON.stringify(side)}`);
+  if (!SIDES.includes(side))
+    return failed('invalid-value', `cannot ${what}: side must be "input" or "output", got ${JSON.stringify(side)}`);
   const index = portsOf(def, side).findIndex((p) => p.name === name);
   if (index < 0) {
-    const names = portsOf(def, side).map((p) => `"${p.name}"`).join(', ') || 'none';
-    return failed('missing-port', `cannot ${what}: group "${def.name}" has no ${side} "${name}" (its ${side}s: ${names})`);
+    const names =
+      portsOf(def, side)
+        .map((p) => `"${p.name}"`)
+        .join(', ') || 'none';
+    return failed(
+      'missing-port',
+      `cannot ${what}: group "${def.name}" has no ${side} "${name}" (its ${side}s: ${names})`,
+    );
   }
   return { def, index };
 }
@@ -51,7 +64,8 @@ function nameProblem(def: GroupDefinition, side: InterfaceSide, name: unknown, e
   if (typeof name !== 'string' || name.trim() === '') return 'a port name must be a non-empty string';
   if (isReservedKey(name)) return `"${name}" is a reserved name: pick another`;
   if (name.length > 64) return 'a port name has at most 64 characters';
-  if (portsOf(def, side).some((p) => p.name === name && p.name !== except)) return `group "${def.name}" already has an ${side} "${name}": pick another name`;
+  if (portsOf(def, side).some((p) => p.name === name && p.name !== except))
+    return `group "${def.name}" already has an ${side} "${name}": pick another name`;
   return null;
 }
 
@@ -96,7 +110,13 @@ function changeInterface(doc: GraphDocument, old: GroupDefinition, change: PortC
 }
 
 /** Operations that turn a scope's changed nodes and edges back (nodes keep their ids and places; edges are only changed or dropped). */
-function restoreScope(beforeNodes: readonly NodeInstance[], beforeEdges: readonly Edge[], nodes: readonly NodeInstance[], edges: readonly Edge[], scope: Scope): Operation[] {
+function restoreScope(
+  beforeNodes: readonly NodeInstance[],
+  beforeEdges: readonly Edge[],
+  nodes: readonly NodeInstance[],
+  edges: readonly Edge[],
+  scope: Scope,
+): Operation[] {
   const ops: Operation[] = [];
   nodes.forEach((n, i) => {
     if (n !== beforeNodes[i]) ops.push({ kind: 'replaceNode', scope, node: beforeNodes[i] });
@@ -117,16 +137,24 @@ function restoreScope(beforeNodes: readonly NodeInstance[], beforeEdges: readonl
 function innerOnPort(def: GroupDefinition, side: InterfaceSide, name: string): (e: Edge) => boolean {
   const ioType = side === 'input' ? GROUP_INPUT_TYPE : GROUP_OUTPUT_TYPE;
   const io = new Set(def.nodes.filter((n) => n.type === ioType).map((n) => n.id));
-  return side === 'input' ? (e) => io.has(e.from.node) && e.from.port === name : (e) => io.has(e.to.node) && e.to.port === name;
+  return side === 'input'
+    ? (e) => io.has(e.from.node) && e.from.port === name
+    : (e) => io.has(e.to.node) && e.to.port === name;
 }
 
 /** Whether an outer wire ends on the instance's port `name` of `side`. */
 function outerOnPort(side: InterfaceSide, name: string): (e: Edge, instance: string) => boolean {
-  return side === 'input' ? (e, instance) => e.to.node === instance && e.to.port === name : (e, instance) => e.from.node === instance && e.from.port === name;
+  return side === 'input'
+    ? (e, instance) => e.to.node === instance && e.to.port === name
+    : (e, instance) => e.from.node === instance && e.from.port === name;
 }
 
 /** A params record with `name` renamed to `to` (or dropped when `to` is null); the same object when it has no `name`. */
-function renameKey(params: Readonly<Record<string, ParamValue>>, name: string, to: string | null): Readonly<Record<string, ParamValue>> {
+function renameKey(
+  params: Readonly<Record<string, ParamValue>>,
+  name: string,
+  to: string | null,
+): Readonly<Record<string, ParamValue>> {
   if (!Object.hasOwn(params, name)) return params;
   const out: Record<string, ParamValue> = {};
   for (const [k, value] of Object.entries(params)) {
@@ -137,7 +165,12 @@ function renameKey(params: Readonly<Record<string, ParamValue>>, name: string, t
 }
 
 /** group/output nodes keep values of unconnected outputs under the port name: they follow the port too. */
-function withOutputNodeParams(def: GroupDefinition, side: InterfaceSide, name: string, to: string | null): GroupDefinition {
+function withOutputNodeParams(
+  def: GroupDefinition,
+  side: InterfaceSide,
+  name: string,
+  to: string | null,
+): GroupDefinition {
   if (side !== 'output') return def;
   let changed = false;
   const nodes = def.nodes.map((n) => {
@@ -151,29 +184,55 @@ function withOutputNodeParams(def: GroupDefinition, side: InterfaceSide, name: s
 }
 
 /** Adds a port to a group's interface at `index` on its side (default: the end). */
-export function addInterfacePort(doc: GraphDocument, group: string, side: InterfaceSide, port: InterfacePort, index?: number): OperationResult {
+export function addInterfacePort(
+  doc: GraphDocument,
+  group: string,
+  side: InterfaceSide,
+  port: InterfacePort,
+  index?: number,
+): OperationResult {
   const def = groupDefinition(doc, group);
   if (!def) return failed('missing-group', `cannot add a port: group definition "${group}" does not exist`);
-  if (!SIDES.includes(side)) return failed('invalid-value', `cannot add a port: side must be "input" or "output", got ${JSON.stringify(side)}`);
+  if (!SIDES.includes(side))
+    return failed('invalid-value', `cannot add a port: side must be "input" or "output", got ${JSON.stringify(side)}`);
   const problem = nameProblem(def, side, port?.name);
   if (problem) return failed('invalid-name', `cannot add a port to group "${def.name}": ${problem}`);
   const ports = portsOf(def, side);
   const at = index ?? ports.length;
-  if (!Number.isInteger(at) || at < 0 || at > ports.length) return failed('bad-index', `cannot add port "${port.name}" at index ${at}: group "${def.name}" has ${ports.length} ${side}s`);
+  if (!Number.isInteger(at) || at < 0 || at > ports.length)
+    return failed(
+      'bad-index',
+      `cannot add port "${port.name}" at index ${at}: group "${def.name}" has ${ports.length} ${side}s`,
+    );
   const next = withPorts(def, side, [...ports.slice(0, at), port, ...ports.slice(at)]);
   const parsed = v.safeParse(GroupSchema, next, { abortEarly: false });
-  if (!parsed.success) return failed('invalid-port', `cannot add port "${port.name}": ${issuesToDiagnostics(parsed.issues).map((d) => d.message).join('; ')}`);
+  if (!parsed.success)
+    return failed(
+      'invalid-port',
+      `cannot add port "${port.name}": ${issuesToDiagnostics(parsed.issues)
+        .map((d) => d.message)
+        .join('; ')}`,
+    );
   return applied({ ...doc, groups: { ...doc.groups, [group]: next } }, [{ kind: 'replaceGroup', group: def }]);
 }
 
 /** Removes a port, every wire on it (inside the group and at each instance) and the instances' values for it. */
-export function removeInterfacePort(doc: GraphDocument, group: string, side: InterfaceSide, name: string): OperationResult {
+export function removeInterfacePort(
+  doc: GraphDocument,
+  group: string,
+  side: InterfaceSide,
+  name: string,
+): OperationResult {
   const found = find(doc, group, side, name, `remove port "${name}"`);
   if (isResult(found)) return found;
   const { def, index } = found;
   const inner = innerOnPort(def, side, name);
   const outer = outerOnPort(side, name);
-  const trimmed = withPorts(def, side, portsOf(def, side).filter((_, i) => i !== index));
+  const trimmed = withPorts(
+    def,
+    side,
+    portsOf(def, side).filter((_, i) => i !== index),
+  );
   const next = withOutputNodeParams({ ...trimmed, edges: def.edges.filter((e) => !inner(e)) }, side, name, null);
   return changeInterface(doc, def, {
     def: next,
@@ -183,7 +242,13 @@ export function removeInterfacePort(doc: GraphDocument, group: string, side: Int
 }
 
 /** Renames a port; its wires inside and at every instance, and the instances' values, follow. */
-export function renameInterfacePort(doc: GraphDocument, group: string, side: InterfaceSide, name: string, to: string): OperationResult {
+export function renameInterfacePort(
+  doc: GraphDocument,
+  group: string,
+  side: InterfaceSide,
+  name: string,
+  to: string,
+): OperationResult {
   const found = find(doc, group, side, name, `rename port "${name}"`);
   if (isResult(found)) return found;
   const { def, index } = found;
@@ -193,32 +258,61 @@ export function renameInterfacePort(doc: GraphDocument, group: string, side: Int
   const inner = innerOnPort(def, side, name);
   const outer = outerOnPort(side, name);
   const ports = portsOf(def, side).map((p, i) => (i === index ? { ...p, name: to } : p));
-  const edges = def.edges.map((e) => (!inner(e) ? e : side === 'input' ? { ...e, from: { ...e.from, port: to } } : { ...e, to: { ...e.to, port: to } }));
+  const edges = def.edges.map((e) =>
+    !inner(e) ? e : side === 'input' ? { ...e, from: { ...e.from, port: to } } : { ...e, to: { ...e.to, port: to } },
+  );
   const next = withOutputNodeParams({ ...withPorts(def, side, ports), edges }, side, name, to);
   return changeInterface(doc, def, {
     def: next,
-    outerEdge: (e, instance) => (!outer(e, instance) ? e : side === 'input' ? { ...e, to: { ...e.to, port: to } } : { ...e, from: { ...e.from, port: to } }),
+    outerEdge: (e, instance) =>
+      !outer(e, instance)
+        ? e
+        : side === 'input'
+          ? { ...e, to: { ...e.to, port: to } }
+          : { ...e, from: { ...e.from, port: to } },
     params: (params) => (side === 'input' ? renameKey(params, name, to) : params),
   });
 }
 
 /** Moves a port to `index` on its side (the order the group node shows its ports in). */
-export function moveInterfacePort(doc: GraphDocument, group: string, side: InterfaceSide, name: string, index: number): OperationResult {
+export function moveInterfacePort(
+  doc: GraphDocument,
+  group: string,
+  side: InterfaceSide,
+  name: string,
+  index: number,
+): OperationResult {
   const found = find(doc, group, side, name, `move port "${name}"`);
   if (isResult(found)) return found;
   const { def, index: from } = found;
   const ports = portsOf(def, side);
-  if (!Number.isInteger(index) || index < 0 || index >= ports.length) return failed('bad-index', `cannot move port "${name}" to index ${index}: group "${def.name}" has ${ports.length} ${side}s`);
+  if (!Number.isInteger(index) || index < 0 || index >= ports.length)
+    return failed(
+      'bad-index',
+      `cannot move port "${name}" to index ${index}: group "${def.name}" has ${ports.length} ${side}s`,
+    );
   const rest = ports.filter((_, i) => i !== from);
   const next = withPorts(def, side, [...rest.slice(0, index), ports[from], ...rest.slice(index)]);
-  return applied({ ...doc, groups: { ...doc.groups, [group]: next } }, [{ kind: 'moveInterfacePort', group, side, name, index: from }]);
+  return applied({ ...doc, groups: { ...doc.groups, [group]: next } }, [
+    { kind: 'moveInterfacePort', group, side, name, index: from },
+  ]);
 }
 
 /** Replaces a group definition by another with the same id (exact restores; updating instances from a saved definition). */
 export function replaceGroup(doc: GraphDocument, group: GroupDefinition): OperationResult {
   const parsed = v.safeParse(GroupSchema, group, { abortEarly: false });
-  if (!parsed.success) return failed('invalid-group', `cannot replace group: ${issuesToDiagnostics(parsed.issues).map((d) => d.message).join('; ')}`);
+  if (!parsed.success)
+    return failed(
+      'invalid-group',
+      `cannot replace group: ${issuesToDiagnostics(parsed.issues)
+        .map((d) => d.message)
+        .join('; ')}`,
+    );
   const old = groupDefinition(doc, group.id);
-  if (!old) return failed('missing-group', `cannot replace group definition "${group.id}": it does not exist (add it with addGroup)`);
+  if (!old)
+    return failed(
+      'missing-group',
+      `cannot replace group definition "${group.id}": it does not exist (add it with addGroup)`,
+    );
   return applied({ ...doc, groups: { ...doc.groups, [group.id]: group } }, [{ kind: 'replaceGroup', group: old }]);
 }

@@ -32,7 +32,9 @@ const LegacyNodeSchema = v.object(
     color: v.optional(v.string(expected('a colour "#rrggbb"'))),
     pos: v.object({ x: finite, y: finite }, expected('a position { "x", "y" }')),
     inputs: v.optional(v.record(v.string(), ParamValueSchema, expected('an object of input values'))),
-    settings: v.optional(v.record(v.string(), v.string(expected('a setting value string')), expected('an object of settings'))),
+    settings: v.optional(
+      v.record(v.string(), v.string(expected('a setting value string')), expected('an object of settings')),
+    ),
     code: v.optional(v.string(expected('GLSL source text'))),
   },
   expected('a node object'),
@@ -47,7 +49,13 @@ export const LegacyV0Schema = v.object(
     name: v.optional(v.string(expected('a document name string'))),
     nodes: v.record(v.string(), LegacyNodeSchema, expected('an object of nodes keyed by id')),
     edges: v.optional(
-      v.array(v.strictTuple([name('a node id'), name('a port name'), name('a node id'), name('a port name')], expected('[fromNode, fromPort, toNode, toPort]')), expected('an array of edges')),
+      v.array(
+        v.strictTuple(
+          [name('a node id'), name('a port name'), name('a node id'), name('a port name')],
+          expected('[fromNode, fromPort, toNode, toPort]'),
+        ),
+        expected('an array of edges'),
+      ),
       () => [],
     ),
     view: v.optional(ViewSchema),

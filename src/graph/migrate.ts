@@ -26,15 +26,31 @@ export function migrate(raw: unknown): MigrateResult {
     diagnostics: [{ severity: 'error', code, message: atPath(jsonPath, message), jsonPath }],
   });
   if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) {
-    return error('not-a-document', `expected a texgraph document (a JSON object with "format": "${FORMAT}"), got ${describeValue(raw)}`);
+    return error(
+      'not-a-document',
+      `expected a texgraph document (a JSON object with "format": "${FORMAT}"), got ${describeValue(raw)}`,
+    );
   }
   const format = (raw as Record<string, unknown>).format;
-  if (format === undefined) return error('format-missing', `this is not a texgraph document: it has no "format"; a texgraph file starts with { "format": "${FORMAT}", ... }`);
+  if (format === undefined)
+    return error(
+      'format-missing',
+      `this is not a texgraph document: it has no "format"; a texgraph file starts with { "format": "${FORMAT}", ... }`,
+    );
   const match = typeof format === 'string' ? FORMAT_PATTERN.exec(format) : null;
-  if (match === null) return error('format-unknown', `unknown format ${describeValue(format)}: this version of texgraph reads "texgraph/0" to "${FORMAT}"`, ['format']);
+  if (match === null)
+    return error(
+      'format-unknown',
+      `unknown format ${describeValue(format)}: this version of texgraph reads "texgraph/0" to "${FORMAT}"`,
+      ['format'],
+    );
   const version = Number(match[1]);
   if (version > CURRENT_VERSION) {
-    return error('format-newer', `this file is ${format}, newer than this version of texgraph (${FORMAT}): update texgraph to open it`, ['format']);
+    return error(
+      'format-newer',
+      `this file is ${format}, newer than this version of texgraph (${FORMAT}): update texgraph to open it`,
+      ['format'],
+    );
   }
   if (version === CURRENT_VERSION) return { ok: true, value: raw, diagnostics: [] };
   // version 0; later versions add their steps here, each taking the previous one's output.

@@ -10,7 +10,11 @@ import { applied, failed, graphOf, isFailure, nodeOf, type OperationResult } fro
 type OptionalField = 'label' | 'color' | 'code' | 'preview' | 'settings';
 
 /** A node with an optional field set, or removed (not set to undefined) when `value` is undefined, so inverses restore it exactly. */
-function withField<K extends OptionalField>(node: NodeInstance, key: K, value: NodeInstance[K] | undefined): NodeInstance {
+function withField<K extends OptionalField>(
+  node: NodeInstance,
+  key: K,
+  value: NodeInstance[K] | undefined,
+): NodeInstance {
   const copy: Partial<Record<OptionalField, unknown>> & NodeInstance = { ...node };
   if (value === undefined) delete copy[key];
   else copy[key] = value;
@@ -35,21 +39,40 @@ function updateNode(
 }
 
 /** Sets (or, with undefined, clears back to the default) the value of an unconnected input or parameter. */
-export function setParam(doc: GraphDocument, scope: Scope, id: string, name: string, value: ParamValue | undefined): OperationResult {
+export function setParam(
+  doc: GraphDocument,
+  scope: Scope,
+  id: string,
+  name: string,
+  value: ParamValue | undefined,
+): OperationResult {
   return updateNode(doc, scope, id, (node) => {
-    if (typeof name !== 'string' || name === '' || isReservedKey(name)) return `cannot set parameter ${JSON.stringify(name)} of node "${id}": not a usable parameter name`;
-    if (value !== undefined && !v.is(ParamValueSchema, value)) return `cannot set parameter "${name}" of node "${id}": the value must be a finite number, boolean, string, array of numbers or colour ramp`;
+    if (typeof name !== 'string' || name === '' || isReservedKey(name))
+      return `cannot set parameter ${JSON.stringify(name)} of node "${id}": not a usable parameter name`;
+    if (value !== undefined && !v.is(ParamValueSchema, value))
+      return `cannot set parameter "${name}" of node "${id}": the value must be a finite number, boolean, string, array of numbers or colour ramp`;
     const { [name]: old, ...rest } = node.params;
     const params = value === undefined ? rest : { ...node.params, [name]: value };
-    return { node: { ...node, params }, inverse: { kind: 'setParam', scope, node: id, name, value: Object.hasOwn(node.params, name) ? old : undefined } };
+    return {
+      node: { ...node, params },
+      inverse: { kind: 'setParam', scope, node: id, name, value: Object.hasOwn(node.params, name) ? old : undefined },
+    };
   });
 }
 
 /** Sets (or clears) a structural setting. */
-export function setSetting(doc: GraphDocument, scope: Scope, id: string, name: string, value: string | undefined): OperationResult {
+export function setSetting(
+  doc: GraphDocument,
+  scope: Scope,
+  id: string,
+  name: string,
+  value: string | undefined,
+): OperationResult {
   return updateNode(doc, scope, id, (node) => {
-    if (typeof name !== 'string' || name === '' || isReservedKey(name)) return `cannot set setting ${JSON.stringify(name)} of node "${id}": not a usable setting name`;
-    if (value !== undefined && typeof value !== 'string') return `cannot set setting "${name}" of node "${id}": the value must be a string`;
+    if (typeof name !== 'string' || name === '' || isReservedKey(name))
+      return `cannot set setting ${JSON.stringify(name)} of node "${id}": not a usable setting name`;
+    if (value !== undefined && typeof value !== 'string')
+      return `cannot set setting "${name}" of node "${id}": the value must be a string`;
     const settings = node.settings ?? {};
     const had = Object.hasOwn(settings, name);
     const { [name]: old, ...rest } = settings;
@@ -68,7 +91,8 @@ export function setSetting(doc: GraphDocument, scope: Scope, id: string, name: s
 /** Sets (or clears) the GLSL of a code node. */
 export function setCode(doc: GraphDocument, scope: Scope, id: string, code: string | undefined): OperationResult {
   return updateNode(doc, scope, id, (node) => {
-    if (code !== undefined && typeof code !== 'string') return `cannot set the code of node "${id}": code must be a string`;
+    if (code !== undefined && typeof code !== 'string')
+      return `cannot set the code of node "${id}": code must be a string`;
     return { node: withField(node, 'code', code), inverse: { kind: 'setCode', scope, node: id, code: node.code } };
   });
 }
@@ -76,7 +100,8 @@ export function setCode(doc: GraphDocument, scope: Scope, id: string, code: stri
 /** Sets (or clears) the label shown on a node. */
 export function relabel(doc: GraphDocument, scope: Scope, id: string, label: string | undefined): OperationResult {
   return updateNode(doc, scope, id, (node) => {
-    if (label !== undefined && typeof label !== 'string') return `cannot relabel node "${id}": the label must be a string`;
+    if (label !== undefined && typeof label !== 'string')
+      return `cannot relabel node "${id}": the label must be a string`;
     return { node: withField(node, 'label', label), inverse: { kind: 'relabel', scope, node: id, label: node.label } };
   });
 }
@@ -84,7 +109,8 @@ export function relabel(doc: GraphDocument, scope: Scope, id: string, label: str
 /** Sets (or clears back to the category colour) a node's colour "#rrggbb". */
 export function recolour(doc: GraphDocument, scope: Scope, id: string, color: string | undefined): OperationResult {
   return updateNode(doc, scope, id, (node) => {
-    if (color !== undefined && !/^#[0-9a-fA-F]{6}$/.test(color)) return `cannot recolour node "${id}": ${JSON.stringify(color)} is not a colour "#rrggbb"`;
+    if (color !== undefined && !/^#[0-9a-fA-F]{6}$/.test(color))
+      return `cannot recolour node "${id}": ${JSON.stringify(color)} is not a colour "#rrggbb"`;
     return { node: withField(node, 'color', color), inverse: { kind: 'recolour', scope, node: id, color: node.color } };
   });
 }
@@ -92,15 +118,25 @@ export function recolour(doc: GraphDocument, scope: Scope, id: string, color: st
 const PREVIEWS: readonly string[] = ['slice', 'sphere', 'plot', 'off'];
 
 /** Sets (or clears) a node's preview mode. */
-export function setPreview(doc: GraphDocument, scope: Scope, id: string, preview: PreviewMode | undefined): OperationResult {
+export function setPreview(
+  doc: GraphDocument,
+  scope: Scope,
+  id: string,
+  preview: PreviewMode | undefined,
+): OperationResult {
   return updateNode(doc, scope, id, (node) => {
-    if (preview !== undefined && !PREVIEWS.includes(preview)) return `cannot set the preview of node "${id}": use one of ${PREVIEWS.join(', ')}`;
-    return { node: withField(node, 'preview', preview), inverse: { kind: 'setPreview', scope, node: id, preview: node.preview } };
+    if (preview !== undefined && !PREVIEWS.includes(preview))
+      return `cannot set the preview of node "${id}": use one of ${PREVIEWS.join(', ')}`;
+    return {
+      node: withField(node, 'preview', preview),
+      inverse: { kind: 'setPreview', scope, node: id, preview: node.preview },
+    };
   });
 }
 
 /** Replaces a node by another with the same id (restores exact earlier states; the editor's "reset node"). */
 export function replaceNode(doc: GraphDocument, scope: Scope, node: NodeInstance): OperationResult {
-  if (!v.is(NodeSchema, node)) return failed('invalid-node', 'cannot replace node: the replacement is not a valid node');
+  if (!v.is(NodeSchema, node))
+    return failed('invalid-node', 'cannot replace node: the replacement is not a valid node');
   return updateNode(doc, scope, node.id, (old) => ({ node, inverse: { kind: 'replaceNode', scope, node: old } }));
 }

@@ -17,14 +17,31 @@ export type Operation =
   | { readonly kind: 'removeNode'; readonly scope: Scope; readonly node: string }
   /** Replace a node by one with the same id, all fields at once. */
   | { readonly kind: 'replaceNode'; readonly scope: Scope; readonly node: NodeInstance }
-  | { readonly kind: 'moveNode'; readonly scope: Scope; readonly node: string; readonly position: readonly [number, number] }
+  | {
+      readonly kind: 'moveNode';
+      readonly scope: Scope;
+      readonly node: string;
+      readonly position: readonly [number, number];
+    }
   /** Wire an output to an input, replacing the edge already into that input; refuses cycles. */
   | { readonly kind: 'connect'; readonly scope: Scope; readonly edge: Edge }
   /** Insert an edge as it is, at `index` (default: the end); used to restore edges exactly. */
   | { readonly kind: 'addEdge'; readonly scope: Scope; readonly edge: Edge; readonly index?: number }
   | { readonly kind: 'disconnect'; readonly scope: Scope; readonly edge: string }
-  | { readonly kind: 'setParam'; readonly scope: Scope; readonly node: string; readonly name: string; readonly value?: ParamValue }
-  | { readonly kind: 'setSetting'; readonly scope: Scope; readonly node: string; readonly name: string; readonly value?: string }
+  | {
+      readonly kind: 'setParam';
+      readonly scope: Scope;
+      readonly node: string;
+      readonly name: string;
+      readonly value?: ParamValue;
+    }
+  | {
+      readonly kind: 'setSetting';
+      readonly scope: Scope;
+      readonly node: string;
+      readonly name: string;
+      readonly value?: string;
+    }
   | { readonly kind: 'setCode'; readonly scope: Scope; readonly node: string; readonly code?: string }
   | { readonly kind: 'relabel'; readonly scope: Scope; readonly node: string; readonly label?: string }
   | { readonly kind: 'recolour'; readonly scope: Scope; readonly node: string; readonly color?: string }
@@ -53,13 +70,36 @@ export type Operation =
   /** Replace a group definition by another with the same id, all fields at once. */
   | { readonly kind: 'replaceGroup'; readonly group: GroupDefinition }
   /** Add a port to a group's interface (at `index` on its side, default: the end). */
-  | { readonly kind: 'addInterfacePort'; readonly group: string; readonly side: 'input' | 'output'; readonly port: InterfacePort; readonly index?: number }
+  | {
+      readonly kind: 'addInterfacePort';
+      readonly group: string;
+      readonly side: 'input' | 'output';
+      readonly port: InterfacePort;
+      readonly index?: number;
+    }
   /** Remove an interface port with every wire on it (inside and at each instance) and the instances' values for it. */
-  | { readonly kind: 'removeInterfacePort'; readonly group: string; readonly side: 'input' | 'output'; readonly name: string }
+  | {
+      readonly kind: 'removeInterfacePort';
+      readonly group: string;
+      readonly side: 'input' | 'output';
+      readonly name: string;
+    }
   /** Rename an interface port; its wires and the instances' values follow. */
-  | { readonly kind: 'renameInterfacePort'; readonly group: string; readonly side: 'input' | 'output'; readonly name: string; readonly to: string }
+  | {
+      readonly kind: 'renameInterfacePort';
+      readonly group: string;
+      readonly side: 'input' | 'output';
+      readonly name: string;
+      readonly to: string;
+    }
   /** Move an interface port to `index` on its side. */
-  | { readonly kind: 'moveInterfacePort'; readonly group: string; readonly side: 'input' | 'output'; readonly name: string; readonly index: number }
+  | {
+      readonly kind: 'moveInterfacePort';
+      readonly group: string;
+      readonly side: 'input' | 'output';
+      readonly name: string;
+      readonly index: number;
+    }
   | { readonly kind: 'setView'; readonly view?: ViewState }
   | { readonly kind: 'rename'; readonly name?: string };
 

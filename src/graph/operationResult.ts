@@ -21,17 +21,27 @@ export function applied(doc: GraphDocument, inverse: Operation[]): OperationResu
 /** The graph of a scope, or the error for a scope that does not exist. */
 export function graphOf(doc: GraphDocument, scope: Scope): ScopeGraph | { ok: false; error: OperationError } {
   const graph = scopeGraph(doc, scope);
-  if (graph === undefined) return failed('missing-scope', `group definition "${scope.kind === 'group' ? scope.id : ''}" does not exist, so nothing in it can change`);
+  if (graph === undefined)
+    return failed(
+      'missing-scope',
+      `group definition "${scope.kind === 'group' ? scope.id : ''}" does not exist, so nothing in it can change`,
+    );
   return graph;
 }
 
 /** Whether graphOf failed. */
-export function isFailure(value: ScopeGraph | { ok: false; error: OperationError }): value is { ok: false; error: OperationError } {
+export function isFailure(
+  value: ScopeGraph | { ok: false; error: OperationError },
+): value is { ok: false; error: OperationError } {
   return 'ok' in value;
 }
 
 /** A node of a scope with its index, or the error naming what is missing where. */
-export function nodeOf(graph: ScopeGraph, scope: Scope, id: string): { node: NodeInstance; index: number } | { ok: false; error: OperationError } {
+export function nodeOf(
+  graph: ScopeGraph,
+  scope: Scope,
+  id: string,
+): { node: NodeInstance; index: number } | { ok: false; error: OperationError } {
   const index = graph.nodes.findIndex((n) => n.id === id);
   if (index < 0) return failed('missing-node', `node "${id}" does not exist in ${scopeName(scope)}`);
   return { node: graph.nodes[index], index };

@@ -51,7 +51,12 @@ export function parseDocument(input: string | unknown, options: ParseOptions = {
   } catch (error) {
     // A last resort for inputs no check foresaw (throwing getters, revoked proxies).
     const reason = error instanceof Error ? error.message : String(error);
-    return { ok: false, diagnostics: [{ severity: 'error', code: 'unreadable', message: `document: could not be read: ${reason}`, jsonPath: [] }] };
+    return {
+      ok: false,
+      diagnostics: [
+        { severity: 'error', code: 'unreadable', message: `document: could not be read: ${reason}`, jsonPath: [] },
+      ],
+    };
   }
 }
 
@@ -123,5 +128,7 @@ function capped(result: ParseResult): ParseResult {
  * is a large part of reading a big one.
  */
 function mayHoldReservedKey(text: string): boolean {
-  return text.includes('\\u') || text.includes('__proto__') || text.includes('constructor') || text.includes('prototype');
+  return (
+    text.includes('\\u') || text.includes('__proto__') || text.includes('constructor') || text.includes('prototype')
+  );
 }

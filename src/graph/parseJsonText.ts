@@ -6,7 +6,8 @@
 import type { Diagnostic } from './diagnostic';
 
 /** The parsed value, or a syntax error with its position. */
-export type JsonTextResult = { readonly ok: true; readonly value: unknown } | { readonly ok: false; readonly diagnostic: Diagnostic };
+export type JsonTextResult =
+  { readonly ok: true; readonly value: unknown } | { readonly ok: false; readonly diagnostic: Diagnostic };
 
 /** Parses JSON text (a leading byte-order mark is allowed); never throws. */
 export function parseJsonText(text: string): JsonTextResult {
@@ -17,7 +18,15 @@ export function parseJsonText(text: string): JsonTextResult {
     const found = locateJsonError(body);
     if (found === null) {
       const reason = error instanceof Error ? error.message : String(error);
-      return { ok: false, diagnostic: { severity: 'error', code: 'json-syntax', message: `could not read the JSON text: ${reason}`, jsonPath: [] } };
+      return {
+        ok: false,
+        diagnostic: {
+          severity: 'error',
+          code: 'json-syntax',
+          message: `could not read the JSON text: ${reason}`,
+          jsonPath: [],
+        },
+      };
     }
     const { line, column } = lineAndColumn(body, found.offset);
     return {
@@ -65,7 +74,10 @@ export function locateJsonError(text: string): { offset: number; message: string
     if (!top) return fail(text.length, `unexpected end of the text: expected ${what}; the file looks truncated`);
     const at = lineAndColumn(text, top.offset);
     const name = top.kind === '{' ? "'}' to close the object" : "']' to close the array";
-    return fail(text.length, `unexpected end of the text: expected ${what} (and ${name} opened at line ${at.line}, column ${at.column}); the file looks truncated`);
+    return fail(
+      text.length,
+      `unexpected end of the text: expected ${what} (and ${name} opened at line ${at.line}, column ${at.column}); the file looks truncated`,
+    );
   };
   for (;;) {
     skipSpace();
@@ -83,18 +95,30 @@ export function locateJsonError(text: string): { offset: number; message: string
         } else state = c === '{' ? 'key' : 'value';
         continue;
       }
-      const end = c === '"' ? scanString(text, i) : c === '-' || (c >= '0' && c <= '9') ? scanNumber(text, i) : scanLiteral(text, i);
-      if (typeof end !== 'number') return end.offset >= text.length ? truncated(end.expected) : fail(end.offset, end.message);
+      const end =
+        c === '"'
+          ? scanString(text, i)
+          : c === '-' || (c >= '0' && c <= '9')
+            ? scanNumber(text, i)
+            : scanLiteral(text, i);
+      if (typeof end !== 'number')
+        return end.offset >= text.length ? truncated(end.expected) : fail(end.offset, end.message);
       i = end;
       state = 'after';
     } else if (state === 'key') {
       if (i >= text.length) return truncated('a property name');
       if (text[i] !== '"') {
-        const hint = text[i] === '}' ? ' (a trailing comma is not allowed in JSON)' : text[i] === "'" ? ' (JSON needs double quotes)' : '';
+        const hint =
+          text[i] === '}'
+            ? ' (a trailing comma is not allowed in JSON)'
+            : text[i] === "'"
+              ? ' (JSON needs double quotes)'
+              : '';
         return fail(i, `expected a property name in double quotes, got ${show(text[i])}${hint}`);
       }
       const end = scanString(text, i);
-      if (typeof end !== 'number') return end.offset >= text.length ? truncated(end.expected) : fail(end.offset, end.message);
+      if (typeof end !== 'number')
+        return end.offset >= text.length ? truncated(end.expected) : fail(end.offset, end.message);
       i = end;
       skipSpace();
       if (i >= text.length) return truncated("':'");
@@ -110,7 +134,8 @@ export function locateJsonError(text: string): { offset: number; message: string
       if (text[i] === ',') {
         i++;
         skipSpace();
-        if (top.kind === '[' && text[i] === ']') return fail(i, "unexpected ']' after ',' (a trailing comma is not allowed in JSON)");
+        if (top.kind === '[' && text[i] === ']')
+          return fail(i, "unexpected ']' after ',' (a trailing comma is not allowed in JSON)");
         state = top.kind === '{' ? 'key' : 'value';
       } else if (text[i] === close) {
         stack.pop();
@@ -127,7 +152,12 @@ function scanString(text: string, start: number): number | ScanError {
   while (i < text.length) {
     const code = text.charCodeAt(i);
     if (code === 34) return i + 1;
-    if (code < 0x20) return { offset: i, message: 'control character inside a string: write it as an escape such as \\n', expected: "'\"'" };
+    if (code < 0x20)
+      return {
+        offset: i,
+        message: 'control character inside a string: write it as an escape such as \\n',
+        expected: "'\"'",
+      };
     if (code === 92) {
       const e = text[i + 1];
       if (e === undefined) break;
@@ -139,7 +169,8 @@ function scanString(text: string, start: number): number | ScanError {
         i += 6;
         continue;
       }
-      if (!'"\\/bfnrt'.includes(e)) return { offset: i, message: `bad escape \\${e} in a string`, expected: 'an escape' };
+      if (!'"\\/bfnrt'.includes(e))
+        return { offset: i, message: `bad escape \\${e} in a string`, expected: 'an escape' };
       i += 2;
       continue;
     }
@@ -152,7 +183,9 @@ function scanNumber(text: string, start: number): number | ScanError {
   const m = /^-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?/.exec(text.slice(start, start + 400));
   if (m === null) {
     const next = start + 1;
-    return next >= text.length ? { offset: next, message: 'expected a digit', expected: 'a digit' } : { offset: start, message: `bad number: expected a digit after '-'`, expected: 'a digit' };
+    return next >= text.length
+      ? { offset: next, message: 'expected a digit', expected: 'a digit' }
+      : { offset: start, message: `bad number: expected a digit after '-'`, expected: 'a digit' };
   }
   const end = start + m[0].length;
   const next = text[end];
@@ -166,11 +199,21 @@ function scanNumber(text: string, start: number): number | ScanError {
 function scanLiteral(text: string, start: number): number | ScanError {
   for (const word of ['true', 'false', 'null']) {
     if (text.startsWith(word, start)) return start + word.length;
-    if (start + word.length > text.length && word.startsWith(text.slice(start))) return { offset: text.length, message: '', expected: `'${word}'` };
+    if (start + word.length > text.length && word.startsWith(text.slice(start)))
+      return { offset: text.length, message: '', expected: `'${word}'` };
   }
   const c = text[start];
-  const hint = c === "'" ? ' (JSON strings need double quotes)' : c === '}' || c === ']' ? ' (a trailing comma is not allowed in JSON)' : '';
-  return { offset: start, message: `expected a value (object, array, string, number, true, false or null), got ${show(c)}${hint}`, expected: 'a value' };
+  const hint =
+    c === "'"
+      ? ' (JSON strings need double quotes)'
+      : c === '}' || c === ']'
+        ? ' (a trailing comma is not allowed in JSON)'
+        : '';
+  return {
+    offset: start,
+    message: `expected a value (object, array, string, number, true, false or null), got ${show(c)}${hint}`,
+    expected: 'a value',
+  };
 }
 
 function show(c: string | undefined): string {

@@ -23,30 +23,50 @@ export interface PromoteRequest {
 }
 
 /** The operations that promote a parameter (one transaction), or why it cannot be promoted. */
-export function promoteParamOps(doc: GraphDocument, request: PromoteRequest): { ops: Operation[]; name: string } | { error: string } {
+export function promoteParamOps(
+  doc: GraphDocument,
+  request: PromoteRequest,
+): { ops: Operation[]; name: string } | { error: string } {
   const def = groupDefinition(doc, request.group);
   if (!def) return { error: `cannot promote: group definition "${request.group}" does not exist` };
   const node = def.nodes.find((n) => n.id === request.node);
   if (!node) return { error: `cannot promote: node "${request.node}" is not inside group "${def.name}"` };
   if (def.edges.some((e) => e.to.node === node.id && e.to.port === request.param)) {
-    return { error: `cannot promote "${request.param}" of "${node.id}": it is wired; disconnect it first or promote another parameter` };
+    return {
+      error: `cannot promote "${request.param}" of "${node.id}": it is wired; disconnect it first or promote another parameter`,
+    };
   }
   const scope = groupScope(def.id);
   const ops: Operation[] = [];
   let input = def.nodes.find((n) => n.type === GROUP_INPUT_TYPE);
   if (!input) {
-    const id = newId(def.nodes.map((n) => n.id), 'input');
+    const id = newId(
+      def.nodes.map((n) => n.id),
+      'input',
+    );
     const xs = def.nodes.map((n) => n.position[0]);
-    input = { id, type: GROUP_INPUT_TYPE, position: [Math.min(node.position[0], ...xs) - 240, node.position[1]], params: {} };
+    input = {
+      id,
+      type: GROUP_INPUT_TYPE,
+      position: [Math.min(node.position[0], ...xs) - 240, node.position[1]],
+      params: {},
+    };
     ops.push({ kind: 'addNode', scope, node: input });
   }
   const name = request.name ?? uniqueName(def.inputs, request.param);
   const port: InterfacePort = { name, type: request.type, default: request.value };
-  const edgeId = newId(def.edges.map((e) => e.id), 'e');
+  const edgeId = newId(
+    def.edges.map((e) => e.id),
+    'e',
+  );
   if (!ID_PATTERN.test(edgeId)) return { error: 'cannot promote: no free edge id' };
   ops.push(
     { kind: 'addInterfacePort', group: def.id, side: 'input', port },
-    { kind: 'connect', scope, edge: { id: edgeId, from: { node: input.id, port: name }, to: { node: node.id, port: request.param } } },
+    {
+      kind: 'connect',
+      scope,
+      edge: { id: edgeId, from: { node: input.id, port: name }, to: { node: node.id, port: request.param } },
+    },
   );
   return { ops, name };
 }

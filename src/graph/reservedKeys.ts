@@ -39,14 +39,20 @@ export function findReservedKeys(raw: unknown, limit = 100): Diagnostic[] {
     seen.add(value);
     // Only objects can hold keys: primitives are not queued (a big document is mostly numbers and strings).
     if (Array.isArray(value)) {
-      for (let i = value.length - 1; i >= 0; i--) if (isObject(value[i])) work.push({ value: value[i], key: i, parent: visit });
+      for (let i = value.length - 1; i >= 0; i--)
+        if (isObject(value[i])) work.push({ value: value[i], key: i, parent: visit });
       continue;
     }
     const children: Visit[] = [];
     for (const key of Object.keys(value)) {
       if (isReservedKey(key)) {
         const jsonPath = [...pathOf(visit), key];
-        out.push({ severity: 'error', code: 'reserved-key', message: atPath(jsonPath, `"${key}" is a reserved name and cannot be used as a key: rename it`), jsonPath });
+        out.push({
+          severity: 'error',
+          code: 'reserved-key',
+          message: atPath(jsonPath, `"${key}" is a reserved name and cannot be used as a key: rename it`),
+          jsonPath,
+        });
         continue;
       }
       const child = (value as Record<string, unknown>)[key];

@@ -38,7 +38,8 @@ export function restoreOperations(before: GraphDocument, after: GraphDocument, s
     if (id !== own && groupDefinition(before, id) !== after.groups[id]) ops.push({ kind: 'removeGroup', group: id });
   }
   for (const id of Object.keys(before.groups)) {
-    if (id !== own && groupDefinition(after, id) !== before.groups[id]) ops.push({ kind: 'addGroup', group: before.groups[id] });
+    if (id !== own && groupDefinition(after, id) !== before.groups[id])
+      ops.push({ kind: 'addGroup', group: before.groups[id] });
   }
 
   b.nodes.forEach((node, index) => {

@@ -7,7 +7,18 @@
  * into warnings), the lenient one strips them.
  */
 import * as v from 'valibot';
-import type { Edge, GraphDocument, GroupDefinition, InterfacePort, NodeInstance, ParamValue, PortRef, PortType, RampValue, ViewState } from './types';
+import type {
+  Edge,
+  GraphDocument,
+  GroupDefinition,
+  InterfacePort,
+  NodeInstance,
+  ParamValue,
+  PortRef,
+  PortType,
+  RampValue,
+  ViewState,
+} from './types';
 import { FORMAT } from './types';
 import { describeValue } from './describeValue';
 
@@ -40,7 +51,8 @@ type Message = (issue: v.BaseIssue<unknown>) => string;
 
 /** A message function: "expected <what>, got <value>", or "missing" when absent. */
 function expected(what: string): Message {
-  return (issue) => (issue.input === undefined ? `missing: expected ${what}` : `expected ${what}, got ${describeValue(issue.input)}`);
+  return (issue) =>
+    issue.input === undefined ? `missing: expected ${what}` : `expected ${what}, got ${describeValue(issue.input)}`;
 }
 
 /** The message for an object schema's own issues: wrong type, or a missing required property. */
@@ -55,7 +67,8 @@ function objectMessage(what: string): Message {
   };
 }
 
-const finiteNumber = (what = 'a number') => v.pipe(v.number(expected(what)), v.finite(expected(`a finite ${what.replace(/^an? /, '')}`)));
+const finiteNumber = (what = 'a number') =>
+  v.pipe(v.number(expected(what)), v.finite(expected(`a finite ${what.replace(/^an? /, '')}`)));
 
 /** Builds every schema, strict (unknown properties are issues) or lenient (they are dropped). */
 function buildSchemas(strict: boolean) {
@@ -64,8 +77,15 @@ function buildSchemas(strict: boolean) {
 
   const rampStop = object(
     {
-      pos: v.pipe(finiteNumber(), v.minValue(0, expected('a position in [0, 1]')), v.maxValue(1, expected('a position in [0, 1]'))),
-      color: v.strictTuple([finiteNumber(), finiteNumber(), finiteNumber(), finiteNumber()], expected('an RGBA colour [r, g, b, a]')),
+      pos: v.pipe(
+        finiteNumber(),
+        v.minValue(0, expected('a position in [0, 1]')),
+        v.maxValue(1, expected('a position in [0, 1]')),
+      ),
+      color: v.strictTuple(
+        [finiteNumber(), finiteNumber(), finiteNumber(), finiteNumber()],
+        expected('an RGBA colour [r, g, b, a]'),
+      ),
     },
     'a ramp stop { "pos", "color" }',
   );
@@ -75,13 +95,19 @@ function buildSchemas(strict: boolean) {
       stops: v.pipe(
         v.array(rampStop, expected('an array of ramp stops')),
         v.minLength(1, expected('at least one stop')),
-        v.maxLength(MAX_RAMP_STOPS, (i) => `a colour ramp holds at most ${MAX_RAMP_STOPS} stops, got ${describeValue(i.input)}`),
+        v.maxLength(
+          MAX_RAMP_STOPS,
+          (i) => `a colour ramp holds at most ${MAX_RAMP_STOPS} stops, got ${describeValue(i.input)}`,
+        ),
       ),
     },
     'a colour ramp { "interpolation", "stops" }',
   );
   const numberArray = v.array(finiteNumber(), expected('an array of numbers'));
-  const scalar = v.union([finiteNumber(), v.boolean(), v.string()], expected('a number, boolean, string, array of numbers or colour ramp'));
+  const scalar = v.union(
+    [finiteNumber(), v.boolean(), v.string()],
+    expected('a number, boolean, string, array of numbers or colour ramp'),
+  );
   // Chosen by the value's shape, so a broken ramp reports its own fields rather than "no union member matched".
   const paramValue: v.GenericSchema<unknown, ParamValue> = v.lazy((input) =>
     Array.isArray(input) ? numberArray : typeof input === 'object' && input !== null ? ramp : scalar,
@@ -92,15 +118,24 @@ function buildSchemas(strict: boolean) {
   const node: v.GenericSchema<unknown, NodeInstance> = object(
     {
       id: v.string(expected('a node id string')),
-      type: v.pipe(v.string(expected('a node type string')), v.minLength(1, expected('a node type such as "noise/perlin3"'))),
+      type: v.pipe(
+        v.string(expected('a node type string')),
+        v.minLength(1, expected('a node type such as "noise/perlin3"')),
+      ),
       label: v.optional(v.string(expected('a label string'))),
-      color: v.optional(v.pipe(v.string(expected('a colour "#rrggbb"')), v.regex(/^#[0-9a-fA-F]{6}$/, expected('a colour "#rrggbb"')))),
+      color: v.optional(
+        v.pipe(v.string(expected('a colour "#rrggbb"')), v.regex(/^#[0-9a-fA-F]{6}$/, expected('a colour "#rrggbb"'))),
+      ),
       position,
       params: v.optional(params, () => ({})),
-      settings: v.optional(v.record(v.string(), v.string(expected('a setting value string')), expected('an object of settings'))),
+      settings: v.optional(
+        v.record(v.string(), v.string(expected('a setting value string')), expected('an object of settings')),
+      ),
       code: v.optional(v.string(expected('GLSL source text'))),
       group: v.optional(v.string(expected('a group definition id'))),
-      preview: v.optional(v.picklist(['slice', 'sphere', 'plot', 'off'], expected('"slice", "sphere", "plot" or "off"'))),
+      preview: v.optional(
+        v.picklist(['slice', 'sphere', 'plot', 'off'], expected('"slice", "sphere", "plot" or "off"')),
+      ),
     },
     'a node object',
   );
@@ -108,7 +143,10 @@ function buildSchemas(strict: boolean) {
     { node: v.string(expected('a node id string')), port: v.string(expected('a port name string')) },
     'a port reference { "node", "port" }',
   );
-  const edge: v.GenericSchema<unknown, Edge> = object({ id: v.string(expected('an edge id string')), from: portRef, to: portRef }, 'an edge object');
+  const edge: v.GenericSchema<unknown, Edge> = object(
+    { id: v.string(expected('an edge id string')), from: portRef, to: portRef },
+    'an edge object',
+  );
   const nodes = v.array(node, expected('an array of nodes'));
   const edges = v.optional(v.array(edge, expected('an array of edges')), () => []);
   const interfacePort: v.GenericSchema<unknown, InterfacePort> = object(
@@ -120,9 +158,20 @@ function buildSchemas(strict: boolean) {
     'an interface port { "name", "type" }',
   );
   const ports = v.optional(v.array(interfacePort, expected('an array of interface ports')), () => []);
-  const origin = object({ id: v.string(expected('a saved node id string')), version: finiteNumber('a version number') }, 'an origin { "id", "version" }');
+  const origin = object(
+    { id: v.string(expected('a saved node id string')), version: finiteNumber('a version number') },
+    'an origin { "id", "version" }',
+  );
   const group: v.GenericSchema<unknown, GroupDefinition> = object(
-    { id: v.string(expected('a group id string')), name: v.string(expected('a group name string')), inputs: ports, outputs: ports, nodes, edges, origin: v.optional(origin) },
+    {
+      id: v.string(expected('a group id string')),
+      name: v.string(expected('a group name string')),
+      inputs: ports,
+      outputs: ports,
+      nodes,
+      edges,
+      origin: v.optional(origin),
+    },
     'a group definition object',
   );
   const view: v.GenericSchema<unknown, ViewState> = object(

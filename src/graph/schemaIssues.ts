@@ -18,7 +18,12 @@ export function issuesToDiagnostics(issues: readonly v.BaseIssue<unknown>[], pat
   return issues.map((issue) => {
     const jsonPath = [...pathPrefix, ...issuePath(issue)];
     if (isUnknownProperty(issue)) {
-      return { severity: 'warning', code: 'unknown-property', message: atPath(jsonPath, 'unknown property, ignored: check its spelling'), jsonPath };
+      return {
+        severity: 'warning',
+        code: 'unknown-property',
+        message: atPath(jsonPath, 'unknown property, ignored: check its spelling'),
+        jsonPath,
+      };
     }
     return { severity: 'error', code: 'schema', message: atPath(jsonPath, issue.message), jsonPath };
   });

@@ -18,16 +18,29 @@ export type TransactionResult =
   | { readonly ok: false; readonly doc: GraphDocument; readonly error: OperationError & { readonly op: number } };
 
 /** Applies every operation in order; if one fails, none applies. */
-export function applyTransaction(doc: GraphDocument, tr: Transaction, context: OperationContext = {}): TransactionResult {
+export function applyTransaction(
+  doc: GraphDocument,
+  tr: Transaction,
+  context: OperationContext = {},
+): TransactionResult {
   let current = doc;
   const inverses: Operation[][] = [];
   const ops = Array.isArray(tr?.ops) ? tr.ops : [];
   for (let i = 0; i < ops.length; i++) {
     const result = applyOperation(current, ops[i], context);
-    if (!result.ok) return { ok: false, doc, error: { ...result.error, message: `operation ${i + 1} of ${ops.length}: ${result.error.message}`, op: i } };
+    if (!result.ok)
+      return {
+        ok: false,
+        doc,
+        error: { ...result.error, message: `operation ${i + 1} of ${ops.length}: ${result.error.message}`, op: i },
+      };
     current = result.doc;
     inverses.push(result.inverse);
   }
-  const inverse: Transaction = { ops: inverses.reverse().flat(), ...(tr.label !== undefined ? { label: tr.label } : {}), ...(tr.origin !== undefined ? { origin: tr.origin } : {}) };
+  const inverse: Transaction = {
+    ops: inverses.reverse().flat(),
+    ...(tr.label !== undefined ? { label: tr.label } : {}),
+    ...(tr.origin !== undefined ? { origin: tr.origin } : {}),
+  };
   return { ok: true, doc: current, inverse };
 }

@@ -21,10 +21,16 @@ export function ungroupNode(doc: GraphDocument, scope: Scope, id: string): Opera
   const found = nodeOf(graph, scope, id);
   if ('ok' in found) return found;
   const instance = found.node;
-  if (instance.type !== GROUP_TYPE) return failed('not-a-group', `cannot ungroup node "${id}": it is a ${instance.type} node, not a group`);
+  if (instance.type !== GROUP_TYPE)
+    return failed('not-a-group', `cannot ungroup node "${id}": it is a ${instance.type} node, not a group`);
   const def = instance.group === undefined ? undefined : groupDefinition(doc, instance.group);
-  if (!def) return failed('missing-group', `cannot ungroup node "${id}": its group definition "${instance.group ?? ''}" does not exist`);
-  if (scope.kind === 'group' && scope.id === def.id) return failed('recursive-group', `cannot ungroup node "${id}": group "${def.id}" contains itself`);
+  if (!def)
+    return failed(
+      'missing-group',
+      `cannot ungroup node "${id}": its group definition "${instance.group ?? ''}" does not exist`,
+    );
+  if (scope.kind === 'group' && scope.id === def.id)
+    return failed('recursive-group', `cannot ungroup node "${id}": group "${def.id}" contains itself`);
 
   const isIo = (n: NodeInstance) => n.type === GROUP_INPUT_TYPE || n.type === GROUP_OUTPUT_TYPE;
   const ioIds = new Set(def.nodes.filter(isIo).map((n) => n.id));
@@ -43,7 +49,8 @@ export function ungroupNode(doc: GraphDocument, scope: Scope, id: string): Opera
 
   // Outer sources of the instance's inputs; unconnected inputs hand their value to the inner inputs they fed.
   const sourceOf = new Map<string, PortRef>();
-  for (const e of graph.edges) if (e.to.node === id && e.from.node !== id && !sourceOf.has(e.to.port)) sourceOf.set(e.to.port, e.from);
+  for (const e of graph.edges)
+    if (e.to.node === id && e.from.node !== id && !sourceOf.has(e.to.port)) sourceOf.set(e.to.port, e.from);
   const handedValues = new Map<string, Record<string, ParamValue>>();
   for (const e of def.edges) {
     if (!inputIds.has(e.from.node) || ioIds.has(e.to.node) || sourceOf.has(e.from.port)) continue;
@@ -75,7 +82,9 @@ export function ungroupNode(doc: GraphDocument, scope: Scope, id: string): Opera
   for (const e of graph.edges) {
     if (e.to.node === id && e.from.node === id) continue;
     if (e.to.node === id) {
-      const targets = def.edges.filter((d) => inputIds.has(d.from.node) && d.from.port === e.to.port && !ioIds.has(d.to.node));
+      const targets = def.edges.filter(
+        (d) => inputIds.has(d.from.node) && d.from.port === e.to.port && !ioIds.has(d.to.node),
+      );
       // a shared input's other wires take their inner ids back (grouping kept them there)
       targets.forEach((t, k) => {
         if (k === 0) rewired.push({ id: e.id, from: e.from, to: mapRef(t.to) });

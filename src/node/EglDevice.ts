@@ -118,8 +118,17 @@ export class EglDevice implements Device {
   createTarget(width: number, height: number, format: TargetFormat, depth = true): TargetHandle {
     this.alive();
     const max = this.info.maxRenderbufferSize;
-    if (!Number.isInteger(width) || !Number.isInteger(height) || width < 1 || height < 1 || width > max || height > max) {
-      throw new RangeError(`texgraph: a ${width}x${height} target is not possible: sizes must be whole numbers from 1 to GL_MAX_RENDERBUFFER_SIZE (${max}); render larger images in tiles.`);
+    if (
+      !Number.isInteger(width) ||
+      !Number.isInteger(height) ||
+      width < 1 ||
+      height < 1 ||
+      width > max ||
+      height > max
+    ) {
+      throw new RangeError(
+        `texgraph: a ${width}x${height} target is not possible: sizes must be whole numbers from 1 to GL_MAX_RENDERBUFFER_SIZE (${max}); render larger images in tiles.`,
+      );
     }
     const id = this.gl.createTarget(width, height, format === 'rgba32f' ? 1 : 0, depth);
     const handle: TargetHandle = { id, width, height, format };
@@ -138,7 +147,8 @@ export class EglDevice implements Device {
     const mesh = this.meshes.get(params.mesh.id);
     if (!program) throw new Error(`draw: program ${params.program.id} does not exist (deleted?).`);
     if (!mesh) throw new Error(`draw: mesh ${params.mesh.id} does not exist (deleted?).`);
-    if (!params.target) throw new Error('draw: the EGL device has no default framebuffer; pass a target from createTarget().');
+    if (!params.target)
+      throw new Error('draw: the EGL device has no default framebuffer; pass a target from createTarget().');
     const target = this.targets.get(params.target.id);
     if (!target) throw new Error(`draw: target ${params.target.id} does not exist (deleted?).`);
     const gl = this.gl;
@@ -148,7 +158,8 @@ export class EglDevice implements Device {
     if (params.clear) gl.clear(params.clear[0], params.clear[1], params.clear[2], params.clear[3]);
     gl.depthTest(params.depthTest === true);
     gl.useProgram(params.program.id);
-    for (const name of Object.keys(params.uniforms)) this.upload(params.program.id, program, name, params.uniforms[name]);
+    for (const name of Object.keys(params.uniforms))
+      this.upload(params.program.id, program, name, params.uniforms[name]);
     gl.drawMesh(params.mesh.id, mesh.points ? 1 : 0, mesh.count, mesh.indexed);
     this.drawCount++;
   }
@@ -164,7 +175,12 @@ export class EglDevice implements Device {
    * Reads a rectangle into `dest` with `rowLength` pixels per destination row, so tiles
    * land side by side in one strip without a copy. Rows bottom-to-top.
    */
-  readPixelsInto(target: TargetHandle, rect: readonly [number, number, number, number], dest: Uint8Array | Float32Array, rowLength: number): void {
+  readPixelsInto(
+    target: TargetHandle,
+    rect: readonly [number, number, number, number],
+    dest: Uint8Array | Float32Array,
+    rowLength: number,
+  ): void {
     this.alive();
     if (!this.targets.has(target.id)) throw new Error(`readPixels: target ${target.id} does not exist (deleted?).`);
     const [x, y, w, h] = rect;
@@ -205,9 +221,15 @@ export class EglDevice implements Device {
       this.gl.uniform(location, 4, Int32Array.of(input.type === 'bool' ? (n !== 0 ? 1 : 0) : Math.trunc(n)), 1);
       return;
     }
-    const values = v instanceof Float32Array ? v : typeof v === 'number' || typeof v === 'boolean' ? Float32Array.of(Number(v)) : Float32Array.from(v);
+    const values =
+      v instanceof Float32Array
+        ? v
+        : typeof v === 'number' || typeof v === 'boolean'
+          ? Float32Array.of(Number(v))
+          : Float32Array.from(v);
     const count = Math.floor(values.length / width);
-    if (count < 1) throw new Error(`draw: uniform ${name} (${input.type}) needs at least ${width} numbers, got ${values.length}.`);
+    if (count < 1)
+      throw new Error(`draw: uniform ${name} (${input.type}) needs at least ${width} numbers, got ${values.length}.`);
     this.gl.uniform(location, kind, values, count);
   }
 }

@@ -33,7 +33,14 @@ function header(width: number, height: number): Buffer {
 }
 
 /** Filters `rows` rows of `words` (top row first unless `bottomUp`) under the row `prev`. */
-function filterBatch(filter: RowFilter, words: Uint32Array, stride: number, rows: number, prev: Uint32Array, bottomUp = false): Buffer {
+function filterBatch(
+  filter: RowFilter,
+  words: Uint32Array,
+  stride: number,
+  rows: number,
+  prev: Uint32Array,
+  bottomUp = false,
+): Buffer {
   const n = stride >> 2;
   const rowAt = (r: number) => {
     const at = (bottomUp ? rows - 1 - r : r) * n;
@@ -50,7 +57,13 @@ function filterFor(level: number): RowFilter {
 /** Encodes a whole (small) image at once; rows top to bottom. */
 export function encodePng(width: number, height: number, rgba: Uint8Array, level = 6): Buffer {
   const stride = width * 4;
-  const filtered = filterBatch(filterFor(level), wordView(rgba, height * stride), stride, height, new Uint32Array(width));
+  const filtered = filterBatch(
+    filterFor(level),
+    wordView(rgba, height * stride),
+    stride,
+    height,
+    new Uint32Array(width),
+  );
   const idat = deflateSync(filtered, { level });
   return Buffer.concat([header(width, height), chunk('IDAT', idat), chunk('IEND', new Uint8Array(0))]);
 }
@@ -87,8 +100,17 @@ export class PngWriter {
     readonly height: number,
     options: PngWriterOptions = {},
   ) {
-    if (!Number.isInteger(width) || !Number.isInteger(height) || width < 1 || height < 1 || width > 2 ** 31 - 1 || height > 2 ** 31 - 1) {
-      throw new RangeError(`PNG size ${width}x${height} is not possible: width and height must be whole numbers from 1 to 2^31-1.`);
+    if (
+      !Number.isInteger(width) ||
+      !Number.isInteger(height) ||
+      width < 1 ||
+      height < 1 ||
+      width > 2 ** 31 - 1 ||
+      height > 2 ** 31 - 1
+    ) {
+      throw new RangeError(
+        `PNG size ${width}x${height} is not possible: width and height must be whole numbers from 1 to 2^31-1.`,
+      );
     }
     this.stride = width * 4;
     this.prev = new Uint32Array(width);
@@ -118,8 +140,10 @@ export class PngWriter {
    */
   async writeRows(data: Uint8Array, rows: number, order: 'top-down' | 'bottom-up' = 'top-down'): Promise<void> {
     if (this.failure) throw this.failure;
-    if (this.rowsWritten + rows > this.height) throw new RangeError(`PNG: ${this.rowsWritten + rows} rows written to a ${this.height}-row image.`);
-    if (data.length < rows * this.stride) throw new RangeError(`PNG: ${rows} rows need ${rows * this.stride} bytes, got ${data.length}.`);
+    if (this.rowsWritten + rows > this.height)
+      throw new RangeError(`PNG: ${this.rowsWritten + rows} rows written to a ${this.height}-row image.`);
+    if (data.length < rows * this.stride)
+      throw new RangeError(`PNG: ${rows} rows need ${rows * this.stride} bytes, got ${data.length}.`);
     const words = wordView(data, rows * this.stride);
     const filtered = filterBatch(this.filter, words, this.stride, rows, this.prev, order === 'bottom-up');
     // Keep the last row for the next batch's filter: `data` may be overwritten after we return.
@@ -136,7 +160,8 @@ export class PngWriter {
 
   /** Flushes the compressed data and the end chunk; resolves when `out` has it all. */
   async end(): Promise<void> {
-    if (this.rowsWritten !== this.height) throw new Error(`PNG: ${this.rowsWritten} of ${this.height} rows were written before end().`);
+    if (this.rowsWritten !== this.height)
+      throw new Error(`PNG: ${this.rowsWritten} of ${this.height} rows were written before end().`);
     await this.pending;
     this.deflate.end();
     await this.finished;

@@ -23,7 +23,10 @@ export interface NativeInfo {
 export interface NativeContext {
   info(): NativeInfo;
   /** The program id, or the failing stage and the driver's info log. */
-  createProgram(vertexSource: string, fragmentSource: string): number | { stage: 'vertex' | 'fragment' | 'link'; log: string };
+  createProgram(
+    vertexSource: string,
+    fragmentSource: string,
+  ): number | { stage: 'vertex' | 'fragment' | 'link'; log: string };
   deleteProgram(program: number): void;
   uniformLocation(program: number, name: string): number;
   useProgram(program: number): void;
@@ -41,7 +44,15 @@ export interface NativeContext {
   clear(r: number, g: number, b: number, a: number): void;
   depthTest(enabled: boolean): void;
   finish(): void;
-  readPixels(target: number, x: number, y: number, width: number, height: number, dest: Uint8Array | Float32Array, rowLength: number): void;
+  readPixels(
+    target: number,
+    x: number,
+    y: number,
+    width: number,
+    height: number,
+    dest: Uint8Array | Float32Array,
+    rowLength: number,
+  ): void;
   dispose(): void;
 }
 
@@ -69,13 +80,17 @@ export function loadAddon(): NativeModule {
   if (cached) return cached;
   const path = addonPath();
   if (!path) {
-    throw new Error('texgraph: the native renderer is not built (build/Release/texgraph.node is missing); run `npm install` (or `npx node-gyp rebuild`) in the texgraph folder.');
+    throw new Error(
+      'texgraph: the native renderer is not built (build/Release/texgraph.node is missing); run `npm install` (or `npx node-gyp rebuild`) in the texgraph folder.',
+    );
   }
   try {
     cached = createRequire(import.meta.url)(path) as NativeModule;
   } catch (e) {
     const why = e instanceof Error ? e.message : String(e);
-    throw new Error(`texgraph: cannot load the native renderer ${path}: ${why}. Rebuild it with \`npx node-gyp rebuild\`; it needs libEGL and libGLESv2 (Debian: libegl-dev libgles-dev libegl-mesa0).`);
+    throw new Error(
+      `texgraph: cannot load the native renderer ${path}: ${why}. Rebuild it with \`npx node-gyp rebuild\`; it needs libEGL and libGLESv2 (Debian: libegl-dev libgles-dev libegl-mesa0).`,
+    );
   }
   return cached;
 }

@@ -35,7 +35,9 @@ async function isSpecial(path: string): Promise<boolean> {
 /** Opens an atomic output for `path`; rejects with a WriteError (see writeErrors.ts) when it cannot be created. */
 export async function openAtomicOutput(path: string): Promise<AtomicOutput> {
   const direct = await isSpecial(path);
-  const temp = direct ? path : join(dirname(path), `.${basename(path)}.${process.pid}.${Math.random().toString(36).slice(2, 8)}.partial`);
+  const temp = direct
+    ? path
+    : join(dirname(path), `.${basename(path)}.${process.pid}.${Math.random().toString(36).slice(2, 8)}.partial`);
   const stream = createWriteStream(temp, { flags: direct ? 'w' : 'wx' });
   let failure: unknown = null;
   stream.on('error', (e) => (failure ??= e));

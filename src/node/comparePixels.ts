@@ -20,11 +20,18 @@ export interface Comparison {
 }
 
 /** Compares two RGBA8 images of the same size. */
-export function comparePixels(actual: Uint8Array, expected: Uint8Array, width: number, height: number, options: CompareOptions = {}): Comparison {
+export function comparePixels(
+  actual: Uint8Array,
+  expected: Uint8Array,
+  width: number,
+  height: number,
+  options: CompareOptions = {},
+): Comparison {
   const tolerance = options.channelTolerance ?? 2;
   const maxFail = options.maxFailFraction ?? 0.001;
   const total = width * height;
-  if (actual.length !== total * 4 || expected.length !== total * 4) throw new RangeError(`comparePixels: both images must be ${width}x${height} RGBA8`);
+  if (actual.length !== total * 4 || expected.length !== total * 4)
+    throw new RangeError(`comparePixels: both images must be ${width}x${height} RGBA8`);
   const diff = new Uint8Array(total * 4);
   let failed = 0;
   let worst = 0;

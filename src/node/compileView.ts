@@ -32,7 +32,11 @@ function compileOrThrow(doc: GraphDocument, target: CompileTarget, stage: 'fragm
 }
 
 /** Compiles and links `doc` for `view` ('sample' for point sampling); throws TexgraphError with node diagnostics on failure. */
-export function compileView(doc: GraphDocument, view: SurfaceView | 'sample', target: CompileTarget = { kind: 'output' }): CompiledView {
+export function compileView(
+  doc: GraphDocument,
+  view: SurfaceView | 'sample',
+  target: CompileTarget = { kind: 'output' },
+): CompiledView {
   let fragment: CompileResult;
   let vertex: CompileResult | undefined;
   let sources: { readonly vertexSource: string; readonly fragmentSource: string };
@@ -43,7 +47,11 @@ export function compileView(doc: GraphDocument, view: SurfaceView | 'sample', ta
   } else {
     // Batch renders bake the slice depth in (a faster program; see planeVertexShader).
     const program = viewProgram(doc, view, target, { fixedDepth: true });
-    if ('failed' in program) throw new TexgraphError(describeDiagnostics(program.failed.diagnostics) || 'the graph did not compile', program.failed.diagnostics);
+    if ('failed' in program)
+      throw new TexgraphError(
+        describeDiagnostics(program.failed.diagnostics) || 'the graph did not compile',
+        program.failed.diagnostics,
+      );
     ({ fragment, vertex, shading } = program);
     sources = program;
   }
@@ -51,10 +59,22 @@ export function compileView(doc: GraphDocument, view: SurfaceView | 'sample', ta
   if (!linked.ok) {
     const { stage, log } = linked.error;
     const nodeLines = stage === 'fragment' ? fragment.nodeLines : stage === 'vertex' ? (vertex?.nodeLines ?? []) : [];
-    const diagnostics: Diagnostic[] = mapGlslLog(log, { nodeLines }).map((d) => ({ ...d, message: d.node ? `node ${d.node}: ${d.message}` : `${stage} shader: ${d.message}` }));
+    const diagnostics: Diagnostic[] = mapGlslLog(log, { nodeLines }).map((d) => ({
+      ...d,
+      message: d.node ? `node ${d.node}: ${d.message}` : `${stage} shader: ${d.message}`,
+    }));
     // Link errors (and some driver failures) carry no line: report the whole log.
-    if (!diagnostics.some((d) => d.severity === 'error')) diagnostics.push({ severity: 'error', code: 'glsl', message: `the ${stage === 'link' ? 'program failed to link' : `${stage} shader failed to compile`}: ${log.trim() || 'no log'}` });
+    if (!diagnostics.some((d) => d.severity === 'error'))
+      diagnostics.push({
+        severity: 'error',
+        code: 'glsl',
+        message: `the ${stage === 'link' ? 'program failed to link' : `${stage} shader failed to compile`}: ${log.trim() || 'no log'}`,
+      });
     throw new TexgraphError(describeDiagnostics(diagnostics), diagnostics);
   }
-  return { program: linked.program, fragment, uniforms: { ...uniformInputs(vertex?.uniforms ?? []), ...uniformInputs(fragment.uniforms), ...shading } };
+  return {
+    program: linked.program,
+    fragment,
+    uniforms: { ...uniformInputs(vertex?.uniforms ?? []), ...uniformInputs(fragment.uniforms), ...shading },
+  };
 }

@@ -33,7 +33,10 @@ export interface MapImage {
 export function encodeMapPng(image: MapImage, level = 6): Buffer {
   const { width, height, channels, samples } = image;
   const bytes = samples instanceof Uint16Array ? 2 : 1;
-  if (samples.length !== width * height * channels) throw new RangeError(`a ${width}x${height} map of ${channels} channels needs ${width * height * channels} samples, got ${samples.length}`);
+  if (samples.length !== width * height * channels)
+    throw new RangeError(
+      `a ${width}x${height} map of ${channels} channels needs ${width * height * channels} samples, got ${samples.length}`,
+    );
   const ihdr = Buffer.alloc(13);
   ihdr.writeUInt32BE(width, 0);
   ihdr.writeUInt32BE(height, 4);

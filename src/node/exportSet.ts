@@ -5,7 +5,19 @@
  * (the Blender script) and optionally a GLB.
  */
 import type { GraphDocument } from '../graph/types';
-import { blenderScript, encodeMap, fileName, mapChannels, mapMain, mapSpec, materialGlb, materialxDocument, PRESETS, type MapId, type PresetName } from '../export/index';
+import {
+  blenderScript,
+  encodeMap,
+  fileName,
+  mapChannels,
+  mapMain,
+  mapSpec,
+  materialGlb,
+  materialxDocument,
+  PRESETS,
+  type MapId,
+  type PresetName,
+} from '../export/index';
 import type { SurfaceView } from '../render/surfaceView';
 import { encodeMapPng } from './encodeMapPng';
 import { materialProgram, renderFloats } from './renderMaterial';
@@ -44,7 +56,8 @@ export function renderMap(doc: GraphDocument, map: MapId, size: number, tileable
 /** The files of `options.preset` for `doc`, in the preset's order (then the MaterialX document, the Blender script and the GLB). */
 export async function exportSet(doc: GraphDocument, options: ExportOptions): Promise<ExportedFile[]> {
   const { size } = options;
-  if (!Number.isInteger(size) || size < 1 || size > MAX_SIZE) throw new TexgraphError(`the export size must be a whole number from 1 to ${MAX_SIZE}, got ${size}`);
+  if (!Number.isInteger(size) || size < 1 || size > MAX_SIZE)
+    throw new TexgraphError(`the export size must be a whole number from 1 to ${MAX_SIZE}, got ${size}`);
   const preset = PRESETS[options.preset];
   // Each map rendered once: the GLB reuses the preset's maps where they are the same.
   const encoded = new Map<MapId, { readonly samples: Uint8Array | Uint16Array; readonly png: Buffer }>();
@@ -53,20 +66,46 @@ export async function exportSet(doc: GraphDocument, options: ExportOptions): Pro
     if (!hit) {
       const spec = mapSpec(id);
       const samples = encodeMap(spec, renderMap(doc, id, size, options.tileable), size, size);
-      const png = encodeMapPng({ width: size, height: size, channels: spec.components.length as 1 | 3 | 4, samples, srgb: spec.colorSpace === 'srgb' }, options.level);
+      const png = encodeMapPng(
+        {
+          width: size,
+          height: size,
+          channels: spec.components.length as 1 | 3 | 4,
+          samples,
+          srgb: spec.colorSpace === 'srgb',
+        },
+        options.level,
+      );
       encoded.set(id, (hit = { samples, png }));
     }
     return hit;
   };
-  const files: ExportedFile[] = preset.files.map((f) => ({ file: fileName(f.file, options.name), bytes: map(f.map).png, map: f.map }));
+  const files: ExportedFile[] = preset.files.map((f) => ({
+    file: fileName(f.file, options.name),
+    bytes: map(f.map).png,
+    map: f.map,
+  }));
   files.push({ file: `${options.name}.mtlx`, bytes: Buffer.from(materialxDocument(options.name, preset.files)) });
-  if (preset.blenderScript) files.push({ file: `${options.name}_material.py`, bytes: Buffer.from(blenderScript(options.name, preset.files, bumpStrength(doc))) });
+  if (preset.blenderScript)
+    files.push({
+      file: `${options.name}_material.py`,
+      bytes: Buffer.from(blenderScript(options.name, preset.files, bumpStrength(doc))),
+    });
   if (options.glb) {
     const base = map('baseColor');
     const emission = map('emission');
     const glb = await materialGlb(
-      { baseColor: base.png, orm: map('orm').png, normal: map('normalOpenGL').png, ...(emission.samples.some((v) => v > 0) ? { emission: emission.png } : {}) },
-      { name: options.name, tileable: options.tileable, translucent: base.samples.some((v, i) => i % 4 === 3 && v < 255) },
+      {
+        baseColor: base.png,
+        orm: map('orm').png,
+        normal: map('normalOpenGL').png,
+        ...(emission.samples.some((v) => v > 0) ? { emission: emission.png } : {}),
+      },
+      {
+        name: options.name,
+        tileable: options.tileable,
+        translucent: base.samples.some((v, i) => i % 4 === 3 && v < 255),
+      },
     );
     files.push({ file: `${options.name}.glb`, bytes: Buffer.from(glb) });
   }

@@ -27,14 +27,25 @@ export type GlslStage = 'frag' | 'vert';
 
 /** Runs glslangValidator on `source`. Throws (with how to install it) when the tool is missing. */
 export function validateGlsl(source: string, stage: GlslStage = 'frag'): GlslValidation {
-  const run = spawnSync('glslangValidator', ['--stdin', '-S', stage], { input: source, encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 });
+  const run = spawnSync('glslangValidator', ['--stdin', '-S', stage], {
+    input: source,
+    encoding: 'utf8',
+    maxBuffer: 64 * 1024 * 1024,
+  });
   if (run.error) {
-    throw new Error(`cannot run glslangValidator (${run.error.message}); install it with: sudo apt-get install glslang-tools`);
+    throw new Error(
+      `cannot run glslangValidator (${run.error.message}); install it with: sudo apt-get install glslang-tools`,
+    );
   }
   const log = `${run.stdout ?? ''}${run.stderr ?? ''}`;
   const errors = parseGlslangLog(log);
   const ok = run.status === 0;
-  if (!ok && errors.length === 0) return { ok, log, errors: [{ line: 0, message: log.trim() || `glslangValidator exited with status ${run.status}` }] };
+  if (!ok && errors.length === 0)
+    return {
+      ok,
+      log,
+      errors: [{ line: 0, message: log.trim() || `glslangValidator exited with status ${run.status}` }],
+    };
   return { ok, log, errors };
 }
 
@@ -49,7 +60,8 @@ export function parseGlslangLog(log: string): GlslError[] {
       continue;
     }
     const bare = /^ERROR:\s*(.*)$/.exec(line);
-    if (bare && !/compilation errors?\.|No code generated/.test(bare[1])) errors.push({ line: 0, message: bare[1].trim() });
+    if (bare && !/compilation errors?\.|No code generated/.test(bare[1]))
+      errors.push({ line: 0, message: bare[1].trim() });
   }
   return errors;
 }
@@ -75,7 +87,10 @@ export interface GlslBatchOptions {
  * in input order and equal validateGlsl's; a shader whose section is missing from a log
  * (the validator crashed part-way) is validated on its own.
  */
-export async function validateGlslBatch(shaders: readonly GlslSource[], options: GlslBatchOptions = {}): Promise<GlslValidation[]> {
+export async function validateGlslBatch(
+  shaders: readonly GlslSource[],
+  options: GlslBatchOptions = {},
+): Promise<GlslValidation[]> {
   const results = new Array<GlslValidation | undefined>(shaders.length);
   if (shaders.length === 0) return [];
   const dir = await mkdtemp(join(tmpdir(), 'texgraph-glslang-'));
@@ -83,7 +98,8 @@ export async function validateGlslBatch(shaders: readonly GlslSource[], options:
     const paths = shaders.map((s, i) => join(dir, `s${i}.${s.stage ?? 'frag'}`));
     const per = Math.max(1, options.perProcess ?? 200);
     const chunks: number[][] = [];
-    for (let i = 0; i < shaders.length; i += per) chunks.push(Array.from({ length: Math.min(per, shaders.length - i) }, (_, k) => i + k));
+    for (let i = 0; i < shaders.length; i += per)
+      chunks.push(Array.from({ length: Math.min(per, shaders.length - i) }, (_, k) => i + k));
     let next = 0;
     const worker = async () => {
       while (next < chunks.length) {
@@ -92,13 +108,20 @@ export async function validateGlslBatch(shaders: readonly GlslSource[], options:
         await Promise.all(chunk.map((i) => writeFile(paths[i], shaders[i].source)));
         const log = await runValidator(chunk.map((i) => paths[i]));
         await Promise.all(chunk.map((i) => rm(paths[i], { force: true })));
-        const sections = splitSections(log, chunk.map((i) => paths[i]));
+        const sections = splitSections(
+          log,
+          chunk.map((i) => paths[i]),
+        );
         chunk.forEach((i, k) => {
           const section = sections[k];
           if (section === null) return;
           const errors = parseGlslangLog(section);
           const ok = errors.length === 0 && !/^ERROR:/m.test(section);
-          results[i] = { ok, log: section, errors: ok || errors.length ? errors : [{ line: 0, message: section.trim() }] };
+          results[i] = {
+            ok,
+            log: section,
+            errors: ok || errors.length ? errors : [{ line: 0, message: section.trim() }],
+          };
         });
       }
     };
@@ -111,11 +134,21 @@ export async function validateGlslBatch(shaders: readonly GlslSource[], options:
 
 function runValidator(files: readonly string[]): Promise<string> {
   return new Promise((resolve, reject) => {
-    execFile('glslangValidator', [...files], { encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 }, (error, stdout, stderr) => {
-      const spawnFailed = error && typeof (error as NodeJS.ErrnoException).code === 'string';
-      if (spawnFailed) reject(new Error(`cannot run glslangValidator (${error.message}); install it with: sudo apt-get install glslang-tools`));
-      else resolve(`${stdout ?? ''}${stderr ?? ''}`);
-    });
+    execFile(
+      'glslangValidator',
+      [...files],
+      { encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 },
+      (error, stdout, stderr) => {
+        const spawnFailed = error && typeof (error as NodeJS.ErrnoException).code === 'string';
+        if (spawnFailed)
+          reject(
+            new Error(
+              `cannot run glslangValidator (${error.message}); install it with: sudo apt-get install glslang-tools`,
+            ),
+          );
+        else resolve(`${stdout ?? ''}${stderr ?? ''}`);
+      },
+    );
   });
 }
 

@@ -97,11 +97,19 @@ export async function runGolden(cases: readonly GoldenCase[], options: GoldenOpt
   for (const file of await staleGoldens(options.dir, cases, id)) {
     const path = join(options.dir, file);
     if (options.update) await unlink(path);
-    options.onResult?.({ name: file, origin: path, status: 'stale', message: `${path}: no case uses it${options.update ? '; deleted' : '; `npm run golden:update` deletes it'}` });
+    options.onResult?.({
+      name: file,
+      origin: path,
+      status: 'stale',
+      message: `${path}: no case uses it${options.update ? '; deleted' : '; `npm run golden:update` deletes it'}`,
+    });
   }
   const recorded = manifest.renderers[id];
   // Different Mesa/LLVM versions may round differently: say so next to a failure.
-  const drift = recorded && (recorded.renderer !== info.renderer || recorded.version !== info.version) ? ` (the goldens were made with ${recorded.renderer}, ${recorded.version}; this machine has ${info.renderer}, ${info.version})` : '';
+  const drift =
+    recorded && (recorded.renderer !== info.renderer || recorded.version !== info.version)
+      ? ` (the goldens were made with ${recorded.renderer}, ${recorded.version}; this machine has ${info.renderer}, ${info.version})`
+      : '';
   for (const c of cases) {
     let result = await runCase(c, id, results, options);
     if (drift && result.status === 'fail') result = { ...result, message: result.message + drift };
@@ -109,7 +117,10 @@ export async function runGolden(cases: readonly GoldenCase[], options: GoldenOpt
     out.push(result);
     options.onResult?.(result);
   }
-  if (wrote || (options.update && (!recorded || recorded.renderer !== info.renderer || recorded.version !== info.version))) {
+  if (
+    wrote ||
+    (options.update && (!recorded || recorded.renderer !== info.renderer || recorded.version !== info.version))
+  ) {
     manifest.renderers[id] = { renderer: info.renderer, version: info.version };
     await writeAtomic(manifestPath, Buffer.from(JSON.stringify(manifest, null, 2) + '\n'));
   }
@@ -118,7 +129,8 @@ export async function runGolden(cases: readonly GoldenCase[], options: GoldenOpt
 
 async function runCase(c: GoldenCase, id: string, results: string, options: GoldenOptions): Promise<GoldenResult> {
   const base = { name: c.name, origin: c.origin };
-  if (!c.doc) return { ...base, status: 'error', message: `${c.origin}: cannot be read: ${describeDiagnostics(c.problems)}` };
+  if (!c.doc)
+    return { ...base, status: 'error', message: `${c.origin}: cannot be read: ${describeDiagnostics(c.problems)}` };
   let image;
   try {
     image = await render(c.doc, c.options);
@@ -135,23 +147,66 @@ async function runCase(c: GoldenCase, id: string, results: string, options: Gold
       return { ...base, status: 'created', message: `${goldenPath}: created` };
     }
     await writeFailure(results, c.name, data, null, null, width, height);
-    return { ...base, status: 'missing', message: `${goldenPath} is missing (actual image in ${results}); run \`npm run golden:update\` and review the new image` };
+    return {
+      ...base,
+      status: 'missing',
+      message: `${goldenPath} is missing (actual image in ${results}); run \`npm run golden:update\` and review the new image`,
+    };
   }
   const sameSize = expected.width === width && expected.height === height;
   const cmp = sameSize ? comparePixels(data, expected.data, width, height, options) : null;
-  if (cmp?.pass) return { ...base, status: 'pass', message: `${c.name}: ok`, failedPixels: cmp.failedPixels, totalPixels: cmp.totalPixels, maxChannelDiff: cmp.maxChannelDiff };
+  if (cmp?.pass)
+    return {
+      ...base,
+      status: 'pass',
+      message: `${c.name}: ok`,
+      failedPixels: cmp.failedPixels,
+      totalPixels: cmp.totalPixels,
+      maxChannelDiff: cmp.maxChannelDiff,
+    };
   if (options.update) {
     await writeAtomic(goldenPath, encodePng(width, height, data));
-    return { ...base, status: 'updated', message: `${goldenPath}: updated${cmp ? ` (${cmp.failedPixels} of ${cmp.totalPixels} pixels differed)` : ` (size was ${expected.width}x${expected.height})`}` };
+    return {
+      ...base,
+      status: 'updated',
+      message: `${goldenPath}: updated${cmp ? ` (${cmp.failedPixels} of ${cmp.totalPixels} pixels differed)` : ` (size was ${expected.width}x${expected.height})`}`,
+    };
   }
-  await writeFailure(results, c.name, data, expected.data, cmp?.diff ?? null, width, height, expected.width, expected.height);
+  await writeFailure(
+    results,
+    c.name,
+    data,
+    expected.data,
+    cmp?.diff ?? null,
+    width,
+    height,
+    expected.width,
+    expected.height,
+  );
   const what = cmp
     ? `${cmp.failedPixels} of ${cmp.totalPixels} pixels differ by more than ${options.channelTolerance ?? 2}/255 (largest difference ${cmp.maxChannelDiff}/255)`
     : `size ${width}x${height} differs from the golden's ${expected.width}x${expected.height}`;
-  return { ...base, status: 'fail', message: `${c.name} (${c.origin}): ${what}; see ${join(results, c.name)}.{actual,expected,diff}.png`, failedPixels: cmp?.failedPixels, totalPixels: cmp?.totalPixels, maxChannelDiff: cmp?.maxChannelDiff };
+  return {
+    ...base,
+    status: 'fail',
+    message: `${c.name} (${c.origin}): ${what}; see ${join(results, c.name)}.{actual,expected,diff}.png`,
+    failedPixels: cmp?.failedPixels,
+    totalPixels: cmp?.totalPixels,
+    maxChannelDiff: cmp?.maxChannelDiff,
+  };
 }
 
-async function writeFailure(results: string, name: string, actual: Uint8Array, expected: Uint8Array | null, diff: Uint8Array | null, w: number, h: number, ew = w, eh = h): Promise<void> {
+async function writeFailure(
+  results: string,
+  name: string,
+  actual: Uint8Array,
+  expected: Uint8Array | null,
+  diff: Uint8Array | null,
+  w: number,
+  h: number,
+  ew = w,
+  eh = h,
+): Promise<void> {
   makeFolder(results);
   await writeAtomic(join(results, `${name}.actual.png`), encodePng(w, h, actual));
   if (expected) await writeAtomic(join(results, `${name}.expected.png`), encodePng(ew, eh, expected));

@@ -66,7 +66,13 @@ export async function graphCases(dir: string, prefix = ''): Promise<GoldenCase[]
     const name = prefix + safe(basename(file, '.json'));
     const size = { width: GRAPH_CASE_SIZE, height: GRAPH_CASE_SIZE, time: 0 };
     cases.push({ name, origin: path, doc, problems: parsed.diagnostics, options: { ...size, shape: 'plane' } });
-    cases.push({ name: `${name}-sphere`, origin: path, doc, problems: parsed.diagnostics, options: { ...size, shape: 'sphere', background: [0, 0, 0, 1] } });
+    cases.push({
+      name: `${name}-sphere`,
+      origin: path,
+      doc,
+      problems: parsed.diagnostics,
+      options: { ...size, shape: 'sphere', background: [0, 0, 0, 1] },
+    });
   }
   return cases;
 }
@@ -103,6 +109,12 @@ export function libraryCases(): GoldenCase[] {
       origin: `library node ${d.type}`,
       doc: libraryNodeDocument(d.type),
       problems: [],
-      options: { width: NODE_CASE_SIZE, height: NODE_CASE_SIZE, time: 0, shape: 'plane' as const, target: { kind: 'node' as const, node: 'node' } },
+      options: {
+        width: NODE_CASE_SIZE,
+        height: NODE_CASE_SIZE,
+        time: 0,
+        shape: 'plane' as const,
+        target: { kind: 'node' as const, node: 'node' },
+      },
     }));
 }

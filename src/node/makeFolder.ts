@@ -24,7 +24,10 @@ export function makeFolder(path: string): void {
   for (let d = dir; ; d = dirname(d)) {
     const folder = isFolder(d);
     if (folder === true) break;
-    if (folder === false) throw new WriteError(folderErrorMessage(dir, Object.assign(new Error(`${d} is not a folder`), { code: 'ENOTDIR' })));
+    if (folder === false)
+      throw new WriteError(
+        folderErrorMessage(dir, Object.assign(new Error(`${d} is not a folder`), { code: 'ENOTDIR' })),
+      );
     missing.push(d);
     if (dirname(d) === d) break;
   }

@@ -40,7 +40,13 @@ function paeth(row: Uint8Array, prev: Uint8Array, out: Uint8Array): void {
  * then the residuals). `rowAt(r)` is row r of the batch, top first, as 32-bit words;
  * `prev` is the row above the batch (zeros at the top of the image).
  */
-export function filterRows(filter: RowFilter, rows: number, stride: number, rowAt: (r: number) => Uint32Array, prev: Uint32Array): Buffer {
+export function filterRows(
+  filter: RowFilter,
+  rows: number,
+  stride: number,
+  rowAt: (r: number) => Uint32Array,
+  prev: Uint32Array,
+): Buffer {
   const out = Buffer.allocUnsafe(rows * (stride + 1));
   const scratch = new Uint32Array(stride >> 2);
   const scratchBytes = new Uint8Array(scratch.buffer);

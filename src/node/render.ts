@@ -50,14 +50,32 @@ const MAX_SIZE = 65536;
 
 function job(doc: GraphDocument, options: RenderOptions): StripJob {
   const { width, height } = options;
-  for (const [name, v] of [['width', width], ['height', height]] as const) {
-    if (!Number.isInteger(v) || v < 1 || v > MAX_SIZE) throw new TexgraphError(`${name} must be a whole number from 1 to ${MAX_SIZE}, got ${v}`);
+  for (const [name, v] of [
+    ['width', width],
+    ['height', height],
+  ] as const) {
+    if (!Number.isInteger(v) || v < 1 || v > MAX_SIZE)
+      throw new TexgraphError(`${name} must be a whole number from 1 to ${MAX_SIZE}, got ${v}`);
   }
   const shape = options.shape ?? 'plane';
-  if (options.tileable && shape !== 'plane') throw new TexgraphError(`--tileable needs --shape plane (got ${shape}): only the 2D slice can repeat`);
-  const view: SurfaceView = { shape, time: options.time ?? 0, ...(options.camera ? { camera: options.camera } : {}), ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}) };
+  if (options.tileable && shape !== 'plane')
+    throw new TexgraphError(`--tileable needs --shape plane (got ${shape}): only the 2D slice can repeat`);
+  const view: SurfaceView = {
+    shape,
+    time: options.time ?? 0,
+    ...(options.camera ? { camera: options.camera } : {}),
+    ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}),
+  };
   const compiled = compileView(doc, view, options.target);
-  return { program: compiled.program, uniforms: compiled.uniforms, view, width, height, tileable: options.tileable, background: options.background };
+  return {
+    program: compiled.program,
+    uniforms: compiled.uniforms,
+    view,
+    width,
+    height,
+    tileable: options.tileable,
+    background: options.background,
+  };
 }
 
 function stripOptions(options: RenderOptions): StripOptions {
@@ -72,7 +90,9 @@ export async function render(doc: GraphDocument, options: RenderOptions): Promis
   // Checked before compiling: a size that cannot be held fails at once, with what to do instead.
   const bytes = options.width * options.height * 4;
   if (Number.isFinite(bytes) && bytes > MAX_MEMORY_IMAGE_BYTES) {
-    throw new TexgraphError(`a ${options.width}x${options.height} image needs ${(bytes / 2 ** 30).toFixed(1)} GiB in memory, more than render() holds (${MAX_MEMORY_IMAGE_BYTES / 2 ** 30} GiB, 16384x16384); use renderToPng, which streams any size up to ${MAX_SIZE}x${MAX_SIZE} in strips`);
+    throw new TexgraphError(
+      `a ${options.width}x${options.height} image needs ${(bytes / 2 ** 30).toFixed(1)} GiB in memory, more than render() holds (${MAX_MEMORY_IMAGE_BYTES / 2 ** 30} GiB, 16384x16384); use renderToPng, which streams any size up to ${MAX_SIZE}x${MAX_SIZE} in strips`,
+    );
   }
   const j = job(doc, options);
   const { width, height } = j;
@@ -82,7 +102,8 @@ export async function render(doc: GraphDocument, options: RenderOptions): Promis
     sharedDevice(),
     j,
     (strip, top, rows) => {
-      for (let r = 0; r < rows; r++) data.set(strip.subarray((rows - 1 - r) * stride, (rows - r) * stride), (top + r) * stride);
+      for (let r = 0; r < rows; r++)
+        data.set(strip.subarray((rows - 1 - r) * stride, (rows - r) * stride), (top + r) * stride);
     },
     stripOptions(options),
   );
@@ -99,7 +120,11 @@ const PNG_STRIP_BYTES = 4 * 1024 * 1024;
  * Renders straight into a PNG stream, strip by strip: memory stays bounded by a few
  * strips (32 MiB each at most) whatever the size. Ends `out`.
  */
-export async function renderToPng(doc: GraphDocument, out: Writable, options: RenderOptions & { readonly level?: number }): Promise<void> {
+export async function renderToPng(
+  doc: GraphDocument,
+  out: Writable,
+  options: RenderOptions & { readonly level?: number },
+): Promise<void> {
   const j = job(doc, options);
   const writer = new PngWriter(out, j.width, j.height, { level: options.level });
   const strips = { maxStripBytes: PNG_STRIP_BYTES, ...stripOptions(options) };

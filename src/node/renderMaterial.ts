@@ -22,16 +22,36 @@ export interface MaterialProgram {
 }
 
 /** Compiles the graph's material for `channels` and links it with `main` (GLSL defining void main()) for `view`. */
-export function materialProgram(doc: GraphDocument, view: SurfaceView, channels: readonly MaterialChannel[], main: string): MaterialProgram {
+export function materialProgram(
+  doc: GraphDocument,
+  view: SurfaceView,
+  channels: readonly MaterialChannel[],
+  main: string,
+): MaterialProgram {
   const material = compileMaterial(doc, { channels });
-  if (!material.source) throw new TexgraphError(describeDiagnostics(material.diagnostics) || 'the graph did not compile', material.diagnostics);
+  if (!material.source)
+    throw new TexgraphError(
+      describeDiagnostics(material.diagnostics) || 'the graph did not compile',
+      material.diagnostics,
+    );
   const vertex = view.shape === 'plane' ? planeVertexShader(view.sliceDepth ?? 0) : shapeVertexShader();
   const linked = sharedProgram(vertex, `${material.source}${main}`);
   if (!linked.ok) {
     // Driver errors in the graph's lines name their node (main is appended after them).
     const { stage, log } = linked.error;
-    const diagnostics: Diagnostic[] = stage === 'fragment' ? mapGlslLog(log, { nodeLines: material.nodeLines }).map((d) => ({ ...d, message: d.node ? `node ${d.node}: ${d.message}` : d.message })) : [];
-    if (!diagnostics.some((d) => d.severity === 'error')) diagnostics.push({ severity: 'error', code: 'glsl', message: `the material program failed to ${stage === 'link' ? 'link' : 'compile'}: ${log.trim() || 'no log'}` });
+    const diagnostics: Diagnostic[] =
+      stage === 'fragment'
+        ? mapGlslLog(log, { nodeLines: material.nodeLines }).map((d) => ({
+            ...d,
+            message: d.node ? `node ${d.node}: ${d.message}` : d.message,
+          }))
+        : [];
+    if (!diagnostics.some((d) => d.severity === 'error'))
+      diagnostics.push({
+        severity: 'error',
+        code: 'glsl',
+        message: `the material program failed to ${stage === 'link' ? 'link' : 'compile'}: ${log.trim() || 'no log'}`,
+      });
     throw new TexgraphError(describeDiagnostics(diagnostics), diagnostics);
   }
   return { program: linked.program, uniforms: uniformInputs(material.uniforms) };
@@ -45,9 +65,16 @@ const TILE = 1024;
  * top to bottom. `tileable` (plane only) cross-fades the slice with copies shifted by one
  * slice size over the last half of each axis, as renderStrips does for colour renders.
  */
-export function renderFloats(material: MaterialProgram, view: SurfaceView, width: number, height: number, options: { readonly tileable?: boolean; readonly background?: readonly [number, number, number, number] } = {}): Float32Array {
+export function renderFloats(
+  material: MaterialProgram,
+  view: SurfaceView,
+  width: number,
+  height: number,
+  options: { readonly tileable?: boolean; readonly background?: readonly [number, number, number, number] } = {},
+): Float32Array {
   const device = sharedDevice();
-  if (options.tileable && view.shape !== 'plane') throw new TexgraphError(`tileable needs the plane (got ${view.shape}): only the 2D slice can repeat`);
+  if (options.tileable && view.shape !== 'plane')
+    throw new TexgraphError(`tileable needs the plane (got ${view.shape}): only the 2D slice can repeat`);
   const solid = view.shape !== 'plane';
   const tileW = Math.min(width, TILE, device.info.maxRenderbufferSize);
   const tileH = Math.min(height, TILE, device.info.maxRenderbufferSize);
@@ -56,14 +83,23 @@ export function renderFloats(material: MaterialProgram, view: SurfaceView, width
   const image = new Float32Array(width * height * 4);
   const tile = new Float32Array(tileW * tileH * 4);
   const [rx, ry, rw, rh] = view.sliceRect ?? [0, 0, 1, 1];
-  const shifts = options.tileable ? [[0, 0], [1, 0], [0, 1], [1, 1]] : [[0, 0]];
+  const shifts = options.tileable
+    ? [
+        [0, 0],
+        [1, 0],
+        [0, 1],
+        [1, 1],
+      ]
+    : [[0, 0]];
   try {
     for (let glY = 0; glY < height; glY += tileH) {
       for (let x = 0; x < width; x += tileW) {
         const cols = Math.min(tileW, width - x);
         const rows = Math.min(tileH, height - glY);
         for (const [i, j] of shifts) {
-          const shifted: SurfaceView = options.tileable ? { ...view, sliceRect: [rx - i * rw, ry - j * rh, rw, rh] } : view;
+          const shifted: SurfaceView = options.tileable
+            ? { ...view, sliceRect: [rx - i * rw, ry - j * rh, rw, rh] }
+            : view;
           device.draw({
             program: material.program,
             mesh,

@@ -59,7 +59,13 @@ function meshFor(device: EglDevice, shape: Shape): MeshHandle {
 }
 
 /** The tile target, reused while size, format and depth stay the same; one is kept per device. */
-function targetFor(device: EglDevice, width: number, height: number, format: TargetFormat, depth: boolean): TargetHandle {
+function targetFor(
+  device: EglDevice,
+  width: number,
+  height: number,
+  format: TargetFormat,
+  depth: boolean,
+): TargetHandle {
   const r = resourcesOf(device);
   const key = `${width}x${height}:${format}:${depth}`;
   if (r.target?.key === key) return r.target.handle;
@@ -71,9 +77,15 @@ function targetFor(device: EglDevice, width: number, height: number, format: Tar
 }
 
 /** Renders `job` strip by strip into `sink`; see the file comment. */
-export async function renderStrips(device: EglDevice, job: StripJob, sink: StripSink, options: StripOptions = {}): Promise<void> {
+export async function renderStrips(
+  device: EglDevice,
+  job: StripJob,
+  sink: StripSink,
+  options: StripOptions = {},
+): Promise<void> {
   const { width, height } = job;
-  if (job.tileable && job.view.shape !== 'plane') throw new Error(`--tileable needs --shape plane (got ${job.view.shape}): only the 2D slice can repeat.`);
+  if (job.tileable && job.view.shape !== 'plane')
+    throw new Error(`--tileable needs --shape plane (got ${job.view.shape}): only the 2D slice can repeat.`);
   const maxTile = Math.min(device.info.maxRenderbufferSize, options.tileSize ?? (job.tileable ? 1024 : 2048));
   const tileW = Math.min(width, maxTile);
   const maxStrip = options.maxStripBytes ?? 32 * 1024 * 1024;
@@ -103,7 +115,14 @@ export async function renderStrips(device: EglDevice, job: StripJob, sink: Strip
   }
 }
 
-function drawTile(device: EglDevice, job: StripJob, mesh: { id: number }, target: TargetHandle, tile: readonly [number, number, number, number], view: SurfaceView): void {
+function drawTile(
+  device: EglDevice,
+  job: StripJob,
+  mesh: { id: number },
+  target: TargetHandle,
+  tile: readonly [number, number, number, number],
+  view: SurfaceView,
+): void {
   const solid = view.shape !== 'plane';
   device.draw({
     program: job.program,
@@ -139,7 +158,12 @@ function drawTileable(
 ): void {
   const [x0, y0, cols, rows] = tile;
   const [rx, ry, rw, rh] = job.view.sliceRect ?? [0, 0, 1, 1];
-  const shifts = [[0, 0], [1, 0], [0, 1], [1, 1]];
+  const shifts = [
+    [0, 0],
+    [1, 0],
+    [0, 1],
+    [1, 1],
+  ];
   shifts.forEach(([i, j], k) => {
     drawTile(device, job, mesh, target, tile, { ...job.view, sliceRect: [rx - i * rw, ry - j * rh, rw, rh] });
     device.readPixelsInto(target, [0, 0, cols, rows], floats[k], cols);
@@ -152,7 +176,8 @@ function drawTileable(
       const s = (r * cols + c) * 4;
       const d = (r * job.width + c) * 4;
       for (let ch = 0; ch < 4; ch++) {
-        const v = w[0] * floats[0][s + ch] + w[1] * floats[1][s + ch] + w[2] * floats[2][s + ch] + w[3] * floats[3][s + ch];
+        const v =
+          w[0] * floats[0][s + ch] + w[1] * floats[1][s + ch] + w[2] * floats[2][s + ch] + w[3] * floats[3][s + ch];
         dest[d + ch] = Math.round(Math.min(1, Math.max(0, v)) * 255);
       }
     }

@@ -22,7 +22,11 @@ export interface SampleOptions {
  * array for vectors (CompileResult.outputType says which). Rejects with a
  * TexgraphError carrying node diagnostics when the graph or its GLSL has errors.
  */
-export async function sampleGraph(doc: GraphDocument, points: readonly (readonly number[])[], options: SampleOptions = {}): Promise<SampleValue[]> {
+export async function sampleGraph(
+  doc: GraphDocument,
+  points: readonly (readonly number[])[],
+  options: SampleOptions = {},
+): Promise<SampleValue[]> {
   points.forEach((p, i) => {
     if (!Array.isArray(p) || p.length !== 3 || !p.every((c) => typeof c === 'number' && Number.isFinite(c))) {
       throw new TexgraphError(`point ${i} must be [x, y, z] with three finite numbers, got ${JSON.stringify(p)}`);

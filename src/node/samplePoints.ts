@@ -35,7 +35,13 @@ export function samplePoints(
     const mesh = device.createMesh(pointsMesh(part));
     const target = device.createTarget(width, height, 'rgba32f', false);
     try {
-      device.draw({ program, mesh, target, uniforms: { ...uniforms, tg_sampleSize: { type: 'vec2', value: [width, height] } }, clear: [0, 0, 0, 0] });
+      device.draw({
+        program,
+        mesh,
+        target,
+        uniforms: { ...uniforms, tg_sampleSize: { type: 'vec2', value: [width, height] } },
+        clear: [0, 0, 0, 0],
+      });
       const px = device.readPixels(target) as Float32Array;
       for (let i = 0; i < part.length; i++) out.push(n === 1 ? px[i * 4] : Array.from(px.subarray(i * 4, i * 4 + n)));
     } finally {

@@ -40,7 +40,11 @@ function look(path: string): Found {
  * up: it exists; it is missing (and `at` is the nearest folder that exists); a component
  * `at` is not a folder; or `at` could not be looked into.
  */
-type FolderState = { kind: 'exists' } | { kind: 'missing'; at: string } | { kind: 'not-folder'; at: string } | { kind: 'unreadable'; at: string; code: string };
+type FolderState =
+  | { kind: 'exists' }
+  | { kind: 'missing'; at: string }
+  | { kind: 'not-folder'; at: string }
+  | { kind: 'unreadable'; at: string; code: string };
 
 function folderState(dir: string): FolderState {
   for (let d = dir; ; d = dirname(d)) {
@@ -73,9 +77,11 @@ const messageOf = (error: unknown) => (error instanceof Error ? error.message : 
 /** Why the existing folder `folder` refused a new entry, going by the code; null when the code does not say. */
 function refusal(folder: string, code: string | undefined, what: 'files' | 'folders'): string | null {
   if (code === 'EROFS') return `the folder ${folder} is on a read-only file system: choose another folder`;
-  if (code === 'EACCES' || code === 'EPERM') return `the folder ${folder} exists but is not writable (permission denied): choose a folder you can write to`;
+  if (code === 'EACCES' || code === 'EPERM')
+    return `the folder ${folder} exists but is not writable (permission denied): choose a folder you can write to`;
   // ENOENT in a folder that exists: a virtual file system such as /proc refuses new entries so.
-  if (code === 'ENOENT') return `the folder ${folder} exists but refuses new ${what} (virtual file systems such as /proc do): choose another folder`;
+  if (code === 'ENOENT')
+    return `the folder ${folder} exists but refuses new ${what} (virtual file systems such as /proc do): choose another folder`;
   return null;
 }
 
@@ -83,11 +89,18 @@ function refusal(folder: string, code: string | undefined, what: 'files' | 'fold
  * Why the folder `dir` cannot take a new entry, or null when nothing found says. With
  * `parents` (mkdir -p), a missing folder is no fault: the nearest one that exists refused.
  */
-function folderReason(dir: string, code: string | undefined, what: 'files' | 'folders', parents: boolean): string | null {
+function folderReason(
+  dir: string,
+  code: string | undefined,
+  what: 'files' | 'folders',
+  parents: boolean,
+): string | null {
   const state = folderState(dir);
-  if (state.kind === 'missing') return parents ? refusal(state.at, code, what) : `the folder ${dir} does not exist: create it first`;
+  if (state.kind === 'missing')
+    return parents ? refusal(state.at, code, what) : `the folder ${dir} does not exist: create it first`;
   if (state.kind === 'not-folder') return `${state.at} is not a folder`;
-  if (state.kind === 'unreadable') return `the folder ${state.at} cannot be looked into (${state.code === 'EACCES' || state.code === 'EPERM' ? 'permission denied' : state.code}): choose a folder you can write to`;
+  if (state.kind === 'unreadable')
+    return `the folder ${state.at} cannot be looked into (${state.code === 'EACCES' || state.code === 'EPERM' ? 'permission denied' : state.code}): choose a folder you can write to`;
   return refusal(dir, code, what);
 }
 

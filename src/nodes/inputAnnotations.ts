@@ -49,13 +49,16 @@ export function parseInputAnnotations(code: string): InputAnnotations {
     const tokens = splitTokens(m[1].trim());
     if (tokens === null) return fail('a bracket or quote is not closed; values are JSON, e.g. default=[0,0,1]');
     const name = tokens.shift();
-    if (!name || !/^[A-Za-z_]\w*$/.test(name)) return fail('write the input name after @input, e.g. "// @input gain min=0 max=1"');
-    if (name in specs) return fail(`input "${name}" is annotated twice (also at line ${lines[name]}); merge the two lines`);
+    if (!name || !/^[A-Za-z_]\w*$/.test(name))
+      return fail('write the input name after @input, e.g. "// @input gain min=0 max=1"');
+    if (name in specs)
+      return fail(`input "${name}" is annotated twice (also at line ${lines[name]}); merge the two lines`);
     const spec: Record<string, unknown> = {};
     for (const token of tokens) {
       const eq = token.indexOf('=');
       const key = eq > 0 ? token.slice(0, eq) : token;
-      if (!(KEYS as readonly string[]).includes(key)) return fail(`"${key}" is not an input setting; use ${KEYS.join(', ')} as key=value`);
+      if (!(KEYS as readonly string[]).includes(key))
+        return fail(`"${key}" is not an input setting; use ${KEYS.join(', ')} as key=value`);
       if (eq < 0) return fail(`"${key}" needs a value, e.g. ${key}=${example(key as Key)}`);
       const value = readValue(token.slice(eq + 1));
       const problem = checkValue(key as Key, value);
@@ -119,7 +122,9 @@ function readValue(text: string): unknown {
 function checkValue(key: Key, value: unknown): string | null {
   switch (key) {
     case 'default':
-      return isParamValue(value) ? null : 'must be a number, true/false, a word, a list of numbers like [0,0,1] or a ramp object';
+      return isParamValue(value)
+        ? null
+        : 'must be a number, true/false, a word, a list of numbers like [0,0,1] or a ramp object';
     case 'widget':
       return WIDGETS.includes(value as Widget) ? null : `must be one of ${WIDGETS.join(', ')}`;
     case 'implicit':
@@ -127,7 +132,10 @@ function checkValue(key: Key, value: unknown): string | null {
     case 'paramOnly':
       return typeof value === 'boolean' ? null : 'must be true or false';
     case 'options':
-      return Array.isArray(value) && value.every((o) => typeof o === 'object' && o !== null && typeof o.value === 'number' && typeof o.label === 'string')
+      return Array.isArray(value) &&
+        value.every(
+          (o) => typeof o === 'object' && o !== null && typeof o.value === 'number' && typeof o.label === 'string',
+        )
         ? null
         : 'must be a list like [{"value":0,"label":"Linear"}]';
     default:
@@ -144,7 +152,13 @@ function isParamValue(v: unknown): v is ParamValue {
   return (
     ['linear', 'constant', 'smooth'].includes(ramp.interpolation as string) &&
     Array.isArray(ramp.stops) &&
-    ramp.stops.every((s: { pos?: unknown; color?: unknown }) => typeof s?.pos === 'number' && Array.isArray(s.color) && s.color.length === 4 && s.color.every((c) => typeof c === 'number'))
+    ramp.stops.every(
+      (s: { pos?: unknown; color?: unknown }) =>
+        typeof s?.pos === 'number' &&
+        Array.isArray(s.color) &&
+        s.color.length === 4 &&
+        s.color.every((c) => typeof c === 'number'),
+    )
   );
 }
 

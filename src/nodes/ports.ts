@@ -75,7 +75,13 @@ export function portsOfSignature(signature: Signature, specs: Readonly<Record<st
       if (!rampNames.has(ramp)) {
         rampNames.add(ramp);
         const spec = specs[ramp] ?? {};
-        inputs.push({ name: ramp, type: 'ramp', connectable: false, default: spec.default ?? defaultRamp, spec: { widget: 'ramp', ...spec } });
+        inputs.push({
+          name: ramp,
+          type: 'ramp',
+          connectable: false,
+          default: spec.default ?? defaultRamp,
+          spec: { widget: 'ramp', ...spec },
+        });
       }
       continue;
     }

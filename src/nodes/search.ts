@@ -147,8 +147,14 @@ function paletteIndex(entry: Searchable): number {
  * then the order given). An empty query lists every definition in palette order.
  */
 export function searchNodes<T extends Searchable>(query: string, definitions: readonly T[]): T[] {
-  const ranked = definitions.map((definition, index) => ({ definition, index, palette: paletteIndex(definition), score: 0 }));
-  const byPalette = (a: (typeof ranked)[number], b: (typeof ranked)[number]) => a.palette - b.palette || a.index - b.index;
+  const ranked = definitions.map((definition, index) => ({
+    definition,
+    index,
+    palette: paletteIndex(definition),
+    score: 0,
+  }));
+  const byPalette = (a: (typeof ranked)[number], b: (typeof ranked)[number]) =>
+    a.palette - b.palette || a.index - b.index;
   if (normalizeSearchText(query) === '') return ranked.sort(byPalette).map((r) => r.definition);
   for (const r of ranked) r.score = searchScore(query, r.definition);
   return ranked

@@ -8,17 +8,7 @@ import type { ParamValue } from '../graph/types';
 
 /** Palette categories, in palette order. */
 export type NodeCategory =
-  | 'input'
-  | 'math'
-  | 'vector'
-  | 'coord'
-  | 'noise'
-  | 'fractal'
-  | 'pattern'
-  | 'color'
-  | 'code'
-  | 'group'
-  | 'output';
+  'input' | 'math' | 'vector' | 'coord' | 'noise' | 'fractal' | 'pattern' | 'color' | 'code' | 'group' | 'output';
 
 /** How an unconnected input or a parameter is edited. */
 export type Widget = 'slider' | 'number' | 'vector' | 'color' | 'toggle' | 'seed' | 'ramp' | 'enum';

@@ -46,7 +46,8 @@ export interface ProgramError {
   readonly log: string;
 }
 
-export type ProgramResult = { readonly ok: true; readonly program: ProgramHandle } | { readonly ok: false; readonly error: ProgramError };
+export type ProgramResult =
+  { readonly ok: true; readonly program: ProgramHandle } | { readonly ok: false; readonly error: ProgramError };
 
 /** Triangle (or point) geometry. Attributes: a_position (vec3), a_normal (vec3), a_uv (vec2). */
 export interface MeshData {
@@ -62,7 +63,8 @@ export interface MeshData {
 export type UniformValue = number | boolean | readonly number[] | Float32Array;
 
 /** Uniform type information the device needs to upload a value. */
-export type UniformKind = 'float' | 'vec2' | 'vec3' | 'vec4' | 'int' | 'bool' | 'mat3' | 'mat4' | 'float[16]' | 'vec4[16]';
+export type UniformKind =
+  'float' | 'vec2' | 'vec3' | 'vec4' | 'int' | 'bool' | 'mat3' | 'mat4' | 'float[16]' | 'vec4[16]';
 
 export interface UniformInput {
   readonly type: UniformKind;

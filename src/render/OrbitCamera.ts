@@ -13,13 +13,22 @@ export interface OrbitCamera {
 }
 
 /** A three-quarter view that shows the unit shapes (radius or half-size 1) whole, with room for displacement. */
-export const DEFAULT_CAMERA: OrbitCamera = { yaw: (35 * Math.PI) / 180, pitch: (25 * Math.PI) / 180, distance: 3.6, fovY: (40 * Math.PI) / 180 };
+export const DEFAULT_CAMERA: OrbitCamera = {
+  yaw: (35 * Math.PI) / 180,
+  pitch: (25 * Math.PI) / 180,
+  distance: 3.6,
+  fovY: (40 * Math.PI) / 180,
+};
 
 /** The eye position of an orbit camera. */
 export function cameraEye(camera: OrbitCamera): [number, number, number] {
   const pitch = Math.max(-1.55, Math.min(1.55, camera.pitch));
   const c = Math.cos(pitch);
-  return [camera.distance * c * Math.sin(camera.yaw), camera.distance * Math.sin(pitch), camera.distance * c * Math.cos(camera.yaw)];
+  return [
+    camera.distance * c * Math.sin(camera.yaw),
+    camera.distance * Math.sin(pitch),
+    camera.distance * c * Math.cos(camera.yaw),
+  ];
 }
 
 /** Projection * view for an image of the given aspect ratio (width / height). */

@@ -11,11 +11,18 @@ import { displacedVertexShader } from './preview/displacedVertexShader';
 import { litFragment } from './preview/litFragment';
 
 /** A vertex chunk for graphs without displacement (or views of one node): the shape as it is. */
-export const NO_DISPLACEMENT = '#version 300 es\nprecision highp float;\nprecision highp int;\nfloat tg_displacement() { return 0.0; }\n';
+export const NO_DISPLACEMENT =
+  '#version 300 es\nprecision highp float;\nprecision highp int;\nfloat tg_displacement() { return 0.0; }\n';
 
 /** The program sources of a lit solid; `vertexChunk` is the compiler's vertex stage without main (compile with stage 'vertex', vertexMain false). */
-export function litSolidSources(fragmentSource: string, vertexChunk?: string): { readonly vertexSource: string; readonly fragmentSource: string } {
-  return { vertexSource: displacedVertexShader(vertexChunk ?? NO_DISPLACEMENT), fragmentSource: litFragment(fragmentSource, { shadingNormal: true }) };
+export function litSolidSources(
+  fragmentSource: string,
+  vertexChunk?: string,
+): { readonly vertexSource: string; readonly fragmentSource: string } {
+  return {
+    vertexSource: displacedVertexShader(vertexChunk ?? NO_DISPLACEMENT),
+    fragmentSource: litFragment(fragmentSource, { shadingNormal: true }),
+  };
 }
 
 /** The lighting and displacement uniforms of a lit solid seen by `camera`. */

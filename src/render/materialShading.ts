@@ -10,7 +10,16 @@ import { librarySource } from '../compiler/librarySource';
 import type { UniformInput } from './Device';
 
 /** What a material view shows: the shaded material or one channel; the index is tg_materialView. */
-export const MATERIAL_VIEWS = ['shaded', 'baseColor', 'roughness', 'metallic', 'normal', 'height', 'occlusion', 'emission'] as const;
+export const MATERIAL_VIEWS = [
+  'shaded',
+  'baseColor',
+  'roughness',
+  'metallic',
+  'normal',
+  'height',
+  'occlusion',
+  'emission',
+] as const;
 export type MaterialView = (typeof MATERIAL_VIEWS)[number];
 
 let shading: string | null = null;

@@ -33,7 +33,11 @@ export function tileTransform(width: number, height: number, tile: PixelRect): [
  * (solids only). `fixedDepth` bakes the plane's slice depth into the source (see
  * planeVertexShader): right for one-off renders, wrong for a depth slider.
  */
-export function viewVertexShader(view: SurfaceView, displacement?: string, options: { readonly fixedDepth?: boolean } = {}): string {
+export function viewVertexShader(
+  view: SurfaceView,
+  displacement?: string,
+  options: { readonly fixedDepth?: boolean } = {},
+): string {
   if (view.shape !== 'plane') return shapeVertexShader(displacement);
   return planeVertexShader(options.fixedDepth ? (view.sliceDepth ?? 0) : undefined);
 }
@@ -43,13 +47,23 @@ export function viewVertexShader(view: SurfaceView, displacement?: string, optio
  * is, a solid displaced by `vertexChunk` (the compiler's vertex stage without main) and
  * lit like the main preview (litSolid). Pair with viewUniforms.
  */
-export function viewSources(view: SurfaceView, fragmentSource: string, vertexChunk?: string, options: { readonly fixedDepth?: boolean } = {}): { readonly vertexSource: string; readonly fragmentSource: string } {
+export function viewSources(
+  view: SurfaceView,
+  fragmentSource: string,
+  vertexChunk?: string,
+  options: { readonly fixedDepth?: boolean } = {},
+): { readonly vertexSource: string; readonly fragmentSource: string } {
   if (view.shape !== 'plane') return litSolidSources(fragmentSource, vertexChunk);
   return { vertexSource: viewVertexShader(view, undefined, options), fragmentSource };
 }
 
 /** Vertex-stage uniforms (and tg_time) for drawing `tile` of a width x height image of `view`; for solids also viewSources' light. */
-export function viewUniforms(view: SurfaceView, width: number, height: number, tile: PixelRect = [0, 0, width, height]): Record<string, UniformInput> {
+export function viewUniforms(
+  view: SurfaceView,
+  width: number,
+  height: number,
+  tile: PixelRect = [0, 0, width, height],
+): Record<string, UniformInput> {
   const uniforms: Record<string, UniformInput> = {
     tg_time: { type: 'float', value: view.time ?? 0 },
     tg_tile: { type: 'vec4', value: tileTransform(width, height, tile) },

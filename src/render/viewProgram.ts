@@ -26,7 +26,12 @@ export interface ViewProgram {
 const failed = (r: CompileResult) => !r.source || r.diagnostics.some((d) => d.severity === 'error');
 
 /** The program for `doc` in `view`, or the stage whose compile failed (its diagnostics say why). */
-export function viewProgram(doc: GraphDocument, view: SurfaceView, target: CompileTarget, options: { readonly fixedDepth?: boolean } = {}): ViewProgram | { readonly failed: CompileResult } {
+export function viewProgram(
+  doc: GraphDocument,
+  view: SurfaceView,
+  target: CompileTarget,
+  options: { readonly fixedDepth?: boolean } = {},
+): ViewProgram | { readonly failed: CompileResult } {
   const displaced = view.shape !== 'plane' && target.kind === 'output';
   // A solid showing a material (roughness, normal, bump... connected or set) is PBR-shaded.
   const shaded = displaced && usesMaterialInputs(doc);
@@ -35,7 +40,13 @@ export function viewProgram(doc: GraphDocument, view: SurfaceView, target: Compi
   const vertex = displaced ? compile(doc, { target, stage: 'vertex', vertexMain: false }) : undefined;
   if (vertex && failed(vertex)) return { failed: vertex };
   if (shaded) {
-    return { fragment, vertex, vertexSource: litSolidSources('', vertex?.source).vertexSource, fragmentSource: fragment.source + materialShadingMain(), shading: materialViewUniforms('shaded', true) };
+    return {
+      fragment,
+      vertex,
+      vertexSource: litSolidSources('', vertex?.source).vertexSource,
+      fragmentSource: fragment.source + materialShadingMain(),
+      shading: materialViewUniforms('shaded', true),
+    };
   }
   const sources = viewSources(view, fragment.source, vertex?.source, options);
   return { fragment, vertex, ...sources, shading: {} };

@@ -66,8 +66,16 @@ export class DocumentSession {
     this.device = device;
     this.deviceError = error;
     this.raster = options.raster ?? canvasRasterFor(device?.info.renderer);
-    this.previews = device ? new PreviewService(device, { cpuImages: this.raster === 'cpu', ...(options.compiler ? { compiler: options.compiler } : {}) }) : null;
-    this.main = device && options.mainCanvas ? new MainPreview(options.mainCanvas, device, options.compiler ? { compiler: options.compiler } : {}) : null;
+    this.previews = device
+      ? new PreviewService(device, {
+          cpuImages: this.raster === 'cpu',
+          ...(options.compiler ? { compiler: options.compiler } : {}),
+        })
+      : null;
+    this.main =
+      device && options.mainCanvas
+        ? new MainPreview(options.mainCanvas, device, options.compiler ? { compiler: options.compiler } : {})
+        : null;
     this.diagnostics = new NodeDiagnostics(() => this.store.doc, this.previews);
     this.previews?.setDocument(doc);
     this.main?.setDocument(doc);

@@ -22,7 +22,10 @@ export type StoreListener = (doc: GraphDocument, prev: GraphDocument, origin: Ch
 /** Port types for the graph layer's connect checks, from the same resolver the editor draws with. */
 export const editorPortResolver: PortResolver = (node, scope, doc) => {
   const ports = nodePortsOf(doc, node, scope);
-  return { inputs: ports.inputs.map((i) => ({ name: i.name, type: i.type, connectable: i.connectable })), outputs: ports.outputs };
+  return {
+    inputs: ports.inputs.map((i) => ({ name: i.name, type: i.type, connectable: i.connectable })),
+    outputs: ports.outputs,
+  };
 };
 
 export class EditorStore {

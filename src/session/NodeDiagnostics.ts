@@ -153,7 +153,12 @@ function same(a: ReadonlyMap<NodeKey, NodeErrors>, b: ReadonlyMap<NodeKey, NodeE
   if (a.size !== b.size) return false;
   for (const [key, e] of a) {
     const other = b.get(key);
-    if (!other || other.list.length !== e.list.length || e.list.some((d, i) => JSON.stringify(d) !== JSON.stringify(other.list[i]))) return false;
+    if (
+      !other ||
+      other.list.length !== e.list.length ||
+      e.list.some((d, i) => JSON.stringify(d) !== JSON.stringify(other.list[i]))
+    )
+      return false;
   }
   return true;
 }

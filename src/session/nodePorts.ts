@@ -23,7 +23,8 @@ const lastGoodCode = new Map<string, { code: string; ports: ShownPorts }>();
 export function nodePortsOf(doc: GraphDocument, node: NodeInstance, scope: Scope = ROOT): ShownPorts {
   const result = resolvePorts(node, doc, scope);
   // a placeholder (unknown type) shows the ports its wires name, so they stay drawn and saved
-  if (node.type !== CODE_TYPE) return result.ok ? result.ports : isPlaceholderNode(node) ? portsFromWires(doc, node, scope) : EMPTY;
+  if (node.type !== CODE_TYPE)
+    return result.ok ? result.ports : isPlaceholderNode(node) ? portsFromWires(doc, node, scope) : EMPTY;
   const code = node.code ?? '';
   // ids are unique per graph only: a group's inner graph may reuse one
   const key = scope.kind === 'root' ? node.id : `${scope.id}/${node.id}`;

@@ -30,7 +30,11 @@ export function isPlaceholderNode(node: NodeInstance): boolean {
 }
 
 /** The ports a node's wires name: an input per wire ending at it, an output per port wires leave from, in wire order. */
-export function portsFromWires(doc: GraphDocument, node: NodeInstance, scope: Scope): { inputs: InputPort[]; outputs: OutputPort[] } {
+export function portsFromWires(
+  doc: GraphDocument,
+  node: NodeInstance,
+  scope: Scope,
+): { inputs: InputPort[]; outputs: OutputPort[] } {
   const graph = scopeGraph(doc, scope);
   const edges: readonly Edge[] = graph?.edges ?? [];
   const nodes = graph?.nodes ?? [];
@@ -49,13 +53,22 @@ export function portsFromWires(doc: GraphDocument, node: NodeInstance, scope: Sc
 }
 
 /** The type of the port at a wire's other end; float when it cannot be known (another placeholder, a per-instance genType). */
-function otherEndType(doc: GraphDocument, scope: Scope, nodes: readonly NodeInstance[], id: string, port: string, side: 'in' | 'out'): DeclaredType {
+function otherEndType(
+  doc: GraphDocument,
+  scope: Scope,
+  nodes: readonly NodeInstance[],
+  id: string,
+  port: string,
+  side: 'in' | 'out',
+): DeclaredType {
   const other = nodes.find((n) => n.id === id);
   if (!other || isPlaceholderNode(other)) return 'float';
   const r = resolvePorts(other, doc, scope);
   if (!r.ok) return 'float';
   const type = (side === 'out' ? r.ports.outputs : r.ports.inputs).find((p) => p.name === port)?.type;
-  return type === 'float' || type === 'vec2' || type === 'vec3' || type === 'vec4' || type === 'int' || type === 'bool' ? type : 'float';
+  return type === 'float' || type === 'vec2' || type === 'vec3' || type === 'vec4' || type === 'int' || type === 'bool'
+    ? type
+    : 'float';
 }
 
 /** A placeholder's stored values as read-only rows: name and the value as short text. */

@@ -5,10 +5,22 @@
 import 'fake-indexeddb/auto';
 import { IDBFactory } from 'fake-indexeddb';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { Autosave, autosaveFailureMessage, recordText, type AutosaveStatus, type SavedState } from '../../src/app/autosave';
+import {
+  Autosave,
+  autosaveFailureMessage,
+  recordText,
+  type AutosaveStatus,
+  type SavedState,
+} from '../../src/app/autosave';
 import type { GraphDocument } from '../../src/graph/types';
 
-const graph = (name: string): GraphDocument => ({ format: 'texgraph/1', name, nodes: [{ id: 'output1', type: 'output/surface', position: [0, 0], params: {} }], edges: [], groups: {} });
+const graph = (name: string): GraphDocument => ({
+  format: 'texgraph/1',
+  name,
+  nodes: [{ id: 'output1', type: 'output/surface', position: [0, 0], params: {} }],
+  edges: [],
+  groups: {},
+});
 
 const realPut = IDBObjectStore.prototype.put;
 
@@ -41,7 +53,16 @@ describe('Autosave', () => {
 
   it('keeps an unreadable record, byte for byte, through later saves until it is discarded', async () => {
     const a = new Autosave();
-    const broken = { doc: { format: 'texgraph/1', nodes: [{ id: 'n', type: 'noise/perlin3', position: ['x', 0], params: {} }], edges: [], groups: {} }, view: { x: 0, y: 0, zoom: 1 }, savedAt: 1234 };
+    const broken = {
+      doc: {
+        format: 'texgraph/1',
+        nodes: [{ id: 'n', type: 'noise/perlin3', position: ['x', 0], params: {} }],
+        edges: [],
+        groups: {},
+      },
+      view: { x: 0, y: 0, zoom: 1 },
+      savedAt: 1234,
+    };
     const kept = await a.quarantine(broken, ['nodes[0].position[0]: expected a number']);
     const expected = JSON.stringify({ ...broken.doc, view: broken.view }, null, 2);
     expect(kept.text).toBe(expected);
@@ -74,7 +95,9 @@ describe('Autosave', () => {
     expect(a.failures).toBe(1);
     expect(heard).toHaveLength(1);
     expect(heard[0].kind).toBe('failed');
-    expect(heard[0].kind === 'failed' && heard[0].message).toBe('Autosave failed: storage is full. Your graph is still open: save it to a file with Ctrl+S.');
+    expect(heard[0].kind === 'failed' && heard[0].message).toBe(
+      'Autosave failed: storage is full. Your graph is still open: save it to a file with Ctrl+S.',
+    );
     expect((await saved(a))?.doc.name).toBe('good');
     // room again: the state that failed is written by the next flush, and the recovery is announced once
     IDBObjectStore.prototype.put = realPut;
@@ -170,6 +193,8 @@ describe('recordText', () => {
   });
 
   it('names other failures by their error', () => {
-    expect(autosaveFailureMessage(new DOMException('disk I/O', 'UnknownError'))).toBe('Autosave failed: the browser refused to store it (UnknownError: disk I/O). Your graph is still open: save it to a file with Ctrl+S.');
+    expect(autosaveFailureMessage(new DOMException('disk I/O', 'UnknownError'))).toBe(
+      'Autosave failed: the browser refused to store it (UnknownError: disk I/O). Your graph is still open: save it to a file with Ctrl+S.',
+    );
   });
 });

@@ -12,13 +12,24 @@ import { validateGlsl } from '../../src/node/glslang';
 import { requireGlslang } from '../support/requireTools';
 
 const CODE = 'vec4 tint(float x) {\n  return vec4(x * 0.123456, x, 1.0 - x, 1.0);\n}';
-const node = (id: string, type: string, extra: Partial<NodeInstance> = {}): NodeInstance => ({ id, type, position: [0, 0], params: {}, ...extra });
+const node = (id: string, type: string, extra: Partial<NodeInstance> = {}): NodeInstance => ({
+  id,
+  type,
+  position: [0, 0],
+  params: {},
+  ...extra,
+});
 
 /** noise -> code "tint" -> output.color; a second noise feeds nothing. */
 function doc(): GraphDocument {
   return {
     format: 'texgraph/1',
-    nodes: [node('noise', 'noise/perlin3'), node('lonely', 'noise/perlin3'), node('c1', 'code', { code: CODE, label: 'Tint' }), node('output1', 'output/surface')],
+    nodes: [
+      node('noise', 'noise/perlin3'),
+      node('lonely', 'noise/perlin3'),
+      node('c1', 'code', { code: CODE, label: 'Tint' }),
+      node('output1', 'output/surface'),
+    ],
     edges: [
       { id: 'e1', from: { node: 'noise', port: 'out' }, to: { node: 'c1', port: 'x' } },
       { id: 'e2', from: { node: 'c1', port: 'out' }, to: { node: 'output1', port: 'color' } },
@@ -71,7 +82,12 @@ describe('CodeGate', () => {
         { id: 'b', from: { node: 'c', port: 'out' }, to: { node: 'o', port: 'y' } },
       ],
     };
-    const d: GraphDocument = { format: 'texgraph/1', nodes: [node('g1', 'group', { group: 'G' }), node('output1', 'output/surface')], edges: [{ id: 'e', from: { node: 'g1', port: 'y' }, to: { node: 'output1', port: 'color' } }], groups: { G: inner } };
+    const d: GraphDocument = {
+      format: 'texgraph/1',
+      nodes: [node('g1', 'group', { group: 'G' }), node('output1', 'output/surface')],
+      edges: [{ id: 'e', from: { node: 'g1', port: 'y' }, to: { node: 'output1', port: 'color' } }],
+      groups: { G: inner },
+    };
     expect(compile(d).diagnostics.filter((x) => x.severity === 'error')).toEqual([]);
     const gate = new CodeGate();
     gate.hold();
@@ -85,17 +101,40 @@ describe('CodeGate', () => {
 
 describe('codeNodesOf', () => {
   it('finds code nodes at the root, in nested groups (with the first path that shows them) and in unused definitions', () => {
-    const def = (id: string, nodes: NodeInstance[]): GroupDefinition => ({ id, name: id.toUpperCase(), inputs: [], outputs: [], nodes, edges: [] });
+    const def = (id: string, nodes: NodeInstance[]): GroupDefinition => ({
+      id,
+      name: id.toUpperCase(),
+      inputs: [],
+      outputs: [],
+      nodes,
+      edges: [],
+    });
     const d: GraphDocument = {
       format: 'texgraph/1',
       nodes: [node('c0', 'code', { code: CODE, label: 'Mine' }), node('outer1', 'group', { group: 'outer' })],
       edges: [],
-      groups: { outer: def('outer', [node('inner1', 'group', { group: 'inner' })]), inner: def('inner', [node('deep', 'code', { code: CODE })]), unused: def('unused', [node('hidden', 'code', { code: CODE })]) },
+      groups: {
+        outer: def('outer', [node('inner1', 'group', { group: 'inner' })]),
+        inner: def('inner', [node('deep', 'code', { code: CODE })]),
+        unused: def('unused', [node('hidden', 'code', { code: CODE })]),
+      },
     };
     expect(codeNodesOf(d)).toEqual([
       { scope: { kind: 'root' }, node: 'c0', label: 'Mine', path: [], code: CODE },
-      { scope: { kind: 'group', id: 'inner' }, node: 'deep', label: 'deep (in group INNER)', path: ['outer1', 'inner1'], code: CODE },
-      { scope: { kind: 'group', id: 'unused' }, node: 'hidden', label: 'hidden (in group UNUSED)', path: null, code: CODE },
+      {
+        scope: { kind: 'group', id: 'inner' },
+        node: 'deep',
+        label: 'deep (in group INNER)',
+        path: ['outer1', 'inner1'],
+        code: CODE,
+      },
+      {
+        scope: { kind: 'group', id: 'unused' },
+        node: 'hidden',
+        label: 'hidden (in group UNUSED)',
+        path: null,
+        code: CODE,
+      },
     ]);
     expect(codeNodesOf({ nodes: [node('x', 'noise/perlin3')] })).toEqual([]);
   });

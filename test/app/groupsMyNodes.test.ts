@@ -7,14 +7,33 @@ import { MyNodes } from '../../src/app/MyNodes';
 import { savedNodeProblem } from '../../src/editor/scopes/savedNode';
 import type { GraphDocument, GroupDefinition, NodeInstance } from '../../src/graph/types';
 
-const node = (id: string, type: string, extra: Partial<NodeInstance> = {}): NodeInstance => ({ id, type, position: [0, 0], params: {}, ...extra });
-const def = (id: string, nodes: NodeInstance[], extra: Partial<GroupDefinition> = {}): GroupDefinition => ({ id, name: id.toUpperCase(), inputs: [], outputs: [{ name: 'y', type: 'float' }], nodes, edges: [], ...extra });
+const node = (id: string, type: string, extra: Partial<NodeInstance> = {}): NodeInstance => ({
+  id,
+  type,
+  position: [0, 0],
+  params: {},
+  ...extra,
+});
+const def = (id: string, nodes: NodeInstance[], extra: Partial<GroupDefinition> = {}): GroupDefinition => ({
+  id,
+  name: id.toUpperCase(),
+  inputs: [],
+  outputs: [{ name: 'y', type: 'float' }],
+  nodes,
+  edges: [],
+  ...extra,
+});
 
 function doc(): GraphDocument {
   const inner = def('inner', [node('n', 'noise/perlin3'), node('o', 'group/output')]);
   const outer = def('outer', [node('i', 'group', { group: 'inner' }), node('o', 'group/output')]);
   const unrelated = def('other', []);
-  return { format: 'texgraph/1', nodes: [node('g', 'group', { group: 'outer' })], edges: [], groups: { inner, outer, other: unrelated } };
+  return {
+    format: 'texgraph/1',
+    nodes: [node('g', 'group', { group: 'outer' })],
+    edges: [],
+    groups: { inner, outer, other: unrelated },
+  };
 }
 
 describe('MyNodes', () => {
@@ -46,7 +65,18 @@ describe('MyNodes', () => {
     await a.save({ ...d.groups.outer, origin: { id: saved.id, version: 1 } }, d);
     expect(await b.importText(a.exportText())).toMatchObject({ updated: 1 });
     expect(b.get(saved.id)?.version).toBe(2);
-    const broken = JSON.stringify({ format: 'texgraph/nodes', nodes: [{ id: 'x', name: 'X', version: 1, root: 'r', groups: { r: def('r', [node('i', 'group', { group: 'missing' })]) } }] });
+    const broken = JSON.stringify({
+      format: 'texgraph/nodes',
+      nodes: [
+        {
+          id: 'x',
+          name: 'X',
+          version: 1,
+          root: 'r',
+          groups: { r: def('r', [node('i', 'group', { group: 'missing' })]) },
+        },
+      ],
+    });
     const r = await b.importText(broken);
     expect(r.added).toBe(0);
     expect(r.problems[0]).toMatch(/uses group "missing"/);

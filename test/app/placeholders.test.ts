@@ -15,7 +15,14 @@ import type { GraphDocument } from '../../src/graph/types';
 import { validateGlsl } from '../../src/node/glslang';
 import { requireGlslang } from '../support/requireTools';
 
-const FUTURE = { id: 'fx', type: 'future/warp', label: 'Warp', position: [300, 0], params: { amount: 0.25, dir: [1, 0, 0], mode: 'spiral' }, settings: { quality: 'high' } };
+const FUTURE = {
+  id: 'fx',
+  type: 'future/warp',
+  label: 'Warp',
+  position: [300, 0],
+  params: { amount: 0.25, dir: [1, 0, 0], mode: 'spiral' },
+  settings: { quality: 'high' },
+};
 
 /** A graph: noise -> future/warp -> output.color, and noise -> ramp (not through the placeholder). */
 function fileText(): string {
@@ -65,7 +72,9 @@ describe('readDocument keeps unknown node types as placeholders', () => {
   });
 
   it('keeps refusing broken files and other format versions', () => {
-    const broken = readDocument('{"format":"texgraph/1","nodes":[{"id":"a","type":"noise/perlin3","position":["x",0],"params":{}}],"edges":[],"groups":{}}');
+    const broken = readDocument(
+      '{"format":"texgraph/1","nodes":[{"id":"a","type":"noise/perlin3","position":["x",0],"params":{}}],"edges":[],"groups":{}}',
+    );
     expect(broken.ok).toBe(false);
     expect(broken.diagnostics[0].jsonPath?.slice(0, 2)).toEqual(['nodes', 0]);
     const future = readDocument(fileText().replace('texgraph/1', 'texgraph/9'));
@@ -77,9 +86,21 @@ describe('readDocument keeps unknown node types as placeholders', () => {
   it('a placeholder inside a group definition is listed in its scope', () => {
     const text = JSON.stringify({
       format: 'texgraph/1',
-      nodes: [{ id: 'g1', type: 'group', group: 'G', position: [0, 0], params: {} }, { id: 'output1', type: 'output/surface', position: [300, 0], params: {} }],
+      nodes: [
+        { id: 'g1', type: 'group', group: 'G', position: [0, 0], params: {} },
+        { id: 'output1', type: 'output/surface', position: [300, 0], params: {} },
+      ],
       edges: [],
-      groups: { G: { id: 'G', name: 'G', inputs: [], outputs: [], nodes: [{ id: 'q', type: 'plugin/thing', position: [0, 0], params: {} }], edges: [] } },
+      groups: {
+        G: {
+          id: 'G',
+          name: 'G',
+          inputs: [],
+          outputs: [],
+          nodes: [{ id: 'q', type: 'plugin/thing', position: [0, 0], params: {} }],
+          edges: [],
+        },
+      },
     });
     const r = readDocument(text);
     expect(r.ok && r.placeholders).toEqual([{ scope: { kind: 'group', id: 'G' }, node: 'q' }]);
@@ -126,8 +147,20 @@ describe('placeholders in the editor', () => {
     expect(fx.label).toBe('Renamed');
     expect(fx.params).toEqual(FUTURE.params);
     const copy = copyNodes(store.doc.nodes, store.doc.edges, new Set(['fx', 'noise']));
-    const { nodes, edges } = instantiate(copy, store.doc.nodes.map((n) => n.id), store.doc.edges.map((e) => e.id), [0, 500]);
-    expect(store.dispatch({ ops: [...nodes.map((node) => ({ kind: 'addNode' as const, scope: root, node })), ...edges.map((edge) => ({ kind: 'addEdge' as const, scope: root, edge }))] })).toBe(true);
+    const { nodes, edges } = instantiate(
+      copy,
+      store.doc.nodes.map((n) => n.id),
+      store.doc.edges.map((e) => e.id),
+      [0, 500],
+    );
+    expect(
+      store.dispatch({
+        ops: [
+          ...nodes.map((node) => ({ kind: 'addNode' as const, scope: root, node })),
+          ...edges.map((edge) => ({ kind: 'addEdge' as const, scope: root, edge })),
+        ],
+      }),
+    ).toBe(true);
     const pasted = store.doc.nodes.find((n) => n.type === 'future/warp' && n.id !== 'fx')!;
     expect(pasted.params).toEqual(FUTURE.params);
     expect(store.dispatch({ ops: [{ kind: 'removeNode', scope: root, node: 'fx' }] })).toBe(true);
@@ -159,7 +192,13 @@ describe('a code node whose code does not parse, saved with its wires (the user 
       format: 'texgraph/1',
       nodes: [
         { id: 'noise', type: 'noise/perlin3', position: [0, 0], params: {} },
-        { id: 'typing_c7', type: 'code', code: 'vec4 tint(float x) {\n  return vec4(x, x, x 1.0);\n}', position: [260, 0], params: {} },
+        {
+          id: 'typing_c7',
+          type: 'code',
+          code: 'vec4 tint(float x) {\n  return vec4(x, x, x 1.0);\n}',
+          position: [260, 0],
+          params: {},
+        },
         { id: 'output1', type: 'output/surface', position: [520, 0], params: {} },
       ],
       edges: [

@@ -22,7 +22,11 @@ describe('WebGL stays in src/render', () => {
     const offenders = files(SRC)
       .map((f) => relative(SRC, f).split('\\').join('/'))
       .filter((f) => !f.startsWith('render/') && !f.startsWith('node/'))
-      .filter((f) => readFileSync(join(SRC, f), 'utf8').split('\n').some((line) => WEBGL_CALL.test(line) && !line.trim().startsWith('//') && !line.trim().startsWith('*')));
+      .filter((f) =>
+        readFileSync(join(SRC, f), 'utf8')
+          .split('\n')
+          .some((line) => WEBGL_CALL.test(line) && !line.trim().startsWith('//') && !line.trim().startsWith('*')),
+      );
     expect(offenders).toEqual([]);
   });
 

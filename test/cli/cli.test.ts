@@ -12,7 +12,13 @@ let broken: string;
 beforeAll(() => {
   dir = tempDir();
   good = writeGraph(dir, 'uv.json', uvGraph);
-  const bad = graph([['uv', 'input/uv'], ['out', 'output/surface']], ['uv.nope->out.color']);
+  const bad = graph(
+    [
+      ['uv', 'input/uv'],
+      ['out', 'output/surface'],
+    ],
+    ['uv.nope->out.color'],
+  );
   broken = writeGraph(dir, 'broken.json', bad);
 });
 
@@ -42,13 +48,16 @@ describe('texgraph (spawned)', { timeout: 120_000 }, () => {
     expect(unknown.stderr).toContain('unknown command "paint"');
   });
 
-  it.each(['validate', 'compile', 'render', 'export', 'sample', 'golden'])('%s --help documents usage and exit codes', (name) => {
-    const run = spawnCli([name, '--help']);
-    expect(run.code).toBe(0);
-    expect(run.stdout).toContain(`Usage: texgraph ${name}`);
-    expect(run.stdout).toContain('Exit codes');
-    expect(run.stderr).toBe('');
-  });
+  it.each(['validate', 'compile', 'render', 'export', 'sample', 'golden'])(
+    '%s --help documents usage and exit codes',
+    (name) => {
+      const run = spawnCli([name, '--help']);
+      expect(run.code).toBe(0);
+      expect(run.stdout).toContain(`Usage: texgraph ${name}`);
+      expect(run.stdout).toContain('Exit codes');
+      expect(run.stderr).toBe('');
+    },
+  );
 
   it('rejects an unknown option with exit 2 and the command to read', () => {
     const run = spawnCli(['render', good, '--colour', 'red']);
@@ -109,7 +118,17 @@ describe('texgraph (spawned)', { timeout: 120_000 }, () => {
   });
 
   it('renders several graphs into a folder (a batch export), going on past one that fails', () => {
-    const grey = writeGraph(dir, 'grey.texgraph.json', graph([['c', 'input/color', { color: [0.5, 0.5, 0.5, 1] }], ['out', 'output/surface']], ['c.out->out.color']));
+    const grey = writeGraph(
+      dir,
+      'grey.texgraph.json',
+      graph(
+        [
+          ['c', 'input/color', { color: [0.5, 0.5, 0.5, 1] }],
+          ['out', 'output/surface'],
+        ],
+        ['c.out->out.color'],
+      ),
+    );
     const folder = join(dir, 'batch', 'out');
     const run = spawnCli(['render', good, broken, grey, '-o', folder, '--size', '8']);
     expect(run.code).toBe(1);
@@ -122,7 +141,9 @@ describe('texgraph (spawned)', { timeout: 120_000 }, () => {
     expect([uv.width, uv.height, uv.data[0]]).toEqual([8, 8, Math.round((0.5 / 8) * 255)]);
     // the same picture as the graph rendered on its own
     expect(spawnCli(['render', grey, '-o', join(dir, 'grey-alone.png'), '--size', '8']).code).toBe(0);
-    expect(PNG.sync.read(readFileSync(join(folder, 'grey.png'))).data).toEqual(PNG.sync.read(readFileSync(join(dir, 'grey-alone.png'))).data);
+    expect(PNG.sync.read(readFileSync(join(folder, 'grey.png'))).data).toEqual(
+      PNG.sync.read(readFileSync(join(dir, 'grey-alone.png'))).data,
+    );
     // one graph into a folder (it ends in a slash), and two files that would write the same PNG
     const one = spawnCli(['render', good, '-o', join(dir, 'single') + '/', '--size', '4']);
     expect(one.code).toBe(0);
@@ -149,7 +170,14 @@ describe('texgraph (spawned)', { timeout: 120_000 }, () => {
     expect(ok.code).toBe(0);
     expect(ok.stdout).toMatch(/uv\.json: ok \(\d+ shaders\)/);
     const code = 'vec4 tint(vec2 uv) {\n  vec4 c = vec4(uv, 0.0, 1.0);\n  return c * undefined_gain;\n}';
-    const doc = graph([['uv', 'input/uv'], ['c', 'code', {}, { code }], ['out', 'output/surface']], ['uv.out->c.uv', 'c.out->out.color']);
+    const doc = graph(
+      [
+        ['uv', 'input/uv'],
+        ['c', 'code', {}, { code }],
+        ['out', 'output/surface'],
+      ],
+      ['uv.out->c.uv', 'c.out->out.color'],
+    );
     const file = writeGraph(dir, 'code.json', doc);
     const run = spawnCli(['validate', good, file]);
     expect(run.code).toBe(1);

@@ -13,16 +13,31 @@ const dir = mkdtempSync(join(tmpdir(), 'texgraph-export-'));
 const file = join(dir, 'brass.texgraph.json');
 writeFileSync(
   file,
-  JSON.stringify(graph([['c', 'input/color', { color: [0.8, 0.6, 0.2, 1] }], ['out', 'output/surface', { metallic: 1, roughness: 0.3 }]], ['c.out->out.color'])),
+  JSON.stringify(
+    graph(
+      [
+        ['c', 'input/color', { color: [0.8, 0.6, 0.2, 1] }],
+        ['out', 'output/surface', { metallic: 1, roughness: 0.3 }],
+      ],
+      ['c.out->out.color'],
+    ),
+  ),
 );
 
 describe('texgraph export', () => {
-  it('writes the preset\'s files named after the graph file and lists them on stdout', async () => {
+  it("writes the preset's files named after the graph file and lists them on stdout", async () => {
     const out = join(dir, 'set');
     const run = await runCli(['export', file, '-o', out, '--preset', 'godot4', '--size', '8']);
     expect(run.stderr).toBe('');
     expect(run.code).toBe(0);
-    expect(readdirSync(out).sort()).toEqual(['brass.mtlx', 'brass_albedo.png', 'brass_emission.png', 'brass_height.png', 'brass_normal.png', 'brass_orm.png']);
+    expect(readdirSync(out).sort()).toEqual([
+      'brass.mtlx',
+      'brass_albedo.png',
+      'brass_emission.png',
+      'brass_height.png',
+      'brass_normal.png',
+      'brass_orm.png',
+    ]);
     expect(run.stdout.trim().split('\n')).toHaveLength(6);
   });
 

@@ -12,7 +12,17 @@ beforeAll(() => {
   dir = tempDir();
   results = join(dir, 'results');
   writeGraph(dir, 'uv.json', uvGraph);
-  writeGraph(dir, 'time.json', graph([['t', 'input/time'], ['out', 'output/surface']], ['t.out->out.color']));
+  writeGraph(
+    dir,
+    'time.json',
+    graph(
+      [
+        ['t', 'input/time'],
+        ['out', 'output/surface'],
+      ],
+      ['t.out->out.color'],
+    ),
+  );
 });
 
 const golden = (name: string) => join(dir, `${name}.mesa-llvmpipe.png`);
@@ -62,7 +72,17 @@ describe('texgraph golden', () => {
 
   it('reports a case that does not render as an error, which --update cannot fix', async () => {
     const bad = tempDir();
-    writeGraph(bad, 'bad.json', graph([['x', 'noise/not_a_node'], ['out', 'output/surface']], ['x.out->out.color']));
+    writeGraph(
+      bad,
+      'bad.json',
+      graph(
+        [
+          ['x', 'noise/not_a_node'],
+          ['out', 'output/surface'],
+        ],
+        ['x.out->out.color'],
+      ),
+    );
     const run = await runCli(['golden', bad, '--update']);
     expect(run.code).toBe(1);
     expect(run.stderr).toContain('bad.json');

@@ -16,7 +16,11 @@ export interface CliRun {
 
 /** Spawns `node src/cli/texgraph.ts ARGS` (through tsx) with `input` on stdin. */
 export function spawnCli(args: readonly string[], input = ''): CliRun {
-  const run = spawnSync(process.execPath, ['--no-deprecation', '--import', 'tsx', 'src/cli/texgraph.ts', ...args], { input, encoding: 'utf8', timeout: 60_000 });
+  const run = spawnSync(process.execPath, ['--no-deprecation', '--import', 'tsx', 'src/cli/texgraph.ts', ...args], {
+    input,
+    encoding: 'utf8',
+    timeout: 60_000,
+  });
   return { code: run.status, stdout: run.stdout, stderr: run.stderr };
 }
 

@@ -23,7 +23,12 @@ describe('shardOf', () => {
   });
 
   it('sorts by code unit, not by locale, so every machine cuts the same list', () => {
-    expect(shardOf(['b.json', 'B.json', 'a.json', 'Z.json'], { index: 1, total: 1 }, (s) => s)).toEqual(['B.json', 'Z.json', 'a.json', 'b.json']);
+    expect(shardOf(['b.json', 'B.json', 'a.json', 'Z.json'], { index: 1, total: 1 }, (s) => s)).toEqual([
+      'B.json',
+      'Z.json',
+      'a.json',
+      'b.json',
+    ]);
   });
 });
 
@@ -57,13 +62,26 @@ describe('texgraph render --shard', { timeout: 120_000 }, () => {
   beforeAll(() => {
     dir = tempDir();
     // five greys, named so that the sorted order differs from the command line's
-    graphs = ['e', 'b', 'd', 'a', 'c'].map((name, i) => writeGraph(dir, `${name}.json`, graph([['c', 'input/color', { color: [i / 4, i / 4, i / 4, 1] }], ['out', 'output/surface']], ['c.out->out.color'])));
+    graphs = ['e', 'b', 'd', 'a', 'c'].map((name, i) =>
+      writeGraph(
+        dir,
+        `${name}.json`,
+        graph(
+          [
+            ['c', 'input/color', { color: [i / 4, i / 4, i / 4, 1] }],
+            ['out', 'output/surface'],
+          ],
+          ['c.out->out.color'],
+        ),
+      ),
+    );
   });
 
   it('renders the K-th part of the sorted graphs; the shards together render each graph once', async () => {
     const out = join(dir, 'renders');
     const runs = [];
-    for (const k of [1, 2]) runs.push(await runCli(['render', ...graphs, '-o', out, '--size', '4', '--shard', `${k}/2`]));
+    for (const k of [1, 2])
+      runs.push(await runCli(['render', ...graphs, '-o', out, '--size', '4', '--shard', `${k}/2`]));
     expect(runs.map((r) => r.code)).toEqual([0, 0]);
     expect(runs[0].stdout.trim().split('\n')).toEqual(['a', 'b', 'c'].map((n) => join(out, `${n}.png`)));
     expect(runs[1].stdout.trim().split('\n')).toEqual(['d', 'e'].map((n) => join(out, `${n}.png`)));

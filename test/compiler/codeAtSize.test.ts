@@ -11,11 +11,23 @@ import { codeNode, doc, edge, node } from './docs';
 
 /** A vein function with `lines` lines: its body grown by repeating one statement. */
 function longCode(lines: number, salt = ''): string {
-  const body = Array.from({ length: lines - 4 }, (_, i) => (i % 50 === 0 ? `    // step ${i} ${salt}` : '    s = s * 0.999 + 0.0005;'));
-  return ['float vein(vec3 position, float sharpness) {', '    float s = sin(position.x);', ...body, '    return pow(1.0 - abs(s), sharpness);', '}'].join('\n');
+  const body = Array.from({ length: lines - 4 }, (_, i) =>
+    i % 50 === 0 ? `    // step ${i} ${salt}` : '    s = s * 0.999 + 0.0005;',
+  );
+  return [
+    'float vein(vec3 position, float sharpness) {',
+    '    float s = sin(position.x);',
+    ...body,
+    '    return pow(1.0 - abs(s), sharpness);',
+    '}',
+  ].join('\n');
 }
 
-const graph = (code: string) => doc([node('pos', 'input/position'), codeNode('big', code), node('m', 'math/multiply'), node('o', 'output/surface')], [edge('pos.out', 'big.position'), edge('big.out', 'm.a'), edge('m.out', 'o.color')]);
+const graph = (code: string) =>
+  doc(
+    [node('pos', 'input/position'), codeNode('big', code), node('m', 'math/multiply'), node('o', 'output/surface')],
+    [edge('pos.out', 'big.position'), edge('big.out', 'm.a'), edge('m.out', 'o.color')],
+  );
 
 describe('a 3,000-line code node', () => {
   it('compiles for the output and validates, its lines kept in order', () => {
@@ -34,7 +46,12 @@ describe('a 3,000-line code node', () => {
     const code = longCode(3000, 'read once');
     const before = codeReadCount();
     const d = graph(code);
-    for (const options of [{}, { stage: 'vertex' as const }, { target: { kind: 'node' as const, node: 'big' } }, { target: { kind: 'node' as const, node: 'm' } }]) {
+    for (const options of [
+      {},
+      { stage: 'vertex' as const },
+      { target: { kind: 'node' as const, node: 'big' } },
+      { target: { kind: 'node' as const, node: 'm' } },
+    ]) {
       expect(compile(structuredClone(d), options).source).not.toBe('');
     }
     expect(codeReadCount() - before).toBe(1);
@@ -50,13 +67,18 @@ describe('limits with words', () => {
   it(`a code node over ${MAX_CODE_LENGTH / 1024 / 1024} MiB is refused naming the node, its size and the limit; the rest of the graph still compiles`, () => {
     const line = '    s = s * 0.999 + 0.0005;\n';
     const code = `float f(float s) {\n${line.repeat(Math.ceil(MAX_CODE_LENGTH / line.length) + 10)}    return s;\n}\n`;
-    const d = doc([codeNode('huge', code), node('a', 'math/add'), node('o', 'output/surface')], [edge('a.out', 'o.color')]);
+    const d = doc(
+      [codeNode('huge', code), node('a', 'math/add'), node('o', 'output/surface')],
+      [edge('a.out', 'o.color')],
+    );
     const r = compile(d, { target: { kind: 'node', node: 'huge' } });
     expect(r.source).toBe('');
     const errors = r.diagnostics.filter((x) => x.severity === 'error');
     expect(errors).toHaveLength(1);
     expect(errors[0]).toMatchObject({ code: 'code-too-large', node: 'huge', line: 1, jsonPath: ['nodes', 0, 'code'] });
-    expect(errors[0].message).toMatch(/this code is 2\.0 MiB \(\d+ lines\), more than the 2\.0 MiB a code node may hold: split it/);
+    expect(errors[0].message).toMatch(
+      /this code is 2\.0 MiB \(\d+ lines\), more than the 2\.0 MiB a code node may hold: split it/,
+    );
     expect(compile(d).diagnostics.filter((x) => x.severity === 'error')).toEqual([]);
   });
 
@@ -71,7 +93,13 @@ describe('limits with words', () => {
     for (const code of cases) {
       const a = analyseCode(code);
       expect(a.ok).toBe(false);
-      expect(!a.ok && a.problems).toEqual([expect.objectContaining({ code: 'code-syntax', line: 2, message: expect.stringContaining(`nests deeper than ${MAX_NESTING} levels`) })]);
+      expect(!a.ok && a.problems).toEqual([
+        expect.objectContaining({
+          code: 'code-syntax',
+          line: 2,
+          message: expect.stringContaining(`nests deeper than ${MAX_NESTING} levels`),
+        }),
+      ]);
     }
   });
 

@@ -19,7 +19,9 @@ vec3 shade(vec3 p, float k, out float m, out vec2 uv) {
 }
 `;
 
-const target = (n: string, port?: string) => ({ target: { kind: 'node' as const, node: n, ...(port ? { port } : {}) } });
+const target = (n: string, port?: string) => ({
+  target: { kind: 'node' as const, node: n, ...(port ? { port } : {}) },
+});
 
 describe('code node ports', () => {
   it('come from the last function: in params are inputs, out params and the return value outputs', () => {
@@ -70,12 +72,25 @@ describe('code node emission', () => {
   it('two code nodes with the same text share one copy; different texts get different names', () => {
     const a = 'float f(float x) { return x + 1.0; }';
     const b = 'float f(float x) { return x + 2.0; }';
-    const d = doc([codeNode('x', a), codeNode('y', a), codeNode('z', b), codeNode('sum', 'float s(float p, float q, float r) { return p + q + r; }')], [edge('x.out', 'sum.p'), edge('y.out', 'sum.q'), edge('z.out', 'sum.r')]);
+    const d = doc(
+      [
+        codeNode('x', a),
+        codeNode('y', a),
+        codeNode('z', b),
+        codeNode('sum', 'float s(float p, float q, float r) { return p + q + r; }'),
+      ],
+      [edge('x.out', 'sum.p'), edge('y.out', 'sum.q'), edge('z.out', 'sum.r')],
+    );
     const r = compile(d, target('sum'));
     expect(errorsOf(r)).toEqual([]);
     expect(r.source.match(/return x \+ 1\.0/g)).toHaveLength(1);
     expect(r.source.match(/return x \+ 2\.0/g)).toHaveLength(1);
-    expect(r.nodeLines.filter((l) => l.kind === 'code').map((l) => l.node).sort()).toEqual(['sum', 'x', 'y', 'z']);
+    expect(
+      r.nodeLines
+        .filter((l) => l.kind === 'code')
+        .map((l) => l.node)
+        .sort(),
+    ).toEqual(['sum', 'x', 'y', 'z']);
     expect(validateGlsl(r.source).ok).toBe(true);
   });
 
@@ -87,7 +102,13 @@ describe('code node emission', () => {
   });
 
   it('genType code is emitted for the connected type', () => {
-    const d = doc([codeNode('v', 'vec3 v() { return vec3(1.0, 2.0, 3.0); }'), codeNode('t', 'genType twice(genType x) { return x * 2.0; }')], [edge('v.out', 't.x')]);
+    const d = doc(
+      [
+        codeNode('v', 'vec3 v() { return vec3(1.0, 2.0, 3.0); }'),
+        codeNode('t', 'genType twice(genType x) { return x * 2.0; }'),
+      ],
+      [edge('v.out', 't.x')],
+    );
     const r = compile(d, target('t'));
     expect(errorsOf(r)).toEqual([]);
     expect(r.outputType).toBe('vec3');
@@ -96,7 +117,10 @@ describe('code node emission', () => {
   });
 
   it('parameters become uniforms named by position, never by the user identifier', () => {
-    const r = compile(doc([codeNode('c', 'float f(float secretName, vec3 other) { return secretName + other.x; }', { secretName: 2 })]), target('c'));
+    const r = compile(
+      doc([codeNode('c', 'float f(float secretName, vec3 other) { return secretName + other.x; }', { secretName: 2 })]),
+      target('c'),
+    );
     expect(r.uniforms.map((u) => [u.name, u.type, u.param, u.value])).toEqual([
       ['u_n0_i0', 'float', 'secretName', 2],
       ['u_n0_i1', 'vec3', 'other', [0, 0, 0]],
@@ -140,9 +164,15 @@ describe('forbidden constructs in code nodes', () => {
   });
 
   it('rejects inout parameters and types a node cannot carry', () => {
-    expect(errorsOf(compile(doc([codeNode('c', 'float f(inout float x) { return x; }')]), target('c')))).toEqual(['unsupported-qualifier:c']);
-    expect(errorsOf(compile(doc([codeNode('c', 'float f(mat3 m) { return m[0][0]; }')]), target('c')))).toEqual(['unknown-type:c']);
-    expect(errorsOf(compile(doc([codeNode('c', 'mat3 f(float x) { return mat3(x); }')]), target('c')))).toEqual(['unknown-type:c']);
+    expect(errorsOf(compile(doc([codeNode('c', 'float f(inout float x) { return x; }')]), target('c')))).toEqual([
+      'unsupported-qualifier:c',
+    ]);
+    expect(errorsOf(compile(doc([codeNode('c', 'float f(mat3 m) { return m[0][0]; }')]), target('c')))).toEqual([
+      'unknown-type:c',
+    ]);
+    expect(errorsOf(compile(doc([codeNode('c', 'mat3 f(float x) { return mat3(x); }')]), target('c')))).toEqual([
+      'unknown-type:c',
+    ]);
   });
 
   it('an error in a node the target does not need does not stop the compile', () => {

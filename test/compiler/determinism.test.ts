@@ -7,7 +7,13 @@ import { uniformValues } from '../../src/compiler/uniformValues';
 import type { Edge, GraphDocument, NodeInstance } from '../../src/graph/types';
 import { codeNode, doc, edge, group, node } from './docs';
 
-const G = group('G', [{ name: 'x', type: 'float' }], [{ name: 'y', type: 'float' }], [node('i', 'group/input'), node('s', 'math/add', { params: { b: 0.5 } }), node('o', 'group/output')], [edge('i.x', 's.a'), edge('s.out', 'o.y')]);
+const G = group(
+  'G',
+  [{ name: 'x', type: 'float' }],
+  [{ name: 'y', type: 'float' }],
+  [node('i', 'group/input'), node('s', 'math/add', { params: { b: 0.5 } }), node('o', 'group/output')],
+  [edge('i.x', 's.a'), edge('s.out', 'o.y')],
+);
 
 interface Kind {
   readonly make: (id: string) => NodeInstance;
@@ -52,7 +58,10 @@ const graphArb = fc
   });
 
 function permute<T>(items: readonly T[], keys: readonly number[]): T[] {
-  return items.map((item, i) => [keys[i % keys.length] * 1000 + i, item] as const).sort((a, b) => a[0] - b[0]).map(([, item]) => item);
+  return items
+    .map((item, i) => [keys[i % keys.length] * 1000 + i, item] as const)
+    .sort((a, b) => a[0] - b[0])
+    .map(([, item]) => item);
 }
 
 const both = (d: GraphDocument) => [compile(d).source, compile(d, { stage: 'vertex' }).source];
@@ -75,7 +84,13 @@ describe('determinism', () => {
       fc.property(graphArb, fc.double({ min: -10, max: 10, noNaN: true }), fc.string(), (d, value, label) => {
         const edited: GraphDocument = {
           ...d,
-          nodes: d.nodes.map((n, i) => ({ ...n, position: [i * 37, -i] as const, label, color: '#123456', params: { a: value, b: value, x: value, y: value, color: [value, 0, 0, 1] } })),
+          nodes: d.nodes.map((n, i) => ({
+            ...n,
+            position: [i * 37, -i] as const,
+            label,
+            color: '#123456',
+            params: { a: value, b: value, x: value, y: value, color: [value, 0, 0, 1] },
+          })),
           groups: { G: { ...G, nodes: G.nodes.map((n) => (n.id === 's' ? { ...n, params: { b: value } } : n)) } },
         };
         const before = compile(d);
@@ -95,7 +110,11 @@ describe('determinism', () => {
         const inserted: GraphDocument = {
           ...d,
           nodes: [...d.nodes, node('zz-inserted', 'math/add')],
-          edges: [...d.edges.filter((e) => e !== wire), edge(`${wire.from.node}.${wire.from.port}`, 'zz-inserted.a', 'e-in'), edge('zz-inserted.out', `${wire.to.node}.color`, 'e-out')],
+          edges: [
+            ...d.edges.filter((e) => e !== wire),
+            edge(`${wire.from.node}.${wire.from.port}`, 'zz-inserted.a', 'e-in'),
+            edge('zz-inserted.out', `${wire.to.node}.color`, 'e-out'),
+          ],
         };
         expect(compile(inserted).source).not.toBe(compile(d).source);
       }),
@@ -107,7 +126,9 @@ describe('determinism', () => {
     fc.assert(
       fc.property(graphArb, fc.nat(), (d, pick) => {
         const full = compile(d);
-        const needed = new Set(full.nodeLines.filter((l) => l.kind === 'call' && l.path.length === 0).map((l) => l.node));
+        const needed = new Set(
+          full.nodeLines.filter((l) => l.kind === 'call' && l.path.length === 0).map((l) => l.node),
+        );
         const candidates = d.edges.filter((e) => e.id === 'ecolor' || needed.has(e.to.node));
         const cut = candidates[pick % candidates.length];
         expect(compile({ ...d, edges: d.edges.filter((e) => e !== cut) }).source).not.toBe(full.source);
@@ -117,9 +138,18 @@ describe('determinism', () => {
   });
 
   it('changing a setting or a code node text changes the source', () => {
-    const base = doc([node('f', 'fractal/fbm'), codeNode('c', 'float f(float v) { return v; }'), node('o', 'output/surface')], [edge('f.out', 'c.v'), edge('c.out', 'o.color')]);
-    const setting = { ...base, nodes: base.nodes.map((n) => (n.id === 'f' ? { ...n, settings: { basis: 'simplex3' } } : n)) };
-    const code = { ...base, nodes: base.nodes.map((n) => (n.id === 'c' ? { ...n, code: 'float f(float v) { return -v; }' } : n)) };
+    const base = doc(
+      [node('f', 'fractal/fbm'), codeNode('c', 'float f(float v) { return v; }'), node('o', 'output/surface')],
+      [edge('f.out', 'c.v'), edge('c.out', 'o.color')],
+    );
+    const setting = {
+      ...base,
+      nodes: base.nodes.map((n) => (n.id === 'f' ? { ...n, settings: { basis: 'simplex3' } } : n)),
+    };
+    const code = {
+      ...base,
+      nodes: base.nodes.map((n) => (n.id === 'c' ? { ...n, code: 'float f(float v) { return -v; }' } : n)),
+    };
     const sources = new Set([compile(base).source, compile(setting).source, compile(code).source]);
     expect(sources.size).toBe(3);
   });

@@ -1,5 +1,12 @@
 // Small document builders for compiler tests.
-import type { Edge, GraphDocument, GroupDefinition, InterfacePort, NodeInstance, ParamValue } from '../../src/graph/types';
+import type {
+  Edge,
+  GraphDocument,
+  GroupDefinition,
+  InterfacePort,
+  NodeInstance,
+  ParamValue,
+} from '../../src/graph/types';
 
 /** A node instance with defaults for the fields tests do not care about. */
 export function node(id: string, type: string, extra: Partial<Omit<NodeInstance, 'id' | 'type'>> = {}): NodeInstance {
@@ -19,16 +26,28 @@ export function edge(from: string, to: string, id = `${from}->${to}`): Edge {
 }
 
 /** A document. */
-export function doc(nodes: NodeInstance[], edges: Edge[] = [], groups: Record<string, GroupDefinition> = {}): GraphDocument {
+export function doc(
+  nodes: NodeInstance[],
+  edges: Edge[] = [],
+  groups: Record<string, GroupDefinition> = {},
+): GraphDocument {
   return { format: 'texgraph/1', nodes, edges, groups };
 }
 
 /** A group definition. */
-export function group(id: string, inputs: InterfacePort[], outputs: InterfacePort[], nodes: NodeInstance[], edges: Edge[]): GroupDefinition {
+export function group(
+  id: string,
+  inputs: InterfacePort[],
+  outputs: InterfacePort[],
+  nodes: NodeInstance[],
+  edges: Edge[],
+): GroupDefinition {
   return { id, name: `Group ${id}`, inputs, outputs, nodes, edges };
 }
 
 /** Error diagnostics of a compile result, as "code:node" strings for readable assertions. */
-export function errorsOf(result: { diagnostics: readonly { severity: string; code: string; node?: string }[] }): string[] {
+export function errorsOf(result: {
+  diagnostics: readonly { severity: string; code: string; node?: string }[];
+}): string[] {
   return result.diagnostics.filter((d) => d.severity === 'error').map((d) => `${d.code}:${d.node ?? ''}`);
 }

@@ -19,14 +19,27 @@ function example(file: string): GraphDocument {
   return r.doc;
 }
 
-function group(doc: GraphDocument, nodes: string[], scope: { kind: 'root' } | { kind: 'group'; id: string } = { kind: 'root' }, id = 'grouped'): GraphDocument {
-  const r = applyOperation(doc, { kind: 'group', scope, nodes, group: id, instance: id, name: id }, { resolvePorts: portResolver });
+function group(
+  doc: GraphDocument,
+  nodes: string[],
+  scope: { kind: 'root' } | { kind: 'group'; id: string } = { kind: 'root' },
+  id = 'grouped',
+): GraphDocument {
+  const r = applyOperation(
+    doc,
+    { kind: 'group', scope, nodes, group: id, instance: id, name: id },
+    { resolvePorts: portResolver },
+  );
   if (!r.ok) throw new Error(r.error.message);
   return r.doc;
 }
 
 /** 64 points over a slab of texture space. */
-const POINTS: number[][] = Array.from({ length: 64 }, (_, i) => [((i % 8) - 3.5) * 0.37, (Math.floor(i / 8) - 3.5) * 0.29, 0.1 * (i % 5)]);
+const POINTS: number[][] = Array.from({ length: 64 }, (_, i) => [
+  ((i % 8) - 3.5) * 0.37,
+  (Math.floor(i / 8) - 3.5) * 0.29,
+  0.1 * (i % 5),
+]);
 
 describe('grouped graphs compute the same values', () => {
   beforeAll(() => {
@@ -44,7 +57,12 @@ describe('grouped graphs compute the same values', () => {
   for (const [file, picked, nested] of cases) {
     it(`${file}: grouped, and grouped again inside, the same bits at 64 points`, async () => {
       const doc = example(file);
-      const inner = picked.length ? picked : doc.nodes.filter((n) => n.type !== 'output/surface' && n.type !== 'input/position').map((n) => n.id).slice(0, 4);
+      const inner = picked.length
+        ? picked
+        : doc.nodes
+            .filter((n) => n.type !== 'output/surface' && n.type !== 'input/position')
+            .map((n) => n.id)
+            .slice(0, 4);
       const once = group(doc, inner);
       const twice = group(once, nested.length ? nested : inner.slice(1, 3), { kind: 'group', id: 'grouped' }, 'inner');
       for (const d of [once, twice]) {
@@ -53,7 +71,10 @@ describe('grouped graphs compute the same values', () => {
         expect((r.source.match(/^void g\d+\(/gm) ?? []).length).toBe(Object.keys(d.groups).length);
       }
       const reference = await sampleGraph(doc, POINTS);
-      expect(new Set(reference.map((v) => JSON.stringify(v))).size, 'the texture varies over the points').toBeGreaterThan(20);
+      expect(
+        new Set(reference.map((v) => JSON.stringify(v))).size,
+        'the texture varies over the points',
+      ).toBeGreaterThan(20);
       expect(await sampleGraph(once, POINTS)).toEqual(reference);
       expect(await sampleGraph(twice, POINTS)).toEqual(reference);
     });

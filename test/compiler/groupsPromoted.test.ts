@@ -18,9 +18,20 @@ import { codeNode, doc, edge, errorsOf, group, node } from './docs';
 
 /** G(x) -> y = x * b (inner multiply, b = 0.25), used by g1 (x = 2) and g2 (x = 4); output g1 + g2. */
 function base(): GraphDocument {
-  const G = group('G', [{ name: 'x', type: 'float', default: 1 }], [{ name: 'y', type: 'float' }], [node('in', 'group/input'), node('mul', 'math/multiply', { params: { b: 0.25 } }), node('out', 'group/output')], [edge('in.x', 'mul.a'), edge('mul.out', 'out.y')]);
+  const G = group(
+    'G',
+    [{ name: 'x', type: 'float', default: 1 }],
+    [{ name: 'y', type: 'float' }],
+    [node('in', 'group/input'), node('mul', 'math/multiply', { params: { b: 0.25 } }), node('out', 'group/output')],
+    [edge('in.x', 'mul.a'), edge('mul.out', 'out.y')],
+  );
   return doc(
-    [node('g1', 'group', { group: 'G', params: { x: 2 } }), node('g2', 'group', { group: 'G', params: { x: 4 } }), codeNode('sum', 'float s(float a, float b) { return a + b; }'), node('o', 'output/surface')],
+    [
+      node('g1', 'group', { group: 'G', params: { x: 2 } }),
+      node('g2', 'group', { group: 'G', params: { x: 4 } }),
+      codeNode('sum', 'float s(float a, float b) { return a + b; }'),
+      node('o', 'output/surface'),
+    ],
     [edge('g1.y', 'sum.a'), edge('g2.y', 'sum.b'), edge('sum.out', 'o.color')],
     { G },
   );
@@ -35,7 +46,10 @@ function promoted(): GraphDocument {
   return r.doc;
 }
 
-const withParam = (d: GraphDocument, id: string, name: string, value: number): GraphDocument => ({ ...d, nodes: d.nodes.map((n) => (n.id === id ? { ...n, params: { ...n.params, [name]: value } } : n)) });
+const withParam = (d: GraphDocument, id: string, name: string, value: number): GraphDocument => ({
+  ...d,
+  nodes: d.nodes.map((n) => (n.id === id ? { ...n, params: { ...n.params, [name]: value } } : n)),
+});
 
 describe('promoted parameters', () => {
   it('become an argument of the group function and one uniform per instance, replacing the shared inner uniform', () => {
@@ -72,7 +86,13 @@ describe('promoted parameters', () => {
     const b = ports.ports.inputs.find((i) => i.name === 'b');
     expect(b?.spec).toMatchObject({ widget: 'slider', softMin: 0, softMax: 2 });
     // an input feeding a scale's p (implicit position) stays a plain input with its default
-    const S = group('S', [{ name: 'p', type: 'vec3' }], [{ name: 'q', type: 'vec3' }], [node('in', 'group/input'), node('sc', 'coord/scale'), node('out', 'group/output')], [edge('in.p', 'sc.p'), edge('sc.out', 'out.q')]);
+    const S = group(
+      'S',
+      [{ name: 'p', type: 'vec3' }],
+      [{ name: 'q', type: 'vec3' }],
+      [node('in', 'group/input'), node('sc', 'coord/scale'), node('out', 'group/output')],
+      [edge('in.p', 'sc.p'), edge('sc.out', 'out.q')],
+    );
     const s = doc([node('s', 'group', { group: 'S' })], [], { S });
     const sp = resolvePorts(s.nodes[0], s, { kind: 'root' });
     expect(sp.ok && sp.ports.inputs[0].spec.implicit).toBeUndefined();

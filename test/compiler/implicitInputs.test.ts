@@ -8,7 +8,8 @@ import { definitionPorts } from '../../src/nodes/ports';
 import { validateGlsl } from '../../src/node/glslang';
 import { doc, edge, errorsOf, group, node } from './docs';
 
-const alone = (type: string, extra = {}) => doc([node('n', type, extra), node('o', 'output/surface')], [edge('n.out', 'o.color')]);
+const alone = (type: string, extra = {}) =>
+  doc([node('n', type, extra), node('o', 'output/surface')], [edge('n.out', 'o.color')]);
 
 describe('implicit coordinate inputs', () => {
   it('every noise, fractal, pattern and coordinate node takes the texture position on p', () => {
@@ -35,7 +36,12 @@ describe('implicit coordinate inputs', () => {
   });
 
   it('a wire replaces it', () => {
-    const r = compile(doc([node('s', 'coord/scale'), node('n', 'noise/perlin3'), node('o', 'output/surface')], [edge('s.out', 'n.p'), edge('n.out', 'o.color')]));
+    const r = compile(
+      doc(
+        [node('s', 'coord/scale'), node('n', 'noise/perlin3'), node('o', 'output/surface')],
+        [edge('s.out', 'n.p'), edge('n.out', 'o.color')],
+      ),
+    );
     expect(r.source).toMatch(/= scale_coords\(tg_position, /);
     expect(r.source).toMatch(/= perlin3\(n\d+_out\);/);
   });
@@ -48,8 +54,18 @@ describe('implicit coordinate inputs', () => {
   });
 
   it('valid in the vertex stage (displacement) and inside a group function', () => {
-    const G = group('G', [], [{ name: 'y', type: 'float' }], [node('n', 'fractal/turbulence'), node('out', 'group/output')], [edge('n.out', 'out.y')]);
-    const d = doc([node('g', 'group', { group: 'G' }), node('o', 'output/surface')], [edge('g.y', 'o.displacement'), edge('g.y', 'o.color')], { G });
+    const G = group(
+      'G',
+      [],
+      [{ name: 'y', type: 'float' }],
+      [node('n', 'fractal/turbulence'), node('out', 'group/output')],
+      [edge('n.out', 'out.y')],
+    );
+    const d = doc(
+      [node('g', 'group', { group: 'G' }), node('o', 'output/surface')],
+      [edge('g.y', 'o.displacement'), edge('g.y', 'o.color')],
+      { G },
+    );
     const fragment = compile(d);
     const vertex = compile(d, { stage: 'vertex' });
     expect(errorsOf(fragment)).toEqual([]);

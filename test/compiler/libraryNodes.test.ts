@@ -11,26 +11,46 @@ import type { NodeDefinition } from '../../src/nodes/types';
 import { validateGlsl } from '../../src/node/glslang';
 import { codeNode, doc, edge, errorsOf, node } from './docs';
 
-const SOURCE = { vec2: 'vec2 src() { return vec2(0.25, 0.5); }', vec3: 'vec3 src() { return vec3(0.25, 0.5, 0.75); }', vec4: 'vec4 src() { return vec4(0.25, 0.5, 0.75, 1.0); }' };
+const SOURCE = {
+  vec2: 'vec2 src() { return vec2(0.25, 0.5); }',
+  vec3: 'vec3 src() { return vec3(0.25, 0.5, 0.75); }',
+  vec4: 'vec4 src() { return vec4(0.25, 0.5, 0.75, 1.0); }',
+};
 
 /** Variants of a node: default settings, each option of each setting, genType fed with each vector type. */
 function variants(def: NodeDefinition): { name: string; doc: GraphDocument }[] {
   const out = [{ name: 'defaults', doc: doc([node('n', def.type)]) }];
   for (const setting of def.settings ?? []) {
     for (const option of setting.options) {
-      if (option.value !== setting.default) out.push({ name: `${setting.name}=${option.value}`, doc: doc([node('n', def.type, { settings: { [setting.name]: option.value } })]) });
+      if (option.value !== setting.default)
+        out.push({
+          name: `${setting.name}=${option.value}`,
+          doc: doc([node('n', def.type, { settings: { [setting.name]: option.value } })]),
+        });
     }
   }
   const generic = definitionPorts(def).inputs.filter((p) => p.type === 'genType');
   if (generic.length) {
     for (const [type, code] of Object.entries(SOURCE)) {
-      out.push({ name: `genType=${type}`, doc: doc([codeNode('src', code), node('n', def.type)], generic.map((p) => edge('src.out', `n.${p.name}`))) });
+      out.push({
+        name: `genType=${type}`,
+        doc: doc(
+          [codeNode('src', code), node('n', def.type)],
+          generic.map((p) => edge('src.out', `n.${p.name}`)),
+        ),
+      });
     }
     // Two overloads in one shader (float upstream, vec3 here): each emitted once, nothing defined twice.
     const float = definitionPorts(def).outputs.findIndex((o) => o.type === 'genType' || o.type === 'float');
     if (float >= 0) {
       const m = definitionPorts(def).outputs[float].name;
-      out.push({ name: 'float and vec3 overloads together', doc: doc([node('m', def.type), codeNode('widen', 'vec3 widen(float x) { return vec3(x); }'), node('n', def.type)], [edge(`m.${m}`, 'widen.x'), ...generic.map((p) => edge('widen.out', `n.${p.name}`))]) });
+      out.push({
+        name: 'float and vec3 overloads together',
+        doc: doc(
+          [node('m', def.type), codeNode('widen', 'vec3 widen(float x) { return vec3(x); }'), node('n', def.type)],
+          [edge(`m.${m}`, 'widen.x'), ...generic.map((p) => edge('widen.out', `n.${p.name}`))],
+        ),
+      });
     }
   }
   return out;

@@ -12,7 +12,10 @@ const BROKEN = 'float f(float x) {\n    float y = x * 2.0;\n    return y + vec2(
 
 describe('mapGlslLog', () => {
   it('maps a real glslang error in a code node to the node and the line in its code', () => {
-    const d = doc([node('a', 'math/add'), codeNode('broken', BROKEN), node('o', 'output/surface')], [edge('a.out', 'broken.x'), edge('broken.out', 'o.color')]);
+    const d = doc(
+      [node('a', 'math/add'), codeNode('broken', BROKEN), node('o', 'output/surface')],
+      [edge('a.out', 'broken.x'), edge('broken.out', 'o.color')],
+    );
     const r = compile(d);
     expect(r.source).not.toBe('');
     const v = validateGlsl(r.source);
@@ -25,8 +28,16 @@ describe('mapGlslLog', () => {
   });
 
   it('inside a group, names the instance path', () => {
-    const G = group('G', [], [{ name: 'y', type: 'float' }], [codeNode('inner', BROKEN), node('out', 'group/output')], [edge('inner.out', 'out.y')]);
-    const r = compile(doc([node('inst', 'group', { group: 'G' }), node('o', 'output/surface')], [edge('inst.y', 'o.color')], { G }));
+    const G = group(
+      'G',
+      [],
+      [{ name: 'y', type: 'float' }],
+      [codeNode('inner', BROKEN), node('out', 'group/output')],
+      [edge('inner.out', 'out.y')],
+    );
+    const r = compile(
+      doc([node('inst', 'group', { group: 'G' }), node('o', 'output/surface')], [edge('inst.y', 'o.color')], { G }),
+    );
     const mapped = mapGlslLog(validateGlsl(r.source).log, r);
     expect(mapped[0]).toMatchObject({ node: 'inner', path: ['inst'], line: 3 });
   });
@@ -41,11 +52,17 @@ describe('mapGlslLog', () => {
 
   it('keeps lines no node owns as plain diagnostics', () => {
     const r = compile(doc([node('a', 'math/add'), node('o', 'output/surface')], [edge('a.out', 'o.color')]));
-    expect(mapGlslLog('ERROR: 0:1: bad version\n', r)).toEqual([{ severity: 'error', code: 'glsl', line: 1, message: 'generated shader line 1: bad version' }]);
+    expect(mapGlslLog('ERROR: 0:1: bad version\n', r)).toEqual([
+      { severity: 'error', code: 'glsl', line: 1, message: 'generated shader line 1: bad version' },
+    ]);
   });
 
   it('parses both formats and skips summary lines', () => {
-    expect(parseGlslLog("ERROR: 0:57: 'x' : undeclared identifier\nERROR: 0:57: '' : compilation terminated\nERROR: 2 compilation errors.  No code generated.\n0:12(3): warning: unused\n")).toEqual([
+    expect(
+      parseGlslLog(
+        "ERROR: 0:57: 'x' : undeclared identifier\nERROR: 0:57: '' : compilation terminated\nERROR: 2 compilation errors.  No code generated.\n0:12(3): warning: unused\n",
+      ),
+    ).toEqual([
       { severity: 'error', line: 57, message: "'x' : undeclared identifier" },
       { severity: 'warning', line: 12, message: 'unused' },
     ]);

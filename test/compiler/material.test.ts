@@ -14,11 +14,12 @@ import { validateGlsl } from '../../src/node/glslang';
 import { graph } from '../node/graphs';
 
 const DIR = join(__dirname, '../../public/examples');
-const MAIN = 'void main() {\n    TgMaterial m = tg_material();\n    tg_fragColor = m.baseColor + vec4(m.normal, m.height) * 0.0 + vec4(m.roughness, m.metallic, m.occlusion, m.opacity) * 0.0 + vec4(m.emission, 0.0) * 0.0;\n}\n';
+const MAIN =
+  'void main() {\n    TgMaterial m = tg_material();\n    tg_fragColor = m.baseColor + vec4(m.normal, m.height) * 0.0 + vec4(m.roughness, m.metallic, m.occlusion, m.opacity) * 0.0 + vec4(m.emission, 0.0) * 0.0;\n}\n';
 
 describe('compileMaterial', () => {
   const files = readdirSync(DIR).filter((f) => f.endsWith('.json'));
-  it.each(files)('%s: the material validates, and shares the colour program\'s uniforms', (file) => {
+  it.each(files)("%s: the material validates, and shares the colour program's uniforms", (file) => {
     const parsed = parseGraph(readFileSync(join(DIR, file), 'utf8'));
     if (!parsed.ok) throw new Error(file);
     const material = compileMaterial(parsed.doc);
@@ -47,7 +48,10 @@ describe('compileMaterial', () => {
       expect(validateGlsl(result.source + MAIN).errors, channel).toEqual([]);
       expect(result.source.includes('tg_height()'), channel).toBe(channel === 'normal' || channel === 'height');
       expect(result.source.includes('hx1'), channel).toBe(channel === 'normal');
-      expect(result.uniforms.some((u) => u.param === 'roughness'), channel).toBe(channel === 'roughness');
+      expect(
+        result.uniforms.some((u) => u.param === 'roughness'),
+        channel,
+      ).toBe(channel === 'roughness');
     }
   });
 

@@ -6,7 +6,10 @@ import { codeNode, doc, edge, node } from './docs';
 
 describe('parseGraph', () => {
   it('opens a valid document with library and code nodes', () => {
-    const d = doc([codeNode('c', 'vec3 f(float t) { return vec3(t); }'), node('a', 'math/add'), node('o', 'output/surface')], [edge('c.out', 'a.a'), edge('a.out', 'o.color')]);
+    const d = doc(
+      [codeNode('c', 'vec3 f(float t) { return vec3(t); }'), node('a', 'math/add'), node('o', 'output/surface')],
+      [edge('c.out', 'a.a'), edge('a.out', 'o.color')],
+    );
     const r = parseGraph(JSON.stringify(d));
     expect(r.diagnostics.filter((x) => x.severity === 'error')).toEqual([]);
     expect(r.ok).toBe(true);
@@ -20,7 +23,9 @@ describe('parseGraph', () => {
 
   it('the resolver gives ports, an error for unparsable code, undefined for unknown types', () => {
     const d = doc([]);
-    expect(portResolver(codeNode('c', 'float f(vec2 uv, out float m) { m = 1.0; return uv.x; }'), { kind: 'root' }, d)).toEqual({
+    expect(
+      portResolver(codeNode('c', 'float f(vec2 uv, out float m) { m = 1.0; return uv.x; }'), { kind: 'root' }, d),
+    ).toEqual({
       inputs: [{ name: 'uv', type: 'vec2', connectable: true }],
       outputs: [
         { name: 'out', type: 'float' },

@@ -23,7 +23,9 @@ describe('pruning', () => {
     // The output's colour is wired, and its displacement belongs to the vertex stage.
     expect(new Set(r.uniforms.map((u) => u.node))).toEqual(new Set(['chain']));
     expect(compile(d, { stage: 'vertex' }).uniforms.map((u) => `${u.node}.${u.param}`)).toEqual(['o.displacement']);
-    expect(new Set(r.nodeLines.filter((l) => l.kind === 'call').map((l) => l.node))).toEqual(new Set(['used', 'chain']));
+    expect(new Set(r.nodeLines.filter((l) => l.kind === 'call').map((l) => l.node))).toEqual(
+      new Set(['used', 'chain']),
+    );
   });
 
   it('a node target emits its own upstream only', () => {
@@ -36,7 +38,10 @@ describe('pruning', () => {
 
   it('the source of a preview does not change when an unrelated part of the graph does', () => {
     const before = compile(d, { target: { kind: 'node', node: 'noise' } }).source;
-    const edited = doc([...d.nodes, codeNode('extra', 'float extra() { return 9.0; }')], [...d.edges, edge('extra.out', 'chain.b')]);
+    const edited = doc(
+      [...d.nodes, codeNode('extra', 'float extra() { return 9.0; }')],
+      [...d.edges, edge('extra.out', 'chain.b')],
+    );
     expect(compile(edited, { target: { kind: 'node', node: 'noise' } }).source).toBe(before);
     expect(compile(edited).source).not.toBe(compile(d).source);
   });

@@ -25,10 +25,16 @@ const CODE = [
 const TYPES = [...libraryNodes.map((d) => d.type).slice(0, 40), 'no/such-type', 'group', 'group/input', 'code'];
 const PORTS = ['a', 'b', 'x', 'y', 'p', 'k', 'm', 'v', 't', 'c', 'out', 'color', 'displacement', 'value', 'nope'];
 
-const G = group('G', [{ name: 'x', type: 'float' }], [{ name: 'y', type: 'vec3' }], [node('i', 'group/input'), node('s', 'math/add'), node('o', 'group/output')], [
-  { id: 'e1', from: { node: 'i', port: 'x' }, to: { node: 's', port: 'a' } },
-  { id: 'e2', from: { node: 's', port: 'out' }, to: { node: 'o', port: 'y' } },
-]);
+const G = group(
+  'G',
+  [{ name: 'x', type: 'float' }],
+  [{ name: 'y', type: 'vec3' }],
+  [node('i', 'group/input'), node('s', 'math/add'), node('o', 'group/output')],
+  [
+    { id: 'e1', from: { node: 'i', port: 'x' }, to: { node: 's', port: 'a' } },
+    { id: 'e2', from: { node: 's', port: 'out' }, to: { node: 'o', port: 'y' } },
+  ],
+);
 
 const docArb = fc
   .tuple(
@@ -44,7 +50,11 @@ const docArb = fc
       return node(`n${i}`, type);
     });
     if (withOutput) nodes.push(node('n9', 'output/surface'));
-    const edges: Edge[] = wires.map(([f, fp, t, tp], i) => ({ id: `e${i}`, from: { node: `n${f}`, port: PORTS[fp] }, to: { node: `n${t}`, port: PORTS[tp] } }));
+    const edges: Edge[] = wires.map(([f, fp, t, tp], i) => ({
+      id: `e${i}`,
+      from: { node: `n${f}`, port: PORTS[fp] },
+      to: { node: `n${t}`, port: PORTS[tp] },
+    }));
     return { format: 'texgraph/1', nodes, edges, groups: { G } };
   });
 
@@ -53,7 +63,11 @@ describe('robustness', () => {
     let validated = 0;
     fc.assert(
       fc.property(docArb, fc.nat(9), (d, t) => {
-        for (const options of [{}, { stage: 'vertex' as const }, { target: { kind: 'node' as const, node: `n${t}` } }]) {
+        for (const options of [
+          {},
+          { stage: 'vertex' as const },
+          { target: { kind: 'node' as const, node: `n${t}` } },
+        ]) {
           const r = compile(d, options);
           const errors = r.diagnostics.filter((x) => x.severity === 'error');
           if (errors.length) {

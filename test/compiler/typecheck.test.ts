@@ -30,7 +30,10 @@ describe('genType resolution', () => {
       // The table has bool -> float but no bool -> vecN (int -> vecN splats through float).
       const impossible = b === 'bool' && a !== 'float';
       it(`${a} + ${b} -> ${impossible ? 'error' : expected}`, () => {
-        const d = doc([codeNode('sa', SRC[a]), codeNode('sb', SRC[b]), node('add', 'math/add')], [edge('sa.out', 'add.a'), edge('sb.out', 'add.b')]);
+        const d = doc(
+          [codeNode('sa', SRC[a]), codeNode('sb', SRC[b]), node('add', 'math/add')],
+          [edge('sa.out', 'add.a'), edge('sb.out', 'add.b')],
+        );
         const r = compile(d, atAdd);
         if (impossible) {
           expect(errorsOf(r)).toEqual(['impossible-conversion:add']);
@@ -45,13 +48,19 @@ describe('genType resolution', () => {
   }
 
   it('one connected input sets the type of the unconnected one (its uniform)', () => {
-    const r = compile(doc([codeNode('v', SRC.vec3), node('add', 'math/add', { params: { b: 2 } })], [edge('v.out', 'add.a')]), atAdd);
+    const r = compile(
+      doc([codeNode('v', SRC.vec3), node('add', 'math/add', { params: { b: 2 } })], [edge('v.out', 'add.a')]),
+      atAdd,
+    );
     const b = r.uniforms.find((u) => u.param === 'b');
     expect(b).toMatchObject({ type: 'vec3', value: [2, 2, 2] });
   });
 
   it('propagates downstream: a chain of adds fed by a vec2 is vec2 throughout', () => {
-    const d = doc([codeNode('v', SRC.vec2), node('a1', 'math/add'), node('a2', 'math/add'), node('add', 'math/add')], [edge('v.out', 'a1.a'), edge('a1.out', 'a2.a'), edge('a2.out', 'add.b')]);
+    const d = doc(
+      [codeNode('v', SRC.vec2), node('a1', 'math/add'), node('a2', 'math/add'), node('add', 'math/add')],
+      [edge('v.out', 'a1.a'), edge('a1.out', 'a2.a'), edge('a2.out', 'add.b')],
+    );
     const r = compile(d, atAdd);
     expect(r.outputType).toBe('vec2');
     expect(r.source.match(/vec2 add\(/g)).toHaveLength(1);
@@ -77,7 +86,10 @@ describe('conversions on edges', () => {
   for (const [from, to, expected] of cases) {
     it(`${from} -> ${to}`, () => {
       // Node ids sort as 'a' < 'b': the source is n0, the sink n1; a code source's output local is n0_o0.
-      const d = doc([codeNode('a', SRC[from]), codeNode('b', `float sink(${to} x) { return 1.0; }`)], [edge('a.out', 'b.x')]);
+      const d = doc(
+        [codeNode('a', SRC[from]), codeNode('b', `float sink(${to} x) { return 1.0; }`)],
+        [edge('a.out', 'b.x')],
+      );
       const r = compile(d, { target: { kind: 'node', node: 'b' } });
       expect(errorsOf(r)).toEqual([]);
       expect(r.source).toContain(`c1_0(${expected('n0_o0')})`);
@@ -86,16 +98,22 @@ describe('conversions on edges', () => {
   }
 
   it('an edge no conversion covers is an error naming both ends', () => {
-    const d = doc([codeNode('a', SRC.bool), codeNode('b', 'float sink(vec3 x) { return x.x; }')], [edge('a.out', 'b.x', 'wire')]);
+    const d = doc(
+      [codeNode('a', SRC.bool), codeNode('b', 'float sink(vec3 x) { return x.x; }')],
+      [edge('a.out', 'b.x', 'wire')],
+    );
     const r = compile(d, { target: { kind: 'node', node: 'b' } });
     expect(r.source).toBe('');
-    expect(r.diagnostics).toMatchObject([{ code: 'impossible-conversion', node: 'b', port: 'x', jsonPath: ['edges', 0] }]);
+    expect(r.diagnostics).toMatchObject([
+      { code: 'impossible-conversion', node: 'b', port: 'x', jsonPath: ['edges', 0] },
+    ]);
     expect(r.diagnostics[0].message).toContain('bool');
     expect(r.diagnostics[0].message).toContain('vec3');
   });
 
   it('the previewed value is converted to a colour with alpha 1', () => {
-    const forType = (t: string) => compile(doc([codeNode('a', SRC[t])]), { target: { kind: 'node', node: 'a' } }).source;
+    const forType = (t: string) =>
+      compile(doc([codeNode('a', SRC[t])]), { target: { kind: 'node', node: 'a' } }).source;
     expect(forType('float')).toContain('tg_fragColor = vec4(vec3(n0_o0), 1.0);');
     expect(forType('vec2')).toContain('tg_fragColor = vec4(n0_o0, 0.0, 1.0);');
     expect(forType('vec3')).toContain('tg_fragColor = vec4(n0_o0, 1.0);');

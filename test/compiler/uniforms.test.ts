@@ -24,13 +24,24 @@ describe('uniformValue', () => {
   it('clamps to hard limits and reads enum choices by label or value', () => {
     expect(uniformValue('float', 20, { min: 0, max: 16 })).toBe(16);
     expect(uniformValue('vec3', [-1, 5, 2], { min: 0, max: 4 })).toEqual([0, 4, 2]);
-    const spec = { options: [{ value: 0, label: 'Less' }, { value: 3, label: 'Not equal' }] };
+    const spec = {
+      options: [
+        { value: 0, label: 'Less' },
+        { value: 3, label: 'Not equal' },
+      ],
+    };
     expect(uniformValue('int', 'Not equal', spec)).toBe(3);
     expect(uniformValue('int', '3', spec)).toBe(3);
   });
 
   it('ramps: stops sorted, 16 slots padded with the last stop, count and mode', () => {
-    const ramp: RampValue = { interpolation: 'smooth', stops: [{ pos: 0.8, color: [1, 0, 0, 1] }, { pos: 0.2, color: [0, 0, 1, 0.5] }] };
+    const ramp: RampValue = {
+      interpolation: 'smooth',
+      stops: [
+        { pos: 0.8, color: [1, 0, 0, 1] },
+        { pos: 0.2, color: [0, 0, 1, 0.5] },
+      ],
+    };
     const u = rampUniforms(ramp);
     expect(u.count).toBe(2);
     expect(u.mode).toBe(2);
@@ -41,11 +52,19 @@ describe('uniformValue', () => {
   });
 });
 
-const RAMP_CODE = 'vec4 f(float t, vec4 r_colors[16], float r_positions[16], int r_count, int r_mode) { return r_colors[0] * float(r_count + r_mode) * r_positions[0] * t; }';
+const RAMP_CODE =
+  'vec4 f(float t, vec4 r_colors[16], float r_positions[16], int r_count, int r_mode) { return r_colors[0] * float(r_count + r_mode) * r_positions[0] * t; }';
 
 describe('bindings', () => {
   it('a ramp parameter is four uniforms bound to the one parameter', () => {
-    const ramp: RampValue = { interpolation: 'constant', stops: [{ pos: 0, color: [0, 0, 0, 1] }, { pos: 0.5, color: [1, 1, 1, 1] }, { pos: 1, color: [1, 0, 0, 1] }] };
+    const ramp: RampValue = {
+      interpolation: 'constant',
+      stops: [
+        { pos: 0, color: [0, 0, 0, 1] },
+        { pos: 0.5, color: [1, 1, 1, 1] },
+        { pos: 1, color: [1, 0, 0, 1] },
+      ],
+    };
     const r = compile(doc([codeNode('c', RAMP_CODE, { r: ramp })]), { target: { kind: 'node', node: 'c' } });
     expect(r.uniforms.map((u) => [u.name, u.type, u.param])).toEqual([
       ['u_n0_i0', 'float', 't'],
@@ -61,23 +80,57 @@ describe('bindings', () => {
   });
 
   it('uniformValues reads new values, root and group-inner, without compiling', () => {
-    const G = group('G', [], [{ name: 'y', type: 'float' }], [node('k', 'math/add', { params: { a: 1, b: 2 } }), node('out', 'group/output')], [edge('k.out', 'out.y')]);
-    const d: GraphDocument = doc([node('g', 'group', { group: 'G' }), node('a', 'math/add', { params: { b: 0.5 } }), node('o', 'output/surface')], [edge('g.y', 'a.a'), edge('a.out', 'o.color')], { G });
+    const G = group(
+      'G',
+      [],
+      [{ name: 'y', type: 'float' }],
+      [node('k', 'math/add', { params: { a: 1, b: 2 } }), node('out', 'group/output')],
+      [edge('k.out', 'out.y')],
+    );
+    const d: GraphDocument = doc(
+      [node('g', 'group', { group: 'G' }), node('a', 'math/add', { params: { b: 0.5 } }), node('o', 'output/surface')],
+      [edge('g.y', 'a.a'), edge('a.out', 'o.color')],
+      { G },
+    );
     const r = compile(d);
     const edited: GraphDocument = {
       ...d,
       nodes: d.nodes.map((n) => (n.id === 'a' ? { ...n, params: { b: 7 } } : n)),
       groups: { G: { ...G, nodes: G.nodes.map((n) => (n.id === 'k' ? { ...n, params: { a: -3 } } : n)) } },
     };
-    const values = Object.fromEntries(uniformValues(edited, r).map((u) => [`${u.group ?? ''}/${u.node}.${u.param}`, u.value]));
+    const values = Object.fromEntries(
+      uniformValues(edited, r).map((u) => [`${u.group ?? ''}/${u.node}.${u.param}`, u.value]),
+    );
     // b of the inner node was removed from params: back to the definition default (0).
     expect(values).toEqual({ '/a.b': 7, 'G/k.a': -3, 'G/k.b': 0 });
   });
 
   it('the source never contains ids, labels, group names or interface port names', () => {
-    const G = group('grpQZX', [{ name: 'portQZX', type: 'float' }], [{ name: 'outQZX', type: 'float' }], [node('innerQZX', 'group/input', { label: 'labelQZX' }), node('addQZX', 'math/add'), node('outNodeQZX', 'group/output')], [edge('innerQZX.portQZX', 'addQZX.a'), edge('addQZX.out', 'outNodeQZX.outQZX')]);
-    const d = doc([node('instQZX', 'group', { group: 'grpQZX', label: 'labelQZX' }), node('addRootQZX', 'math/add', { label: 'labelQZX' }), node('outputQZX', 'output/surface')], [edge('instQZX.outQZX', 'addRootQZX.a'), edge('addRootQZX.out', 'outputQZX.color')], { grpQZX: { ...G, name: 'nameQZX' } });
-    for (const r of [compile(d), compile(d, { stage: 'vertex' }), compile(d, { target: { kind: 'node', node: 'addQZX', path: ['instQZX'] } })]) {
+    const G = group(
+      'grpQZX',
+      [{ name: 'portQZX', type: 'float' }],
+      [{ name: 'outQZX', type: 'float' }],
+      [
+        node('innerQZX', 'group/input', { label: 'labelQZX' }),
+        node('addQZX', 'math/add'),
+        node('outNodeQZX', 'group/output'),
+      ],
+      [edge('innerQZX.portQZX', 'addQZX.a'), edge('addQZX.out', 'outNodeQZX.outQZX')],
+    );
+    const d = doc(
+      [
+        node('instQZX', 'group', { group: 'grpQZX', label: 'labelQZX' }),
+        node('addRootQZX', 'math/add', { label: 'labelQZX' }),
+        node('outputQZX', 'output/surface'),
+      ],
+      [edge('instQZX.outQZX', 'addRootQZX.a'), edge('addRootQZX.out', 'outputQZX.color')],
+      { grpQZX: { ...G, name: 'nameQZX' } },
+    );
+    for (const r of [
+      compile(d),
+      compile(d, { stage: 'vertex' }),
+      compile(d, { target: { kind: 'node', node: 'addQZX', path: ['instQZX'] } }),
+    ]) {
       expect(r.diagnostics).toEqual([]);
       expect(r.source).not.toMatch(/QZX/);
     }

@@ -5,7 +5,13 @@ import { compile } from '../../src/compiler/compile';
 import { validateGlsl } from '../../src/node/glslang';
 import { doc, edge, group, node } from './docs';
 
-const G = group('G', [{ name: 'x', type: 'float' }], [{ name: 'y', type: 'float' }], [node('in', 'group/input'), node('s', 'math/add', { params: { b: 0.1 } }), node('out', 'group/output')], [edge('in.x', 's.a'), edge('s.out', 'out.y')]);
+const G = group(
+  'G',
+  [{ name: 'x', type: 'float' }],
+  [{ name: 'y', type: 'float' }],
+  [node('in', 'group/input'), node('s', 'math/add', { params: { b: 0.1 } }), node('out', 'group/output')],
+  [edge('in.x', 's.a'), edge('s.out', 'out.y')],
+);
 const d = doc(
   [
     node('p', 'input/position'),
@@ -14,7 +20,13 @@ const d = doc(
     node('shared', 'math/add', { params: { b: 0.5 } }),
     node('o', 'output/surface'),
   ],
-  [edge('p.out', 'n.p'), edge('n.out', 'shared.a'), edge('shared.out', 'g.x'), edge('g.y', 'o.displacement'), edge('shared.out', 'o.color')],
+  [
+    edge('p.out', 'n.p'),
+    edge('n.out', 'shared.a'),
+    edge('shared.out', 'g.x'),
+    edge('g.y', 'o.displacement'),
+    edge('shared.out', 'o.color'),
+  ],
   { G },
 );
 

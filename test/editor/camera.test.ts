@@ -1,6 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { frameRect, MAX_ZOOM, MIN_ZOOM, panBy, screenToWorld, wheelZoomFactor, worldToScreen, zoomAt, type Camera } from '../../src/editor/camera';
+import {
+  frameRect,
+  MAX_ZOOM,
+  MIN_ZOOM,
+  panBy,
+  screenToWorld,
+  wheelZoomFactor,
+  worldToScreen,
+  zoomAt,
+  type Camera,
+} from '../../src/editor/camera';
 
 const cam: Camera = { x: 100, y: -50, zoom: 2, width: 800, height: 600 };
 
@@ -13,23 +23,33 @@ describe('camera', () => {
 
   it('screenToWorld inverts worldToScreen', () => {
     fc.assert(
-      fc.property(fc.double({ min: -1e4, max: 1e4, noNaN: true }), fc.double({ min: -1e4, max: 1e4, noNaN: true }), fc.double({ min: 0.1, max: 10, noNaN: true }), (x, y, zoom) => {
-        const c = { ...cam, zoom };
-        const back = screenToWorld(c, worldToScreen(c, { x, y }));
-        expect(back.x).toBeCloseTo(x, 6);
-        expect(back.y).toBeCloseTo(y, 6);
-      }),
+      fc.property(
+        fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+        fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+        fc.double({ min: 0.1, max: 10, noNaN: true }),
+        (x, y, zoom) => {
+          const c = { ...cam, zoom };
+          const back = screenToWorld(c, worldToScreen(c, { x, y }));
+          expect(back.x).toBeCloseTo(x, 6);
+          expect(back.y).toBeCloseTo(y, 6);
+        },
+      ),
     );
   });
 
   it('zooming keeps the world point under the cursor fixed', () => {
     fc.assert(
-      fc.property(fc.double({ min: 0, max: 800, noNaN: true }), fc.double({ min: 0, max: 600, noNaN: true }), fc.double({ min: 0.5, max: 2, noNaN: true }), (sx, sy, f) => {
-        const before = screenToWorld(cam, { x: sx, y: sy });
-        const after = screenToWorld(zoomAt(cam, { x: sx, y: sy }, f), { x: sx, y: sy });
-        expect(after.x).toBeCloseTo(before.x, 6);
-        expect(after.y).toBeCloseTo(before.y, 6);
-      }),
+      fc.property(
+        fc.double({ min: 0, max: 800, noNaN: true }),
+        fc.double({ min: 0, max: 600, noNaN: true }),
+        fc.double({ min: 0.5, max: 2, noNaN: true }),
+        (sx, sy, f) => {
+          const before = screenToWorld(cam, { x: sx, y: sy });
+          const after = screenToWorld(zoomAt(cam, { x: sx, y: sy }, f), { x: sx, y: sy });
+          expect(after.x).toBeCloseTo(before.x, 6);
+          expect(after.y).toBeCloseTo(before.y, 6);
+        },
+      ),
     );
   });
 

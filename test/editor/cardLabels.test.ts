@@ -23,7 +23,9 @@ function extents(cards: NodeLayout[], zoom: number): [number, number][] {
 }
 
 describe('card label widths', () => {
-  const row = ['Rotate about z', 'sin(x + turbulence)', 'Sine to a power', 'Out', 'White to brown'].map((t, i) => card(t, i * 180, 0));
+  const row = ['Rotate about z', 'sin(x + turbulence)', 'Sine to a power', 'Out', 'White to brown'].map((t, i) =>
+    card(t, i * 180, 0),
+  );
 
   it('keep the whole title while there is room', () => {
     const widths = cardLabelWidths(row, 1, textWidth);
@@ -33,7 +35,8 @@ describe('card label widths', () => {
   it('never overlap their neighbours on a row, at any zoom', () => {
     for (const zoom of [0.2, 0.3, 0.36, 0.43, 0.48]) {
       const e = extents(row, zoom);
-      for (let i = 1; i < e.length; i++) expect(e[i][0] - e[i - 1][1], `labels ${i - 1} and ${i} at zoom ${zoom}`).toBeGreaterThanOrEqual(8 - 1e-9);
+      for (let i = 1; i < e.length; i++)
+        expect(e[i][0] - e[i - 1][1], `labels ${i - 1} and ${i} at zoom ${zoom}`).toBeGreaterThanOrEqual(8 - 1e-9);
     }
   });
 

@@ -8,7 +8,13 @@ const ALL = [...EDITOR_COMMANDS, ...APP_COMMANDS] as readonly Command<unknown>[]
 /** The keydown a keyboard sends for a key as the registry writes it. */
 function press(text: string): Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'shiftKey' | 'altKey'> {
   const k = parseKey(text);
-  return { key: k.key.length === 1 && k.shift ? k.key.toUpperCase() : k.key, ctrlKey: k.ctrl, metaKey: false, shiftKey: k.shift, altKey: k.alt };
+  return {
+    key: k.key.length === 1 && k.shift ? k.key.toUpperCase() : k.key,
+    ctrlKey: k.ctrl,
+    metaKey: false,
+    shiftKey: k.shift,
+    altKey: k.alt,
+  };
 }
 
 describe('the command registry', () => {
@@ -20,7 +26,9 @@ describe('the command registry', () => {
 
   it('reaches every command by each of its keys (pressing the key finds that command)', () => {
     const unreachable: string[] = [];
-    for (const c of ALL) for (const key of c.keys) if (commandForKey(ALL, c.scope, press(key))?.id !== c.id) unreachable.push(`${c.id}: ${key}`);
+    for (const c of ALL)
+      for (const key of c.keys)
+        if (commandForKey(ALL, c.scope, press(key))?.id !== c.id) unreachable.push(`${c.id}: ${key}`);
     expect(unreachable).toEqual([]);
   });
 
@@ -43,11 +51,19 @@ describe('the command registry', () => {
     expect(commandForKey(ALL, 'editor', press('A'))?.id).toBe('select-all');
     expect(commandForKey(ALL, 'editor', press('Shift+A'))?.id).toBe('add-node');
     expect(commandForKey(ALL, 'editor', press('Alt+A'))?.id).toBe('select-none');
-    expect(commandForKey(ALL, 'editor', { key: 'a', ctrlKey: true, metaKey: false, shiftKey: false, altKey: false })).toBeNull();
-    expect(commandForKey(ALL, 'editor', { key: '+', ctrlKey: false, metaKey: false, shiftKey: true, altKey: false })?.id).toBe('zoom-in');
-    expect(commandForKey(ALL, 'app', { key: '?', ctrlKey: false, metaKey: false, shiftKey: true, altKey: false })?.id).toBe('help');
+    expect(
+      commandForKey(ALL, 'editor', { key: 'a', ctrlKey: true, metaKey: false, shiftKey: false, altKey: false }),
+    ).toBeNull();
+    expect(
+      commandForKey(ALL, 'editor', { key: '+', ctrlKey: false, metaKey: false, shiftKey: true, altKey: false })?.id,
+    ).toBe('zoom-in');
+    expect(
+      commandForKey(ALL, 'app', { key: '?', ctrlKey: false, metaKey: false, shiftKey: true, altKey: false })?.id,
+    ).toBe('help');
     // Cmd counts as Ctrl
-    expect(commandForKey(ALL, 'editor', { key: 'z', ctrlKey: false, metaKey: true, shiftKey: false, altKey: false })?.id).toBe('undo');
+    expect(
+      commandForKey(ALL, 'editor', { key: 'z', ctrlKey: false, metaKey: true, shiftKey: false, altKey: false })?.id,
+    ).toBe('undo');
   });
 
   it('refuses keys no keyboard event names', () => {

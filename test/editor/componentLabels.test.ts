@@ -2,18 +2,44 @@ import { describe, expect, it } from 'vitest';
 import type { Edge, NodeInstance } from '../../src/graph/types';
 import { componentLabels, portMeaning } from '../../src/editor/componentLabels';
 
-const node = (id: string, type: string, label?: string): NodeInstance => ({ id, type, position: [0, 0], params: {}, ...(label ? { label } : {}) });
-const edge = (from: string, to: string, port = 'a', fromPort = 'out'): Edge => ({ id: `${from}-${to}-${port}`, from: { node: from, port: fromPort }, to: { node: to, port } });
+const node = (id: string, type: string, label?: string): NodeInstance => ({
+  id,
+  type,
+  position: [0, 0],
+  params: {},
+  ...(label ? { label } : {}),
+});
+const edge = (from: string, to: string, port = 'a', fromPort = 'out'): Edge => ({
+  id: `${from}-${to}-${port}`,
+  from: { node: from, port: fromPort },
+  to: { node: to, port },
+});
 
 describe('hover readout component labels', () => {
   const graph = {
     nodes: [
-      node('pos', 'input/position'), node('nrm', 'input/normal'), node('uv', 'input/uv'), node('col', 'input/color'),
-      node('ramp', 'color/ramp'), node('warp', 'coord/domain_warp'), node('noise', 'noise/perlin3'),
-      node('offset', 'math/add'), node('tinted', 'math/multiply'), node('lonely', 'math/add'), node('chain', 'math/abs'),
-      node('c1', 'code'), node('c2', 'code', 'Base colour'), node('uvs', 'math/multiply'),
+      node('pos', 'input/position'),
+      node('nrm', 'input/normal'),
+      node('uv', 'input/uv'),
+      node('col', 'input/color'),
+      node('ramp', 'color/ramp'),
+      node('warp', 'coord/domain_warp'),
+      node('noise', 'noise/perlin3'),
+      node('offset', 'math/add'),
+      node('tinted', 'math/multiply'),
+      node('lonely', 'math/add'),
+      node('chain', 'math/abs'),
+      node('c1', 'code'),
+      node('c2', 'code', 'Base colour'),
+      node('uvs', 'math/multiply'),
     ],
-    edges: [edge('pos', 'offset'), edge('ramp', 'tinted', 'b'), edge('noise', 'tinted', 'a'), edge('offset', 'chain', 'x'), edge('uv', 'uvs')],
+    edges: [
+      edge('pos', 'offset'),
+      edge('ramp', 'tinted', 'b'),
+      edge('noise', 'tinted', 'a'),
+      edge('offset', 'chain', 'x'),
+      edge('uv', 'uvs'),
+    ],
   };
   it('positions, normals and coordinate nodes are vectors; colours and ramps are colours', () => {
     expect(portMeaning(graph, 'pos')).toBe('vector');

@@ -17,8 +17,18 @@ import type { Operation } from '../../src/graph/operation';
 import type { GraphDocument, NodeInstance } from '../../src/graph/types';
 import { editorPortResolver } from '../../src/session/EditorStore';
 
-const node = (id: string, type: string, x = 0, y = 0, extra: Partial<NodeInstance> = {}): NodeInstance => ({ id, type, position: [x, y], params: {}, ...extra });
-const edge = (id: string, a: string, ap: string, b: string, bp: string) => ({ id, from: { node: a, port: ap }, to: { node: b, port: bp } });
+const node = (id: string, type: string, x = 0, y = 0, extra: Partial<NodeInstance> = {}): NodeInstance => ({
+  id,
+  type,
+  position: [x, y],
+  params: {},
+  ...extra,
+});
+const edge = (id: string, a: string, ap: string, b: string, bp: string) => ({
+  id,
+  from: { node: a, port: ap },
+  to: { node: b, port: bp },
+});
 
 /** position -> perlin -> abs ; perlin(scale x2) -> abs -> * 0.5 ; sum -> ramp -> output. */
 function marble(): GraphDocument {
@@ -36,7 +46,18 @@ function marble(): GraphDocument {
       node('ramp', 'color/ramp', 300, 0),
       node('out', 'output/surface', 500, 0),
     ],
-    edges: [edge('e1', 'pos', 'out', 'n1', 'p'), edge('e2', 'pos', 'out', 's2', 'p'), edge('e3', 's2', 'out', 'n2', 'p'), edge('e4', 'n1', 'out', 'a1', 'x'), edge('e5', 'n2', 'out', 'a2', 'x'), edge('e6', 'a2', 'out', 'h', 'a'), edge('e7', 'a1', 'out', 'sum', 'a'), edge('e8', 'h', 'out', 'sum', 'b'), edge('e9', 'sum', 'out', 'ramp', 't'), edge('e10', 'ramp', 'out', 'out', 'color')],
+    edges: [
+      edge('e1', 'pos', 'out', 'n1', 'p'),
+      edge('e2', 'pos', 'out', 's2', 'p'),
+      edge('e3', 's2', 'out', 'n2', 'p'),
+      edge('e4', 'n1', 'out', 'a1', 'x'),
+      edge('e5', 'n2', 'out', 'a2', 'x'),
+      edge('e6', 'a2', 'out', 'h', 'a'),
+      edge('e7', 'a1', 'out', 'sum', 'a'),
+      edge('e8', 'h', 'out', 'sum', 'b'),
+      edge('e9', 'sum', 'out', 'ramp', 't'),
+      edge('e10', 'ramp', 'out', 'out', 'color'),
+    ],
     groups: {},
   };
 }
@@ -69,7 +90,10 @@ class Host implements GroupHost {
   }
   hitAtScreen(screen: { x: number; y: number }) {
     const doc = this.store.doc;
-    return hitScene(this.scene, this.camera, screen, { order: (p) => graphAtPath(doc, p)?.nodes.map((n) => n.id) ?? [], edges: (p) => graphAtPath(doc, p)?.edges ?? [] });
+    return hitScene(this.scene, this.camera, screen, {
+      order: (p) => graphAtPath(doc, p)?.nodes.map((n) => n.id) ?? [],
+      edges: (p) => graphAtPath(doc, p)?.edges ?? [],
+    });
   }
   screenRectOf(rect: { x: number; y: number; w: number; h: number }) {
     return rect;
@@ -162,7 +186,10 @@ describe('interface edits and promotion', () => {
     expect(g.promote([instance], 'h', 'b')).toBe(true);
     const def = host.store.doc.groups[group];
     expect(def.inputs.at(-1)).toEqual({ name: 'b', type: 'float', default: 0.5 });
-    const widget = host.scene.layouts([]).get(instance)!.widgets.find((w) => w.param === 'b');
+    const widget = host.scene
+      .layouts([])
+      .get(instance)!
+      .widgets.find((w) => w.param === 'b');
     expect(widget?.kind).toBe('slider');
     expect(widget?.value).toBe(0.5);
     // a parameter that takes no wire cannot be promoted
@@ -192,16 +219,42 @@ describe('saved nodes and pasting', () => {
   it('inserts a saved node into another document, marked with its origin, and updates it to a newer version', () => {
     const { host, group } = grouped();
     const saved = savedFrom(host, group);
-    const other = new Host({ format: 'texgraph/1', nodes: [node('group1', 'math/add'), node('o', 'output/surface')], edges: [], groups: { [group]: { id: group, name: 'other', inputs: [], outputs: [], nodes: [], edges: [] } } });
+    const other = new Host({
+      format: 'texgraph/1',
+      nodes: [node('group1', 'math/add'), node('o', 'output/surface')],
+      edges: [],
+      groups: { [group]: { id: group, name: 'other', inputs: [], outputs: [], nodes: [], edges: [] } },
+    });
     const g2 = new GroupCommands(other);
     const ins = g2.insertSaved(saved, { kind: 'root' });
     if (typeof ins === 'string') throw new Error(ins);
     // the id is taken by a different definition: a fresh one
     expect(ins.group).not.toBe(group);
-    expect(other.store.dispatch({ ops: [...ins.ops, { kind: 'addNode', scope: { kind: 'root' }, node: node('t', 'group', 0, 0, { group: ins.group }) }, { kind: 'connect', scope: { kind: 'root' }, edge: edge('w', 't', 'out', 'o', 'color') }] })).toBe(true);
+    expect(
+      other.store.dispatch({
+        ops: [
+          ...ins.ops,
+          { kind: 'addNode', scope: { kind: 'root' }, node: node('t', 'group', 0, 0, { group: ins.group }) },
+          { kind: 'connect', scope: { kind: 'root' }, edge: edge('w', 't', 'out', 'o', 'color') },
+        ],
+      }),
+    ).toBe(true);
     expect(other.store.doc.groups[ins.group].origin).toEqual({ id: 'my-turb', version: 1 });
     // version 2 drops the output the document wires: the wire goes, the rest stays
-    const v2: SavedNode = { ...saved, version: 2, groups: { [group]: { ...saved.groups[group], name: 'turbulence 2', outputs: [{ name: 't', type: 'float' }], edges: saved.groups[group].edges.map((e) => (e.to.port === 'out' && e.to.node === 'output' ? { ...e, to: { ...e.to, port: 't' } } : e)) } } };
+    const v2: SavedNode = {
+      ...saved,
+      version: 2,
+      groups: {
+        [group]: {
+          ...saved.groups[group],
+          name: 'turbulence 2',
+          outputs: [{ name: 't', type: 'float' }],
+          edges: saved.groups[group].edges.map((e) =>
+            e.to.port === 'out' && e.to.node === 'output' ? { ...e, to: { ...e.to, port: 't' } } : e,
+          ),
+        },
+      },
+    };
     expect(g2.updateFromSaved(ins.group, v2)).toBe(true);
     const def = other.store.doc.groups[ins.group];
     expect(def.name).toBe('turbulence 2');
@@ -229,7 +282,11 @@ describe('saved nodes and pasting', () => {
     const pasted = new GroupCommands(empty).pasteGroups(data, { kind: 'root' });
     if (typeof pasted === 'string') throw new Error(pasted);
     const { nodes } = instantiate(pasted.data, ['o'], [], [0, 0]);
-    const ops: Operation[] = [...pasted.ops, ...nodes.map((n) => ({ kind: 'addNode' as const, scope: { kind: 'root' as const }, node: n })), { kind: 'connect', scope: { kind: 'root' }, edge: edge('w', nodes[0].id, 'out', 'o', 'color') }];
+    const ops: Operation[] = [
+      ...pasted.ops,
+      ...nodes.map((n) => ({ kind: 'addNode' as const, scope: { kind: 'root' as const }, node: n })),
+      { kind: 'connect', scope: { kind: 'root' }, edge: edge('w', nodes[0].id, 'out', 'o', 'color') },
+    ];
     const r = applyTransaction(empty.store.doc, { ops }, { resolvePorts: editorPortResolver });
     expect(r.ok).toBe(true);
     if (r.ok) expect(compile(r.doc).diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
@@ -240,9 +297,19 @@ describe('saved nodes and pasting', () => {
     const inner = host.store.doc.groups[group];
     const data = copyNodes(inner.nodes, inner.edges, new Set(['n1', 'a1']), host.store.doc.groups);
     expect(data.edges.map((e) => e.id)).toEqual(['e4']);
-    const { nodes, edges } = instantiate(data, inner.nodes.map((n) => n.id), inner.edges.map((e) => e.id), [0, 800]);
+    const { nodes, edges } = instantiate(
+      data,
+      inner.nodes.map((n) => n.id),
+      inner.edges.map((e) => e.id),
+      [0, 800],
+    );
     const scope = { kind: 'group' as const, id: group };
-    const r = host.store.dispatch({ ops: [...nodes.map((n) => ({ kind: 'addNode' as const, scope, node: n })), ...edges.map((e) => ({ kind: 'addEdge' as const, scope, edge: e }))] });
+    const r = host.store.dispatch({
+      ops: [
+        ...nodes.map((n) => ({ kind: 'addNode' as const, scope, node: n })),
+        ...edges.map((e) => ({ kind: 'addEdge' as const, scope, edge: e })),
+      ],
+    });
     expect(r).toBe(true);
     expect(host.store.doc.groups[group].nodes.length).toBe(inner.nodes.length + 2);
     expect(host.scene.layouts([instance]).size).toBe(inner.nodes.length + 2);

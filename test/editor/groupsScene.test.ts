@@ -11,20 +11,54 @@ import { graphAtPath, validPrefix } from '../../src/editor/scopes/scopePath';
 import { INTERACTIVE_ZOOM } from '../../src/editor/draw/drawScene';
 import type { GraphDocument, GroupDefinition, NodeInstance } from '../../src/graph/types';
 
-const node = (id: string, type: string, x = 0, y = 0, extra: Partial<NodeInstance> = {}): NodeInstance => ({ id, type, position: [x, y], params: {}, ...extra });
+const node = (id: string, type: string, x = 0, y = 0, extra: Partial<NodeInstance> = {}): NodeInstance => ({
+  id,
+  type,
+  position: [x, y],
+  params: {},
+  ...extra,
+});
 
 /** L1 contains L2 contains ... L<depth>; each level has a few library nodes and, but the last, one inner group node "g". */
 function nested(depth: number): GraphDocument {
   const groups: Record<string, GroupDefinition> = {};
   for (let k = 1; k <= depth; k++) {
-    const nodes = [node('in', 'group/input', -300, 0), node('a', 'math/add', 0, 0), node('b', 'noise/perlin3', 300, 200), node('out', 'group/output', 600, 0)];
+    const nodes = [
+      node('in', 'group/input', -300, 0),
+      node('a', 'math/add', 0, 0),
+      node('b', 'noise/perlin3', 300, 200),
+      node('out', 'group/output', 600, 0),
+    ];
     if (k < depth) nodes.push(node('g', 'group', 250, -300, { group: `L${k + 1}` }));
-    groups[`L${k}`] = { id: `L${k}`, name: `Level ${k}`, inputs: [{ name: 'x', type: 'float' }], outputs: [{ name: 'y', type: 'float' }], nodes, edges: [] };
+    groups[`L${k}`] = {
+      id: `L${k}`,
+      name: `Level ${k}`,
+      inputs: [{ name: 'x', type: 'float' }],
+      outputs: [{ name: 'y', type: 'float' }],
+      nodes,
+      edges: [],
+    };
   }
-  return { format: 'texgraph/1', nodes: [node('pos', 'input/position', -400, 0), node('g', 'group', 0, 0, { group: 'L1' }), node('o', 'output/surface', 400, 0)], edges: [], groups };
+  return {
+    format: 'texgraph/1',
+    nodes: [
+      node('pos', 'input/position', -400, 0),
+      node('g', 'group', 0, 0, { group: 'L1' }),
+      node('o', 'output/surface', 400, 0),
+    ],
+    edges: [],
+    groups,
+  };
 }
 
-const cam = (x: number, y: number, zoom: number, path?: string[]): Camera => ({ x, y, zoom, width: 1000, height: 700, ...(path ? { path } : {}) });
+const cam = (x: number, y: number, zoom: number, path?: string[]): Camera => ({
+  x,
+  y,
+  zoom,
+  width: 1000,
+  height: 700,
+  ...(path ? { path } : {}),
+});
 
 /** Where a root-graph point lands on screen through a camera (in whatever graph it is). */
 function screenOf(scene: Scene, c: Camera, rootPoint: { x: number; y: number }): { x: number; y: number } {
@@ -56,7 +90,10 @@ describe('group frames', () => {
 
   it('the frame of a group node follows its definition: a wider inner graph gives a flatter frame', () => {
     const d = nested(1);
-    const wide: GraphDocument = { ...d, groups: { L1: { ...d.groups.L1, nodes: [...d.groups.L1.nodes, node('far', 'math/add', 3000, 0)] } } };
+    const wide: GraphDocument = {
+      ...d,
+      groups: { L1: { ...d.groups.L1, nodes: [...d.groups.L1.nodes, node('far', 'math/add', 3000, 0)] } },
+    };
     const a = new Scene(d).layouts([]).get('g')!.inner!;
     const b = new Scene(wide).layouts([]).get('g')!.inner!;
     expect(b.h).toBeLessThan(a.h);
@@ -69,7 +106,15 @@ describe('frames during a gesture', () => {
     const scene = new Scene(d);
     const before = scene.childFrame([], 'g')!.transform;
     scene.freeze(true);
-    const moved: GraphDocument = { ...d, groups: { L1: { ...d.groups.L1, nodes: d.groups.L1.nodes.map((n) => (n.id === 'b' ? { ...n, position: [2500, 1800] as const } : n)) } } };
+    const moved: GraphDocument = {
+      ...d,
+      groups: {
+        L1: {
+          ...d.groups.L1,
+          nodes: d.groups.L1.nodes.map((n) => (n.id === 'b' ? { ...n, position: [2500, 1800] as const } : n)),
+        },
+      },
+    };
     scene.setDoc(moved);
     expect(scene.childFrame([], 'g')!.transform).toEqual(before);
     expect(scene.layouts(['g']).get('b')!.rect.x).toBe(2500);
@@ -89,8 +134,12 @@ describe('the camera across graphs', () => {
     expect(back.x).toBeCloseTo(c.x, 9);
     expect(back.y).toBeCloseTo(c.y, 9);
     expect(back.zoom).toBeCloseTo(c.zoom, 9);
-    for (const p of [{ x: 0, y: 0 }, { x: 123, y: -45 }]) {
-      const a = screenOf(scene, c, p), b = screenOf(scene, inner, p);
+    for (const p of [
+      { x: 0, y: 0 },
+      { x: 123, y: -45 },
+    ]) {
+      const a = screenOf(scene, c, p),
+        b = screenOf(scene, inner, p);
       expect(b.x).toBeCloseTo(a.x, 6);
       expect(b.y).toBeCloseTo(a.y, 6);
     }
@@ -145,7 +194,10 @@ describe('the camera across graphs', () => {
     const d = nested(2);
     const scene = new Scene(d);
     const inside = scene.normalize(scene.convert(cam(0, 0, 1), ['g', 'g']));
-    const without: GraphDocument = { ...d, groups: { ...d.groups, L1: { ...d.groups.L1, nodes: d.groups.L1.nodes.filter((n) => n.id !== 'g') } } };
+    const without: GraphDocument = {
+      ...d,
+      groups: { ...d.groups, L1: { ...d.groups.L1, nodes: d.groups.L1.nodes.filter((n) => n.id !== 'g') } },
+    };
     scene.setDoc(without);
     expect(validPrefix(without, ['g', 'g'])).toEqual(['g']);
     expect(graphAtPath(without, ['g', 'g'])).toBeNull();
@@ -166,7 +218,10 @@ describe('the camera across graphs', () => {
 });
 
 describe('hitScene', () => {
-  const graphs = (d: GraphDocument) => ({ order: (p: readonly string[]) => graphAtPath(d, p)?.nodes.map((n) => n.id) ?? [], edges: (p: readonly string[]) => graphAtPath(d, p)?.edges ?? [] });
+  const graphs = (d: GraphDocument) => ({
+    order: (p: readonly string[]) => graphAtPath(d, p)?.nodes.map((n) => n.id) ?? [],
+    edges: (p: readonly string[]) => graphAtPath(d, p)?.edges ?? [],
+  });
 
   it('a press on a small frame is a press on the group node; zoomed in, it is inside the group', () => {
     const d = nested(2);

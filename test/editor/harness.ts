@@ -11,7 +11,13 @@ import { portCompatible } from '../../src/graph/portCompatible';
 export const NOISE_CODE = 'float wave(vec3 p, float scale) {\n  return sin(p.x * scale);\n}';
 export const TINT_CODE = 'vec3 tint(float x, vec3 color) {\n  return color * x;\n}';
 
-export function codeNode(id: string, code: string, x: number, y: number, params: Record<string, ParamValue> = {}): NodeInstance {
+export function codeNode(
+  id: string,
+  code: string,
+  x: number,
+  y: number,
+  params: Record<string, ParamValue> = {},
+): NodeInstance {
   return { id, type: 'code', code, position: [x, y], params };
 }
 
@@ -56,7 +62,10 @@ export class Harness implements ToolContext {
     },
     setPositions: (pos) => {
       this.calls.push(['setPositions', new Map(pos)]);
-      this.apply({ ...this.doc, nodes: this.doc.nodes.map((n) => (pos.has(n.id) ? { ...n, position: pos.get(n.id)! } : n)) });
+      this.apply({
+        ...this.doc,
+        nodes: this.doc.nodes.map((n) => (pos.has(n.id) ? { ...n, position: pos.get(n.id)! } : n)),
+      });
     },
     connect: (from: PortRef, to: PortRef) => {
       this.calls.push(['connect', from, to]);
@@ -69,7 +78,10 @@ export class Harness implements ToolContext {
     },
     setParam: (node, param, value) => {
       this.calls.push(['setParam', node, param, value]);
-      this.apply({ ...this.doc, nodes: this.doc.nodes.map((n) => (n.id === node ? { ...n, params: { ...n.params, [param]: value } } : n)) });
+      this.apply({
+        ...this.doc,
+        nodes: this.doc.nodes.map((n) => (n.id === node ? { ...n, params: { ...n.params, [param]: value } } : n)),
+      });
     },
     setSetting: (node, name, value) => {
       this.calls.push(['setSetting', node, name, value]);
@@ -92,7 +104,13 @@ export class Harness implements ToolContext {
     return this.laid;
   }
   hit(world: Point) {
-    return hitTest(this.laid, this.doc.nodes.map((n) => n.id), this.doc.edges, world, this.cam.zoom);
+    return hitTest(
+      this.laid,
+      this.doc.nodes.map((n) => n.id),
+      this.doc.edges,
+      world,
+      this.cam.zoom,
+    );
   }
   selection(): ReadonlySet<string> {
     return this.sel;
@@ -113,6 +131,15 @@ export class Harness implements ToolContext {
 
   /** A pointer event at a screen point. */
   at(screen: Point, extra: Partial<ToolPointer> = {}): ToolPointer {
-    return { screen, world: screenToWorld(this.cam, screen), button: 0, shift: false, ctrl: false, alt: false, time: 0, ...extra };
+    return {
+      screen,
+      world: screenToWorld(this.cam, screen),
+      button: 0,
+      shift: false,
+      ctrl: false,
+      alt: false,
+      time: 0,
+      ...extra,
+    };
   }
 }

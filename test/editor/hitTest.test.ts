@@ -6,7 +6,10 @@ import { wirePoint } from '../../src/editor/wires';
 import { codeNode, Harness, makeDoc, NOISE_CODE, TINT_CODE } from './harness';
 
 function setup() {
-  const doc = makeDoc([codeNode('a', NOISE_CODE, 0, 0), codeNode('b', TINT_CODE, 400, 40)], [{ id: 'e1', from: { node: 'a', port: 'out' }, to: { node: 'b', port: 'x' } }]);
+  const doc = makeDoc(
+    [codeNode('a', NOISE_CODE, 0, 0), codeNode('b', TINT_CODE, 400, 40)],
+    [{ id: 'e1', from: { node: 'a', port: 'out' }, to: { node: 'b', port: 'x' } }],
+  );
   return new Harness(doc);
 }
 
@@ -15,7 +18,10 @@ describe('hitTest', () => {
     const h = setup();
     const a = h.layouts().get('a')!;
     expect(a.outputs.map((p) => [p.name, p.type])).toEqual([['out', 'float']]);
-    expect(a.inputs.map((p) => [p.name, p.type])).toEqual([['p', 'vec3'], ['scale', 'float']]);
+    expect(a.inputs.map((p) => [p.name, p.type])).toEqual([
+      ['p', 'vec3'],
+      ['scale', 'float'],
+    ]);
     expect(a.outputs[0].socket.x).toBe(NODE_WIDTH);
     expect(a.inputs[0].socket.x).toBe(0);
   });
@@ -48,7 +54,10 @@ describe('hitTest', () => {
   it('hides widgets from picking when zoomed far out (they are not drawn)', () => {
     const h = setup();
     h.cam = { ...h.cam, zoom: 0.2 };
-    const scale = h.layouts().get('a')!.widgets.find((w) => w.param === 'scale')!;
+    const scale = h
+      .layouts()
+      .get('a')!
+      .widgets.find((w) => w.param === 'scale')!;
     expect(h.hit({ x: scale.rect.x + scale.rect.w / 2, y: scale.rect.y + 5 }).kind).toBe('node');
   });
 

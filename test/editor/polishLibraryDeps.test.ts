@@ -6,7 +6,15 @@
 import { parser } from '@shaderfrog/glsl-parser/index.js';
 import { describe, expect, it } from 'vitest';
 import { functionCalls } from '../../src/compiler/functionCalls';
-import { calledNames, defaultChoice, isGeneric, libraryFunction, libraryFunctionPaths, settingsChoice, type LibraryFunction } from '../../src/compiler/libraryFunctions';
+import {
+  calledNames,
+  defaultChoice,
+  isGeneric,
+  libraryFunction,
+  libraryFunctionPaths,
+  settingsChoice,
+  type LibraryFunction,
+} from '../../src/compiler/libraryFunctions';
 import { libraryNodes } from '../../src/nodes/library';
 import { shaderSources } from '../../src/nodes/shaderSources.generated';
 
@@ -28,7 +36,13 @@ describe('library dependencies', () => {
       for (const def of libraryNodes.filter((d) => d.shader === path)) {
         for (const spec of def.settings ?? []) {
           for (const o of spec.options) {
-            const c = settingsChoice(def, { id: 'n', type: def.type, position: [0, 0], params: {}, settings: { [spec.name]: o.value } });
+            const c = settingsChoice(def, {
+              id: 'n',
+              type: def.type,
+              position: [0, 0],
+              params: {},
+              settings: { [spec.name]: o.value },
+            });
             if (!Array.isArray(c)) choices.push(c);
           }
         }
@@ -46,7 +60,9 @@ describe('library dependencies', () => {
   });
 
   it('ignores comments, method calls and names not followed by a call', () => {
-    const names = calledNames('// perlin3(p) in a comment\n/* fbm(x) */ float f(vec3 turbulence) { return v.length() + perlin2 + simplex3 (turbulence); }');
+    const names = calledNames(
+      '// perlin3(p) in a comment\n/* fbm(x) */ float f(vec3 turbulence) { return v.length() + perlin2 + simplex3 (turbulence); }',
+    );
     expect([...names].sort()).toEqual(['f', 'simplex3']);
   });
 });

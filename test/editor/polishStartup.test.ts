@@ -87,18 +87,40 @@ describe('program cache on a serial GPU', () => {
 });
 
 const node = (id: string): NodeInstance => ({ id, type: 'math/add', position: [0, 0], params: {} });
-const edge = (from: string, to: string): Edge => ({ id: `${from}-${to}`, from: { node: from, port: 'out' }, to: { node: to, port: 'a' } });
+const edge = (from: string, to: string): Edge => ({
+  id: `${from}-${to}`,
+  from: { node: from, port: 'out' },
+  to: { node: to, port: 'a' },
+});
 
 describe('preview start-up order on a serial GPU', () => {
   it('compiles previews with fewer nodes upstream first, one at a time, each drawn as soon as it links', () => {
     const gpu = new SerialGpu();
     // a chain a -> b -> c -> d, listed end first: insertion order would compile d first
-    const doc: GraphDocument = { format: 'texgraph/1', nodes: [node('d'), node('c'), node('b'), node('a')], edges: [edge('a', 'b'), edge('b', 'c'), edge('c', 'd')], groups: {} };
+    const doc: GraphDocument = {
+      format: 'texgraph/1',
+      nodes: [node('d'), node('c'), node('b'), node('a')],
+      edges: [edge('a', 'b'), edge('b', 'c'), edge('c', 'd')],
+      groups: {},
+    };
     const frames: (() => void)[] = [];
     const surface = (): PreviewSurface => ({ source: {} as CanvasImageSource, put() {} });
-    const service = new PreviewService(gpu, { compiler: new FakeCompiler(), budgetMsPerFrame: 1000, surface, schedule: (cb) => frames.push(cb) });
+    const service = new PreviewService(gpu, {
+      compiler: new FakeCompiler(),
+      budgetMsPerFrame: 1000,
+      surface,
+      schedule: (cb) => frames.push(cb),
+    });
     service.setDocument(doc);
-    service.setVisible(['d', 'c', 'b', 'a'].map((id) => ({ key: previewKey([], id), path: [], node: id, size: 64, mode: 'slice' as const })));
+    service.setVisible(
+      ['d', 'c', 'b', 'a'].map((id) => ({
+        key: previewKey([], id),
+        path: [],
+        node: id,
+        size: 64,
+        mode: 'slice' as const,
+      })),
+    );
     for (let i = 0; i < 60 && frames.length; i++) {
       frames.shift()!();
       gpu.tick();

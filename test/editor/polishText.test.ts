@@ -32,15 +32,26 @@ function recordingContext(texts: DrawnText[]): CanvasRenderingContext2D {
     restore: () => Object.assign(state, stack.pop() ?? state),
     setTransform: (a: number) => (state.scale = a),
     scale: (a: number) => (state.scale *= a),
-    fillText: (text: string) => texts.push({ text, px: px() * state.scale, alpha: state.globalAlpha, font: state.font }),
-    strokeText: (text: string) => texts.push({ text, px: px() * state.scale, alpha: state.globalAlpha, font: state.font }),
+    fillText: (text: string) =>
+      texts.push({ text, px: px() * state.scale, alpha: state.globalAlpha, font: state.font }),
+    strokeText: (text: string) =>
+      texts.push({ text, px: px() * state.scale, alpha: state.globalAlpha, font: state.font }),
     measureText: (text: string) => ({ width: text.length * px() * 0.56 }),
     createLinearGradient: () => ({ addColorStop() {} }),
     createPattern: () => ({}),
     getTransform: () => ({ a: state.scale, d: state.scale }),
   };
   return new Proxy({} as Record<string | symbol, unknown>, {
-    get: (_t, k) => (k in methods ? methods[k as string] : k === 'font' ? state.font : k === 'globalAlpha' ? state.globalAlpha : typeof k === 'string' && /^[a-z]+[A-Z]?/.test(k) ? () => undefined : undefined),
+    get: (_t, k) =>
+      k in methods
+        ? methods[k as string]
+        : k === 'font'
+          ? state.font
+          : k === 'globalAlpha'
+            ? state.globalAlpha
+            : typeof k === 'string' && /^[a-z]+[A-Z]?/.test(k)
+              ? () => undefined
+              : undefined,
     set: (_t, k, v) => {
       if (k === 'font') state.font = v;
       else if (k === 'globalAlpha') state.globalAlpha = v;
@@ -65,7 +76,9 @@ beforeAll(() => {
   }
 });
 
-const ZOOMS = [0.08, 0.15, 0.25, 0.34, 0.4, 0.45, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1.2, 1.5, 1.8, 2.2, 2.8, 3.5, 4.5, 6, 8, 12, 16];
+const ZOOMS = [
+  0.08, 0.15, 0.25, 0.34, 0.4, 0.45, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1.2, 1.5, 1.8, 2.2, 2.8, 3.5, 4.5, 6, 8, 12, 16,
+];
 
 function drawAll(doc: GraphDocument, zoom: number, texts: DrawnText[]): void {
   const ctx = recordingContext(texts);
@@ -74,8 +87,25 @@ function drawAll(doc: GraphDocument, zoom: number, texts: DrawnText[]): void {
   drawWires(ctx, layouts, doc.edges, zoom, new Set(), null);
   let first = true;
   for (const l of layouts.values()) {
-    const errors = first ? [{ severity: 'error' as const, code: 'glsl', message: 'undeclared identifier "x" at its line', node: l.node.id, line: 2 }] : [];
-    drawNode(ctx, l, zoom, { selected: first, active: first, preview: null, errors, codeMounted: false, hotWidget: l.widgets[0]?.param ?? null });
+    const errors = first
+      ? [
+          {
+            severity: 'error' as const,
+            code: 'glsl',
+            message: 'undeclared identifier "x" at its line',
+            node: l.node.id,
+            line: 2,
+          },
+        ]
+      : [];
+    drawNode(ctx, l, zoom, {
+      selected: first,
+      active: first,
+      preview: null,
+      errors,
+      codeMounted: false,
+      hotWidget: l.widgets[0]?.param ?? null,
+    });
     first = false;
   }
 }
@@ -93,7 +123,10 @@ describe('text size', () => {
         for (const t of texts) {
           if (t.alpha <= 0.01 || t.text.trim() === '') continue;
           drawn++;
-          if (!(t.px >= MIN_TEXT_PX)) tooSmall.push(`${doc.name} at zoom ${zoom}: "${t.text.slice(0, 30)}" at ${t.px.toFixed(1)} px (opacity ${t.alpha.toFixed(2)})`);
+          if (!(t.px >= MIN_TEXT_PX))
+            tooSmall.push(
+              `${doc.name} at zoom ${zoom}: "${t.text.slice(0, 30)}" at ${t.px.toFixed(1)} px (opacity ${t.alpha.toFixed(2)})`,
+            );
         }
       }
     }

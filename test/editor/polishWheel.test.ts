@@ -3,7 +3,14 @@ import { describe, expect, it } from 'vitest';
 import { WheelClassifier, WHEEL_BURST_MS, wheelDevice, type WheelSample } from '../../src/editor/wheelGesture';
 import { screenToWorld, zoomAt, type Camera } from '../../src/editor/camera';
 
-const ev = (over: Partial<WheelSample>): WheelSample => ({ deltaX: 0, deltaY: 0, deltaMode: 0, ctrlKey: false, timeStamp: 0, ...over });
+const ev = (over: Partial<WheelSample>): WheelSample => ({
+  deltaX: 0,
+  deltaY: 0,
+  deltaMode: 0,
+  ctrlKey: false,
+  timeStamp: 0,
+  ...over,
+});
 
 describe('wheel device', () => {
   it('reads line and page units and whole legacy notches as a mouse', () => {
@@ -67,7 +74,8 @@ describe('wheel gestures', () => {
     const w = new WheelClassifier();
     expect(w.classify(ev({ deltaY: 1.5, timeStamp: 0 })).kind).toBe('pan');
     // a slow vertical scroll: whole pixels, some big enough to pass for a wheel
-    for (const [i, dy] of [4, 12, 60, 8].entries()) expect(w.classify(ev({ deltaY: dy, timeStamp: 16 * (i + 1) })).kind).toBe('pan');
+    for (const [i, dy] of [4, 12, 60, 8].entries())
+      expect(w.classify(ev({ deltaY: dy, timeStamp: 16 * (i + 1) })).kind).toBe('pan');
   });
 
   it('a new burst decides afresh: a mouse notch after a trackpad pause zooms', () => {
@@ -80,7 +88,11 @@ describe('wheel gestures', () => {
     const w = new WheelClassifier();
     expect(w.classify(ev({ deltaY: 100, wheelDeltaY: -120, timeStamp: 0 })).kind).toBe('zoom');
     expect(w.classify(ev({ deltaY: 4, timeStamp: 30 })).kind).toBe('zoom');
-    expect(new WheelClassifier().classify(ev({ deltaX: 100, shiftKey: true, timeStamp: 0 }))).toEqual({ kind: 'pan', dx: -100, dy: 0 });
+    expect(new WheelClassifier().classify(ev({ deltaX: 100, shiftKey: true, timeStamp: 0 }))).toEqual({
+      kind: 'pan',
+      dx: -100,
+      dy: 0,
+    });
   });
 
   it('line-mode deltas are scaled to pixels', () => {
@@ -96,7 +108,8 @@ describe('wheel gestures', () => {
     if (g.kind !== 'zoom') throw new Error('not a zoom');
     const after = zoomAt(cam, at, g.factor);
     expect(after.zoom).toBeCloseTo(0.7 * Math.exp(0.08), 9);
-    const p0 = screenToWorld(cam, at), p1 = screenToWorld(after, at);
+    const p0 = screenToWorld(cam, at),
+      p1 = screenToWorld(after, at);
     expect(p1.x).toBeCloseTo(p0.x, 9);
     expect(p1.y).toBeCloseTo(p0.y, 9);
   });

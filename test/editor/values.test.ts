@@ -1,7 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { copyNodes, instantiate, parseClipboard } from '../../src/editor/clipboard';
 import { parseNumberEntry } from '../../src/editor/widgets/WidgetPopups';
-import { hexToRgb, hsvToRgb, linearToSrgb, rgbToHex, rgbToHsv, srgbToLinear } from '../../src/editor/widgets/colorSpace';
+import {
+  hexToRgb,
+  hsvToRgb,
+  linearToSrgb,
+  rgbToHex,
+  rgbToHsv,
+  srgbToLinear,
+} from '../../src/editor/widgets/colorSpace';
 import { evalRamp } from '../../src/editor/widgets/RampEditor';
 import { cardLabelAlpha, codeTextAlpha, detailAlpha, titleAlpha } from '../../src/editor/semanticZoom';
 import { codeNode, NOISE_CODE, TINT_CODE } from './harness';
@@ -21,7 +28,7 @@ describe('typed entry', () => {
 describe('colour conversions', () => {
   it('sRGB and linear transfer invert each other and hit the standard points', () => {
     expect(linearToSrgb(0.5)).toBeCloseTo(0.7354, 3); // IEC 61966-2-1
-    expect(srgbToLinear(0.5)).toBeCloseTo(0.2140, 3);
+    expect(srgbToLinear(0.5)).toBeCloseTo(0.214, 3);
     for (let x = 0; x <= 1; x += 0.05) expect(srgbToLinear(linearToSrgb(x))).toBeCloseTo(x, 6);
   });
   it('HSV round-trips and hex parses', () => {
@@ -37,7 +44,13 @@ describe('colour conversions', () => {
 });
 
 describe('ramp evaluation (new stops take the colour already there)', () => {
-  const ramp = { interpolation: 'linear' as const, stops: [{ pos: 1, color: [1, 1, 1, 1] as const }, { pos: 0, color: [0, 0, 0, 1] as const }] };
+  const ramp = {
+    interpolation: 'linear' as const,
+    stops: [
+      { pos: 1, color: [1, 1, 1, 1] as const },
+      { pos: 0, color: [0, 0, 0, 1] as const },
+    ],
+  };
   it('interpolates between sorted stops and clamps outside them', () => {
     expect(evalRamp(ramp, 0.25)).toEqual([0.25, 0.25, 0.25, 1]);
     expect(evalRamp(ramp, -1)).toEqual([0, 0, 0, 1]);
@@ -48,7 +61,11 @@ describe('ramp evaluation (new stops take the colour already there)', () => {
 
 describe('clipboard', () => {
   it('copies the selection with its inner edges and pastes it with fresh ids at a point', () => {
-    const nodes = [codeNode('a', NOISE_CODE, 100, 100), codeNode('b', TINT_CODE, 300, 150), codeNode('c', TINT_CODE, 0, 0)];
+    const nodes = [
+      codeNode('a', NOISE_CODE, 100, 100),
+      codeNode('b', TINT_CODE, 300, 150),
+      codeNode('c', TINT_CODE, 0, 0),
+    ];
     const edges = [
       { id: 'e1', from: { node: 'a', port: 'out' }, to: { node: 'b', port: 'x' } },
       { id: 'e2', from: { node: 'a', port: 'out' }, to: { node: 'c', port: 'x' } },
@@ -61,7 +78,13 @@ describe('clipboard', () => {
     expect(ids.some((id) => ['a', 'b', 'c'].includes(id))).toBe(false);
     expect(pasted.nodes[0].position).toEqual([1000, 2000]);
     expect(pasted.nodes[1].position).toEqual([1200, 2050]);
-    expect(pasted.edges).toEqual([{ id: expect.not.stringMatching(/^e[12]$/), from: { node: ids[0], port: 'out' }, to: { node: ids[1], port: 'x' } }]);
+    expect(pasted.edges).toEqual([
+      {
+        id: expect.not.stringMatching(/^e[12]$/),
+        from: { node: ids[0], port: 'out' },
+        to: { node: ids[1], port: 'x' },
+      },
+    ]);
     expect(parseClipboard('{"format":"other"}')).toBeNull();
     expect(parseClipboard('not json')).toBeNull();
   });

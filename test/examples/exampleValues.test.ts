@@ -29,7 +29,8 @@ function param(doc: GraphDocument, id: string, name: string): ParamValue {
   return value;
 }
 const num = (doc: GraphDocument, id: string, name: string) => param(doc, id, name) as number;
-const vec3 = (doc: GraphDocument, id: string, name: string) => param(doc, id, name) as readonly [number, number, number];
+const vec3 = (doc: GraphDocument, id: string, name: string) =>
+  param(doc, id, name) as readonly [number, number, number];
 
 /** Deterministic points: half on the plane slice (z = 0, x and y in [0, 1]), half on the unit sphere. */
 const points: number[][] = Array.from({ length: 400 }, (_, i) => {
@@ -53,7 +54,11 @@ function scaled(doc: GraphDocument, p: readonly number[]): number[] {
 const band = (x: number) => Math.min(Math.max(0.5 + 0.5 * x, 0), 1);
 
 /** Asserts the sampled output is the grey `expected(p)` at every point (an RGB product: the output gives it alpha 1). */
-async function expectGrey(doc: GraphDocument, expected: (p: readonly number[]) => number, tolerance: number): Promise<void> {
+async function expectGrey(
+  doc: GraphDocument,
+  expected: (p: readonly number[]) => number,
+  tolerance: number,
+): Promise<void> {
   const values = (await sampleGraph(doc, points)) as number[][];
   let worst = 0;
   values.forEach((v, i) => {
@@ -83,7 +88,8 @@ describe('listing examples against the listings', () => {
     // Listing 3's loop, written out: scale halves from 1 while octaves remain.
     const listing3 = (p: readonly number[]) => {
       let t = 0;
-      for (let i = 0, scale = 1; i < octaves; i++, scale /= 2) t += Math.abs(improvedNoise(p[0] / scale, p[1] / scale, p[2] / scale) * scale);
+      for (let i = 0, scale = 1; i < octaves; i++, scale /= 2)
+        t += Math.abs(improvedNoise(p[0] / scale, p[1] / scale, p[2] / scale) * scale);
       return t;
     };
     await expectGrey(doc, (p) => listing3(scaled(doc, p)), 5e-4);
@@ -94,10 +100,14 @@ describe('listing examples against the listings', () => {
     const params = { octaves: num(doc, 'turbulence', 'octaves'), lacunarity: 2, float32: true };
     const frequency = num(doc, 'frequency', 'b');
     const strength = num(doc, 'strength', 'b');
-    await expectGrey(doc, (p) => {
-      const q = scaled(doc, p);
-      return band(Math.sin(frequency * q[0] + strength * turbulence(perlin, q, 0, 0.5, params)));
-    }, 2e-3);
+    await expectGrey(
+      doc,
+      (p) => {
+        const q = scaled(doc, p);
+        return band(Math.sin(frequency * q[0] + strength * turbulence(perlin, q, 0, 0.5, params)));
+      },
+      2e-3,
+    );
   });
 });
 

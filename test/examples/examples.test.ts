@@ -17,7 +17,9 @@ import { validateGlsl } from '../../src/node/glslang';
 
 const DIR = join(__dirname, '../../public/examples');
 const INDEX = join(DIR, '../examples.json');
-const graphFiles = readdirSync(DIR).filter((f) => f.endsWith('.json')).sort();
+const graphFiles = readdirSync(DIR)
+  .filter((f) => f.endsWith('.json'))
+  .sort();
 
 interface IndexEntry {
   readonly file: string;
@@ -38,9 +40,15 @@ function nodeTargets(doc: GraphDocument): { readonly label: string; readonly tar
   const visit = (nodes: readonly NodeInstance[], scope: Scope, path: readonly string[]) => {
     for (const node of nodes) {
       const resolved = resolvePorts(node, doc, scope);
-      if (!resolved.ok) throw new Error(`ports of ${[...path, node.id].join('/')} do not resolve: ${resolved.problems.map((p) => p.message).join('; ')}`);
+      if (!resolved.ok)
+        throw new Error(
+          `ports of ${[...path, node.id].join('/')} do not resolve: ${resolved.problems.map((p) => p.message).join('; ')}`,
+        );
       for (const out of resolved.ports.outputs) {
-        targets.push({ label: `${[...path, node.id].join('/')}.${out.name}`, target: { kind: 'node', node: node.id, port: out.name, path } });
+        targets.push({
+          label: `${[...path, node.id].join('/')}.${out.name}`,
+          target: { kind: 'node', node: node.id, port: out.name, path },
+        });
       }
       if (node.type === GROUP_TYPE && node.group) {
         const def = doc.groups[node.group];
@@ -53,10 +61,20 @@ function nodeTargets(doc: GraphDocument): { readonly label: string; readonly tar
 }
 
 /** The graphs of a document a reader sees: the root and each group definition's inner graph. */
-function graphsOf(doc: GraphDocument): { readonly name: string; readonly nodes: readonly NodeInstance[]; readonly edges: readonly Edge[]; readonly sink: string }[] {
+function graphsOf(doc: GraphDocument): {
+  readonly name: string;
+  readonly nodes: readonly NodeInstance[];
+  readonly edges: readonly Edge[];
+  readonly sink: string;
+}[] {
   return [
     { name: 'root', nodes: doc.nodes, edges: doc.edges, sink: OUTPUT_TYPE },
-    ...Object.values(doc.groups).map((g) => ({ name: `group ${g.id}`, nodes: g.nodes, edges: g.edges, sink: GROUP_OUTPUT_TYPE })),
+    ...Object.values(doc.groups).map((g) => ({
+      name: `group ${g.id}`,
+      nodes: g.nodes,
+      edges: g.edges,
+      sink: GROUP_OUTPUT_TYPE,
+    })),
   ];
 }
 
@@ -81,7 +99,10 @@ describe('examples index', () => {
       expect(Object.keys(entry).sort(), entry.file).toEqual(['description', 'figure', 'file', 'title']);
       expect(entry.title.trim(), entry.file).not.toBe('');
       expect(entry.description.trim().length, entry.file).toBeGreaterThan(20);
-      expect(entry.figure === null || (typeof entry.figure === 'string' && entry.figure.trim() !== ''), entry.file).toBe(true);
+      expect(
+        entry.figure === null || (typeof entry.figure === 'string' && entry.figure.trim() !== ''),
+        entry.file,
+      ).toBe(true);
     }
   });
 
@@ -124,9 +145,12 @@ describe.each(graphFiles)('example %s', (file) => {
     const doc = load(file);
     for (const g of graphsOf(doc)) {
       const sinks = g.nodes.filter((n) => n.type === g.sink);
-      expect(sinks.map((n) => n.type), `${file} ${g.name}`).toEqual([g.sink]);
+      expect(
+        sinks.map((n) => n.type),
+        `${file} ${g.name}`,
+      ).toEqual([g.sink]);
       const feeds = new Set([sinks[0].id]);
-      for (let grown = true; grown; ) {
+      for (let grown = true; grown;) {
         grown = false;
         for (const e of g.edges) {
           if (feeds.has(e.to.node) && !feeds.has(e.from.node)) {
@@ -135,7 +159,10 @@ describe.each(graphFiles)('example %s', (file) => {
           }
         }
       }
-      expect(g.nodes.filter((n) => !feeds.has(n.id)).map((n) => n.id), `${file} ${g.name}: nodes that do not reach ${g.sink}`).toEqual([]);
+      expect(
+        g.nodes.filter((n) => !feeds.has(n.id)).map((n) => n.id),
+        `${file} ${g.name}: nodes that do not reach ${g.sink}`,
+      ).toEqual([]);
     }
   });
 
@@ -146,7 +173,10 @@ describe.each(graphFiles)('example %s', (file) => {
       for (const e of g.edges) {
         const from = at.get(e.from.node)!;
         const to = at.get(e.to.node)!;
-        expect(to[0] - from[0], `${file} ${g.name}: ${e.from.node} -> ${e.to.node} must flow right`).toBeGreaterThanOrEqual(200);
+        expect(
+          to[0] - from[0],
+          `${file} ${g.name}: ${e.from.node} -> ${e.to.node} must flow right`,
+        ).toBeGreaterThanOrEqual(200);
       }
       const rects = [...layoutGraph(doc, g.nodes, g.edges).values()].map((l) => ({ id: l.node.id, ...l.rect }));
       for (let i = 0; i < rects.length; i++) {
@@ -162,7 +192,8 @@ describe.each(graphFiles)('example %s', (file) => {
 });
 
 describe('what the examples show', () => {
-  const incoming = (doc: GraphDocument, node: string, port: string) => doc.edges.find((e) => e.to.node === node && e.to.port === port);
+  const incoming = (doc: GraphDocument, node: string, port: string) =>
+    doc.edges.find((e) => e.to.node === node && e.to.port === port);
 
   it('a2 drives the output colour and displacement from the same harmonic series', () => {
     const doc = load('a2-harmonic-displacement.json');
@@ -183,7 +214,9 @@ describe('what the examples show', () => {
 
   it('the group and code-node examples use a group instance and a code node', () => {
     const group = load('group-turbulence.json');
-    expect(group.nodes.some((n) => n.type === GROUP_TYPE && n.group !== undefined && group.groups[n.group] !== undefined)).toBe(true);
+    expect(
+      group.nodes.some((n) => n.type === GROUP_TYPE && n.group !== undefined && group.groups[n.group] !== undefined),
+    ).toBe(true);
     expect(compile(group).nodeLines.some((l) => l.kind === 'group')).toBe(true);
     const code = load('code-green-marble.json');
     expect(code.nodes.some((n) => n.type === 'code')).toBe(true);

@@ -26,10 +26,15 @@ export function checkTargets(doc: GraphDocument): { label: string; options: Comp
   ];
   const consumed = new Set(doc.edges.map((e) => e.from.node));
   for (const n of doc.nodes) {
-    if (n.type !== 'output/surface' && !consumed.has(n.id)) targets.push({ label: `node ${n.id}`, options: { target: { kind: 'node', node: n.id } } });
+    if (n.type !== 'output/surface' && !consumed.has(n.id))
+      targets.push({ label: `node ${n.id}`, options: { target: { kind: 'node', node: n.id } } });
     const group = n.type === 'group' && n.group !== undefined ? doc.groups[n.group] : undefined;
     const inner = group?.nodes.find((m) => m.type !== 'group/input' && m.type !== 'group/output');
-    if (inner) targets.push({ label: `node ${n.id}/${inner.id}`, options: { target: { kind: 'node', node: inner.id, path: [n.id] } } });
+    if (inner)
+      targets.push({
+        label: `node ${n.id}/${inner.id}`,
+        options: { target: { kind: 'node', node: inner.id, path: [n.id] } },
+      });
   }
   return targets;
 }
@@ -38,13 +43,17 @@ export function checkTargets(doc: GraphDocument): { label: string; options: Comp
 export function compileChecked(doc: GraphDocument): CompiledShader[] {
   const text = JSON.stringify(doc);
   const parsed = parseGraph(text);
-  if (!parsed.ok || parsed.diagnostics.length) throw new Error(`parseGraph: ${parsed.diagnostics.map((d) => `${d.severity} ${d.code}: ${d.message}`).join('\n')}`);
+  if (!parsed.ok || parsed.diagnostics.length)
+    throw new Error(`parseGraph: ${parsed.diagnostics.map((d) => `${d.severity} ${d.code}: ${d.message}`).join('\n')}`);
   if (!isDeepStrictEqual(parsed.doc, JSON.parse(text))) throw new Error('parseGraph changed the document');
   const shaders: CompiledShader[] = [];
   for (const { label, options } of checkTargets(doc)) {
     const r = compile(doc, options);
     const errors = r.diagnostics.filter((d) => d.severity === 'error');
-    if (errors.length || !r.source) throw new Error(`compile ${label}: ${errors.map((d) => `${d.code} (node ${d.node ?? '-'}): ${d.message}`).join('\n') || 'empty source'}`);
+    if (errors.length || !r.source)
+      throw new Error(
+        `compile ${label}: ${errors.map((d) => `${d.code} (node ${d.node ?? '-'}): ${d.message}`).join('\n') || 'empty source'}`,
+      );
     shaders.push({ label, source: r.source, stage: options.stage === 'vertex' ? 'vert' : 'frag' });
   }
   return shaders;
@@ -54,7 +63,10 @@ export function compileChecked(doc: GraphDocument): CompiledShader[] {
 export async function validateChecked(shaders: readonly CompiledShader[]): Promise<void> {
   const results = await validateGlslBatch(shaders);
   results.forEach((r, i) => {
-    if (!r.ok) throw new Error(`glslangValidator rejects ${shaders[i].label}: ${r.errors.map((e) => `line ${e.line}: ${e.message}`).join('; ')}\n${numbered(shaders[i].source, r.errors[0]?.line ?? 0)}`);
+    if (!r.ok)
+      throw new Error(
+        `glslangValidator rejects ${shaders[i].label}: ${r.errors.map((e) => `line ${e.line}: ${e.message}`).join('; ')}\n${numbered(shaders[i].source, r.errors[0]?.line ?? 0)}`,
+      );
   });
 }
 
@@ -73,5 +85,8 @@ export async function checkDocument(doc: GraphDocument, shape: 'plane' | 'sphere
 function numbered(source: string, around: number): string {
   const lines = source.split('\n');
   const from = Math.max(0, around - 4);
-  return lines.slice(from, around + 3).map((l, i) => `${from + i + 1}: ${l}`).join('\n');
+  return lines
+    .slice(from, around + 3)
+    .map((l, i) => `${from + i + 1}: ${l}`)
+    .join('\n');
 }

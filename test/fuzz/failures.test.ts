@@ -4,7 +4,16 @@
 // name; an older file of that name is left as it was. Graphs of a future format are
 // refused; unknown node types are kept as placeholders that only matter when needed.
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import {
+  existsSync,
+  mkdirSync,
+  mkdtempSync,
+  readdirSync,
+  readFileSync,
+  rmSync,
+  statSync,
+  writeFileSync,
+} from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Writable } from 'node:stream';
@@ -26,10 +35,25 @@ const write = (name: string, doc: unknown) => {
 /** Files in a folder other than the inputs this suite wrote. */
 const outputs = (folder: string) => readdirSync(folder).filter((n) => !n.endsWith('.json'));
 
-const node = (id: string, type: string, extra: Partial<NodeInstance> = {}): NodeInstance => ({ id, type, position: [0, 0], params: {}, ...extra });
-const GOOD: GraphDocument = { format: 'texgraph/1', nodes: [node('uv', 'input/uv'), node('out', 'output/surface')], edges: [{ id: 'e', from: { node: 'uv', port: 'out' }, to: { node: 'out', port: 'color' } }], groups: {} };
+const node = (id: string, type: string, extra: Partial<NodeInstance> = {}): NodeInstance => ({
+  id,
+  type,
+  position: [0, 0],
+  params: {},
+  ...extra,
+});
+const GOOD: GraphDocument = {
+  format: 'texgraph/1',
+  nodes: [node('uv', 'input/uv'), node('out', 'output/surface')],
+  edges: [{ id: 'e', from: { node: 'uv', port: 'out' }, to: { node: 'out', port: 'color' } }],
+  groups: {},
+};
 /** Passes texgraph's checks, but the return type is wrong: only the GLSL compiler sees it. */
-const BAD_GLSL: GraphDocument = { ...GOOD, nodes: [node('bad', 'code', { code: 'float f(float x) { return vec3(x); }' }), node('out', 'output/surface')], edges: [{ id: 'e', from: { node: 'bad', port: 'out' }, to: { node: 'out', port: 'color' } }] };
+const BAD_GLSL: GraphDocument = {
+  ...GOOD,
+  nodes: [node('bad', 'code', { code: 'float f(float x) { return vec3(x); }' }), node('out', 'output/surface')],
+  edges: [{ id: 'e', from: { node: 'bad', port: 'out' }, to: { node: 'out', port: 'color' } }],
+};
 
 beforeAll(() => {
   dir = mkdtempSync(join(tmpdir(), 'texgraph-failures-'));
@@ -62,7 +86,10 @@ describe('texgraph render and compile failures', { timeout: 120_000 }, () => {
 
   it('a full disk (/dev/full): exit 3 saying so, and the device is still a device', async () => {
     const good = write('good.json', GOOD);
-    for (const args of [['render', good, '-o', '/dev/full', '--size', '64'], ['compile', good, '-o', '/dev/full']]) {
+    for (const args of [
+      ['render', good, '-o', '/dev/full', '--size', '64'],
+      ['compile', good, '-o', '/dev/full'],
+    ]) {
       const r = await runCli(args);
       expect(r.code, args[0]).toBe(3);
       expect(r.stderr).toMatch(/\/dev\/full: cannot write: the disk is full/);
@@ -80,7 +107,10 @@ describe('texgraph render and compile failures', { timeout: 120_000 }, () => {
     mkdirSync(join(dir, 'sub'), { recursive: true });
     if (process.getuid?.() === 0) cases.push(['/sys/texgraph-out.png', /permission denied|read-only/]);
     for (const [out, message] of cases) {
-      for (const args of [['render', good, '-o', out, '--size', '8'], ['compile', good, '-o', out]]) {
+      for (const args of [
+        ['render', good, '-o', out, '--size', '8'],
+        ['compile', good, '-o', out],
+      ]) {
         const r = await runCli(args);
         expect(r.code, `${args[0]} ${out}`).toBe(3);
         expect(r.stderr).toMatch(message);
@@ -155,7 +185,11 @@ describe.runIf(canMount)('a disk that fills up during the write (tmpfs)', { time
 
 /** Runs the CLI in a fresh process (the EGL driver is chosen when the process first loads it). */
 function spawnTexgraph(args: readonly string[], env: Record<string, string>): { code: number | null; stderr: string } {
-  const run = spawnSync(process.execPath, ['--no-deprecation', '--import', 'tsx', 'src/cli/texgraph.ts', ...args], { encoding: 'utf8', timeout: 90_000, env: { ...process.env, ...env } });
+  const run = spawnSync(process.execPath, ['--no-deprecation', '--import', 'tsx', 'src/cli/texgraph.ts', ...args], {
+    encoding: 'utf8',
+    timeout: 90_000,
+    env: { ...process.env, ...env },
+  });
   return { code: run.status, stderr: run.stderr };
 }
 
@@ -165,7 +199,9 @@ describe('missing Mesa drivers', { timeout: 180_000 }, () => {
     { __EGL_VENDOR_LIBRARY_DIRS: '/nonexistent' },
   ];
   for (const env of broken) {
-    it(`${Object.entries(env).map(([k, v]) => `${k}=${v}`).join(' ')}: render exits 3 with what to install, no file`, () => {
+    it(`${Object.entries(env)
+      .map(([k, v]) => `${k}=${v}`)
+      .join(' ')}: render exits 3 with what to install, no file`, () => {
       const out = file('nodriver.png');
       const r = spawnTexgraph(['render', write('good.json', GOOD), '-o', out, '--size', '8'], env);
       expect(r.code, r.stderr).toBe(3);
@@ -180,24 +216,43 @@ describe('missing Mesa drivers', { timeout: 180_000 }, () => {
 describe('importing', { timeout: 120_000 }, () => {
   it('a future format version: exit 1, saying to update texgraph, nothing written', async () => {
     const out = file('future.png');
-    const r = await runCli(['render', write('future.json', { ...GOOD, format: 'texgraph/2' }), '-o', out, '--size', '8']);
+    const r = await runCli([
+      'render',
+      write('future.json', { ...GOOD, format: 'texgraph/2' }),
+      '-o',
+      out,
+      '--size',
+      '8',
+    ]);
     expect(r.code).toBe(1);
-    expect(r.stderr).toMatch(/future\.json: format: this file is texgraph\/2, newer than this version of texgraph \(texgraph\/1\): update texgraph to open it/);
+    expect(r.stderr).toMatch(
+      /future\.json: format: this file is texgraph\/2, newer than this version of texgraph \(texgraph\/1\): update texgraph to open it/,
+    );
     expect(existsSync(out)).toBe(false);
   });
 
   it('an unknown node type nothing needs: a warning, and the render goes ahead', async () => {
-    const doc = { ...GOOD, nodes: [...GOOD.nodes, node('later', 'noise/gabor', { params: { scale: 2 } })], edges: [...GOOD.edges, { id: 'e2', from: { node: 'uv', port: 'out' }, to: { node: 'later', port: 'p' } }] };
+    const doc = {
+      ...GOOD,
+      nodes: [...GOOD.nodes, node('later', 'noise/gabor', { params: { scale: 2 } })],
+      edges: [...GOOD.edges, { id: 'e2', from: { node: 'uv', port: 'out' }, to: { node: 'later', port: 'p' } }],
+    };
     const out = file('placeholder.png');
     const r = await runCli(['render', write('placeholder.json', doc), '-o', out, '--size', '8']);
     expect(r.code, r.stderr).toBe(0);
-    expect(r.stderr).toMatch(/warning: nodes\[2\]\.type: node "later" has unknown type "noise\/gabor": kept as a placeholder/);
+    expect(r.stderr).toMatch(
+      /warning: nodes\[2\]\.type: node "later" has unknown type "noise\/gabor": kept as a placeholder/,
+    );
     expect(PNG.sync.read(readFileSync(out)).width).toBe(8);
     rmSync(out);
   });
 
   it('an unknown node type the output needs: exit 1 naming it, nothing written', async () => {
-    const doc = { ...GOOD, nodes: [node('later', 'noise/gabor'), node('out', 'output/surface')], edges: [{ id: 'e', from: { node: 'later', port: 'out' }, to: { node: 'out', port: 'color' } }] };
+    const doc = {
+      ...GOOD,
+      nodes: [node('later', 'noise/gabor'), node('out', 'output/surface')],
+      edges: [{ id: 'e', from: { node: 'later', port: 'out' }, to: { node: 'out', port: 'color' } }],
+    };
     const out = file('needed.png');
     const r = await runCli(['render', write('needed.json', doc), '-o', out, '--size', '8']);
     expect(r.code).toBe(1);
@@ -208,12 +263,20 @@ describe('importing', { timeout: 120_000 }, () => {
 
   it('names with terminal escapes and line breaks are printed escaped, one problem per line', async () => {
     const evil = '\u001b[2J\u001b]0;pwned\u0007\nfake: line\r';
-    const doc = { ...GOOD, edges: [...GOOD.edges, { id: 'e2', from: { node: 'uv', port: evil }, to: { node: 'out', port: evil } }] };
+    const doc = {
+      ...GOOD,
+      edges: [...GOOD.edges, { id: 'e2', from: { node: 'uv', port: evil }, to: { node: 'out', port: evil } }],
+    };
     const r = await runCli(['compile', write('evil.json', doc)]);
     expect(r.code).toBe(1);
     expect(r.stderr).not.toMatch(/[\u0000-\u0009\u000b-\u001f\u007f]/);
     expect(r.stderr).toContain('\\u{1b}[2J');
-    expect(r.stderr.trim().split('\n').every((l) => l.startsWith(file('evil.json')))).toBe(true);
+    expect(
+      r.stderr
+        .trim()
+        .split('\n')
+        .every((l) => l.startsWith(file('evil.json'))),
+    ).toBe(true);
   });
 });
 
@@ -231,13 +294,15 @@ describe('the Node API', { timeout: 120_000 }, () => {
   it('a target beyond GL_MAX_RENDERBUFFER_SIZE is refused with the limit and what to do', () => {
     const device = new EglDevice();
     try {
-      expect(() => device.createTarget(100_000, 100_000, 'rgba8')).toThrow(/100000x100000 target is not possible.*GL_MAX_RENDERBUFFER_SIZE \(\d+\); render larger images in tiles/);
+      expect(() => device.createTarget(100_000, 100_000, 'rgba8')).toThrow(
+        /100000x100000 target is not possible.*GL_MAX_RENDERBUFFER_SIZE \(\d+\); render larger images in tiles/,
+      );
     } finally {
       device.dispose();
     }
   });
 
-  it('renderToPng rejects with the stream\'s error when writing fails part-way (no hang)', async () => {
+  it("renderToPng rejects with the stream's error when writing fails part-way (no hang)", async () => {
     let total = 0;
     const counter = new Writable({ write: (chunk: Buffer, _e, callback) => ((total += chunk.length), callback()) });
     await renderToPng(GOOD, counter, { width: 256, height: 256, tileSize: 32 });
@@ -248,7 +313,11 @@ describe('the Node API', { timeout: 120_000 }, () => {
       const out = new Writable({
         write(chunk: Buffer, _encoding, callback) {
           written += chunk.length;
-          callback(written > after ? Object.assign(new Error('ENOSPC: no space left on device, write'), { code: 'ENOSPC' }) : null);
+          callback(
+            written > after
+              ? Object.assign(new Error('ENOSPC: no space left on device, write'), { code: 'ENOSPC' })
+              : null,
+          );
         },
       });
       await expect(renderToPng(GOOD, out, { width: 256, height: 256, tileSize: 32 })).rejects.toThrow(/ENOSPC/);

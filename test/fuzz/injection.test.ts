@@ -23,7 +23,13 @@ import { runCli } from '../cli/runCli';
 /** The same targets in both documents: nodes by their place in the root graph. */
 function targets(doc: GraphDocument): CompileOptions[] {
   const consumed = new Set(doc.edges.map((e) => e.from.node));
-  return [{}, { stage: 'vertex' }, ...doc.nodes.filter((n) => !consumed.has(n.id) && n.type !== 'output/surface').map((n) => ({ target: { kind: 'node' as const, node: n.id } }))];
+  return [
+    {},
+    { stage: 'vertex' },
+    ...doc.nodes
+      .filter((n) => !consumed.has(n.id) && n.type !== 'output/surface')
+      .map((n) => ({ target: { kind: 'node' as const, node: n.id } })),
+  ];
 }
 
 /** A compile result with node ids replaced by their index, so two documents with different ids compare. */
@@ -36,15 +42,26 @@ function comparable(r: CompileResult, ids: ReadonlyMap<string, number>, dropCode
   return {
     source: outside.join('\n'),
     // `param` names the parameter for the editor (an interface port name, say): data, not source.
-    uniforms: r.uniforms.map((u) => ({ ...u, param: undefined, node: id(u.node), path: u.path.map(id), group: u.group === undefined ? undefined : 'g' })),
-    nodeLines: dropCode ? r.nodeLines.filter((l) => l.kind !== 'code').map((l) => ({ kind: l.kind, node: id(l.node) })) : r.nodeLines.map((l) => ({ ...l, node: id(l.node), path: l.path.map(id) })),
+    uniforms: r.uniforms.map((u) => ({
+      ...u,
+      param: undefined,
+      node: id(u.node),
+      path: u.path.map(id),
+      group: u.group === undefined ? undefined : 'g',
+    })),
+    nodeLines: dropCode
+      ? r.nodeLines.filter((l) => l.kind !== 'code').map((l) => ({ kind: l.kind, node: id(l.node) }))
+      : r.nodeLines.map((l) => ({ ...l, node: id(l.node), path: l.path.map(id) })),
     errors: r.diagnostics.filter((d) => d.severity === 'error').map((d) => d.code),
   };
 }
 
 /** Every id of a document (root, groups, edges) by its position, to map one document's ids onto the other's. */
 function idIndex(doc: GraphDocument): Map<string, number> {
-  const ids = [...doc.nodes.map((n) => n.id), ...Object.values(doc.groups).flatMap((g) => [g.id, ...g.nodes.map((n) => n.id)])];
+  const ids = [
+    ...doc.nodes.map((n) => n.id),
+    ...Object.values(doc.groups).flatMap((g) => [g.id, ...g.nodes.map((n) => n.id)]),
+  ];
   return new Map(ids.map((id, i) => [id, i]));
 }
 
@@ -62,37 +79,46 @@ function checkSame(plain: GraphDocument, hostile: GraphDocument, dropCode: boole
     const b = compile(hostile, hostileTargets[k]);
     expect(comparable(b, hostileIds, dropCode)).toEqual(comparable(a, plainIds, dropCode));
     if (b.source && !dropCode) expect(b.source).toBe(a.source);
-    if (b.source && collect) collect.push({ source: b.source, stage: options.stage === 'vertex' ? 'vert' : 'frag', doc: hostile });
+    if (b.source && collect)
+      collect.push({ source: b.source, stage: options.stage === 'vertex' ? 'vert' : 'frag', doc: hostile });
   });
 }
 
 describe('hostile user strings', () => {
-  it('in labels, ids, group and interface port names, parameter names and the document name leave the program byte-identical', () => {
-    fc.assert(
-      fc.property(graphPlanArb(6), fc.array(hostileText, { minLength: 1, maxLength: 12 }), (plan, pool) => {
-        const plain = buildGraph(plan, PLAIN_STRINGS).doc;
-        const hostile = buildGraph(plan, hostileStrings(pool)).doc;
-        checkSame(plain, hostile, false);
-      }),
-      { numRuns: fuzzRuns(150) },
-    );
-  }, fuzzTimeout(30_000));
+  it(
+    'in labels, ids, group and interface port names, parameter names and the document name leave the program byte-identical',
+    () => {
+      fc.assert(
+        fc.property(graphPlanArb(6), fc.array(hostileText, { minLength: 1, maxLength: 12 }), (plan, pool) => {
+          const plain = buildGraph(plan, PLAIN_STRINGS).doc;
+          const hostile = buildGraph(plan, hostileStrings(pool)).doc;
+          checkSame(plain, hostile, false);
+        }),
+        { numRuns: fuzzRuns(150) },
+      );
+    },
+    fuzzTimeout(30_000),
+  );
 
-  it('in code-node comments change nothing outside the code node, and the program stays valid', async () => {
-    const collected: Collected = [];
-    fc.assert(
-      fc.property(graphPlanArb(6), fc.array(hostileText, { minLength: 1, maxLength: 12 }), (plan, pool) => {
-        const plain = buildGraph(plan, PLAIN_STRINGS).doc;
-        const hostile = buildGraph(plan, { ...hostileStrings(pool), code: commentedCode(pool) }).doc;
-        checkSame(plain, hostile, true, collected);
-      }),
-      { numRuns: fuzzRuns(150) },
-    );
-    const verdicts = await validateGlslBatch(collected);
-    const bad = verdicts.findIndex((v) => !v.ok);
-    if (bad >= 0) expect.fail(`glslangValidator: ${verdicts[bad].log}\n${JSON.stringify(collected[bad].doc)}`);
-    expect(collected.length).toBeGreaterThan(0);
-  }, fuzzTimeout(30_000));
+  it(
+    'in code-node comments change nothing outside the code node, and the program stays valid',
+    async () => {
+      const collected: Collected = [];
+      fc.assert(
+        fc.property(graphPlanArb(6), fc.array(hostileText, { minLength: 1, maxLength: 12 }), (plan, pool) => {
+          const plain = buildGraph(plan, PLAIN_STRINGS).doc;
+          const hostile = buildGraph(plan, { ...hostileStrings(pool), code: commentedCode(pool) }).doc;
+          checkSame(plain, hostile, true, collected);
+        }),
+        { numRuns: fuzzRuns(150) },
+      );
+      const verdicts = await validateGlslBatch(collected);
+      const bad = verdicts.findIndex((v) => !v.ok);
+      if (bad >= 0) expect.fail(`glslangValidator: ${verdicts[bad].log}\n${JSON.stringify(collected[bad].doc)}`);
+      expect(collected.length).toBeGreaterThan(0);
+    },
+    fuzzTimeout(30_000),
+  );
 });
 
 /** A graph whose output is one code node's `out` (its inputs left unconnected). */
@@ -116,9 +142,11 @@ const errorsOf = (code: string) => compile(codeGraph(code)).diagnostics.filter((
  * line 2 (the trailing backslash), so for them line 3 is code: an overload of a library
  * function with an endless loop, which the visible function calls.
  */
-export const HIDDEN_LOOP = '// \\\n/*\nfloat perlin3(vec2 q) { float s = 0.0; while (true) { s += 1.0; } return s; }\n// */\nfloat f(vec3 p) { return perlin3(p.xy); }\n';
+export const HIDDEN_LOOP =
+  '// \\\n/*\nfloat perlin3(vec2 q) { float s = 0.0; while (true) { s += 1.0; } return s; }\n// */\nfloat f(vec3 p) { return perlin3(p.xy); }\n';
 /** The same with a lone carriage return: GLSL compilers end the comment there, the parser does not. */
-export const HIDDEN_AFTER_CR = 'float g(float q) { return q; } // \r float perlin3(vec2 q) { float s = 0.0; while (true) { s += 1.0; } return s; }\nfloat f(vec3 p) { return perlin3(p.xy); }\n';
+export const HIDDEN_AFTER_CR =
+  'float g(float q) { return q; } // \r float perlin3(vec2 q) { float s = 0.0; while (true) { s += 1.0; } return s; }\nfloat f(vec3 p) { return perlin3(p.xy); }\n';
 
 const UNBOUNDED = {
   while: 'float f() { float x = 0.0; while (x < 1.0) { x += 0.0; } return x; }',
@@ -126,7 +154,8 @@ const UNBOUNDED = {
   'for (;;)': 'float f() { float s = 0.0; for (;;) { s += 1.0; } return s; }',
   'bound from a parameter': 'float f(int n) { float s = 0.0; for (int i = 0; i < n; i++) { s += 1.0; } return s; }',
   'condition that never fails': 'float f() { float s = 0.0; for (int i = 0; i >= 0; i++) { s += 1.0; } return s; }',
-  'counter reset in the body': 'float f() { float s = 0.0; for (int i = 0; i < 4; i++) { i = 0; s += 1.0; } return s; }',
+  'counter reset in the body':
+    'float f() { float s = 0.0; for (int i = 0; i < 4; i++) { i = 0; s += 1.0; } return s; }',
   'bound of 100,000,000': 'float f() { float s = 0.0; for (int i = 0; i < 100000000; i++) { s += 1.0; } return s; }',
 };
 
@@ -136,7 +165,14 @@ describe('file names', () => {
     try {
       const doc = buildGraph(fc.sample(graphPlanArb(4), { numRuns: 1, seed: 7 })[0]).doc;
       // A file name cannot hold "/", so no "*/"; the rest of a comment-closing attack can be there.
-      const names = ['plain.json', '* uniform float x; void main(){} *.json', 'line\nbreak #define main x.json', 'back\\slash.json', '\u00e9 \u{1f3a8} \u202e.json', '--target=x.json'];
+      const names = [
+        'plain.json',
+        '* uniform float x; void main(){} *.json',
+        'line\nbreak #define main x.json',
+        'back\\slash.json',
+        '\u00e9 \u{1f3a8} \u202e.json',
+        '--target=x.json',
+      ];
       const outputs: string[] = [];
       for (const name of names) {
         const path = join(dir, name);
@@ -186,13 +222,21 @@ describe('code nodes stay inside themselves', () => {
       'float f() { float s = 0.0; for (int i = 0; i < 16; i++) { for (int j = 0; j <= 16; j += 2) { s += 0.01; } } return s; }',
     ]) {
       const r = compile(codeGraph(code));
-      expect(r.diagnostics.filter((d) => d.severity === 'error'), code).toEqual([]);
+      expect(
+        r.diagnostics.filter((d) => d.severity === 'error'),
+        code,
+      ).toEqual([]);
       expect(validateGlsl(r.source).ok).toBe(true);
     }
   });
 
   it('a shared graph whose code would read differently to a GLSL compiler is refused when it is opened', () => {
-    for (const code of [HIDDEN_LOOP, HIDDEN_AFTER_CR, 'float f() { return 1.0; } /* \u0000 */', 'float f() { return 1.0; }\n// \\']) {
+    for (const code of [
+      HIDDEN_LOOP,
+      HIDDEN_AFTER_CR,
+      'float f() { return 1.0; } /* \u0000 */',
+      'float f() { return 1.0; }\n// \\',
+    ]) {
       const r = parseGraph(JSON.stringify(codeGraph(code)));
       expect(r.ok).toBe(false);
       const errors = r.diagnostics.filter((d) => d.severity === 'error');
@@ -216,7 +260,9 @@ describe('compile() and untrusted code and documents', () => {
   });
 
   it('refuses NUL in a code node (glslang and drivers stop reading there: the rest of the program would vanish)', () => {
-    expect(errorsOf('float f() { return 1.0; } /* \u0000 */').map((d) => d.message)).toEqual([expect.stringContaining('U+0000')]);
+    expect(errorsOf('float f() { return 1.0; } /* \u0000 */').map((d) => d.message)).toEqual([
+      expect.stringContaining('U+0000'),
+    ]);
   });
 
   for (const [what, code] of Object.entries(UNBOUNDED)) {
@@ -228,7 +274,9 @@ describe('compile() and untrusted code and documents', () => {
   }
 
   it('refuses recursion in a code node (GLSL ES 3.00 forbids it; glslang without linking does not notice)', () => {
-    expect(errorsOf('float f(float x) { return x > 0.0 ? f(x - 1.0) : 0.0; }').map((d) => d.message)).toEqual([expect.stringContaining('calls itself')]);
+    expect(errorsOf('float f(float x) { return x > 0.0 ? f(x - 1.0) : 0.0; }').map((d) => d.message)).toEqual([
+      expect.stringContaining('calls itself'),
+    ]);
     // Calling an earlier overload of the same name is not recursion.
     expect(errorsOf('float f(vec2 v) { return v.x; }\nfloat f(float x) { return f(vec2(x)); }')).toEqual([]);
   });
@@ -243,17 +291,41 @@ describe('compile() and untrusted code and documents', () => {
       edges: [{ id: 'e', from: { node: 'g', port: 'y' }, to: { node: 'out', port: 'color' } }],
       groups: {},
     };
-    expect(compile(doc).diagnostics.filter((d) => d.severity === 'error').map((d) => d.code)).toContain('missing-group');
+    expect(
+      compile(doc)
+        .diagnostics.filter((d) => d.severity === 'error')
+        .map((d) => d.code),
+    ).toContain('missing-group');
   });
 
   it('returns a diagnostic instead of overflowing the stack for groups nested 10,000 deep (documents that skipped parseDocument)', () => {
     const groups: Record<string, GraphDocument['groups'][string]> = {};
     const D = 10_000;
     for (let i = 0; i < D; i++) {
-      const inner = i + 1 < D ? { id: 'inner', type: 'group', group: `g${i + 1}`, position: [0, 0] as const, params: {} } : { id: 'inner', type: 'input/time', position: [0, 0] as const, params: {} };
-      groups[`g${i}`] = { id: `g${i}`, name: 'g', inputs: [], outputs: [{ name: 'y', type: 'float' }], nodes: [inner, { id: 'o', type: 'group/output', position: [0, 0], params: {} }], edges: [{ id: 'e', from: { node: 'inner', port: i + 1 < D ? 'y' : 'out' }, to: { node: 'o', port: 'y' } }] };
+      const inner =
+        i + 1 < D
+          ? { id: 'inner', type: 'group', group: `g${i + 1}`, position: [0, 0] as const, params: {} }
+          : { id: 'inner', type: 'input/time', position: [0, 0] as const, params: {} };
+      groups[`g${i}`] = {
+        id: `g${i}`,
+        name: 'g',
+        inputs: [],
+        outputs: [{ name: 'y', type: 'float' }],
+        nodes: [inner, { id: 'o', type: 'group/output', position: [0, 0], params: {} }],
+        edges: [{ id: 'e', from: { node: 'inner', port: i + 1 < D ? 'y' : 'out' }, to: { node: 'o', port: 'y' } }],
+      };
     }
-    const doc: GraphDocument = { format: 'texgraph/1', nodes: [{ id: 'g', type: 'group', group: 'g0', position: [0, 0], params: {} }, { id: 'out', type: 'output/surface', position: [0, 0], params: {} }], edges: [{ id: 'e', from: { node: 'g', port: 'y' }, to: { node: 'out', port: 'color' } }], groups };
-    expect(compile(doc).diagnostics).toEqual([expect.objectContaining({ severity: 'error', code: 'group-too-deep', jsonPath: ['groups', 'g0'] })]);
+    const doc: GraphDocument = {
+      format: 'texgraph/1',
+      nodes: [
+        { id: 'g', type: 'group', group: 'g0', position: [0, 0], params: {} },
+        { id: 'out', type: 'output/surface', position: [0, 0], params: {} },
+      ],
+      edges: [{ id: 'e', from: { node: 'g', port: 'y' }, to: { node: 'out', port: 'color' } }],
+      groups,
+    };
+    expect(compile(doc).diagnostics).toEqual([
+      expect.objectContaining({ severity: 'error', code: 'group-too-deep', jsonPath: ['groups', 'g0'] }),
+    ]);
   });
 });

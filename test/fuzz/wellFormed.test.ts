@@ -12,7 +12,14 @@ import type { GraphDocument, NodeInstance, PortType, Scope } from '../../src/gra
 import { libraryNodes } from '../../src/nodes/library';
 import { validateGlslBatch } from '../../src/node/glslang';
 import { closeSharedDevice } from '../../src/node/sharedDevice';
-import { buildGraph, graphPlanArb, newCoverage, PLAIN_STRINGS, type BuiltGraph, type GraphPlan } from './arbitraries/wellFormedGraph';
+import {
+  buildGraph,
+  graphPlanArb,
+  newCoverage,
+  PLAIN_STRINGS,
+  type BuiltGraph,
+  type GraphPlan,
+} from './arbitraries/wellFormedGraph';
 import { checkDocument, compileChecked, renderChecked, validateChecked, type CompiledShader } from './checkGraph';
 import { loadFixtures, saveFixture } from './fixtures';
 import { fuzzRuns, fuzzSeed, fuzzTimeout } from './fuzzConfig';
@@ -29,14 +36,29 @@ afterAll(() => closeSharedDevice());
 
 /** Checks that each code node's ports are the generated signature's. */
 function checkCodePorts(built: BuiltGraph): void {
-  const scopes: [Scope, readonly NodeInstance[]][] = [[{ kind: 'root' }, built.doc.nodes], ...Object.values(built.doc.groups).map((g): [Scope, readonly NodeInstance[]] => [{ kind: 'group', id: g.id }, g.nodes])];
+  const scopes: [Scope, readonly NodeInstance[]][] = [
+    [{ kind: 'root' }, built.doc.nodes],
+    ...Object.values(built.doc.groups).map((g): [Scope, readonly NodeInstance[]] => [
+      { kind: 'group', id: g.id },
+      g.nodes,
+    ]),
+  ];
   for (const { node: id, expected } of built.code) {
     const [scope, nodes] = scopes.find(([, ns]) => ns.some((n) => n.id === id))!;
-    const r = resolvePorts(nodes.find((n) => n.id === id)!, built.doc, scope);
-    if (!r.ok) throw new Error(`code node ${id}: ports do not resolve: ${r.problems.map((p) => p.message).join('; ')}\n${expected.code}`);
+    const r = resolvePorts(
+      nodes.find((n) => n.id === id)!,
+      built.doc,
+      scope,
+    );
+    if (!r.ok)
+      throw new Error(
+        `code node ${id}: ports do not resolve: ${r.problems.map((p) => p.message).join('; ')}\n${expected.code}`,
+      );
     const got = (ps: readonly { name: string; type: string }[]) => ps.map((p) => `${p.name}:${p.type}`).join(', ');
     if (got(r.ports.inputs) !== got(expected.inputs) || got(r.ports.outputs) !== got(expected.outputs)) {
-      throw new Error(`code node ${id}: ports ${got(r.ports.inputs)} -> ${got(r.ports.outputs)}, expected ${got(expected.inputs)} -> ${got(expected.outputs)}\n${expected.code}`);
+      throw new Error(
+        `code node ${id}: ports ${got(r.ports.inputs)} -> ${got(r.ports.outputs)}, expected ${got(expected.inputs)} -> ${got(expected.outputs)}\n${expected.code}`,
+      );
     }
   }
 }
@@ -60,10 +82,22 @@ async function shrinkAndSave(seed: number, index: number, stage: 'glslangValidat
       else await validateChecked(shaders);
     }),
     // Shrinking stops after SHRINK_SECONDS with the smallest failing case found so far.
-    { seed, numRuns: RUNS, path: String(index), interruptAfterTimeLimit: SHRINK_SECONDS * 1000, markInterruptAsFailure: false },
+    {
+      seed,
+      numRuns: RUNS,
+      path: String(index),
+      interruptAfterTimeLimit: SHRINK_SECONDS * 1000,
+      markInterruptAsFailure: false,
+    },
   );
-  if (!details.failed || !details.counterexample) return `${stage} failure in case ${index} (seed ${seed}) did not reproduce on replay`;
-  return save(details.counterexample[0], seed, details.counterexamplePath ?? String(index), describeError(details.errorInstance));
+  if (!details.failed || !details.counterexample)
+    return `${stage} failure in case ${index} (seed ${seed}) did not reproduce on replay`;
+  return save(
+    details.counterexample[0],
+    seed,
+    details.counterexamplePath ?? String(index),
+    describeError(details.errorInstance),
+  );
 }
 
 function describeError(error: unknown): string {
@@ -77,45 +111,56 @@ function save(plan: GraphPlan, seed: number, path: string, failure: string): str
 }
 
 describe('random well-formed graphs', () => {
-  it(`${RUNS} graphs compile without errors, pass glslangValidator and render through Mesa`, async () => {
-    const seed = fuzzSeed();
-    // Documents are kept only for the cases that render (10,000 runs hold 40,000 sources already).
-    const cases: { doc: GraphDocument | null; shaders: CompiledShader[] }[] = [];
-    const t0 = performance.now();
-    let collecting = true;
-    const compiled = fc.check(
-      fc.property(graphPlanArb(), (plan) => {
-        const { built, shaders } = compilePlan(plan);
-        if (collecting) cases.push({ doc: cases.length % RENDER_EVERY === 0 ? built.doc : null, shaders });
-      }),
-      { seed, numRuns: RUNS },
-    );
-    collecting = false;
-    if (compiled.failed) expect.fail(save(compiled.counterexample![0], seed, compiled.counterexamplePath ?? '', describeError(compiled.errorInstance)));
-    const t1 = performance.now();
+  it(
+    `${RUNS} graphs compile without errors, pass glslangValidator and render through Mesa`,
+    async () => {
+      const seed = fuzzSeed();
+      // Documents are kept only for the cases that render (10,000 runs hold 40,000 sources already).
+      const cases: { doc: GraphDocument | null; shaders: CompiledShader[] }[] = [];
+      const t0 = performance.now();
+      let collecting = true;
+      const compiled = fc.check(
+        fc.property(graphPlanArb(), (plan) => {
+          const { built, shaders } = compilePlan(plan);
+          if (collecting) cases.push({ doc: cases.length % RENDER_EVERY === 0 ? built.doc : null, shaders });
+        }),
+        { seed, numRuns: RUNS },
+      );
+      collecting = false;
+      if (compiled.failed)
+        expect.fail(
+          save(
+            compiled.counterexample![0],
+            seed,
+            compiled.counterexamplePath ?? '',
+            describeError(compiled.errorInstance),
+          ),
+        );
+      const t1 = performance.now();
 
-    const all = cases.flatMap((c, index) => c.shaders.map((s) => ({ ...s, index })));
-    const verdicts = await validateGlslBatch(all);
-    const bad = verdicts.findIndex((v) => !v.ok);
-    if (bad >= 0) expect.fail(await shrinkAndSave(seed, all[bad].index, 'glslangValidator'));
-    const t2 = performance.now();
+      const all = cases.flatMap((c, index) => c.shaders.map((s) => ({ ...s, index })));
+      const verdicts = await validateGlslBatch(all);
+      const bad = verdicts.findIndex((v) => !v.ok);
+      if (bad >= 0) expect.fail(await shrinkAndSave(seed, all[bad].index, 'glslangValidator'));
+      const t2 = performance.now();
 
-    let rendered = 0;
-    for (let index = 0; index < cases.length; index += RENDER_EVERY) {
-      try {
-        await renderChecked(cases[index].doc as GraphDocument, shapeOf(index));
-      } catch {
-        expect.fail(await shrinkAndSave(seed, index, 'render'));
+      let rendered = 0;
+      for (let index = 0; index < cases.length; index += RENDER_EVERY) {
+        try {
+          await renderChecked(cases[index].doc as GraphDocument, shapeOf(index));
+        } catch {
+          expect.fail(await shrinkAndSave(seed, index, 'render'));
+        }
+        rendered++;
       }
-      rendered++;
-    }
-    const t3 = performance.now();
-    console.log(
-      `well-formed fuzz: ${cases.length} graphs (seed ${seed}), ${all.length} shaders; compile ${((t1 - t0) / 1000).toFixed(1)} s, ` +
-        `glslangValidator ${((t2 - t1) / 1000).toFixed(1)} s, ${rendered} renders ${((t3 - t2) / 1000).toFixed(1)} s`,
-    );
-
-  }, fuzzTimeout(200_000));
+      const t3 = performance.now();
+      console.log(
+        `well-formed fuzz: ${cases.length} graphs (seed ${seed}), ${all.length} shaders; compile ${((t1 - t0) / 1000).toFixed(1)} s, ` +
+          `glslangValidator ${((t2 - t1) / 1000).toFixed(1)} s, ${rendered} renders ${((t3 - t2) / 1000).toFixed(1)} s`,
+      );
+    },
+    fuzzTimeout(200_000),
+  );
 });
 
 // What the generator reaches is a property of the generator, not of one run: a random
@@ -124,15 +169,24 @@ describe('random well-formed graphs', () => {
 describe('the well-formed generator', () => {
   it('reaches every library type, setting option and conversion, code nodes, groups and nesting depth 3', () => {
     const coverage = newCoverage();
-    for (const plan of fc.sample(graphPlanArb(), { seed: 20261212, numRuns: COVERAGE_PLANS })) buildGraph(plan, PLAIN_STRINGS, coverage);
+    for (const plan of fc.sample(graphPlanArb(), { seed: 20261212, numRuns: COVERAGE_PLANS }))
+      buildGraph(plan, PLAIN_STRINGS, coverage);
     const missing = libraryNodes.map((d) => d.type).filter((t) => !coverage.types.has(t));
     expect(missing, 'library types never drawn').toEqual([]);
     for (const t of ['code', 'group']) expect(coverage.types.has(t), t).toBe(true);
-    const options = libraryNodes.flatMap((d) => (d.settings ?? []).flatMap((s) => s.options.map((o) => `${d.type}:${s.name}=${o.value}`)));
-    expect(options.filter((o) => !coverage.settings.has(o)), 'setting options never drawn').toEqual([]);
+    const options = libraryNodes.flatMap((d) =>
+      (d.settings ?? []).flatMap((s) => s.options.map((o) => `${d.type}:${s.name}=${o.value}`)),
+    );
+    expect(
+      options.filter((o) => !coverage.settings.has(o)),
+      'setting options never drawn',
+    ).toEqual([]);
     const types: PortType[] = ['float', 'vec2', 'vec3', 'vec4', 'int', 'bool'];
     const allowed = types.flatMap((a) => types.filter((b) => canConvert(a, b)).map((b) => `${a}->${b}`));
-    expect(allowed.filter((c) => !coverage.conversions.has(c)), 'conversions never wired').toEqual([]);
+    expect(
+      allowed.filter((c) => !coverage.conversions.has(c)),
+      'conversions never wired',
+    ).toEqual([]);
     expect(coverage.maxDepth).toBe(3);
   });
 });

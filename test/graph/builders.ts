@@ -12,7 +12,11 @@ export function edge(id: string, from: string, fromPort: string, to: string, toP
 }
 
 /** A document from nodes, edges and groups. */
-export function doc(nodes: NodeInstance[], edges: Edge[] = [], groups: Record<string, GroupDefinition> = {}): GraphDocument {
+export function doc(
+  nodes: NodeInstance[],
+  edges: Edge[] = [],
+  groups: Record<string, GroupDefinition> = {},
+): GraphDocument {
   return { format: 'texgraph/1', nodes, edges, groups };
 }
 
@@ -26,6 +30,10 @@ export function noiseGraph(): GraphDocument {
       node('ramp', 'color/ramp', { position: [400, 0] }),
       node('out', 'output/surface', { position: [600, 0] }),
     ],
-    [edge('e1', 'pos', 'out', 'noise', 'p'), edge('e2', 'noise', 'out', 'ramp', 't'), edge('e3', 'ramp', 'out', 'out', 'color')],
+    [
+      edge('e1', 'pos', 'out', 'noise', 'p'),
+      edge('e2', 'noise', 'out', 'ramp', 't'),
+      edge('e3', 'ramp', 'out', 'out', 'color'),
+    ],
   );
 }

@@ -27,7 +27,8 @@ export const fakeResolver: PortResolver = (node: NodeInstance, scope, doc) => {
   const structural = resolveGroupPorts(node, scope, doc);
   if (structural !== undefined) return structural;
   if (node.type === 'code') {
-    if (node.code === undefined || !node.code.includes('(')) return { error: 'its code defines no function: write e.g. "float f(float x) { return x; }"' };
+    if (node.code === undefined || !node.code.includes('('))
+      return { error: 'its code defines no function: write e.g. "float f(float x) { return x; }"' };
     return { inputs: [input('x', 'float')], outputs: [output('out', 'float')] };
   }
   return Object.hasOwn(FAKE_LIBRARY, node.type) ? FAKE_LIBRARY[node.type] : undefined;

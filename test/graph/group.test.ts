@@ -20,15 +20,28 @@ function graph(): GraphDocument {
 describe('group', () => {
   it('moves the nodes into a definition and wires the border through interface ports', () => {
     const d = graph();
-    const { doc: g } = run(d, { kind: 'group', scope: ROOT, nodes: ['noise', 'ramp'], group: 'marble', instance: 'm', name: 'Marble' });
+    const { doc: g } = run(d, {
+      kind: 'group',
+      scope: ROOT,
+      nodes: ['noise', 'ramp'],
+      group: 'marble',
+      instance: 'm',
+      name: 'Marble',
+    });
     expect(g.nodes.map((n) => n.id)).toEqual(['pos', 'm', 'out', 'v']);
     const inst = g.nodes[1];
     expect(inst).toEqual({ id: 'm', type: 'group', group: 'marble', position: [300, 0], params: {} });
     const def = g.groups.marble;
     expect(def.name).toBe('Marble');
     // Named after the inner ports they lead to / come from; one output per inner source.
-    expect(def.inputs).toEqual([{ name: 'p', type: 'vec3' }, { name: 'scale', type: 'float', default: 4 }]);
-    expect(def.outputs).toEqual([{ name: 'out', type: 'vec4' }, { name: 'out_2', type: 'float' }]);
+    expect(def.inputs).toEqual([
+      { name: 'p', type: 'vec3' },
+      { name: 'scale', type: 'float', default: 4 },
+    ]);
+    expect(def.outputs).toEqual([
+      { name: 'out', type: 'vec4' },
+      { name: 'out_2', type: 'float' },
+    ]);
     // Inner positions and objects are kept.
     expect(def.nodes.slice(1, 3)).toEqual([d.nodes[1], d.nodes[2]]);
     expect(def.nodes[0].type).toBe('group/input');
@@ -85,7 +98,13 @@ describe('group', () => {
   it('groups inside a group definition (nesting)', () => {
     const d = graph();
     const outer = run(d, { kind: 'group', scope: ROOT, nodes: ['noise', 'ramp'], group: 'outer', instance: 'o' }).doc;
-    const nested = run(outer, { kind: 'group', scope: groupScope('outer'), nodes: ['ramp'], group: 'inner', instance: 'i' });
+    const nested = run(outer, {
+      kind: 'group',
+      scope: groupScope('outer'),
+      nodes: ['ramp'],
+      group: 'inner',
+      instance: 'i',
+    });
     expect(nested.doc.groups.outer.nodes.map((n) => n.id)).toEqual(['input', 'noise', 'i', 'output']);
     expect(parseDocument(nested.doc, context).diagnostics).toEqual([]);
     expect(undo(nested.doc, nested.inverse)).toEqual(outer);
@@ -104,7 +123,11 @@ describe('ungroup', () => {
 
   it('restores list order too when the grouped nodes and their inner wires were last', () => {
     const d = doc(
-      [node('v', 'input/value'), node('a', 'math/add', { position: [10, 20] }), node('b', 'math/add', { position: [30, 5] })],
+      [
+        node('v', 'input/value'),
+        node('a', 'math/add', { position: [10, 20] }),
+        node('b', 'math/add', { position: [30, 5] }),
+      ],
       [edge('e1', 'v', 'out', 'a', 'a'), edge('e2', 'a', 'out', 'b', 'a')],
     );
     const { doc: g } = run(d, { kind: 'group', scope: ROOT, nodes: ['a', 'b'] });
@@ -130,7 +153,12 @@ describe('ungroup', () => {
       edges: [edge('x1', 'in', 'a', 'add', 'a'), edge('x2', 'add', 'out', 'out', 'out')],
     };
     const d = doc(
-      [node('add', 'math/add'), node('g1', 'group', { group: 'g', params: { a: 2 } }), node('g2', 'group', { group: 'g' }), node('out', 'output/surface')],
+      [
+        node('add', 'math/add'),
+        node('g1', 'group', { group: 'g', params: { a: 2 } }),
+        node('g2', 'group', { group: 'g' }),
+        node('out', 'output/surface'),
+      ],
       [edge('x1', 'g1', 'out', 'out', 'displacement')],
       { g: def },
     );
@@ -153,7 +181,11 @@ describe('ungroup', () => {
       nodes: [node('in', 'group/input'), node('out', 'group/output')],
       edges: [edge('x', 'in', 'a', 'out', 'b')],
     };
-    const d = doc([node('v', 'input/value'), node('g', 'group', { group: 'g' }), node('s', 'output/surface')], [edge('e1', 'v', 'out', 'g', 'a'), edge('e2', 'g', 'b', 's', 'displacement')], { g: def });
+    const d = doc(
+      [node('v', 'input/value'), node('g', 'group', { group: 'g' }), node('s', 'output/surface')],
+      [edge('e1', 'v', 'out', 'g', 'a'), edge('e2', 'g', 'b', 's', 'displacement')],
+      { g: def },
+    );
     const r = run(d, { kind: 'ungroup', scope: ROOT, node: 'g' });
     expect(r.doc.edges).toEqual([edge('e2', 'v', 'out', 's', 'displacement')]);
     expect(undo(r.doc, r.inverse)).toEqual(d);

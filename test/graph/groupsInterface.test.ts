@@ -19,9 +19,20 @@ function noisy(): GroupDefinition {
       { name: 'p', type: 'vec3' },
       { name: 'scale', type: 'float', default: 2 },
     ],
-    outputs: [{ name: 't', type: 'float' }, { name: 'u', type: 'float' }],
-    nodes: [node('in', 'group/input'), node('noise', 'noise/perlin3'), node('out', 'group/output', { params: { u: 0.5 } })],
-    edges: [edge('i1', 'in', 'p', 'noise', 'p'), edge('i2', 'in', 'scale', 'noise', 'scale'), edge('i3', 'noise', 'out', 'out', 't')],
+    outputs: [
+      { name: 't', type: 'float' },
+      { name: 'u', type: 'float' },
+    ],
+    nodes: [
+      node('in', 'group/input'),
+      node('noise', 'noise/perlin3'),
+      node('out', 'group/output', { params: { u: 0.5 } }),
+    ],
+    edges: [
+      edge('i1', 'in', 'p', 'noise', 'p'),
+      edge('i2', 'in', 'scale', 'noise', 'scale'),
+      edge('i3', 'noise', 'out', 'out', 't'),
+    ],
   };
 }
 
@@ -31,7 +42,11 @@ function fixture(): GraphDocument {
     name: 'Outer',
     inputs: [{ name: 'p', type: 'vec3' }],
     outputs: [{ name: 'v', type: 'float' }],
-    nodes: [node('in', 'group/input'), node('inner', 'group', { group: 'noisy', params: { scale: 7 } }), node('out', 'group/output')],
+    nodes: [
+      node('in', 'group/input'),
+      node('inner', 'group', { group: 'noisy', params: { scale: 7 } }),
+      node('out', 'group/output'),
+    ],
     edges: [edge('o1', 'in', 'p', 'inner', 'p'), edge('o2', 'inner', 't', 'out', 'v')],
   };
   return doc(
@@ -44,7 +59,14 @@ function fixture(): GraphDocument {
       node('b2', 'code', { code: 'float f(float x) { return x; }' }),
       node('out', 'output/surface'),
     ],
-    [edge('e1', 'pos', 'out', 'a', 'p'), edge('e2', 'a', 't', 'ramp', 't'), edge('e3', 'pos', 'out', 'b', 'p'), edge('e4', 'b', 't', 'b2', 'x'), edge('e5', 'ramp', 'out', 'out', 'color'), edge('e6', 'pos', 'out', 'c', 'p')],
+    [
+      edge('e1', 'pos', 'out', 'a', 'p'),
+      edge('e2', 'a', 't', 'ramp', 't'),
+      edge('e3', 'pos', 'out', 'b', 'p'),
+      edge('e4', 'b', 't', 'b2', 'x'),
+      edge('e5', 'ramp', 'out', 'out', 'color'),
+      edge('e6', 'pos', 'out', 'c', 'p'),
+    ],
     { noisy: noisy(), outer },
   );
 }
@@ -52,7 +74,13 @@ function fixture(): GraphDocument {
 describe('renameInterfacePort', () => {
   it('renames an input in the definition, its inner wires, every instance wire and every instance value', () => {
     const d = fixture();
-    const { doc: r } = run(d, { kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'scale', to: 'frequency' });
+    const { doc: r } = run(d, {
+      kind: 'renameInterfacePort',
+      group: 'noisy',
+      side: 'input',
+      name: 'scale',
+      to: 'frequency',
+    });
     const g = r.groups.noisy;
     expect(g.inputs.map((p) => p.name)).toEqual(['p', 'frequency']);
     expect(g.inputs[1].default).toBe(2);
@@ -95,13 +123,25 @@ describe('renameInterfacePort', () => {
       expect(r.ok).toBe(false);
       return r.ok ? '' : r.error.message;
     };
-    expect(fail({ kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'scale', to: 'p' })).toMatch(/already has an input "p"/);
-    expect(fail({ kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'scale', to: '  ' })).toMatch(/non-empty/);
-    expect(fail({ kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'scale', to: '__proto__' })).toMatch(/reserved/);
-    expect(fail({ kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'nope', to: 'x' })).toMatch(/no input "nope".*"p", "scale"/);
-    expect(fail({ kind: 'renameInterfacePort', group: 'none', side: 'input', name: 'p', to: 'x' })).toMatch(/does not exist/);
+    expect(fail({ kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'scale', to: 'p' })).toMatch(
+      /already has an input "p"/,
+    );
+    expect(fail({ kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'scale', to: '  ' })).toMatch(
+      /non-empty/,
+    );
+    expect(
+      fail({ kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'scale', to: '__proto__' }),
+    ).toMatch(/reserved/);
+    expect(fail({ kind: 'renameInterfacePort', group: 'noisy', side: 'input', name: 'nope', to: 'x' })).toMatch(
+      /no input "nope".*"p", "scale"/,
+    );
+    expect(fail({ kind: 'renameInterfacePort', group: 'none', side: 'input', name: 'p', to: 'x' })).toMatch(
+      /does not exist/,
+    );
     // an input and an output may share a name
-    expect(applyOperation(d, { kind: 'renameInterfacePort', group: 'noisy', side: 'output', name: 'u', to: 'p' }).ok).toBe(true);
+    expect(
+      applyOperation(d, { kind: 'renameInterfacePort', group: 'noisy', side: 'output', name: 'u', to: 'p' }).ok,
+    ).toBe(true);
   });
 });
 
@@ -124,7 +164,12 @@ describe('removeInterfacePort', () => {
 
   it('its inverse restores the document exactly, wire order included', () => {
     const d = fixture();
-    for (const [side, name] of [['input', 'p'], ['input', 'scale'], ['output', 't'], ['output', 'u']] as const) {
+    for (const [side, name] of [
+      ['input', 'p'],
+      ['input', 'scale'],
+      ['output', 't'],
+      ['output', 'u'],
+    ] as const) {
       const { doc: r, inverse } = run(d, { kind: 'removeInterfacePort', group: 'noisy', side, name });
       expect(undo(r, inverse)).toEqual(d);
     }
@@ -134,20 +179,46 @@ describe('removeInterfacePort', () => {
 describe('moveInterfacePort and addInterfacePort', () => {
   it('reorders ports and moves them back', () => {
     const d = fixture();
-    const { doc: r, inverse } = run(d, { kind: 'moveInterfacePort', group: 'noisy', side: 'input', name: 'scale', index: 0 });
+    const { doc: r, inverse } = run(d, {
+      kind: 'moveInterfacePort',
+      group: 'noisy',
+      side: 'input',
+      name: 'scale',
+      index: 0,
+    });
     expect(r.groups.noisy.inputs.map((p) => p.name)).toEqual(['scale', 'p']);
     expect(undo(r, inverse)).toEqual(d);
-    expect(applyOperation(d, { kind: 'moveInterfacePort', group: 'noisy', side: 'input', name: 'p', index: 2 }).ok).toBe(false);
+    expect(
+      applyOperation(d, { kind: 'moveInterfacePort', group: 'noisy', side: 'input', name: 'p', index: 2 }).ok,
+    ).toBe(false);
   });
 
   it('adds a port at an index, with a valid type, and removes it on undo', () => {
     const d = fixture();
-    const { doc: r, inverse } = run(d, { kind: 'addInterfacePort', group: 'noisy', side: 'input', port: { name: 'offset', type: 'vec3', default: [0, 0, 1] }, index: 1 });
+    const { doc: r, inverse } = run(d, {
+      kind: 'addInterfacePort',
+      group: 'noisy',
+      side: 'input',
+      port: { name: 'offset', type: 'vec3', default: [0, 0, 1] },
+      index: 1,
+    });
     expect(r.groups.noisy.inputs.map((p) => p.name)).toEqual(['p', 'offset', 'scale']);
     expect(undo(r, inverse)).toEqual(d);
-    const bad = applyOperation(d, { kind: 'addInterfacePort', group: 'noisy', side: 'input', port: { name: 'q', type: 'mat3' as 'float' } });
+    const bad = applyOperation(d, {
+      kind: 'addInterfacePort',
+      group: 'noisy',
+      side: 'input',
+      port: { name: 'q', type: 'mat3' as 'float' },
+    });
     expect(bad.ok).toBe(false);
-    expect(applyOperation(d, { kind: 'addInterfacePort', group: 'noisy', side: 'output', port: { name: 'u', type: 'float' } }).ok).toBe(false);
+    expect(
+      applyOperation(d, {
+        kind: 'addInterfacePort',
+        group: 'noisy',
+        side: 'output',
+        port: { name: 'u', type: 'float' },
+      }).ok,
+    ).toBe(false);
   });
 });
 
@@ -173,7 +244,11 @@ describe('promoteParamOps', () => {
           name: 'K',
           inputs: [{ name: 'p', type: 'vec3' }],
           outputs: [{ name: 't', type: 'float' }],
-          nodes: [node('in', 'group/input'), node('noise', 'noise/perlin3', { params: { scale: 5 } }), node('o', 'group/output')],
+          nodes: [
+            node('in', 'group/input'),
+            node('noise', 'noise/perlin3', { params: { scale: 5 } }),
+            node('o', 'group/output'),
+          ],
           edges: [edge('k1', 'in', 'p', 'noise', 'p'), edge('k2', 'noise', 'out', 'o', 't')],
         },
       },
@@ -184,7 +259,10 @@ describe('promoteParamOps', () => {
     const r = applyTransaction(d, { ops: plan.ops }, context);
     if (!r.ok) throw new Error(r.error.message);
     const k = r.doc.groups.k;
-    expect(k.inputs).toEqual([{ name: 'p', type: 'vec3' }, { name: 'scale', type: 'float', default: 5 }]);
+    expect(k.inputs).toEqual([
+      { name: 'p', type: 'vec3' },
+      { name: 'scale', type: 'float', default: 5 },
+    ]);
     expect(k.edges.at(-1)).toMatchObject({ from: { node: 'in', port: 'scale' }, to: { node: 'noise', port: 'scale' } });
     expect(r.doc.nodes).toBe(d.nodes);
     // a second promotion of the same name is numbered; a wired input cannot be promoted
@@ -196,7 +274,14 @@ describe('promoteParamOps', () => {
 
   it('adds a group/input node when the group has none', () => {
     const d = doc([node('g', 'group', { group: 'k' })], [], {
-      k: { id: 'k', name: 'K', inputs: [], outputs: [], nodes: [node('noise', 'noise/perlin3', { position: [100, 50] })], edges: [] },
+      k: {
+        id: 'k',
+        name: 'K',
+        inputs: [],
+        outputs: [],
+        nodes: [node('noise', 'noise/perlin3', { position: [100, 50] })],
+        edges: [],
+      },
     });
     const plan = promoteParamOps(d, { group: 'k', node: 'noise', param: 'scale', type: 'float', value: 1 });
     if ('error' in plan) throw new Error(plan.error);
@@ -212,7 +297,11 @@ describe('promoteParamOps', () => {
 describe('format', () => {
   it('keeps a definition’s origin and a view path through parseDocument without warnings', () => {
     const d = fixture();
-    const withOrigin: GraphDocument = { ...d, groups: { ...d.groups, noisy: { ...d.groups.noisy, origin: { id: 'my-turb', version: 2 } } }, view: { x: 1, y: 2, zoom: 3, path: ['c', 'inner'] } };
+    const withOrigin: GraphDocument = {
+      ...d,
+      groups: { ...d.groups, noisy: { ...d.groups.noisy, origin: { id: 'my-turb', version: 2 } } },
+      view: { x: 1, y: 2, zoom: 3, path: ['c', 'inner'] },
+    };
     const parsed = parseDocument(JSON.stringify(withOrigin), { resolvePorts: fakeResolver });
     expect(parsed.diagnostics).toEqual([]);
     expect(parsed.ok && parsed.doc.groups.noisy.origin).toEqual({ id: 'my-turb', version: 2 });

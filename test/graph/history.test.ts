@@ -13,7 +13,10 @@ function commit(history: UndoHistory, d: GraphDocument, tr: Transaction): GraphD
   return r.doc;
 }
 
-const move = (x: number): Transaction => ({ ops: [{ kind: 'moveNode', scope: ROOT, node: 'noise', position: [x, 0] }], label: 'Move' });
+const move = (x: number): Transaction => ({
+  ops: [{ kind: 'moveNode', scope: ROOT, node: 'noise', position: [x, 0] }],
+  label: 'Move',
+});
 const xOf = (d: GraphDocument) => d.nodes.find((n) => n.id === 'noise')?.position[0];
 
 describe('UndoHistory', () => {

@@ -6,10 +6,19 @@ import type { GraphDocument } from '../../src/graph/types';
 import { fakeResolver } from './fakeResolver';
 import { doc, edge, node } from './builders';
 
-const future = node('fut', 'noise/gabor', { position: [10, 20], label: 'From a newer library', params: { scale: 3, mode: 'fancy', ramp: { interpolation: 'smooth', stops: [{ pos: 0.5, color: [1, 0, 0, 1] }] } }, settings: { basis: 'wavelet' } });
+const future = node('fut', 'noise/gabor', {
+  position: [10, 20],
+  label: 'From a newer library',
+  params: { scale: 3, mode: 'fancy', ramp: { interpolation: 'smooth', stops: [{ pos: 0.5, color: [1, 0, 0, 1] }] } },
+  settings: { basis: 'wavelet' },
+});
 const graph = doc(
   [node('pos', 'input/position'), future, node('noise', 'noise/perlin3'), node('out', 'output/surface')],
-  [edge('e1', 'pos', 'out', 'fut', 'p'), edge('e2', 'fut', 'out', 'noise', 'scale'), edge('e3', 'pos', 'out', 'noise', 'p')],
+  [
+    edge('e1', 'pos', 'out', 'fut', 'p'),
+    edge('e2', 'fut', 'out', 'noise', 'scale'),
+    edge('e3', 'pos', 'out', 'noise', 'p'),
+  ],
   {
     G: {
       id: 'G',
@@ -43,7 +52,9 @@ describe('parseDocument keepUnknown', () => {
     ]);
     const warnings = r.diagnostics.filter((d) => d.code === 'unknown-node-type');
     expect(warnings.every((d) => d.severity === 'warning')).toBe(true);
-    expect(warnings[0].message).toMatch(/^nodes\[1\]\.type: node "fut" has unknown type "noise\/gabor": kept as a placeholder/);
+    expect(warnings[0].message).toMatch(
+      /^nodes\[1\]\.type: node "fut" has unknown type "noise\/gabor": kept as a placeholder/,
+    );
     expect(r.diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
   });
 
@@ -64,14 +75,22 @@ describe('parseDocument keepUnknown', () => {
     const broken: GraphDocument = { ...graph, edges: [...graph.edges, edge('e4', 'pos', 'nope', 'noise', 'p')] };
     const r = parseDocument(JSON.stringify(broken), { resolvePorts: fakeResolver, keepUnknown: true });
     expect(r.ok).toBe(false);
-    expect(r.diagnostics.filter((d) => d.severity === 'error').map((d) => d.code)).toEqual(expect.arrayContaining(['multiple-inputs', 'missing-port']));
+    expect(r.diagnostics.filter((d) => d.severity === 'error').map((d) => d.code)).toEqual(
+      expect.arrayContaining(['multiple-inputs', 'missing-port']),
+    );
   });
 
   it('still refuses files of a newer format, and a broken file, whatever the option', () => {
-    const newer = parseDocument(JSON.stringify({ ...graph, format: 'texgraph/2' }), { resolvePorts: fakeResolver, keepUnknown: true });
+    const newer = parseDocument(JSON.stringify({ ...graph, format: 'texgraph/2' }), {
+      resolvePorts: fakeResolver,
+      keepUnknown: true,
+    });
     expect(newer.ok).toBe(false);
     expect(newer.diagnostics).toEqual([expect.objectContaining({ code: 'format-newer', jsonPath: ['format'] })]);
-    const truncated = parseDocument(JSON.stringify(graph).slice(0, 200), { resolvePorts: fakeResolver, keepUnknown: true });
+    const truncated = parseDocument(JSON.stringify(graph).slice(0, 200), {
+      resolvePorts: fakeResolver,
+      keepUnknown: true,
+    });
     expect(truncated.ok).toBe(false);
     expect(truncated.diagnostics[0].code).toBe('json-syntax');
   });

@@ -9,7 +9,13 @@ const legacy = {
   name: 'marble',
   nodes: {
     pos: { type: 'input/position', pos: { x: 0, y: 10 } },
-    noise: { type: 'noise/perlin3', label: 'Base noise', color: '#336699', pos: { x: 200, y: 10 }, inputs: { scale: 4 } },
+    noise: {
+      type: 'noise/perlin3',
+      label: 'Base noise',
+      color: '#336699',
+      pos: { x: 200, y: 10 },
+      inputs: { scale: 4 },
+    },
     out: { type: 'output/surface', pos: { x: 400, y: 10 } },
   },
   edges: [
@@ -29,7 +35,14 @@ describe('migrate', () => {
       name: 'marble',
       nodes: [
         { id: 'pos', type: 'input/position', position: [0, 10], params: {} },
-        { id: 'noise', type: 'noise/perlin3', label: 'Base noise', color: '#336699', position: [200, 10], params: { scale: 4 } },
+        {
+          id: 'noise',
+          type: 'noise/perlin3',
+          label: 'Base noise',
+          color: '#336699',
+          position: [200, 10],
+          params: { scale: 4 },
+        },
         { id: 'out', type: 'output/surface', position: [400, 10], params: {} },
       ],
       edges: [
@@ -43,7 +56,11 @@ describe('migrate', () => {
   });
 
   it('reports problems of a texgraph/0 file with paths into that file', () => {
-    const r = parseDocument({ ...legacy, nodes: { ...legacy.nodes, noise: { type: 'noise/perlin3', pos: { x: 'a', y: 0 } } }, edges: [['pos', 'out', 'noise']] });
+    const r = parseDocument({
+      ...legacy,
+      nodes: { ...legacy.nodes, noise: { type: 'noise/perlin3', pos: { x: 'a', y: 0 } } },
+      edges: [['pos', 'out', 'noise']],
+    });
     expect(r.ok).toBe(false);
     expect(r.diagnostics.map((d) => d.jsonPath)).toEqual([
       ['nodes', 'noise', 'pos', 'x'],
@@ -67,7 +84,12 @@ describe('migrate', () => {
     const r = parseDocument('{"format": "texgraph/2", "nodes": []}');
     expect(r.ok).toBe(false);
     expect(r.diagnostics).toEqual([
-      expect.objectContaining({ code: 'format-newer', jsonPath: ['format'], message: 'format: this file is texgraph/2, newer than this version of texgraph (texgraph/1): update texgraph to open it' }),
+      expect.objectContaining({
+        code: 'format-newer',
+        jsonPath: ['format'],
+        message:
+          'format: this file is texgraph/2, newer than this version of texgraph (texgraph/1): update texgraph to open it',
+      }),
     ]);
   });
 
@@ -92,6 +114,8 @@ describe('migrate: hostile keys', () => {
     const text = '{"format":"texgraph/0","nodes":{"__proto__":{"type":"output/surface","pos":{"x":0,"y":0}}}}';
     const r = parseDocument(text);
     expect(r.ok).toBe(false);
-    expect(r.diagnostics.filter((d) => d.code === 'reserved-key').map((d) => d.jsonPath)).toEqual([['nodes', '__proto__']]);
+    expect(r.diagnostics.filter((d) => d.code === 'reserved-key').map((d) => d.jsonPath)).toEqual([
+      ['nodes', '__proto__'],
+    ]);
   });
 });

@@ -40,9 +40,15 @@ describe('node operations', () => {
 
   it('addNode refuses duplicate, invalid and reserved ids and malformed nodes', () => {
     const d = noiseGraph();
-    expect(refuse(d, { kind: 'addNode', scope: ROOT, node: node('noise', 'input/value') }, 'duplicate-id')).toContain('"noise" is already used');
+    expect(refuse(d, { kind: 'addNode', scope: ROOT, node: node('noise', 'input/value') }, 'duplicate-id')).toContain(
+      '"noise" is already used',
+    );
     refuse(d, { kind: 'addNode', scope: ROOT, node: node('a b', 'input/value') }, 'invalid-id');
-    refuse(d, { kind: 'addNode', scope: ROOT, node: { ...node('x', 'input/value'), position: [NaN, 0] } }, 'invalid-node');
+    refuse(
+      d,
+      { kind: 'addNode', scope: ROOT, node: { ...node('x', 'input/value'), position: [NaN, 0] } },
+      'invalid-node',
+    );
     refuse(d, { kind: 'addNode', scope: ROOT, node: node('x', 'input/value'), index: 9 }, 'bad-index');
     refuse(d, { kind: 'addNode', scope: groupScope('nope'), node: node('x', 'input/value') }, 'missing-scope');
   });
@@ -85,10 +91,13 @@ describe('edge operations', () => {
 
   it('connect refuses cycles, missing nodes and, with a resolver, bad ports and types', () => {
     const d = noiseGraph();
-    expect(refuse(d, { kind: 'connect', scope: ROOT, edge: edge('e9', 'ramp', 'out', 'noise', 'scale') }, 'cycle')).toContain('cycle');
+    expect(
+      refuse(d, { kind: 'connect', scope: ROOT, edge: edge('e9', 'ramp', 'out', 'noise', 'scale') }, 'cycle'),
+    ).toContain('cycle');
     refuse(d, { kind: 'connect', scope: ROOT, edge: edge('e9', 'ghost', 'out', 'noise', 'scale') }, 'invalid-edge');
     refuse(d, { kind: 'connect', scope: ROOT, edge: edge('e1', 'pos', 'out', 'ramp', 't') }, 'invalid-edge');
-    const typed = (e: ReturnType<typeof edge>) => applyOperation(d, { kind: 'connect', scope: ROOT, edge: e }, { resolvePorts: fakeResolver });
+    const typed = (e: ReturnType<typeof edge>) =>
+      applyOperation(d, { kind: 'connect', scope: ROOT, edge: e }, { resolvePorts: fakeResolver });
     const noPort = typed(edge('e9', 'pos', 'out', 'noise', 'q'));
     expect(!noPort.ok && noPort.error.message).toContain('has no input "q"');
     const param = typed(edge('e9', 'pos', 'out', 'ramp', 'ramp'));
@@ -116,7 +125,13 @@ describe('node properties', () => {
     expect(a.nodes[1].params).toEqual({ scale: 8 });
     const b = apply(d, { kind: 'setParam', scope: ROOT, node: 'noise', name: 'scale' });
     expect(b.nodes[1].params).toEqual({});
-    const c = apply(d, { kind: 'setParam', scope: ROOT, node: 'ramp', name: 'ramp', value: { interpolation: 'smooth', stops: [{ pos: 0, color: [1, 0, 0, 1] }] } });
+    const c = apply(d, {
+      kind: 'setParam',
+      scope: ROOT,
+      node: 'ramp',
+      name: 'ramp',
+      value: { interpolation: 'smooth', stops: [{ pos: 0, color: [1, 0, 0, 1] }] },
+    });
     expect(c.nodes[2].params.ramp).toEqual({ interpolation: 'smooth', stops: [{ pos: 0, color: [1, 0, 0, 1] }] });
     refuse(d, { kind: 'setParam', scope: ROOT, node: 'noise', name: 'scale', value: NaN }, 'invalid-value');
     refuse(d, { kind: 'setParam', scope: ROOT, node: 'noise', name: '__proto__', value: 1 }, 'invalid-value');
@@ -142,7 +157,9 @@ describe('node properties', () => {
 
   it('setCode, relabel, recolour and setPreview set and clear their fields', () => {
     const d = noiseGraph();
-    expect(apply(d, { kind: 'setCode', scope: ROOT, node: 'noise', code: 'float f(float x) { return x; }' }).nodes[1].code).toContain('float f');
+    expect(
+      apply(d, { kind: 'setCode', scope: ROOT, node: 'noise', code: 'float f(float x) { return x; }' }).nodes[1].code,
+    ).toContain('float f');
     expect(apply(d, { kind: 'relabel', scope: ROOT, node: 'noise', label: '' }).nodes[1].label).toBe('');
     const coloured = apply(d, { kind: 'recolour', scope: ROOT, node: 'noise', color: '#a0b0c0' });
     expect(coloured.nodes[1].color).toBe('#a0b0c0');
@@ -187,7 +204,13 @@ describe('group definitions and document properties', () => {
 
   it('malformed operations are error values, not exceptions', () => {
     const d = noiseGraph();
-    const bogus = [{ kind: 'explode' }, { kind: 'moveNode', scope: ROOT, node: 'noise', position: null }, { kind: 'connect', scope: ROOT, edge: null }, { kind: 'addNode', scope: ROOT, node: 5 }, {}];
+    const bogus = [
+      { kind: 'explode' },
+      { kind: 'moveNode', scope: ROOT, node: 'noise', position: null },
+      { kind: 'connect', scope: ROOT, edge: null },
+      { kind: 'addNode', scope: ROOT, node: 5 },
+      {},
+    ];
     for (const op of bogus) {
       const r = applyOperation(d, op as unknown as Operation);
       expect(r.ok).toBe(false);

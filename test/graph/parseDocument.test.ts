@@ -46,7 +46,12 @@ describe('parseDocument: valid documents', () => {
     const r = parse({ format: 'texgraph/1', nodes: [{ id: 'out', type: 'output/surface', position: [1, 2] }] });
     expect(r.ok).toBe(true);
     if (!r.ok) return;
-    expect(r.doc).toEqual({ format: 'texgraph/1', nodes: [{ id: 'out', type: 'output/surface', position: [1, 2], params: {} }], edges: [], groups: {} });
+    expect(r.doc).toEqual({
+      format: 'texgraph/1',
+      nodes: [{ id: 'out', type: 'output/surface', position: [1, 2], params: {} }],
+      edges: [],
+      groups: {},
+    });
   });
 
   it('accepts a document with a group whose ports resolve through its interface', () => {
@@ -102,11 +107,24 @@ describe('parseDocument: JSON and structure', () => {
     const bad = { ...d, nodes: d.nodes.map((n, i) => (i === 1 ? { ...n, position: [0, 'abc'] } : n)) };
     const r = parse(bad);
     expect(r.ok).toBe(false);
-    expect(errors(r)).toEqual([expect.objectContaining({ code: 'schema', jsonPath: ['nodes', 1, 'position', 1], message: 'nodes[1].position[1]: expected a number, got "abc"' })]);
+    expect(errors(r)).toEqual([
+      expect.objectContaining({
+        code: 'schema',
+        jsonPath: ['nodes', 1, 'position', 1],
+        message: 'nodes[1].position[1]: expected a number, got "abc"',
+      }),
+    ]);
   });
 
   it('reports every structural problem at once, not just the first', () => {
-    const r = parse({ format: 'texgraph/1', nodes: [{ id: 'a', position: [0, 0] }, { id: 3, type: 'x', position: [0] }], edges: [{ id: 'e', from: { node: 'a' }, to: {} }] });
+    const r = parse({
+      format: 'texgraph/1',
+      nodes: [
+        { id: 'a', position: [0, 0] },
+        { id: 3, type: 'x', position: [0] },
+      ],
+      edges: [{ id: 'e', from: { node: 'a' }, to: {} }],
+    });
     const paths = errors(r).map((d) => d.jsonPath);
     expect(paths).toEqual(
       expect.arrayContaining([
@@ -118,7 +136,9 @@ describe('parseDocument: JSON and structure', () => {
         ['edges', 0, 'to', 'port'],
       ]),
     );
-    expect(errors(r).find((d) => d.jsonPath?.join() === 'nodes,0,type')?.message).toBe('nodes[0].type: missing required property "type": expected a node type such as "noise/perlin3"');
+    expect(errors(r).find((d) => d.jsonPath?.join() === 'nodes,0,type')?.message).toBe(
+      'nodes[0].type: missing required property "type": expected a node type such as "noise/perlin3"',
+    );
   });
 
   it('rejects NaN, Infinity and numbers too big for a double', () => {
@@ -131,10 +151,15 @@ describe('parseDocument: JSON and structure', () => {
   it('checks colour ramps field by field, including the 16-stop limit', () => {
     const stops = Array.from({ length: 17 }, (_, i) => ({ pos: i / 16, color: [0, 0, 0, 1] }));
     const d = noiseGraph();
-    const bad = { ...d, nodes: d.nodes.map((n) => (n.id === 'ramp' ? { ...n, params: { ramp: { interpolation: 'cubic', stops } } } : n)) };
+    const bad = {
+      ...d,
+      nodes: d.nodes.map((n) => (n.id === 'ramp' ? { ...n, params: { ramp: { interpolation: 'cubic', stops } } } : n)),
+    };
     const r = parse(bad);
     const messages = errors(r).map((e) => e.message);
-    expect(messages).toContain('nodes[2].params.ramp.interpolation: expected "linear", "constant" or "smooth", got "cubic"');
+    expect(messages).toContain(
+      'nodes[2].params.ramp.interpolation: expected "linear", "constant" or "smooth", got "cubic"',
+    );
     expect(messages).toContain('nodes[2].params.ramp.stops: a colour ramp holds at most 16 stops, got an array of 17');
   });
 
@@ -145,21 +170,30 @@ describe('parseDocument: JSON and structure', () => {
     if (!r.ok) return;
     expect(warnings(r).map((w) => w.jsonPath)).toEqual(expect.arrayContaining([['author'], ['nodes', 0, 'colour']]));
     expect(warnings(r)).toHaveLength(2);
-    expect(warnings(r).find((w) => w.jsonPath?.[0] === 'author')?.message).toBe('author: unknown property, ignored: check its spelling');
+    expect(warnings(r).find((w) => w.jsonPath?.[0] === 'author')?.message).toBe(
+      'author: unknown property, ignored: check its spelling',
+    );
     expect(r.doc).toEqual(d);
   });
 
   it('rejects __proto__ keys without polluting any prototype', () => {
-    const text = '{"format":"texgraph/1","nodes":[{"id":"a","type":"output/surface","position":[0,0],"params":{"__proto__":{"polluted":true}}}],"__proto__":{"polluted":true}}';
+    const text =
+      '{"format":"texgraph/1","nodes":[{"id":"a","type":"output/surface","position":[0,0],"params":{"__proto__":{"polluted":true}}}],"__proto__":{"polluted":true}}';
     const r = parse(text);
     expect(r.ok).toBe(false);
-    expect(withCode(r, 'reserved-key').map((d) => d.jsonPath)).toEqual([['__proto__'], ['nodes', 0, 'params', '__proto__']]);
+    expect(withCode(r, 'reserved-key').map((d) => d.jsonPath)).toEqual([
+      ['__proto__'],
+      ['nodes', 0, 'params', '__proto__'],
+    ]);
     expect(({} as Record<string, unknown>).polluted).toBeUndefined();
     expect(Object.prototype).not.toHaveProperty('polluted');
   });
 
   it('rejects a group id that is a reserved name instead of dropping it silently', () => {
-    const r = parse({ ...doc([node('out', 'output/surface')]), groups: JSON.parse('{"constructor": {"id": "constructor", "name": "x", "nodes": []}}') });
+    const r = parse({
+      ...doc([node('out', 'output/surface')]),
+      groups: JSON.parse('{"constructor": {"id": "constructor", "name": "x", "nodes": []}}'),
+    });
     expect(withCode(r, 'reserved-key').map((d) => d.jsonPath)).toEqual([['groups', 'constructor']]);
   });
 });
@@ -168,45 +202,76 @@ describe('parseDocument: semantic checks', () => {
   it('duplicate node ids', () => {
     const d = noiseGraph();
     const r = parse({ ...d, nodes: [...d.nodes, node('noise', 'input/value')] });
-    expect(errors(r)).toEqual([expect.objectContaining({ code: 'duplicate-node-id', jsonPath: ['nodes', 4, 'id'], node: 'noise' })]);
+    expect(errors(r)).toEqual([
+      expect.objectContaining({ code: 'duplicate-node-id', jsonPath: ['nodes', 4, 'id'], node: 'noise' }),
+    ]);
     expect(errors(r)[0].message).toContain('already used by nodes[1]');
   });
 
   it('duplicate edge ids', () => {
     const d = noiseGraph();
-    const r = parse({ ...d, nodes: [...d.nodes, node('v', 'input/value')], edges: [...d.edges, edge('e1', 'v', 'out', 'out', 'displacement')] });
+    const r = parse({
+      ...d,
+      nodes: [...d.nodes, node('v', 'input/value')],
+      edges: [...d.edges, edge('e1', 'v', 'out', 'out', 'displacement')],
+    });
     expect(errors(r)).toEqual([expect.objectContaining({ code: 'duplicate-edge-id', jsonPath: ['edges', 3, 'id'] })]);
   });
 
   it('ids that do not match ID_PATTERN', () => {
-    const r = parse(doc([node('has space', 'input/value'), node('out', 'output/surface')], [edge('e/1', 'has space', 'out', 'out', 'displacement')]));
+    const r = parse(
+      doc(
+        [node('has space', 'input/value'), node('out', 'output/surface')],
+        [edge('e/1', 'has space', 'out', 'out', 'displacement')],
+      ),
+    );
     expect(errors(r).map((e) => [e.code, e.jsonPath])).toEqual([
       ['invalid-id', ['nodes', 0, 'id']],
       ['invalid-id', ['edges', 0, 'id']],
     ]);
-    expect(errors(r)[0].message).toBe('nodes[0].id: node id "has space" is not valid: use 1 to 64 letters, digits, "_" or "-"');
+    expect(errors(r)[0].message).toBe(
+      'nodes[0].id: node id "has space" is not valid: use 1 to 64 letters, digits, "_" or "-"',
+    );
   });
 
   it('edges referring to missing nodes', () => {
     const d = noiseGraph();
-    const r = parse({ ...d, edges: [...d.edges, edge('e9', 'ghost', 'out', 'out', 'displacement'), edge('e10', 'noise', 'out', 'nowhere', 'x')] });
+    const r = parse({
+      ...d,
+      edges: [
+        ...d.edges,
+        edge('e9', 'ghost', 'out', 'out', 'displacement'),
+        edge('e10', 'noise', 'out', 'nowhere', 'x'),
+      ],
+    });
     expect(errors(r).map((e) => e.jsonPath)).toEqual([
       ['edges', 3, 'from', 'node'],
       ['edges', 4, 'to', 'node'],
     ]);
-    expect(errors(r)[0].message).toBe('edges[3].from.node: edge "e9" starts at node "ghost", which does not exist in the root graph: fix the id or remove the edge');
+    expect(errors(r)[0].message).toBe(
+      'edges[3].from.node: edge "e9" starts at node "ghost", which does not exist in the root graph: fix the id or remove the edge',
+    );
   });
 
   it('an input with more than one incoming edge', () => {
     const d = noiseGraph();
-    const r = parse({ ...d, nodes: [...d.nodes, node('v', 'input/value')], edges: [...d.edges, edge('e4', 'v', 'out', 'ramp', 't')] });
-    expect(errors(r)).toEqual([expect.objectContaining({ code: 'multiple-inputs', jsonPath: ['edges', 3], node: 'ramp', port: 't' })]);
+    const r = parse({
+      ...d,
+      nodes: [...d.nodes, node('v', 'input/value')],
+      edges: [...d.edges, edge('e4', 'v', 'out', 'ramp', 't')],
+    });
+    expect(errors(r)).toEqual([
+      expect.objectContaining({ code: 'multiple-inputs', jsonPath: ['edges', 3], node: 'ramp', port: 't' }),
+    ]);
     expect(errors(r)[0].message).toContain('already has an incoming edge ("e2", edges[1])');
   });
 
   it('edges from a missing output port and into a missing input port', () => {
     const d = noiseGraph();
-    const r = parse({ ...d, edges: [edge('e1', 'pos', 'uv', 'noise', 'p'), edge('e2', 'noise', 'out', 'ramp', 'offset'), d.edges[2]] });
+    const r = parse({
+      ...d,
+      edges: [edge('e1', 'pos', 'uv', 'noise', 'p'), edge('e2', 'noise', 'out', 'ramp', 'offset'), d.edges[2]],
+    });
     expect(errors(r).map((e) => [e.code, e.jsonPath])).toEqual([
       ['missing-port', ['edges', 0, 'from', 'port']],
       ['missing-port', ['edges', 1, 'to', 'port']],
@@ -217,8 +282,14 @@ describe('parseDocument: semantic checks', () => {
 
   it('an edge into a parameter that cannot take a wire', () => {
     const d = noiseGraph();
-    const r = parse({ ...d, nodes: [...d.nodes, node('v', 'input/value')], edges: [...d.edges, edge('e4', 'v', 'out', 'ramp', 'ramp')] });
-    expect(errors(r)).toEqual([expect.objectContaining({ code: 'not-connectable', jsonPath: ['edges', 3, 'to', 'port'] })]);
+    const r = parse({
+      ...d,
+      nodes: [...d.nodes, node('v', 'input/value')],
+      edges: [...d.edges, edge('e4', 'v', 'out', 'ramp', 'ramp')],
+    });
+    expect(errors(r)).toEqual([
+      expect.objectContaining({ code: 'not-connectable', jsonPath: ['edges', 3, 'to', 'port'] }),
+    ]);
   });
 
   it('type mismatches that no conversion covers', () => {
@@ -235,8 +306,18 @@ describe('parseDocument: semantic checks', () => {
   it('conversions from the table are allowed (vec3 -> float, float -> vec4, genType either way)', () => {
     const r = parse(
       doc(
-        [node('pos', 'input/position'), node('add', 'math/add'), node('ramp', 'color/ramp'), node('out', 'output/surface')],
-        [edge('e1', 'pos', 'out', 'add', 'a'), edge('e2', 'add', 'out', 'ramp', 't'), edge('e3', 'pos', 'out', 'out', 'color'), edge('e4', 'add', 'out', 'out', 'displacement')],
+        [
+          node('pos', 'input/position'),
+          node('add', 'math/add'),
+          node('ramp', 'color/ramp'),
+          node('out', 'output/surface'),
+        ],
+        [
+          edge('e1', 'pos', 'out', 'add', 'a'),
+          edge('e2', 'add', 'out', 'ramp', 't'),
+          edge('e3', 'pos', 'out', 'out', 'color'),
+          edge('e4', 'add', 'out', 'out', 'displacement'),
+        ],
       ),
     );
     expect(r.diagnostics).toEqual([]);
@@ -246,7 +327,12 @@ describe('parseDocument: semantic checks', () => {
     const r = parse(
       doc(
         [node('a', 'math/add'), node('b', 'math/add'), node('c', 'math/add'), node('out', 'output/surface')],
-        [edge('ab', 'a', 'out', 'b', 'a'), edge('bc', 'b', 'out', 'c', 'a'), edge('ca', 'c', 'out', 'a', 'a'), edge('co', 'c', 'out', 'out', 'displacement')],
+        [
+          edge('ab', 'a', 'out', 'b', 'a'),
+          edge('bc', 'b', 'out', 'c', 'a'),
+          edge('ca', 'c', 'out', 'a', 'a'),
+          edge('co', 'c', 'out', 'out', 'displacement'),
+        ],
       ),
     );
     expect(errors(r)).toEqual([expect.objectContaining({ code: 'cycle', node: 'a', jsonPath: ['edges', 2] })]);
@@ -271,7 +357,9 @@ describe('parseDocument: semantic checks', () => {
   it('a group that contains itself directly', () => {
     const self = passGroup('loop', [node('again', 'group', { group: 'loop' })]);
     const r = parse(doc([node('out', 'output/surface')], [], { loop: self }));
-    expect(withCode(r, 'recursive-group')).toEqual([expect.objectContaining({ jsonPath: ['groups', 'loop', 'nodes', 3, 'group'] })]);
+    expect(withCode(r, 'recursive-group')).toEqual([
+      expect.objectContaining({ jsonPath: ['groups', 'loop', 'nodes', 3, 'group'] }),
+    ]);
     expect(withCode(r, 'recursive-group')[0].message).toContain('loop -> loop');
   });
 
@@ -320,7 +408,9 @@ describe('parseDocument: semantic checks', () => {
 
   it('unknown node types, naming the type and the node id', () => {
     const r = parse(doc([node('n7', 'noise/perlin9'), node('out', 'output/surface')]));
-    expect(errors(r)).toEqual([expect.objectContaining({ code: 'unknown-node-type', jsonPath: ['nodes', 0, 'type'], node: 'n7' })]);
+    expect(errors(r)).toEqual([
+      expect.objectContaining({ code: 'unknown-node-type', jsonPath: ['nodes', 0, 'type'], node: 'n7' }),
+    ]);
     expect(errors(r)[0].message).toContain('node "n7" has unknown type "noise/perlin9"');
   });
 
@@ -332,7 +422,10 @@ describe('parseDocument: semantic checks', () => {
 
   it('checks parameter values against the input types', () => {
     const d = noiseGraph();
-    const bad = { ...d, nodes: d.nodes.map((n) => (n.id === 'noise' ? { ...n, params: { scale: 'abc', p: [1, 2], octaves: 3 } } : n)) };
+    const bad = {
+      ...d,
+      nodes: d.nodes.map((n) => (n.id === 'noise' ? { ...n, params: { scale: 'abc', p: [1, 2], octaves: 3 } } : n)),
+    };
     const r = parse(bad);
     expect(errors(r).map((e) => e.message)).toEqual([
       'nodes[1].params.scale: expected a number, got "abc" (input "scale" of node "noise" is float)',
@@ -343,7 +436,10 @@ describe('parseDocument: semantic checks', () => {
 
   it('runs the checks inside group definitions with group-relative paths', () => {
     const g = passGroup('g');
-    const broken: GroupDefinition = { ...g, edges: [...g.edges, edge('g3', 'missing', 'out', 'add', 'b'), edge('g1', 'in', 'a', 'add', 'b')] };
+    const broken: GroupDefinition = {
+      ...g,
+      edges: [...g.edges, edge('g3', 'missing', 'out', 'add', 'b'), edge('g1', 'in', 'a', 'add', 'b')],
+    };
     const r = parse(doc([node('out', 'output/surface')], [], { g: broken }));
     expect(errors(r).map((e) => [e.code, e.jsonPath])).toEqual([
       ['missing-node', ['groups', 'g', 'edges', 2, 'from', 'node']],
@@ -354,7 +450,13 @@ describe('parseDocument: semantic checks', () => {
   });
 
   it('a group definition whose id differs from its key, and duplicate interface ports', () => {
-    const g: GroupDefinition = { ...passGroup('other'), inputs: [{ name: 'a', type: 'float' }, { name: 'a', type: 'vec3' }] };
+    const g: GroupDefinition = {
+      ...passGroup('other'),
+      inputs: [
+        { name: 'a', type: 'float' },
+        { name: 'a', type: 'vec3' },
+      ],
+    };
     const r = parse(doc([node('out', 'output/surface')], [], { g }));
     expect(errors(r).map((e) => [e.code, e.jsonPath])).toEqual([
       ['group-id-mismatch', ['groups', 'g', 'id']],
@@ -379,7 +481,17 @@ describe('parseDocument: semantic checks', () => {
   });
 
   it('never throws on inputs that throw when read', () => {
-    const hostile = new Proxy({}, { get: () => { throw new Error('no access'); }, ownKeys: () => { throw new Error('no keys'); } });
+    const hostile = new Proxy(
+      {},
+      {
+        get: () => {
+          throw new Error('no access');
+        },
+        ownKeys: () => {
+          throw new Error('no keys');
+        },
+      },
+    );
     const r = parse(hostile);
     expect(r.ok).toBe(false);
     expect(r.diagnostics[0].message).toMatch(/could not be read: no (access|keys)/);

@@ -3,7 +3,15 @@ import { lineAndColumn, locateJsonError, parseJsonText } from '../../src/graph/p
 
 describe('locateJsonError', () => {
   it('accepts what JSON.parse accepts', () => {
-    for (const text of ['{}', '[]', ' 1 ', '"a\\u00e9\\n"', '{"a":[1,-2.5e+3,true,false,null,{"b":{}}]}', '-0', '0.5E-2']) {
+    for (const text of [
+      '{}',
+      '[]',
+      ' 1 ',
+      '"a\\u00e9\\n"',
+      '{"a":[1,-2.5e+3,true,false,null,{"b":{}}]}',
+      '-0',
+      '0.5E-2',
+    ]) {
       expect(() => JSON.parse(text)).not.toThrow();
       expect(locateJsonError(text)).toBeNull();
     }
@@ -28,11 +36,14 @@ describe('locateJsonError', () => {
     expect(found?.message).toContain(words);
   });
 
-  it.each(['{', '{"a":', '{"a":[1,2', '"abc', '[tru', '-', '{"a"', '[1.'])('reports %j as truncated at its end', (text) => {
-    const found = locateJsonError(text);
-    expect(found?.offset).toBe(text.length);
-    expect(found?.message).toContain('truncated');
-  });
+  it.each(['{', '{"a":', '{"a":[1,2', '"abc', '[tru', '-', '{"a"', '[1.'])(
+    'reports %j as truncated at its end',
+    (text) => {
+      const found = locateJsonError(text);
+      expect(found?.offset).toBe(text.length);
+      expect(found?.message).toContain('truncated');
+    },
+  );
 
   it('names the unclosed bracket', () => {
     expect(locateJsonError('{\n  "a": [1,\n')?.message).toContain("']' to close the array opened at line 2, column 8");

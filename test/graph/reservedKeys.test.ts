@@ -9,12 +9,16 @@ describe('reserved keys in JSON text', () => {
       const text = `{"format":"texgraph/1","nodes":[{"id":"a","type":"t","position":[0,0],"params":{${key}:1}}],"edges":[]}`;
       const r = parseDocument(text);
       expect(r.ok, key).toBe(false);
-      expect(r.diagnostics.filter((d) => d.code === 'reserved-key').map((d) => d.jsonPath?.slice(0, 4))).toEqual([['nodes', 0, 'params', JSON.parse(key)]]);
+      expect(r.diagnostics.filter((d) => d.code === 'reserved-key').map((d) => d.jsonPath?.slice(0, 4))).toEqual([
+        ['nodes', 0, 'params', JSON.parse(key)],
+      ]);
     }
   });
 
   it('leave ordinary documents alone', () => {
-    const r = parseDocument('{"format":"texgraph/1","nodes":[{"id":"a","type":"t","position":[0,0],"params":{"x":1},"label":"a constructor of prototypes"}],"edges":[]}');
+    const r = parseDocument(
+      '{"format":"texgraph/1","nodes":[{"id":"a","type":"t","position":[0,0],"params":{"x":1},"label":"a constructor of prototypes"}],"edges":[]}',
+    );
     expect(r.diagnostics.filter((d) => d.code === 'reserved-key')).toEqual([]);
   });
 });

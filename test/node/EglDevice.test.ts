@@ -36,18 +36,27 @@ describe('EglDevice', () => {
 
   it('returns compile and link failures as values with the info log, counting what was issued', () => {
     const before = device.stats;
-    const frag = device.createProgram(planeVertexShader(), FRAG_HEADER + 'void main() { tg_fragColor = undefined_thing; }');
+    const frag = device.createProgram(
+      planeVertexShader(),
+      FRAG_HEADER + 'void main() { tg_fragColor = undefined_thing; }',
+    );
     expect(frag.ok).toBe(false);
     if (!frag.ok) {
       expect(frag.error.stage).toBe('fragment');
       expect(frag.error.log).toMatch(/undefined_thing/);
     }
-    const vert = device.createProgram('#version 300 es\nvoid main() { gl_Position = nope; }', FRAG_HEADER + 'void main() {}');
+    const vert = device.createProgram(
+      '#version 300 es\nvoid main() { gl_Position = nope; }',
+      FRAG_HEADER + 'void main() {}',
+    );
     expect(vert.ok).toBe(false);
     if (!vert.ok) expect(vert.error.stage).toBe('vertex');
     // tg_uv declared vec2 in the fragment stage and vec3 in the vertex stage: only the linker sees it.
     const mismatched = '#version 300 es\nout vec3 tg_uv;\nvoid main() { tg_uv = vec3(1.0); gl_Position = vec4(0.0); }';
-    const link = device.createProgram(mismatched, FRAG_HEADER + 'void main() { tg_fragColor = vec4(tg_uv, 0.0, 1.0); }');
+    const link = device.createProgram(
+      mismatched,
+      FRAG_HEADER + 'void main() { tg_fragColor = vec4(tg_uv, 0.0, 1.0); }',
+    );
     expect(link.ok).toBe(false);
     if (!link.ok) expect(link.error.stage).toBe('link');
     const after = device.stats;
@@ -85,11 +94,22 @@ describe('EglDevice', () => {
     const target = device.createTarget(width, height, 'rgba32f');
     const mesh = device.createMesh(pointsMesh(points));
     const p = program('void main() { tg_fragColor = vec4(tg_position, tg_position.x * 0.5); }', sampleVertexShader());
-    device.draw({ program: p, mesh, target, uniforms: { tg_sampleSize: { type: 'vec2', value: [width, height] } }, clear: [0, 0, 0, 0] });
+    device.draw({
+      program: p,
+      mesh,
+      target,
+      uniforms: { tg_sampleSize: { type: 'vec2', value: [width, height] } },
+      clear: [0, 0, 0, 0],
+    });
     const out = device.readPixels(target) as Float32Array;
     expect(out).toBeInstanceOf(Float32Array);
     points.forEach((pt, i) => {
-      expect(Array.from(out.subarray(i * 4, i * 4 + 4))).toEqual([Math.fround(pt[0]), Math.fround(pt[1]), Math.fround(pt[2]), Math.fround(Math.fround(pt[0]) * 0.5)]);
+      expect(Array.from(out.subarray(i * 4, i * 4 + 4))).toEqual([
+        Math.fround(pt[0]),
+        Math.fround(pt[1]),
+        Math.fround(pt[2]),
+        Math.fround(Math.fround(pt[0]) * 0.5),
+      ]);
     });
     device.deleteTarget(target);
     device.deleteMesh(mesh);
@@ -110,7 +130,16 @@ void main() {
   tg_fragColor = r;
 }`;
     const p = program(body, sampleVertexShader());
-    const mesh = device.createMesh(pointsMesh([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], [4, 0, 0], [5, 0, 0]]));
+    const mesh = device.createMesh(
+      pointsMesh([
+        [0, 0, 0],
+        [1, 0, 0],
+        [2, 0, 0],
+        [3, 0, 0],
+        [4, 0, 0],
+        [5, 0, 0],
+      ]),
+    );
     const target = device.createTarget(6, 1, 'rgba32f');
     const fa = Array.from({ length: 16 }, (_, i) => i * 1.5);
     const va = Array.from({ length: 64 }, (_, i) => i + 0.25);
@@ -151,8 +180,12 @@ void main() {
     expect(() => native.readPixels(t, 3, 0, 4, 4, new Uint8Array(64), 4)).toThrow(RangeError);
     expect(() => native.readPixels(t, 0, 0, 4, 4, new Float32Array(64), 4)).toThrow(TypeError);
     expect(() => (native.createProgram as (a: unknown, b: unknown) => unknown)(1, null)).toThrow(TypeError);
-    expect(() => native.createMesh(new Float32Array(9), new Float32Array(9), new Float32Array(5), null)).toThrow(/disagree/);
-    expect(() => native.createMesh(new Float32Array(9), new Float32Array(9), new Float32Array(6), Uint32Array.of(0, 1, 3))).toThrow(/out of range/);
+    expect(() => native.createMesh(new Float32Array(9), new Float32Array(9), new Float32Array(5), null)).toThrow(
+      /disagree/,
+    );
+    expect(() =>
+      native.createMesh(new Float32Array(9), new Float32Array(9), new Float32Array(6), Uint32Array.of(0, 1, 3)),
+    ).toThrow(/out of range/);
     const mesh = native.createMesh(new Float32Array(9), new Float32Array(9), new Float32Array(6), null);
     expect(() => native.drawMesh(mesh, 0, 4, false)).toThrow(/exceeds/);
     expect(() => native.drawMesh(mesh, 0, 3, true)).toThrow(/exceeds/);

@@ -26,7 +26,12 @@ async function collect(run: (out: PassThrough) => Promise<void>): Promise<Buffer
 }
 
 describe('PngWriter', () => {
-  it.each([[1, 1], [7, 5], [64, 48], [300, 17]])('streams a %ix%i image in batches that pngjs decodes to the same pixels', async (w, h) => {
+  it.each([
+    [1, 1],
+    [7, 5],
+    [64, 48],
+    [300, 17],
+  ])('streams a %ix%i image in batches that pngjs decodes to the same pixels', async (w, h) => {
     const px = image(w, h, w * 31 + h);
     const png = await collect(async (out) => {
       const writer = new PngWriter(out, w, h, { level: 9 });
@@ -34,7 +39,8 @@ describe('PngWriter', () => {
       for (let top = 0; top < h; top += 3) {
         const rows = Math.min(3, h - top);
         const batch = new Uint8Array(rows * w * 4);
-        for (let r = 0; r < rows; r++) batch.set(px.subarray((top + r) * w * 4, (top + r + 1) * w * 4), (rows - 1 - r) * w * 4);
+        for (let r = 0; r < rows; r++)
+          batch.set(px.subarray((top + r) * w * 4, (top + r + 1) * w * 4), (rows - 1 - r) * w * 4);
         await writer.writeRows(batch, rows, 'bottom-up');
         batch.fill(0); // the writer must not keep references to a batch it has returned from
       }
@@ -66,7 +72,7 @@ describe('PngWriter', () => {
 /** The filter type byte of each row, from the decompressed IDAT data. */
 function rowFilters(png: Buffer, width: number, height: number): number[] {
   const parts: Buffer[] = [];
-  for (let at = 8; at < png.length; ) {
+  for (let at = 8; at < png.length;) {
     const length = png.readUInt32BE(at);
     if (png.toString('latin1', at + 4, at + 8) === 'IDAT') parts.push(png.subarray(at + 8, at + 8 + length));
     at += 12 + length;
@@ -87,7 +93,8 @@ describe('PngWriter levels and filters', () => {
         const rows = Math.min(10, h - top);
         const backing = new Uint8Array(rows * w * 4 + 1);
         const batch = backing.subarray(1);
-        for (let r = 0; r < rows; r++) batch.set(px.subarray((top + r) * w * 4, (top + r + 1) * w * 4), (rows - 1 - r) * w * 4);
+        for (let r = 0; r < rows; r++)
+          batch.set(px.subarray((top + r) * w * 4, (top + r + 1) * w * 4), (rows - 1 - r) * w * 4);
         await writer.writeRows(batch, rows, 'bottom-up');
       }
       await writer.end();
@@ -100,7 +107,8 @@ describe('PngWriter levels and filters', () => {
   });
 
   it.each(['up', 'paeth'] as const)('the %s filter decodes to the same pixels at levels 1 and 9', async (filter) => {
-    for (const level of [1, 9]) expect(Buffer.compare(PNG.sync.read(await writeAt({ level, filter })).data, Buffer.from(px))).toBe(0);
+    for (const level of [1, 9])
+      expect(Buffer.compare(PNG.sync.read(await writeAt({ level, filter })).data, Buffer.from(px))).toBe(0);
   });
 
   it('filters rows with Up by default and below level 6, with Paeth from level 6 on', async () => {

@@ -28,7 +28,11 @@ function heightGraph(code: string, strength: number) {
 function renderNormals(doc: ReturnType<typeof heightGraph>, shape: Shape, size: number) {
   const view = { shape, time: 0 };
   const draw = (expr: string) => renderFloats(materialProgram(doc, view, ['normal'], main(expr)), view, size, size);
-  return { normal: draw('vec4(m.normal, 1.0)'), position: draw('vec4(tg_shadedPosition(), 1.0)'), surface: draw('vec4(normalize(tg_normal), 1.0)') };
+  return {
+    normal: draw('vec4(m.normal, 1.0)'),
+    position: draw('vec4(tg_shadedPosition(), 1.0)'),
+    surface: draw('vec4(normalize(tg_normal), 1.0)'),
+  };
 }
 
 type V = [number, number, number];
@@ -37,7 +41,8 @@ const norm = (v: V): V => {
   const l = Math.hypot(...v);
   return [v[0] / l, v[1] / l, v[2] / l];
 };
-const angle = (a: V, b: V) => (Math.acos(Math.min(1, Math.max(-1, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]))) * 180) / Math.PI;
+const angle = (a: V, b: V) =>
+  (Math.acos(Math.min(1, Math.max(-1, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]))) * 180) / Math.PI;
 
 describe('bump normals from the height gradient', () => {
   it('match the analytic normal of a sine height on the plane within 1 degree', () => {
@@ -62,7 +67,10 @@ describe('bump normals from the height gradient', () => {
 
   it('turn the plane into a hemisphere: a spherical cap height gives the sphere normal within 1 degree', () => {
     const R = 0.4;
-    const doc = heightGraph(`float f(vec3 p) { vec2 d = p.xy - vec2(0.5); return sqrt(max(${R} * ${R} - dot(d, d), 0.0)); }`, 1);
+    const doc = heightGraph(
+      `float f(vec3 p) { vec2 d = p.xy - vec2(0.5); return sqrt(max(${R} * ${R} - dot(d, d), 0.0)); }`,
+      1,
+    );
     const { normal, position } = renderNormals(doc, 'plane', 128);
     let worst = 0;
     let inside = 0;
@@ -98,13 +106,20 @@ describe('bump normals from the height gradient', () => {
         // The step follows the pixel footprint, so bumps finer than a few pixels are smoothed
         // (filtered) by design: compare where a pixel spans under a twentieth of a wavelength.
         const p = at(position, i);
-        const footprint = Math.max(Math.hypot(...at(position, i + 1).map((v, c) => v - p[c])), Math.hypot(...at(position, i + N).map((v, c) => v - p[c])));
+        const footprint = Math.max(
+          Math.hypot(...at(position, i + 1).map((v, c) => v - p[c])),
+          Math.hypot(...at(position, i + N).map((v, c) => v - p[c])),
+        );
         if (k * footprint > 0.3) continue;
         resolved++;
         const n = norm(at(surface, i));
         const g: V = [A * k * Math.cos(k * p[0] + 1), 0, -A * k * Math.sin(k * p[2])];
         const gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
-        const expected = norm([n[0] - s * (g[0] - gn * n[0]), n[1] - s * (g[1] - gn * n[1]), n[2] - s * (g[2] - gn * n[2])]);
+        const expected = norm([
+          n[0] - s * (g[0] - gn * n[0]),
+          n[1] - s * (g[1] - gn * n[1]),
+          n[2] - s * (g[2] - gn * n[2]),
+        ]);
         worst = Math.max(worst, angle(norm(at(normal, i)), expected));
         tilt += angle(expected, n);
       }

@@ -12,8 +12,20 @@ import { graph } from './graphs';
 afterAll(() => closeSharedDevice());
 
 interface Report {
-  readonly issues: { readonly numErrors: number; readonly numWarnings: number; readonly messages: readonly { readonly code: string; readonly message: string; readonly severity: number }[] };
-  readonly info: { readonly materialCount: number; readonly hasTextures: boolean; readonly resources: readonly { readonly pointer: string; readonly mimeType?: string; readonly image?: { readonly width: number } }[] };
+  readonly issues: {
+    readonly numErrors: number;
+    readonly numWarnings: number;
+    readonly messages: readonly { readonly code: string; readonly message: string; readonly severity: number }[];
+  };
+  readonly info: {
+    readonly materialCount: number;
+    readonly hasTextures: boolean;
+    readonly resources: readonly {
+      readonly pointer: string;
+      readonly mimeType?: string;
+      readonly image?: { readonly width: number };
+    }[];
+  };
 }
 
 const bumpy = (params: Record<string, number | number[]>) =>
@@ -25,7 +37,14 @@ const bumpy = (params: Record<string, number | number[]>) =>
       ['ramp', 'color/ramp'],
       ['out', 'output/surface', params],
     ],
-    ['pos.out->scale.p', 'scale.out->noise.p', 'noise.out->ramp.t', 'ramp.out->out.color', 'noise.out->out.height', 'noise.out->out.roughness'],
+    [
+      'pos.out->scale.p',
+      'scale.out->noise.p',
+      'noise.out->ramp.t',
+      'ramp.out->out.color',
+      'noise.out->out.height',
+      'noise.out->out.roughness',
+    ],
   );
 
 async function glbOf(doc: ReturnType<typeof bumpy>, tileable = false) {

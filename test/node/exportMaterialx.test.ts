@@ -30,22 +30,33 @@ for node in doc.getMaterialNodes():
         print('shader', s.getCategory(), s.getNodeDef().getName() if s.getNodeDef() else 'no-nodedef', len(s.getInputs()))
 `;
 
-const doc = graph([['c', 'input/color', { color: [0.5, 0.3, 0.2, 1] }], ['out', 'output/surface', { roughness: 0.4 }]], ['c.out->out.color']);
+const doc = graph(
+  [
+    ['c', 'input/color', { color: [0.5, 0.3, 0.2, 1] }],
+    ['out', 'output/surface', { roughness: 0.4 }],
+  ],
+  ['c.out->out.color'],
+);
 
 describe('MaterialX export', () => {
-  it.each(PRESET_NAMES)('the %s set\'s .mtlx validates and wires gltf_pbr to files of the set', async (preset) => {
+  it.each(PRESET_NAMES)("the %s set's .mtlx validates and wires gltf_pbr to files of the set", async (preset) => {
     const dir = mkdtempSync(join(tmpdir(), 'texgraph-mtlx-'));
     const files = await exportSet(doc, { preset, size: 4, name: 'clay' });
     for (const f of files) writeFileSync(join(dir, f.file), f.bytes);
     const mtlx = files.find((f) => f.file === 'clay.mtlx');
     expect(mtlx).toBeDefined();
     const run = spawnSync('python3', ['-c', VALIDATE, join(dir, 'clay.mtlx')], { encoding: 'utf8' });
-    if (/No module named 'MaterialX'/.test(run.stderr)) throw new Error('the MaterialX Python library is missing: run scripts/setup-system.sh or python3 -m pip install materialx');
+    if (/No module named 'MaterialX'/.test(run.stderr))
+      throw new Error(
+        'the MaterialX Python library is missing: run scripts/setup-system.sh or python3 -m pip install materialx',
+      );
     expect(run.stderr).toBe('');
     expect(run.stdout).toMatch(/^valid$/m);
     // The surface shader resolved to the standard library's glTF node definition, with every map wired.
     expect(run.stdout).toMatch(/^shader gltf_pbr ND_gltf_pbr_surfaceshader [4-9]$/m);
-    const named = [...(mtlx as { bytes: Buffer }).bytes.toString().matchAll(/type="filename" value="([^"]+)"/g)].map((m) => m[1]);
+    const named = [...(mtlx as { bytes: Buffer }).bytes.toString().matchAll(/type="filename" value="([^"]+)"/g)].map(
+      (m) => m[1],
+    );
     expect(named.length).toBeGreaterThanOrEqual(3);
     for (const file of named) expect(files.map((f) => f.file)).toContain(file);
   });

@@ -16,7 +16,11 @@ afterAll(() => closeSharedDevice());
 const flat = graph(
   [
     ['c', 'input/color', { color: [0.2, 0.4, 0.6, 1] }],
-    ['out', 'output/surface', { roughness: 0.25, metallic: 0.75, occlusion: 0.5, opacity: 0.5, emission: [0.1, 0.2, 0.3] }],
+    [
+      'out',
+      'output/surface',
+      { roughness: 0.25, metallic: 0.75, occlusion: 0.5, opacity: 0.5, emission: [0.1, 0.2, 0.3] },
+    ],
   ],
   ['c.out->out.color'],
 );
@@ -35,7 +39,7 @@ const slope = graph(
 /** PNG header facts: bit depth, colour type (0 grey, 2 RGB, 6 RGBA), chunk names. */
 function pngInfo(bytes: Buffer) {
   const chunks: string[] = [];
-  for (let at = 8; at < bytes.length; ) {
+  for (let at = 8; at < bytes.length;) {
     const len = bytes.readUInt32BE(at);
     chunks.push(bytes.toString('latin1', at + 4, at + 8));
     at += 12 + len;
@@ -63,17 +67,73 @@ const byName = (files: readonly ExportedFile[], suffix: string) => {
 describe('texture-set export', () => {
   let sets: Record<string, ExportedFile[]> = {};
   beforeAll(async () => {
-    sets = Object.fromEntries(await Promise.all(PRESET_NAMES.map(async (p) => [p, await exportSet(flat, { preset: p, size: 16, name: 'rust' })])));
+    sets = Object.fromEntries(
+      await Promise.all(
+        PRESET_NAMES.map(async (p) => [p, await exportSet(flat, { preset: p, size: 16, name: 'rust' })]),
+      ),
+    );
   });
 
-  it('names each preset\'s files as its engine expects', () => {
+  it("names each preset's files as its engine expects", () => {
     const names = (p: string) => sets[p].map((f: ExportedFile) => f.file).sort();
-    expect(names('gltf')).toEqual(['rust_baseColor.png', 'rust_emissive.png', 'rust_normal.png', 'rust_occlusionRoughnessMetallic.png', 'rust.mtlx'].sort());
-    expect(names('godot4')).toEqual(['rust_albedo.png', 'rust_emission.png', 'rust_height.png', 'rust_normal.png', 'rust_orm.png', 'rust.mtlx'].sort());
-    expect(names('unity-urp')).toEqual(['rust_BaseMap.png', 'rust_BumpMap.png', 'rust_EmissionMap.png', 'rust_MetallicGlossMap.png', 'rust_OcclusionMap.png', 'rust_ParallaxMap.png', 'rust.mtlx'].sort());
-    expect(names('unreal')).toEqual(['T_Rust_BC.png', 'T_Rust_E.png', 'T_Rust_H.png', 'T_Rust_N.png', 'T_Rust_ORM.png', 'rust.mtlx'].sort());
-    expect(names('blender')).toEqual(['rust_base_color.png', 'rust_emission.png', 'rust_height.png', 'rust_material.py', 'rust_metallic.png', 'rust_normal.png', 'rust_roughness.png', 'rust.mtlx'].sort());
-    expect(names('maps')).toEqual(['rust_base_color.png', 'rust_emission.png', 'rust_height.png', 'rust_metallic.png', 'rust_normal.png', 'rust_occlusion.png', 'rust_opacity.png', 'rust_roughness.png', 'rust.mtlx'].sort());
+    expect(names('gltf')).toEqual(
+      [
+        'rust_baseColor.png',
+        'rust_emissive.png',
+        'rust_normal.png',
+        'rust_occlusionRoughnessMetallic.png',
+        'rust.mtlx',
+      ].sort(),
+    );
+    expect(names('godot4')).toEqual(
+      [
+        'rust_albedo.png',
+        'rust_emission.png',
+        'rust_height.png',
+        'rust_normal.png',
+        'rust_orm.png',
+        'rust.mtlx',
+      ].sort(),
+    );
+    expect(names('unity-urp')).toEqual(
+      [
+        'rust_BaseMap.png',
+        'rust_BumpMap.png',
+        'rust_EmissionMap.png',
+        'rust_MetallicGlossMap.png',
+        'rust_OcclusionMap.png',
+        'rust_ParallaxMap.png',
+        'rust.mtlx',
+      ].sort(),
+    );
+    expect(names('unreal')).toEqual(
+      ['T_Rust_BC.png', 'T_Rust_E.png', 'T_Rust_H.png', 'T_Rust_N.png', 'T_Rust_ORM.png', 'rust.mtlx'].sort(),
+    );
+    expect(names('blender')).toEqual(
+      [
+        'rust_base_color.png',
+        'rust_emission.png',
+        'rust_height.png',
+        'rust_material.py',
+        'rust_metallic.png',
+        'rust_normal.png',
+        'rust_roughness.png',
+        'rust.mtlx',
+      ].sort(),
+    );
+    expect(names('maps')).toEqual(
+      [
+        'rust_base_color.png',
+        'rust_emission.png',
+        'rust_height.png',
+        'rust_metallic.png',
+        'rust_normal.png',
+        'rust_occlusion.png',
+        'rust_opacity.png',
+        'rust_roughness.png',
+        'rust.mtlx',
+      ].sort(),
+    );
   });
 
   it('tags colour maps sRGB and leaves data maps untagged, at their bit depth and channel count', () => {
@@ -86,14 +146,22 @@ describe('texture-set export', () => {
         expect(info.chunks.includes('sRGB'), `${p} ${f.file}`).toBe(colour);
         expect(info.chunks.includes('gAMA'), `${p} ${f.file}`).toBe(false);
         expect(info.bitDepth, `${p} ${f.file}`).toBe(f.map === 'height' ? 16 : 8);
-        const type = f.map === 'baseColor' || f.map === 'metallicSmoothness' ? 6 : ['orm', 'normalOpenGL', 'normalDirectX', 'emission', 'baseColorRgb'].includes(f.map as string) ? 2 : 0;
+        const type =
+          f.map === 'baseColor' || f.map === 'metallicSmoothness'
+            ? 6
+            : ['orm', 'normalOpenGL', 'normalDirectX', 'emission', 'baseColorRgb'].includes(f.map as string)
+              ? 2
+              : 0;
         expect(info.colorType, `${p} ${f.file}`).toBe(type);
       }
     }
   });
 
   it('packs the channels: base colour with opacity in alpha, ORM, Unity smoothness in alpha, emission', () => {
-    const close = (got: number[], want: number[]) => want.forEach((w, i) => expect(Math.abs(got[i] - w), `channel ${i}: ${got} vs ${want}`).toBeLessThanOrEqual(0.6 / 255));
+    const close = (got: number[], want: number[]) =>
+      want.forEach((w, i) =>
+        expect(Math.abs(got[i] - w), `channel ${i}: ${got} vs ${want}`).toBeLessThanOrEqual(0.6 / 255),
+      );
     close(firstPixel(byName(sets.gltf, '_baseColor.png').bytes), [0.2, 0.4, 0.6, 0.5]);
     close(firstPixel(byName(sets.gltf, '_occlusionRoughnessMetallic.png').bytes), [0.5, 0.25, 0.75]);
     close(firstPixel(byName(sets.gltf, '_emissive.png').bytes), [0.1, 0.2, 0.3]);
@@ -134,7 +202,8 @@ describe('texture-set export', () => {
 
   it('writes a Blender script that loads every map beside it with its colour space', () => {
     const script = byName(sets.blender, '_material.py').bytes.toString();
-    for (const f of sets.blender as ExportedFile[]) if (f.file.endsWith('.png')) expect(script).toContain(JSON.stringify(f.file));
+    for (const f of sets.blender as ExportedFile[])
+      if (f.file.endsWith('.png')) expect(script).toContain(JSON.stringify(f.file));
     expect(script).toContain("'Non-Color'");
     expect(script).toContain('ShaderNodeNormalMap');
   });
@@ -143,8 +212,17 @@ describe('texture-set export', () => {
 describe('texture-set export errors', () => {
   it('names the code node whose GLSL the driver rejects in the height', async () => {
     const code = 'float f(vec3 p) {\n  return undefined_function(p);\n}';
-    const doc = graph([['pos', 'input/position'], ['h', 'code', {}, { code }], ['out', 'output/surface']], ['pos.out->h.p', 'h.out->out.height']);
-    const error = (await exportSet(doc, { preset: 'maps', size: 4, name: 'x' }).catch((e: unknown) => e)) as TexgraphError;
+    const doc = graph(
+      [
+        ['pos', 'input/position'],
+        ['h', 'code', {}, { code }],
+        ['out', 'output/surface'],
+      ],
+      ['pos.out->h.p', 'h.out->out.height'],
+    );
+    const error = (await exportSet(doc, { preset: 'maps', size: 4, name: 'x' }).catch(
+      (e: unknown) => e,
+    )) as TexgraphError;
     expect(error).toBeInstanceOf(TexgraphError);
     const d = error.diagnostics.find((x) => x.severity === 'error');
     expect(d?.node).toBe('h');

@@ -2,7 +2,8 @@
 import { describe, expect, it } from 'vitest';
 import { validateGlsl, validateGlslBatch, type GlslSource } from '../../src/node/glslang';
 
-const frag = (expr: string) => `#version 300 es\nprecision highp float;\nout vec4 c;\nvoid main() {\n  c = ${expr};\n}\n`;
+const frag = (expr: string) =>
+  `#version 300 es\nprecision highp float;\nout vec4 c;\nvoid main() {\n  c = ${expr};\n}\n`;
 const vert = (expr: string) => `#version 300 es\nin vec3 a;\nvoid main() {\n  gl_Position = ${expr};\n}\n`;
 
 describe('validateGlslBatch', () => {

@@ -13,7 +13,13 @@ export function graph(nodes: Spec[], wires: string[]): GraphDocument {
   });
   return {
     format: 'texgraph/1',
-    nodes: nodes.map(([id, type, params, extra], i) => ({ id, type, position: [i * 120, 0], params: params ?? {}, ...extra })),
+    nodes: nodes.map(([id, type, params, extra], i) => ({
+      id,
+      type,
+      position: [i * 120, 0],
+      params: params ?? {},
+      ...extra,
+    })),
     edges,
     groups: {},
   };

@@ -33,9 +33,15 @@ describe('material shading', () => {
     const colour = await render(doc, { width: 64, height: 64 });
     const view = { shape: 'plane' as const, time: 0 };
     const program = materialProgram(doc, view, ['baseColor', 'opacity'], materialShadingMain());
-    const floats = renderFloats({ program: program.program, uniforms: { ...program.uniforms, ...materialViewUniforms('baseColor', false) } }, view, 64, 64);
+    const floats = renderFloats(
+      { program: program.program, uniforms: { ...program.uniforms, ...materialViewUniforms('baseColor', false) } },
+      view,
+      64,
+      64,
+    );
     let worst = 0;
-    for (let i = 0; i < floats.length; i++) worst = Math.max(worst, Math.abs(Math.round(Math.min(1, Math.max(0, floats[i])) * 255) - colour.data[i]));
+    for (let i = 0; i < floats.length; i++)
+      worst = Math.max(worst, Math.abs(Math.round(Math.min(1, Math.max(0, floats[i])) * 255) - colour.data[i]));
     expect(worst).toBeLessThanOrEqual(1);
   });
 

@@ -46,15 +46,30 @@ describe('render', () => {
 
   it('refuses impossible sizes and tileable solids with a message', async () => {
     await expect(render(uvGraph, { width: 0, height: 4 })).rejects.toThrow(/width must be a whole number/);
-    await expect(render(uvGraph, { width: 4, height: 4, shape: 'sphere', tileable: true })).rejects.toThrow(/--shape plane/);
+    await expect(render(uvGraph, { width: 4, height: 4, shape: 'sphere', tileable: true })).rejects.toThrow(
+      /--shape plane/,
+    );
   });
 });
 
 describe('render on solids', () => {
-  it('moves the surface along the normal by the graph displacement (the compiler\'s vertex stage)', async () => {
+  it("moves the surface along the normal by the graph displacement (the compiler's vertex stage)", async () => {
     const { graph } = await import('./graphs');
-    const flat = graph([['uv', 'input/uv'], ['out', 'output/surface']], ['uv.out->out.color']);
-    const bumped = graph([['uv', 'input/uv'], ['d', 'input/float', { value: 0.25 }], ['out', 'output/surface']], ['uv.out->out.color', 'd.out->out.displacement']);
+    const flat = graph(
+      [
+        ['uv', 'input/uv'],
+        ['out', 'output/surface'],
+      ],
+      ['uv.out->out.color'],
+    );
+    const bumped = graph(
+      [
+        ['uv', 'input/uv'],
+        ['d', 'input/float', { value: 0.25 }],
+        ['out', 'output/surface'],
+      ],
+      ['uv.out->out.color', 'd.out->out.displacement'],
+    );
     const covered = (img: { data: Uint8Array }) => {
       let n = 0;
       for (let i = 3; i < img.data.length; i += 4) if (img.data[i] === 255) n++;
@@ -89,7 +104,13 @@ function brokenRuns(cover: boolean[], width: number, height: number): number {
 describe('solids: lit, framed, closed', () => {
   it('lights a white solid like the main preview: 45% ambient up to full where it faces the light', async () => {
     const { graph } = await import('./graphs');
-    const white = graph([['c', 'input/color', { color: [1, 1, 1, 1] }], ['out', 'output/surface']], ['c.out->out.color']);
+    const white = graph(
+      [
+        ['c', 'input/color', { color: [1, 1, 1, 1] }],
+        ['out', 'output/surface'],
+      ],
+      ['c.out->out.color'],
+    );
     const img = await render(white, { width: 64, height: 64, shape: 'sphere' });
     const values = coverage(img).flatMap((c, i) => (c ? [img.data[i * 4]] : []));
     expect(values.length).toBeGreaterThan(1000);
@@ -100,24 +121,50 @@ describe('solids: lit, framed, closed', () => {
     for (let i = 0; i < img.data.length; i += 4) if (img.data[i + 3] === 255) expect(img.data[i + 1]).toBe(img.data[i]);
   });
 
-  it.each(['sphere', 'cube', 'cylinder'] as const)('frames the %s whole by default, displaced by a quarter, in square, wide and tall images', async (shape) => {
-    const { graph } = await import('./graphs');
-    const bumped = graph([['c', 'input/color', { color: [1, 1, 1, 1] }], ['d', 'input/float', { value: 0.25 }], ['out', 'output/surface']], ['c.out->out.color', 'd.out->out.displacement']);
-    for (const [width, height] of [[64, 64], [96, 48], [48, 96]]) {
-      const cover = coverage(await render(bumped, { width, height, shape }));
-      const border = cover.filter((c, i) => c && (i % width === 0 || i % width === width - 1 || i < width || i >= width * (height - 1)));
-      expect(border.length, `${shape} ${width}x${height} touches the border`).toBe(0);
-      // Not framed from far away either: the solid spans over half the shorter side.
-      const rows = new Set(cover.flatMap((c, i) => (c ? [Math.floor(i / width)] : [])));
-      const cols = new Set(cover.flatMap((c, i) => (c ? [i % width] : [])));
-      expect(Math.max(rows.size, cols.size)).toBeGreaterThan(Math.min(width, height) / 2);
-    }
-  });
+  it.each(['sphere', 'cube', 'cylinder'] as const)(
+    'frames the %s whole by default, displaced by a quarter, in square, wide and tall images',
+    async (shape) => {
+      const { graph } = await import('./graphs');
+      const bumped = graph(
+        [
+          ['c', 'input/color', { color: [1, 1, 1, 1] }],
+          ['d', 'input/float', { value: 0.25 }],
+          ['out', 'output/surface'],
+        ],
+        ['c.out->out.color', 'd.out->out.displacement'],
+      );
+      for (const [width, height] of [
+        [64, 64],
+        [96, 48],
+        [48, 96],
+      ]) {
+        const cover = coverage(await render(bumped, { width, height, shape }));
+        const border = cover.filter(
+          (c, i) => c && (i % width === 0 || i % width === width - 1 || i < width || i >= width * (height - 1)),
+        );
+        expect(border.length, `${shape} ${width}x${height} touches the border`).toBe(0);
+        // Not framed from far away either: the solid spans over half the shorter side.
+        const rows = new Set(cover.flatMap((c, i) => (c ? [Math.floor(i / width)] : [])));
+        const cols = new Set(cover.flatMap((c, i) => (c ? [i % width] : [])));
+        expect(Math.max(rows.size, cols.size)).toBeGreaterThan(Math.min(width, height) / 2);
+      }
+    },
+  );
 
-  it.each(['cube', 'cylinder'] as const)('a displaced %s stays closed: its convex silhouette has no notches or holes along the seams', async (shape) => {
-    const { graph } = await import('./graphs');
-    const bumped = graph([['c', 'input/color', { color: [1, 1, 1, 1] }], ['d', 'input/float', { value: 0.25 }], ['out', 'output/surface']], ['c.out->out.color', 'd.out->out.displacement']);
-    const img = await render(bumped, { width: 160, height: 160, shape });
-    expect(brokenRuns(coverage(img), 160, 160)).toBe(0);
-  });
+  it.each(['cube', 'cylinder'] as const)(
+    'a displaced %s stays closed: its convex silhouette has no notches or holes along the seams',
+    async (shape) => {
+      const { graph } = await import('./graphs');
+      const bumped = graph(
+        [
+          ['c', 'input/color', { color: [1, 1, 1, 1] }],
+          ['d', 'input/float', { value: 0.25 }],
+          ['out', 'output/surface'],
+        ],
+        ['c.out->out.color', 'd.out->out.displacement'],
+      );
+      const img = await render(bumped, { width: 160, height: 160, shape });
+      expect(brokenRuns(coverage(img), 160, 160)).toBe(0);
+    },
+  );
 });

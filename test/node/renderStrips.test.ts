@@ -21,7 +21,14 @@ const device = new EglDevice();
 afterAll(() => device.dispose());
 
 /** Renders into one top-down RGBA8 buffer. */
-async function render(view: SurfaceView, width: number, height: number, extra: Partial<StripJob> = {}, tileSize?: number, maxStripBytes?: number) {
+async function render(
+  view: SurfaceView,
+  width: number,
+  height: number,
+  extra: Partial<StripJob> = {},
+  tileSize?: number,
+  maxStripBytes?: number,
+) {
   const result = device.createProgram(viewVertexShader(view), FRAG);
   if (!result.ok) throw new Error(result.error.log);
   const out = new Uint8Array(width * height * 4);
@@ -31,7 +38,8 @@ async function render(view: SurfaceView, width: number, height: number, extra: P
     { program: result.program, uniforms: { u_freq: { type: 'float', value: 6 } }, view, width, height, ...extra },
     (strip, top, rows) => {
       strips.push(rows);
-      for (let r = 0; r < rows; r++) out.set(strip.subarray((rows - 1 - r) * width * 4, (rows - r) * width * 4), (top + r) * width * 4);
+      for (let r = 0; r < rows; r++)
+        out.set(strip.subarray((rows - 1 - r) * width * 4, (rows - r) * width * 4), (top + r) * width * 4);
     },
     { tileSize, maxStripBytes },
   );
@@ -63,7 +71,8 @@ describe('renderStrips', () => {
     const whole = await render(view, 64, 64);
     const tiled = await render(view, 64, 64, {}, 24);
     let differing = 0;
-    for (let i = 0; i < whole.out.length; i += 4) if (maxDiff(whole.out.subarray(i, i + 4), tiled.out.subarray(i, i + 4)) > 2) differing++;
+    for (let i = 0; i < whole.out.length; i += 4)
+      if (maxDiff(whole.out.subarray(i, i + 4), tiled.out.subarray(i, i + 4)) > 2) differing++;
     // Clip-space tiling may move an edge sample by a rounding step, never more.
     expect(differing).toBeLessThanOrEqual(4);
     expect(whole.out[(32 * 64 + 32) * 4 + 3]).toBe(255);
@@ -76,20 +85,32 @@ describe('renderStrips', () => {
     const tile = await render({ shape: 'plane' }, W, W, { tileable: true }, 16);
     const at = (img: Uint8Array, x: number, y: number, c: number) => img[(((y + W) % W) * W + ((x + W) % W)) * 4 + c];
     // The bottom-left quarter of the image (u, v < 0.5: image rows W/2.., columns ..W/2) lies outside both blend bands.
-    for (let y = W / 2; y < W; y++) for (let x = 0; x < W / 2; x++) for (let c = 0; c < 4; c++) expect(Math.abs(at(tile.out, x, y, c) - at(plain.out, x, y, c))).toBeLessThanOrEqual(1);
+    for (let y = W / 2; y < W; y++)
+      for (let x = 0; x < W / 2; x++)
+        for (let c = 0; c < 4; c++)
+          expect(Math.abs(at(tile.out, x, y, c) - at(plain.out, x, y, c))).toBeLessThanOrEqual(1);
     // Across the wrap, neighbours differ no more than neighbours inside the image do.
     let seam = 0;
     let inner = 0;
     for (let i = 0; i < W; i++) {
       for (let c = 0; c < 2; c++) {
-        seam = Math.max(seam, Math.abs(at(tile.out, W - 1, i, c) - at(tile.out, 0, i, c)), Math.abs(at(tile.out, i, W - 1, c) - at(tile.out, i, 0, c)));
-        inner = Math.max(inner, Math.abs(at(tile.out, W / 2, i, c) - at(tile.out, W / 2 - 1, i, c)), Math.abs(at(tile.out, i, W / 2, c) - at(tile.out, i, W / 2 - 1, c)));
+        seam = Math.max(
+          seam,
+          Math.abs(at(tile.out, W - 1, i, c) - at(tile.out, 0, i, c)),
+          Math.abs(at(tile.out, i, W - 1, c) - at(tile.out, i, 0, c)),
+        );
+        inner = Math.max(
+          inner,
+          Math.abs(at(tile.out, W / 2, i, c) - at(tile.out, W / 2 - 1, i, c)),
+          Math.abs(at(tile.out, i, W / 2, c) - at(tile.out, i, W / 2 - 1, c)),
+        );
       }
     }
     expect(seam).toBeLessThanOrEqual(inner + 2);
     // Without blending the same seam is a visible jump.
     let plainSeam = 0;
-    for (let i = 0; i < W; i++) plainSeam = Math.max(plainSeam, Math.abs(at(plain.out, W - 1, i, 0) - at(plain.out, 0, i, 0)));
+    for (let i = 0; i < W; i++)
+      plainSeam = Math.max(plainSeam, Math.abs(at(plain.out, W - 1, i, 0) - at(plain.out, 0, i, 0)));
     expect(plainSeam).toBeGreaterThan(inner + 20);
     await expect(render({ shape: 'sphere' }, 8, 8, { tileable: true })).rejects.toThrow(/--shape plane/);
   });

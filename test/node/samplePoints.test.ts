@@ -7,7 +7,9 @@ const device = new EglDevice();
 afterAll(() => device.dispose());
 
 function program(body: string) {
-  const r = device.createProgram(sampleVertexShader(), `#version 300 es
+  const r = device.createProgram(
+    sampleVertexShader(),
+    `#version 300 es
 precision highp float;
 in vec3 tg_position;
 in vec3 tg_normal;
@@ -16,7 +18,8 @@ uniform float tg_time;
 uniform float u_k;
 out vec4 tg_fragColor;
 void main() { ${body} }
-`);
+`,
+  );
   if (!r.ok) throw new Error(r.error.log);
   return r.program;
 }
@@ -46,6 +49,8 @@ describe('samplePoints', () => {
     const p = program('tg_fragColor = vec4(sin(tg_position.x) * exp(-abs(tg_position.y)), 0.0, 0.0, 1.0);');
     const points = Array.from({ length: 1000 }, (_, i) => [(i - 500) / 37, (i % 13) / 5, 0]);
     const values = samplePoints(device, p, {}, points, 'float') as number[];
-    values.forEach((v, i) => expect(Math.abs(v - Math.sin(points[i][0]) * Math.exp(-Math.abs(points[i][1])))).toBeLessThan(2e-6));
+    values.forEach((v, i) =>
+      expect(Math.abs(v - Math.sin(points[i][0]) * Math.exp(-Math.abs(points[i][1])))).toBeLessThan(2e-6),
+    );
   });
 });

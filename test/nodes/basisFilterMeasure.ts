@@ -14,14 +14,22 @@ function lcg(seed: number): () => number {
 }
 
 /** The shares of n and of |n| kept by a box of footprint x, from `count` boxes. */
-export function measureFilterShare(basis: string, x: number, count = 2048, seed = 5): [signed: number, absolute: number] {
+export function measureFilterShare(
+  basis: string,
+  x: number,
+  count = 2048,
+  seed = 5,
+): [signed: number, absolute: number] {
   const option = basisSetting.options.find((o) => o.value === basis);
   if (!option) throw new Error(`no basis ${basis}`);
   const noise = option.bind.basis_noise;
   const width = x / Math.SQRT2;
   const grid = Math.max(12, Math.ceil(8 * width));
   const rnd = lcg(seed);
-  const samples = Array.from({ length: count }, () => ({ a: [rnd() * 1000 - 500, rnd() * 1000 - 500, rnd() * 1000 - 500], b: [rnd() * 1000 - 500, 0, 0] }));
+  const samples = Array.from({ length: count }, () => ({
+    a: [rnd() * 1000 - 500, rnd() * 1000 - 500, rnd() * 1000 - 500],
+    b: [rnd() * 1000 - 500, 0, 0],
+  }));
   const main = `vec4 c = vec4(tg_position, tg_normal.x);
     float n = ${noise}(c, vec3(256.0));
     float s = 0.0, sa = 0.0;

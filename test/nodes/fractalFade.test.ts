@@ -88,25 +88,44 @@ const SUMS: [string, string, number, number, number][] = [
 describe('filtered fractal sums keep their average where octaves are dropped', () => {
   // 64 px over 400 cells: a footprint of about 9 cells, every octave dropped; 128 px over
   // 24 cells: the first octave kept, the finer ones faded.
-  it.each(SUMS)('%s (%s): filtered far away and minified, the same mean as unfiltered', async (type, basis, k, c, tolerance) => {
-    for (const [scale, size] of [[400, 64], [24, 128]]) {
-      const reference = await unfilteredMean(sumGraph(type, basis, false, scale, k, c), 8192);
-      const filtered = await filteredMean(sumGraph(type, basis, true, scale, k, c), size);
-      expect(Math.abs(filtered - reference), `${type} ${basis} at ${scale} cells: filtered ${filtered}, unfiltered ${reference}`).toBeLessThan(tolerance);
-    }
-  });
+  it.each(SUMS)(
+    '%s (%s): filtered far away and minified, the same mean as unfiltered',
+    async (type, basis, k, c, tolerance) => {
+      for (const [scale, size] of [
+        [400, 64],
+        [24, 128],
+      ]) {
+        const reference = await unfilteredMean(sumGraph(type, basis, false, scale, k, c), 8192);
+        const filtered = await filteredMean(sumGraph(type, basis, true, scale, k, c), size);
+        expect(
+          Math.abs(filtered - reference),
+          `${type} ${basis} at ${scale} cells: filtered ${filtered}, unfiltered ${reference}`,
+        ).toBeLessThan(tolerance);
+      }
+    },
+  );
 });
 
 describe('basis statistics', () => {
   const rnd = lcg(99);
-  const samples = Array.from({ length: 32768 }, () => ({ a: [rnd() * 1000 - 500, rnd() * 1000 - 500, rnd() * 1000 - 500], b: [rnd() * 1000 - 500, 0, 0] }));
+  const samples = Array.from({ length: 32768 }, () => ({
+    a: [rnd() * 1000 - 500, rnd() * 1000 - 500, rnd() * 1000 - 500],
+    b: [rnd() * 1000 - 500, 0, 0],
+  }));
 
-  it.each(basisSetting.options.map((o) => [o.value, o.bind.basis_noise, o.bind.basis_stats] as const))('%s: %s_stats() holds its mean, mean |n| and mean n^2', (_value, noise, stats) => {
-    const paths = [`fractal/${noise}`, `fractal/${stats}`];
-    const measured = evaluate(paths, `float n = ${noise}(vec4(tg_position, tg_normal.x), vec3(4.0)); tg_fragColor = vec4(n, abs(n), n * n, 1.0);`, samples);
-    const mean = [0, 1, 2].map((c) => measured.reduce((s, v) => s + v[c], 0) / samples.length);
-    const [stated] = evaluate(paths, `tg_fragColor = vec4(${stats}(), 1.0);`, [{}]);
-    // Sampling error at 32,768 points is below 0.003; the periodic basis measures a little low at period 4.
-    for (let c = 0; c < 3; c++) expect(Math.abs(stated[c] - mean[c]), `${noise} component ${c}`).toBeLessThan(0.01);
-  });
+  it.each(basisSetting.options.map((o) => [o.value, o.bind.basis_noise, o.bind.basis_stats] as const))(
+    '%s: %s_stats() holds its mean, mean |n| and mean n^2',
+    (_value, noise, stats) => {
+      const paths = [`fractal/${noise}`, `fractal/${stats}`];
+      const measured = evaluate(
+        paths,
+        `float n = ${noise}(vec4(tg_position, tg_normal.x), vec3(4.0)); tg_fragColor = vec4(n, abs(n), n * n, 1.0);`,
+        samples,
+      );
+      const mean = [0, 1, 2].map((c) => measured.reduce((s, v) => s + v[c], 0) / samples.length);
+      const [stated] = evaluate(paths, `tg_fragColor = vec4(${stats}(), 1.0);`, [{}]);
+      // Sampling error at 32,768 points is below 0.003; the periodic basis measures a little low at period 4.
+      for (let c = 0; c < 3; c++) expect(Math.abs(stated[c] - mean[c]), `${noise} component ${c}`).toBeLessThan(0.01);
+    },
+  );
 });

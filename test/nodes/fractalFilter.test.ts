@@ -21,14 +21,17 @@ const SIZE = 64;
 const CYCLES = [16, 64, 256];
 
 describe('filtered fBm against the 8x8 supersampled truth', () => {
-  it.each(BASES)('fbm over %s: RMSE at most 0.02 and below unfiltered at 16, 64 and 256 cycles across', async (basis) => {
-    for (const cycles of CYCLES) {
-      const f = await fidelity('fractal/fbm', basis, cycles, SIZE);
-      const what = `${basis} at ${cycles} cycles: RMSE filtered ${f.filtered.toFixed(4)}, unfiltered ${f.unfiltered.toFixed(4)}`;
-      expect(f.filtered, what).toBeLessThanOrEqual(0.02);
-      expect(f.filtered, what).toBeLessThan(f.unfiltered);
-    }
-  });
+  it.each(BASES)(
+    'fbm over %s: RMSE at most 0.02 and below unfiltered at 16, 64 and 256 cycles across',
+    async (basis) => {
+      for (const cycles of CYCLES) {
+        const f = await fidelity('fractal/fbm', basis, cycles, SIZE);
+        const what = `${basis} at ${cycles} cycles: RMSE filtered ${f.filtered.toFixed(4)}, unfiltered ${f.unfiltered.toFixed(4)}`;
+        expect(f.filtered, what).toBeLessThanOrEqual(0.02);
+        expect(f.filtered, what).toBeLessThan(f.unfiltered);
+      }
+    },
+  );
 });
 
 // Turbulence and ridged over the bases where they meet the target (see the bench for the rest).
@@ -44,18 +47,21 @@ const SUMS: [SumType, string][] = [
 ];
 
 describe('filtered turbulence and ridged against the 8x8 supersampled truth', () => {
-  it.each(SUMS)('%s over %s: RMSE at most 0.02 and below unfiltered at 16, 64 and 256 cycles across', async (type, basis) => {
-    for (const cycles of CYCLES) {
-      const f = await fidelity(type, basis, cycles, SIZE);
-      const what = `${type} ${basis} at ${cycles} cycles: RMSE filtered ${f.filtered.toFixed(4)}, unfiltered ${f.unfiltered.toFixed(4)}`;
-      expect(f.filtered, what).toBeLessThanOrEqual(0.02);
-      expect(f.filtered, what).toBeLessThan(f.unfiltered);
-    }
-  });
+  it.each(SUMS)(
+    '%s over %s: RMSE at most 0.02 and below unfiltered at 16, 64 and 256 cycles across',
+    async (type, basis) => {
+      for (const cycles of CYCLES) {
+        const f = await fidelity(type, basis, cycles, SIZE);
+        const what = `${type} ${basis} at ${cycles} cycles: RMSE filtered ${f.filtered.toFixed(4)}, unfiltered ${f.unfiltered.toFixed(4)}`;
+        expect(f.filtered, what).toBeLessThanOrEqual(0.02);
+        expect(f.filtered, what).toBeLessThan(f.unfiltered);
+      }
+    },
+  );
 });
 
 describe('a slow zoom-out', () => {
-  it('shimmers less filtered than unfiltered: mean frame-to-frame change nearer the supersampled animation\'s', async () => {
+  it("shimmers less filtered than unfiltered: mean frame-to-frame change nearer the supersampled animation's", async () => {
     // 8 frames, 2% further out each, from 128 cycles across (half a pixel per first-octave cell).
     const s = await shimmer('fractal/fbm', 'perlin3', 128, SIZE, 8);
     const what = `mean change per frame: truth ${s.truth.toFixed(4)}, filtered ${s.filtered.toFixed(4)}, unfiltered ${s.unfiltered.toFixed(4)}`;
@@ -66,12 +72,15 @@ describe('a slow zoom-out', () => {
 
 describe('basis filter tables', () => {
   // Sampling error of a share at 2,048 boxes is about 0.02.
-  it.each(basisSetting.options.map((o) => [o.value, o.bind.basis_filter] as const))('%s: %s() holds the measured shares at 0.5, 1 and 2 cells', (basis, filter) => {
-    for (const x of [0.5, 1, 2]) {
-      const [stated] = evaluate([`fractal/${filter}`], `tg_fragColor = ${filter}(${x.toFixed(1)});`, [{}]);
-      const measured = measureFilterShare(basis, x, 2048, 17);
-      expect(Math.abs(stated[0] - measured[0]), `${basis} signed share at ${x}`).toBeLessThan(0.04);
-      expect(Math.abs(stated[1] - measured[1]), `${basis} |n| share at ${x}`).toBeLessThan(0.04);
-    }
-  });
+  it.each(basisSetting.options.map((o) => [o.value, o.bind.basis_filter] as const))(
+    '%s: %s() holds the measured shares at 0.5, 1 and 2 cells',
+    (basis, filter) => {
+      for (const x of [0.5, 1, 2]) {
+        const [stated] = evaluate([`fractal/${filter}`], `tg_fragColor = ${filter}(${x.toFixed(1)});`, [{}]);
+        const measured = measureFilterShare(basis, x, 2048, 17);
+        expect(Math.abs(stated[0] - measured[0]), `${basis} signed share at ${x}`).toBeLessThan(0.04);
+        expect(Math.abs(stated[1] - measured[1]), `${basis} |n| share at ${x}`).toBeLessThan(0.04);
+      }
+    },
+  );
 });

@@ -67,7 +67,17 @@ describe('library GLSL values', () => {
       tg_fragColor = vec4(remap(a.x, a.y, a.z, b.x, b.y, false), remap(a.x, a.y, a.z, b.x, b.y, true), v.y, v.z);`;
     const out = evaluate(['math/remap'], main, samples);
     cases.forEach(([x, a, b, c, d], i) => {
-      expectClose(out[i], [ref(x, a, b, c, d, false), ref(x, a, b, c, d, true), ref(x + 1, a, b, c, d, true), ref(x - 1, a, b, c, d, true)], 1e-6, `case ${i}`);
+      expectClose(
+        out[i],
+        [
+          ref(x, a, b, c, d, false),
+          ref(x, a, b, c, d, true),
+          ref(x + 1, a, b, c, d, true),
+          ref(x - 1, a, b, c, d, true),
+        ],
+        1e-6,
+        `case ${i}`,
+      );
     });
   });
 
@@ -109,7 +119,8 @@ describe('library GLSL values', () => {
           'tg_fragColor = color_ramp(tg_position.x, u_colors, u_positions, u_count, u_mode);',
           ts.map((t) => ({ a: [t] })),
           {
-            declarations: 'uniform vec4 u_colors[16];\nuniform float u_positions[16];\nuniform int u_count;\nuniform int u_mode;',
+            declarations:
+              'uniform vec4 u_colors[16];\nuniform float u_positions[16];\nuniform int u_count;\nuniform int u_mode;',
             uniforms: {
               u_colors: { type: 'vec4[16]', value: colors },
               u_positions: { type: 'float[16]', value: positions },
@@ -124,10 +135,19 @@ describe('library GLSL values', () => {
 
     it('gives the single colour for one stop and transparent black for none', () => {
       const run = (count: number) =>
-        evaluate(['color/color_ramp'], 'tg_fragColor = color_ramp(tg_position.x, u_colors, u_positions, u_count, 0);', [{ a: [0] }, { a: [0.9] }], {
-          declarations: 'uniform vec4 u_colors[16];\nuniform float u_positions[16];\nuniform int u_count;',
-          uniforms: { u_colors: { type: 'vec4[16]', value: colors }, u_positions: { type: 'float[16]', value: positions }, u_count: { type: 'int', value: count } },
-        });
+        evaluate(
+          ['color/color_ramp'],
+          'tg_fragColor = color_ramp(tg_position.x, u_colors, u_positions, u_count, 0);',
+          [{ a: [0] }, { a: [0.9] }],
+          {
+            declarations: 'uniform vec4 u_colors[16];\nuniform float u_positions[16];\nuniform int u_count;',
+            uniforms: {
+              u_colors: { type: 'vec4[16]', value: colors },
+              u_positions: { type: 'float[16]', value: positions },
+              u_count: { type: 'int', value: count },
+            },
+          },
+        );
       expect(run(1)).toEqual([stops[0].color, stops[0].color]);
       expect(run(0)).toEqual([
         [0, 0, 0, 0],
@@ -212,10 +232,15 @@ describe('library GLSL values', () => {
       const row = Math.floor(y / h);
       const lx = (((x - row * offset * w) % w) + w) % w;
       const ly = ((y % h) + h) % h;
-      const near = (v: number, size: number) => [mortar / 2, size - mortar / 2, 0, size].some((e) => Math.abs(v - e) < 1e-4);
+      const near = (v: number, size: number) =>
+        [mortar / 2, size - mortar / 2, 0, size].some((e) => Math.abs(v - e) < 1e-4);
       if (!near(lx, w) && !near(ly, h)) points.push([x, y]);
     }
-    const out = evaluate(['pattern/bricks'], 'float id; float m = bricks(tg_position, 0.5, 0.25, 0.04, 0.5, id); tg_fragColor = vec4(m, id, 0.0, 1.0);', points.map((p) => ({ a: [p[0], p[1], 0] })));
+    const out = evaluate(
+      ['pattern/bricks'],
+      'float id; float m = bricks(tg_position, 0.5, 0.25, 0.04, 0.5, id); tg_fragColor = vec4(m, id, 0.0, 1.0);',
+      points.map((p) => ({ a: [p[0], p[1], 0] })),
+    );
     let onMortar = 0;
     points.forEach(([x, y], i) => {
       const [mask, id] = ref(x, y);
@@ -261,7 +286,10 @@ describe('library GLSL values', () => {
     const fns = [...new Set(cases.map((c) => c[0]))];
     const unary = new Set(['logarithm', 'square_root', 'inverse_square_root', 'arcsine']);
     const main = fns
-      .map((f, k) => `${k ? 'else ' : ''}if (int(tg_normal.x) == ${k}) r = ${f}(tg_position.x${unary.has(f) ? '' : ', tg_position.y'});`)
+      .map(
+        (f, k) =>
+          `${k ? 'else ' : ''}if (int(tg_normal.x) == ${k}) r = ${f}(tg_position.x${unary.has(f) ? '' : ', tg_position.y'});`,
+      )
       .join('\n');
     const out = evaluate(
       fns.map((f) => `math/${f}`),
@@ -275,13 +303,12 @@ describe('library GLSL values', () => {
   });
 
   it('compare and smooth_step', () => {
-    const samples: Sample[] = [
-      { a: [1, 2, 0] },
-      { a: [2, 1, 0] },
-      { a: [1, 1.0005, 0] },
-      { a: [1, 1.1, 0] },
-    ];
-    const out = evaluate(['math/compare'], 'vec2 a = tg_position.xy; tg_fragColor = vec4(compare(a.x, a.y, 0, 0.001), compare(a.x, a.y, 1, 0.001), compare(a.x, a.y, 2, 0.001), compare(a.x, a.y, 3, 0.001));', samples);
+    const samples: Sample[] = [{ a: [1, 2, 0] }, { a: [2, 1, 0] }, { a: [1, 1.0005, 0] }, { a: [1, 1.1, 0] }];
+    const out = evaluate(
+      ['math/compare'],
+      'vec2 a = tg_position.xy; tg_fragColor = vec4(compare(a.x, a.y, 0, 0.001), compare(a.x, a.y, 1, 0.001), compare(a.x, a.y, 2, 0.001), compare(a.x, a.y, 3, 0.001));',
+      samples,
+    );
     expect(out).toEqual([
       [1, 0, 0, 1],
       [0, 1, 0, 1],
@@ -301,8 +328,14 @@ describe('library GLSL values', () => {
       [0.5, 0.5, 0.4],
       [0.5, 0.5, 0.5],
     ];
-    const s = evaluate(['math/smooth_step'], 'tg_fragColor = vec4(smooth_step(tg_position.x, tg_position.y, tg_position.z));', cases.map((c) => ({ a: c })));
-    cases.forEach(([e0, e1, x], i) => expectClose([s[i][0]], [hermite(e0, e1, x)], 1e-6, `smooth_step(${e0}, ${e1}, ${x})`));
+    const s = evaluate(
+      ['math/smooth_step'],
+      'tg_fragColor = vec4(smooth_step(tg_position.x, tg_position.y, tg_position.z));',
+      cases.map((c) => ({ a: c })),
+    );
+    cases.forEach(([e0, e1, x], i) =>
+      expectClose([s[i][0]], [hermite(e0, e1, x)], 1e-6, `smooth_step(${e0}, ${e1}, ${x})`),
+    );
   });
 
   it('rotations match Rodrigues and Euler-matrix references; twist rotates with height', () => {
@@ -318,23 +351,43 @@ describe('library GLSL values', () => {
     const matMul = (m: number[][], v: number[]) => m.map((row) => row[0] * v[0] + row[1] * v[1] + row[2] * v[2]);
     const euler = (p: number[], d: number[]): number[] => {
       const [x, y, z] = d.map((v) => (v * Math.PI) / 180);
-      const rx = [[1, 0, 0], [0, Math.cos(x), -Math.sin(x)], [0, Math.sin(x), Math.cos(x)]];
-      const ry = [[Math.cos(y), 0, Math.sin(y)], [0, 1, 0], [-Math.sin(y), 0, Math.cos(y)]];
-      const rz = [[Math.cos(z), -Math.sin(z), 0], [Math.sin(z), Math.cos(z), 0], [0, 0, 1]];
+      const rx = [
+        [1, 0, 0],
+        [0, Math.cos(x), -Math.sin(x)],
+        [0, Math.sin(x), Math.cos(x)],
+      ];
+      const ry = [
+        [Math.cos(y), 0, Math.sin(y)],
+        [0, 1, 0],
+        [-Math.sin(y), 0, Math.cos(y)],
+      ];
+      const rz = [
+        [Math.cos(z), -Math.sin(z), 0],
+        [Math.sin(z), Math.cos(z), 0],
+        [0, 0, 1],
+      ];
       return matMul(rz, matMul(ry, matMul(rx, p)));
     };
     fc.assert(
       fc.property(
         fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: 3, maxLength: 3 }),
-        fc.array(fc.double({ min: -1, max: 1, noNaN: true }), { minLength: 3, maxLength: 3 }).filter((a) => Math.hypot(...a) > 0.1),
+        fc
+          .array(fc.double({ min: -1, max: 1, noNaN: true }), { minLength: 3, maxLength: 3 })
+          .filter((a) => Math.hypot(...a) > 0.1),
         fc.array(fc.double({ min: -180, max: 180, noNaN: true }), { minLength: 3, maxLength: 3 }),
         (p, axis, angles) => {
           // about the line through center = (0.5, -1, 2): center + R (p - center)
           const center = [0.5, -1, 2];
-          const out = evaluate(['coord/rotate_axis_angle'], 'tg_fragColor = vec4(rotate_axis_angle(tg_position, tg_normal, tg_uv.x, vec3(0.5, -1.0, 2.0)), 0.0);', [
-            { a: p, b: axis, c: angles.slice(0, 1) },
-          ]);
-          const moved = rodrigues(p.map((x, i) => x - center[i]), axis, angles[0]).map((x, i) => x + center[i]);
+          const out = evaluate(
+            ['coord/rotate_axis_angle'],
+            'tg_fragColor = vec4(rotate_axis_angle(tg_position, tg_normal, tg_uv.x, vec3(0.5, -1.0, 2.0)), 0.0);',
+            [{ a: p, b: axis, c: angles.slice(0, 1) }],
+          );
+          const moved = rodrigues(
+            p.map((x, i) => x - center[i]),
+            axis,
+            angles[0],
+          ).map((x, i) => x + center[i]);
           expectClose(out[0].slice(0, 3), moved, 2e-5, 'axis-angle');
           const e = evaluate(
             ['coord/rotate_euler'],
@@ -343,7 +396,11 @@ describe('library GLSL values', () => {
             { declarations: 'uniform float u_z;', uniforms: { u_z: { type: 'float', value: angles[2] } } },
           );
           expectClose(e[0].slice(0, 3), euler(p, angles), 2e-5, 'euler');
-          const t = evaluate(['coord/twist'], 'tg_fragColor = vec4(twist(tg_position, vec3(0.0, 0.0, 2.0), tg_uv.x, vec3(0.0)), 0.0);', [{ a: p, c: [angles[0]] }]);
+          const t = evaluate(
+            ['coord/twist'],
+            'tg_fragColor = vec4(twist(tg_position, vec3(0.0, 0.0, 2.0), tg_uv.x, vec3(0.0)), 0.0);',
+            [{ a: p, c: [angles[0]] }],
+          );
           expectClose(t[0].slice(0, 3), rodrigues(p, [0, 0, 1], angles[0] * p[2]), 2e-5, 'twist');
         },
       ),
@@ -394,12 +451,16 @@ describe('library GLSL values', () => {
       expect(out[i][0], `checker at ${p}`).toBe(checker);
       expectClose(out[i].slice(1), [stripes, rings, Math.floor(phase)], 2e-5, `at ${p}`);
     });
-    const grid = evaluate(['pattern/grid', 'pattern/dots'], 'tg_fragColor = vec4(grid(tg_position, 2.0, 0.2), dots(tg_position, 2.0, 0.3, 0.0), 0.0, 0.0);', [
-      { a: [0.02, 0.3, 0] }, // near the x = 0 line: 0.04 cells < 0.1
-      { a: [0.25, 0.25, 0] }, // cell centre
-      { a: [0.3, 1.04, 0] }, // near y = 1 (cell line 2): 0.08 cells
-      { a: [0.3, 1.06, 0] }, // 0.12 cells from a line
-    ]);
+    const grid = evaluate(
+      ['pattern/grid', 'pattern/dots'],
+      'tg_fragColor = vec4(grid(tg_position, 2.0, 0.2), dots(tg_position, 2.0, 0.3, 0.0), 0.0, 0.0);',
+      [
+        { a: [0.02, 0.3, 0] }, // near the x = 0 line: 0.04 cells < 0.1
+        { a: [0.25, 0.25, 0] }, // cell centre
+        { a: [0.3, 1.04, 0] }, // near y = 1 (cell line 2): 0.08 cells
+        { a: [0.3, 1.06, 0] }, // 0.12 cells from a line
+      ],
+    );
     expect(grid.map((g) => g[0])).toEqual([1, 0, 1, 0]);
     // dots: cell centres at (0.25, 0.25) + k/2; radius 0.3 cells = 0.15 units
     expect(grid.map((g) => g[1])).toEqual([0, 1, 0, 0]);
@@ -446,7 +507,10 @@ describe('library nodes in graphs (sampleGraph)', () => {
         ],
         ['pos.x->ramp.t', 'ramp.out->out.color'],
       );
-      const values = (await sampleGraph(doc, ts.map((t) => [t, 0, 0]))) as number[][];
+      const values = (await sampleGraph(
+        doc,
+        ts.map((t) => [t, 0, 0]),
+      )) as number[][];
       ts.forEach((t, i) => {
         let f = Math.min(1, Math.max(0, (t - 0.25) / 0.5));
         if (interpolation === 'constant') f = t >= 0.75 ? 1 : 0;
@@ -498,11 +562,20 @@ describe('library nodes in graphs (sampleGraph)', () => {
     ];
     const mask = await sampleGraph(doc, [...centres, ...joints], { target: { kind: 'node', node: 'b' } });
     expect(mask).toEqual([1, 1, 1, 1, 0, 0, 0]);
-    const ids = (await sampleGraph(doc, centres, { target: { kind: 'node', node: 'b', port: 'brick_id' } })) as number[];
+    const ids = (await sampleGraph(doc, centres, {
+      target: { kind: 'node', node: 'b', port: 'brick_id' },
+    })) as number[];
     ids.forEach((id) => expect(id >= 0 && id < 1).toBe(true));
     expect(new Set(ids).size).toBe(ids.length);
     // Two points of one brick share its id.
-    const same = (await sampleGraph(doc, [[0.2, 0.1, 0], [0.8, 0.4, 0]], { target: { kind: 'node', node: 'b', port: 'brick_id' } })) as number[];
+    const same = (await sampleGraph(
+      doc,
+      [
+        [0.2, 0.1, 0],
+        [0.8, 0.4, 0],
+      ],
+      { target: { kind: 'node', node: 'b', port: 'brick_id' } },
+    )) as number[];
     expect(same[0]).toBe(same[1]);
     expect(same[0]).toBe(ids[0]);
   });

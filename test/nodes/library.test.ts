@@ -16,7 +16,8 @@ const tree = readShaderTree();
 // output returns its colour input unchanged. Remove an entry once its header says it.
 const HEADER_WITHOUT_RANGE: ReadonlySet<string> = new Set(['output/surface']);
 const basename = (path: string): string => path.slice(path.lastIndexOf('/') + 1);
-const isNumberArray = (v: ParamValue, n: number): boolean => Array.isArray(v) && v.length === n && v.every((x) => typeof x === 'number' && Number.isFinite(x));
+const isNumberArray = (v: ParamValue, n: number): boolean =>
+  Array.isArray(v) && v.length === n && v.every((x) => typeof x === 'number' && Number.isFinite(x));
 
 /** The leading comment of a shader file, or '' when the file does not start with one. */
 function headerComment(text: string): string {
@@ -66,7 +67,8 @@ function specProblems(def: NodeDefinition, port: InputPort): string[] {
   const out: string[] = [];
   const where = `${def.type} input ${port.name}`;
   if (s.min !== undefined && s.max !== undefined && s.min > s.max) out.push(`${where}: min > max`);
-  if (s.softMin !== undefined && s.softMax !== undefined && s.softMin > s.softMax) out.push(`${where}: softMin > softMax`);
+  if (s.softMin !== undefined && s.softMax !== undefined && s.softMin > s.softMax)
+    out.push(`${where}: softMin > softMax`);
   if (typeof port.default === 'number') {
     if (s.min !== undefined && port.default < s.min) out.push(`${where}: default below min`);
     if (s.max !== undefined && port.default > s.max) out.push(`${where}: default above max`);
@@ -75,9 +77,11 @@ function specProblems(def: NodeDefinition, port: InputPort): string[] {
     if (port.type !== 'int') out.push(`${where}: an enum must be an int parameter, is ${port.type}`);
     if (!s.options?.length) out.push(`${where}: an enum needs options`);
     else if (!s.options.some((o) => o.value === port.default)) out.push(`${where}: default is not one of the options`);
-    if (s.options && new Set(s.options.map((o) => o.value)).size !== s.options.length) out.push(`${where}: duplicate option values`);
+    if (s.options && new Set(s.options.map((o) => o.value)).size !== s.options.length)
+      out.push(`${where}: duplicate option values`);
   }
-  if (s.widget === 'color' && port.type !== 'vec4' && port.type !== 'vec3') out.push(`${where}: a colour widget needs vec3/vec4, is ${port.type}`);
+  if (s.widget === 'color' && port.type !== 'vec4' && port.type !== 'vec3')
+    out.push(`${where}: a colour widget needs vec3/vec4, is ${port.type}`);
   return out;
 }
 
@@ -138,7 +142,10 @@ describe('library definitions', () => {
       const problems: string[] = [];
       for (const port of ports.inputs) {
         const want = defaultProblem(port);
-        if (want) problems.push(`${def.type} input ${port.name} (${port.type}): default ${JSON.stringify(port.default)} should be ${want}`);
+        if (want)
+          problems.push(
+            `${def.type} input ${port.name} (${port.type}): default ${JSON.stringify(port.default)} should be ${want}`,
+          );
         problems.push(...specProblems(def, port));
       }
       expect(problems).toEqual([]);
@@ -162,7 +169,18 @@ describe('library definitions', () => {
 });
 
 /** The shader interface and prelude names (compiler/types.ts, assemble.ts), which no library function may take. */
-const INTERFACE_NAMES: ReadonlySet<string> = new Set(['tg_position', 'tg_normal', 'tg_uv', 'tg_time', 'tg_fragColor', 'tg_footprint', 'tg_pixel_dx', 'tg_pixel_dy', 'tg_main', 'tg_displacement']);
+const INTERFACE_NAMES: ReadonlySet<string> = new Set([
+  'tg_position',
+  'tg_normal',
+  'tg_uv',
+  'tg_time',
+  'tg_fragColor',
+  'tg_footprint',
+  'tg_pixel_dx',
+  'tg_pixel_dy',
+  'tg_main',
+  'tg_displacement',
+]);
 
 describe('shaders/ tree', () => {
   it('defines one function per file, named like the file, unique across the tree', () => {
@@ -175,7 +193,8 @@ describe('shaders/ tree', () => {
         continue;
       }
       const names = parsed.functions.map((f) => f.name);
-      if (names.length !== 1 || names[0] !== basename(path)) problems.push(`shaders/${path}.glsl defines [${names.join(', ')}], should define only ${basename(path)}`);
+      if (names.length !== 1 || names[0] !== basename(path))
+        problems.push(`shaders/${path}.glsl defines [${names.join(', ')}], should define only ${basename(path)}`);
       for (const n of names) {
         const other = owner.get(n);
         if (other) problems.push(`function ${n} is defined in shaders/${other}.glsl and shaders/${path}.glsl`);
@@ -188,14 +207,21 @@ describe('shaders/ tree', () => {
   it('uses no GLSL built-in, keyword or reserved name for a function', () => {
     const bad = [...tree.keys()]
       .map(basename)
-      .filter((n) => GLSL_BUILTIN_FUNCTIONS.has(n) || GLSL_KEYWORDS.has(n) || /^gl_|__/.test(n) || INTERFACE_NAMES.has(n));
+      .filter(
+        (n) => GLSL_BUILTIN_FUNCTIONS.has(n) || GLSL_KEYWORDS.has(n) || /^gl_|__/.test(n) || INTERFACE_NAMES.has(n),
+      );
     expect(bad).toEqual([]);
   });
 
   it('prefixes helpers with tg_ (the prefix code nodes may not use for names of their own), and only helpers', () => {
     // A helper is a function no node runs and no setting binds: callees such as the hash.
     // Bare names like pcg3d could clash with a function in the code that links the output.
-    const named = new Set([...libraryNodes.map((d) => basename(d.shader)), ...libraryNodes.flatMap((d) => (d.settings ?? []).flatMap((s) => s.options.flatMap((o) => Object.values(o.bind))))]);
+    const named = new Set([
+      ...libraryNodes.map((d) => basename(d.shader)),
+      ...libraryNodes.flatMap((d) =>
+        (d.settings ?? []).flatMap((s) => s.options.flatMap((o) => Object.values(o.bind))),
+      ),
+    ]);
     const wrong = [...tree.keys()].map(basename).filter((n) => named.has(n) === n.startsWith('tg_'));
     expect(wrong).toEqual([]);
     expect([...tree.keys()].map(basename)).toContain('tg_pcg3d');
@@ -217,10 +243,13 @@ describe('glslangValidator', () => {
   const names = new Set([...tree.keys()].map(basename));
   for (const def of libraryNodes) {
     if (!tree.has(def.shader)) continue; // reported by 'has a shader file'
-    const choices = (def.settings ?? []).flatMap((s) => s.options.map((o) => [`${s.name}=${o.value}`, o.bind] as const));
+    const choices = (def.settings ?? []).flatMap((s) =>
+      s.options.map((o) => [`${s.name}=${o.value}`, o.bind] as const),
+    );
     if (choices.length === 0) units.push([def.type, libraryUnit(tree, def.shader)]);
     for (const [label, bind] of choices) {
-      if (Object.values(bind).every((fn) => names.has(fn))) units.push([`${def.type} (${label})`, libraryUnit(tree, def.shader, bind)]);
+      if (Object.values(bind).every((fn) => names.has(fn)))
+        units.push([`${def.type} (${label})`, libraryUnit(tree, def.shader, bind)]);
     }
   }
 
@@ -230,7 +259,9 @@ describe('glslangValidator', () => {
   });
 
   it('rejects a broken function (the check can fail)', () => {
-    const broken = new Map([['math/broken', '// broken: no. Range: none.\nfloat broken(float x) { return x + vec2(1.0); }\n']]);
+    const broken = new Map([
+      ['math/broken', '// broken: no. Range: none.\nfloat broken(float x) { return x + vec2(1.0); }\n'],
+    ]);
     expect(validateFragment(libraryUnit(broken, 'math/broken')).ok).toBe(false);
   });
 });

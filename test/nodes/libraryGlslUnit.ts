@@ -19,7 +19,14 @@ export function readShaderTree(dir = SHADER_DIR): Map<string, string> {
     for (const name of readdirSync(d).sort()) {
       const full = join(d, name);
       if (statSync(full).isDirectory()) walk(full);
-      else if (name.endsWith('.glsl')) out.set(relative(dir, full).split(sep).join('/').replace(/\.glsl$/, ''), readFileSync(full, 'utf8'));
+      else if (name.endsWith('.glsl'))
+        out.set(
+          relative(dir, full)
+            .split(sep)
+            .join('/')
+            .replace(/\.glsl$/, ''),
+          readFileSync(full, 'utf8'),
+        );
     }
   };
   walk(dir);
@@ -65,7 +72,10 @@ const DEFAULT_BINDS: ReadonlyMap<string, Readonly<Record<string, string>>> = (()
   const out = new Map<string, Record<string, string>>();
   for (const def of libraryNodes) {
     if (!def.settings?.length || out.has(def.shader)) continue;
-    out.set(def.shader, Object.assign({}, ...def.settings.map((s) => s.options.find((o) => o.value === s.default)?.bind ?? {})));
+    out.set(
+      def.shader,
+      Object.assign({}, ...def.settings.map((s) => s.options.find((o) => o.value === s.default)?.bind ?? {})),
+    );
   }
   return out;
 })();

@@ -1,6 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { MATCH_SCORE, matchScore, normalizeSearchText, searchNodes, searchScore, type Searchable } from '../../src/nodes/search';
+import {
+  MATCH_SCORE,
+  matchScore,
+  normalizeSearchText,
+  searchNodes,
+  searchScore,
+  type Searchable,
+} from '../../src/nodes/search';
 import { categories, libraryNodes } from '../../src/nodes/library';
 import type { NodeCategory } from '../../src/nodes/types';
 
@@ -161,6 +168,8 @@ describe('searchNodes', () => {
     const noise = searchNodes('noise', libraryNodes);
     const warp = noise.findIndex((d) => d.type === 'coord/domain_warp');
     expect(warp).toBeGreaterThan(0);
-    expect(noise.slice(0, warp).every((d) => d.category === 'noise' || d.title.toLowerCase().includes('noise'))).toBe(true);
+    expect(noise.slice(0, warp).every((d) => d.category === 'noise' || d.title.toLowerCase().includes('noise'))).toBe(
+      true,
+    );
   });
 });

@@ -4,7 +4,10 @@
  */
 
 /** Files by path, for a project whose node_modules will hold the installed tarball. */
-export function consumerFiles(options: { readonly marble: string; readonly typeRoots: string }): Record<string, string> {
+export function consumerFiles(options: {
+  readonly marble: string;
+  readonly typeRoots: string;
+}): Record<string, string> {
   return {
     'package.json': `${JSON.stringify({ name: 'texgraph-consumer', private: true, type: 'module' }, null, 2)}\n`,
     'marble.json': options.marble,

@@ -42,12 +42,19 @@ let tarball: string;
 
 function npm(args: readonly string[], cwd: string) {
   const [cmd, ...pre] = NPM;
-  return run(cmd, [...pre, ...args], { cwd, maxBuffer: 64 * 1024 * 1024, env: { ...process.env, npm_config_update_notifier: 'false', npm_config_fund: 'false', npm_config_audit: 'false' } });
+  return run(cmd, [...pre, ...args], {
+    cwd,
+    maxBuffer: 64 * 1024 * 1024,
+    env: { ...process.env, npm_config_update_notifier: 'false', npm_config_fund: 'false', npm_config_audit: 'false' },
+  });
 }
 
 /** Every file git would commit (tracked, or untracked and not ignored), as npm pack in this checkout would see them. */
 async function copyWorkingTree(to: string): Promise<void> {
-  const { stdout } = await run('git', ['ls-files', '-z', '--cached', '--others', '--exclude-standard'], { cwd: ROOT, maxBuffer: 64 * 1024 * 1024 });
+  const { stdout } = await run('git', ['ls-files', '-z', '--cached', '--others', '--exclude-standard'], {
+    cwd: ROOT,
+    maxBuffer: 64 * 1024 * 1024,
+  });
   for (const file of stdout.split('\0')) {
     if (!file || !existsSync(join(ROOT, file))) continue;
     mkdirSync(dirname(join(to, file)), { recursive: true });
@@ -67,7 +74,10 @@ beforeAll(async () => {
   await copyWorkingTree(source);
   const packed = await npm(['pack', '--json', '--pack-destination', temp], source);
   // The build scripts print too: the JSON report is the last thing, starting on its own line.
-  const list = JSON.parse(packed.stdout.slice(packed.stdout.lastIndexOf('\n[\n') + 1)) as { filename: string; files: { path: string }[] }[];
+  const list = JSON.parse(packed.stdout.slice(packed.stdout.lastIndexOf('\n[\n') + 1)) as {
+    filename: string;
+    files: { path: string }[];
+  }[];
   tarball = join(temp, list[0].filename);
   writeFileSync(join(temp, 'files.json'), JSON.stringify(list[0].files.map((f) => f.path)));
   mkdirSync(app);
@@ -88,18 +98,44 @@ afterAll(() => {
 describe('npm pack', () => {
   it('packs the builds, the types, the addon sources and the schema, and nothing else', () => {
     const files = JSON.parse(readFileSync(join(temp, 'files.json'), 'utf8')) as string[];
-    for (const f of ['package.json', 'bin/texgraph.js', 'dist/lib/texgraph.js', 'dist/node/node.js', 'dist/node/texgraph.js', 'dist/texgraph.d.ts', 'dist/texgraph-node.d.ts', 'binding.gyp', 'native/texgraph.cc', 'docs/texgraph-1.schema.json']) {
+    for (const f of [
+      'package.json',
+      'bin/texgraph.js',
+      'dist/lib/texgraph.js',
+      'dist/node/node.js',
+      'dist/node/texgraph.js',
+      'dist/texgraph.d.ts',
+      'dist/texgraph-node.d.ts',
+      'binding.gyp',
+      'native/texgraph.cc',
+      'docs/texgraph-1.schema.json',
+    ]) {
       expect(files).toContain(f);
     }
     expect(files.filter((f) => /^(src|test|e2e|bench|scripts|shaders|public|build)\//.test(f))).toEqual([]);
-    expect(existsSync(join(app, 'node_modules/texgraph/build/Release/texgraph.node')), 'the install script built the addon').toBe(true);
+    expect(
+      existsSync(join(app, 'node_modules/texgraph/build/Release/texgraph.node')),
+      'the install script built the addon',
+    ).toBe(true);
   });
 
   it('the Node API and the browser API run in Node in the installed package as in this checkout, printing nothing on stderr', async () => {
-    const { stdout, stderr } = await run(process.execPath, ['node-check.mjs'], { cwd: app, maxBuffer: 64 * 1024 * 1024 });
+    const { stdout, stderr } = await run(process.execPath, ['node-check.mjs'], {
+      cwd: app,
+      maxBuffer: 64 * 1024 * 1024,
+    });
     // Nothing on stderr: no deprecation warning from a dependency's resolution (DEP0151).
     expect(stderr).toBe('');
-    const r = JSON.parse(stdout) as { glslFunction: boolean; ok: boolean; uniforms: number; errors: number; width: number; height: number; data: string; values: number[][] };
+    const r = JSON.parse(stdout) as {
+      glslFunction: boolean;
+      ok: boolean;
+      uniforms: number;
+      errors: number;
+      width: number;
+      height: number;
+      data: string;
+      values: number[][];
+    };
     expect(r.ok).toBe(true);
     expect(r.glslFunction).toBe(true);
     expect(r.errors).toBe(0);
@@ -107,11 +143,21 @@ describe('npm pack', () => {
     const here = await render(doc, { width: 32, height: 32 });
     expect([r.width, r.height]).toEqual([32, 32]);
     expect(Buffer.from(r.data, 'base64').equals(Buffer.from(here.data))).toBe(true);
-    expect(r.values).toEqual(await sampleGraph(doc, [[0, 0, 0], [0.5, 0.25, 0.1], [-3, 2, 7]]));
+    expect(r.values).toEqual(
+      await sampleGraph(doc, [
+        [0, 0, 0],
+        [0.5, 0.25, 0.1],
+        [-3, 2, 7],
+      ]),
+    );
   }, 60_000);
 
   it('the texgraph bin renders a PNG, printing nothing on stderr', async () => {
-    const { stderr } = await run(join(app, 'node_modules/.bin/texgraph'), ['render', 'marble.json', '-o', 'marble.png', '--size', '32x32', '-q'], { cwd: app });
+    const { stderr } = await run(
+      join(app, 'node_modules/.bin/texgraph'),
+      ['render', 'marble.json', '-o', 'marble.png', '--size', '32x32', '-q'],
+      { cwd: app },
+    );
     expect(stderr).toBe('');
     const png = PNG.sync.read(readFileSync(join(app, 'marble.png')));
     const here = await render(doc, { width: 32, height: 32 });
@@ -121,11 +167,15 @@ describe('npm pack', () => {
   // two tsc runs over the published declarations: a minute on a quiet machine, several on a loaded one
   it('the published types check in a TypeScript project using both entry points', async () => {
     const tsc = join(ROOT, 'node_modules/typescript/bin/tsc');
-    const result = await run(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: app }).catch((e: { stdout: string }) => ({ stdout: e.stdout, failed: true }));
+    const result = await run(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: app }).catch(
+      (e: { stdout: string }) => ({ stdout: e.stdout, failed: true }),
+    );
     expect(result.stdout).toBe('');
     // And a misuse is caught: the types are real, not `any`.
     writeFileSync(join(app, 'src/wrong.ts'), "import { createRenderer } from 'texgraph';\ncreateRenderer(42);\n");
-    const wrong = await run(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: app }).catch((e: { stdout: string }) => ({ stdout: e.stdout }));
+    const wrong = await run(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: app }).catch(
+      (e: { stdout: string }) => ({ stdout: e.stdout }),
+    );
     expect(wrong.stdout).toMatch(/wrong\.ts.*error TS2345/);
     rmSync(join(app, 'src/wrong.ts'));
   }, 240_000);
@@ -135,28 +185,44 @@ describe('npm pack', () => {
     beforeAll(async () => {
       session = await openBrowser(app);
       await session.page.goto(session.url);
-      await session.page.waitForFunction(() => (window as unknown as { done?: boolean }).done === true, undefined, { timeout: 90_000 });
+      await session.page.waitForFunction(() => (window as unknown as { done?: boolean }).done === true, undefined, {
+        timeout: 90_000,
+      });
     }, 120_000);
     afterAll(async () => session?.close());
 
     it('createRenderer draws the graph as the Mesa renderer does', async () => {
-      const r = await session.page.evaluate(() => (window as unknown as { result: { ok: boolean; pixels: number[] } }).result);
+      const r = await session.page.evaluate(
+        () => (window as unknown as { result: { ok: boolean; pixels: number[] } }).result,
+      );
       expect(r.ok).toBe(true);
       const here = await render(doc, { width: 32, height: 32 });
       // gl.readPixels rows run bottom to top.
       const flipped = new Uint8Array(here.data.length);
       for (let y = 0; y < 32; y++) flipped.set(here.data.subarray(y * 128, (y + 1) * 128), (31 - y) * 128);
-      const c = comparePixels(Uint8Array.from(r.pixels), flipped, 32, 32, { channelTolerance: 4, maxFailFraction: 0.005 });
+      const c = comparePixels(Uint8Array.from(r.pixels), flipped, 32, 32, {
+        channelTolerance: 4,
+        maxFailFraction: 0.005,
+      });
       expect(c.failedPixels).toBe(0);
       expect(session.errors).toEqual([]);
     });
 
     it('createEditor mounts the editor in an element, with the graph and its previews', async () => {
       const r = await session.page.evaluate(() => {
-        const w = window as unknown as { compiled: boolean; editor: { getGraph(): { nodes: unknown[] }; element: HTMLElement; destroy(): void } };
+        const w = window as unknown as {
+          compiled: boolean;
+          editor: { getGraph(): { nodes: unknown[] }; element: HTMLElement; destroy(): void };
+        };
         const host = document.getElementById('editor')!.getBoundingClientRect();
         const own = w.editor.element.getBoundingClientRect();
-        const state = { compiled: w.compiled, nodes: w.editor.getGraph().nodes.length, size: [own.width, own.height], host: [host.width, host.height], canvases: w.editor.element.querySelectorAll('canvas').length };
+        const state = {
+          compiled: w.compiled,
+          nodes: w.editor.getGraph().nodes.length,
+          size: [own.width, own.height],
+          host: [host.width, host.height],
+          canvases: w.editor.element.querySelectorAll('canvas').length,
+        };
         w.editor.destroy();
         return { ...state, left: document.querySelectorAll('.tg-embed').length };
       });

@@ -28,10 +28,20 @@ const LENGTH: Record<CellularMetric, (x: number, y: number, z: number) => number
 const REACH: Record<CellularMetric, number> = { euclidean: 1, manhattan: 2, chebyshev: 1 };
 
 /** F1, F2 and F2 - F1 of the search over cells within `reach` of the point's cell on each axis. */
-function cellularSearch(x: number, y: number, z: number, jitter: number, reach: number, metric: CellularMetric): Cellular {
+function cellularSearch(
+  x: number,
+  y: number,
+  z: number,
+  jitter: number,
+  reach: number,
+  metric: CellularMetric,
+): Cellular {
   const length = LENGTH[metric];
-  const X = Math.floor(x), Y = Math.floor(y), Z = Math.floor(z);
-  let f1 = Infinity, f2 = Infinity;
+  const X = Math.floor(x),
+    Y = Math.floor(y),
+    Z = Math.floor(z);
+  let f1 = Infinity,
+    f2 = Infinity;
   let nearest: [number, number, number] = [X, Y, Z];
   for (let i = -reach; i <= reach; i++)
     for (let j = -reach; j <= reach; j++)
@@ -56,7 +66,13 @@ export function cellRandom(X: number, Y: number, Z: number): number {
 }
 
 /** Cellular noise as the GLSL computes it: [F1, F2, F2 - F1, cell random] over the 27 neighbouring cells (125 for Manhattan). */
-export function cellular3(x: number, y: number, z: number, jitter: number, metric: CellularMetric = 'euclidean'): Cellular {
+export function cellular3(
+  x: number,
+  y: number,
+  z: number,
+  jitter: number,
+  metric: CellularMetric = 'euclidean',
+): Cellular {
   return cellularSearch(x, y, z, jitter, REACH[metric], metric);
 }
 
@@ -65,6 +81,12 @@ export function cellular3(x: number, y: number, z: number, jitter: number, metri
  * cells 3 away are at least 2 away in every metric, and F2 < 2 holds unless almost all the
  * neighbouring points are far, so this is the exact answer for every point a test will meet.
  */
-export function cellularBruteForce(x: number, y: number, z: number, jitter: number, metric: CellularMetric = 'euclidean'): Cellular {
+export function cellularBruteForce(
+  x: number,
+  y: number,
+  z: number,
+  jitter: number,
+  metric: CellularMetric = 'euclidean',
+): Cellular {
   return cellularSearch(x, y, z, jitter, REACH[metric] + 1, metric);
 }

@@ -31,7 +31,10 @@ export interface FractalParams {
   /** dFdx(p) and dFdy(p), where the 2x2 grid samples; zeros when absent. */
   readonly pixel?: { readonly dx: readonly number[]; readonly dy: readonly number[] };
   /** The basis's filter (basis_*_filter): the share kept at a footprint and the onsets, [signed, absolute]; shares 1 and onsets 1 when absent. */
-  readonly filter?: { readonly share: (footprint: number) => readonly [number, number]; readonly onset: readonly [number, number] };
+  readonly filter?: {
+    readonly share: (footprint: number) => readonly [number, number];
+    readonly onset: readonly [number, number];
+  };
   /** The basis's [mean, mean |n|, mean n^2] that filtered octaves fade to; zeros when absent. */
   readonly stats?: readonly [number, number, number];
   /**
@@ -46,7 +49,12 @@ export interface FractalParams {
 export const MAX_OCTAVES = 16;
 
 /** How octave i is evaluated: [the fractional-octave blend, grid samples per axis (0 to 3), one sample's footprint]. */
-export function octavePlan(octaves: number, i: number, footprint: number, onset: number): [count: number, grid: number, sampleFootprint: number] {
+export function octavePlan(
+  octaves: number,
+  i: number,
+  footprint: number,
+  onset: number,
+): [count: number, grid: number, sampleFootprint: number] {
   const count = Math.min(Math.max(octaves - i, 0), 1);
   const x = footprint / onset;
   const n = x <= 1 ? 1 : x <= 2 ? 2 : x < 8 && footprint < 8 ? 3 : 0;
@@ -143,10 +151,13 @@ export function ridged(
     const [count, grid, x] = octavePlan(params.octaves, i, footprint * f, onset);
     if (count <= 0) break;
     const keep = grid === 0 ? 0 : x > 0 ? (params.filter?.share(x)[1] ?? 1) : 1;
-    const signals = grid === 0 ? [null] : gridPoints(p, grid, params).map((at) => {
-      const { q, per } = octaveArgs(at, w, f, period, params.float32 ?? false);
-      return (offset - Math.abs(basis(q, per))) ** 2;
-    });
+    const signals =
+      grid === 0
+        ? [null]
+        : gridPoints(p, grid, params).map((at) => {
+            const { q, per } = octaveArgs(at, w, f, period, params.float32 ?? false);
+            return (offset - Math.abs(basis(q, per))) ** 2;
+          });
     let octave = 0;
     const next = new Array<number>(8).fill(0);
     for (let j = 0; j < 8; j++) {

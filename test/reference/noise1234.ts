@@ -65,7 +65,10 @@ export function noise4(x: number, y: number, z: number, w: number): number {
   const s = fade(f0[0]);
   // Corner (a, b, c, d) in {0, 1}^4, hashed as perm[ix + perm[iy + perm[iz + perm[iw]]]].
   const corner = (a: number, b: number, c: number, d: number) => {
-    const X = a ? i1[0] : iw[0], Y = b ? i1[1] : iw[1], Z = c ? i1[2] : iw[2], W = d ? i1[3] : iw[3];
+    const X = a ? i1[0] : iw[0],
+      Y = b ? i1[1] : iw[1],
+      Z = c ? i1[2] : iw[2],
+      W = d ? i1[3] : iw[3];
     const h = perm[X + perm[Y + perm[Z + perm[W]]]];
     return grad4(h, a ? f1[0] : f0[0], b ? f1[1] : f0[1], c ? f1[2] : f0[2], d ? f1[3] : f0[3]);
   };

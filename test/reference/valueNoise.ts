@@ -17,8 +17,12 @@ export function latticeValue(X: number, Y: number, Z: number): number {
 
 /** Value noise at (x, y, z), in [-1, 1]. */
 export function valueNoise3(x: number, y: number, z: number): number {
-  const X = Math.floor(x), Y = Math.floor(y), Z = Math.floor(z);
-  const u = fade(x - X), v = fade(y - Y), w = fade(z - Z);
+  const X = Math.floor(x),
+    Y = Math.floor(y),
+    Z = Math.floor(z);
+  const u = fade(x - X),
+    v = fade(y - Y),
+    w = fade(z - Z);
   const c = (a: number, b: number, d: number) => latticeValue(X + a, Y + b, Z + d);
   return lerp(
     w,

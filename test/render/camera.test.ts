@@ -20,7 +20,11 @@ describe('OrbitCamera', () => {
     const m = viewProjection(DEFAULT_CAMERA, 1);
     for (let i = 0; i < 200; i++) {
       const t = (i / 200) * Math.PI * 2;
-      for (const p of [[Math.cos(t), Math.sin(t), 0], [0, Math.cos(t), Math.sin(t)], [Math.cos(t), 0, Math.sin(t)]]) {
+      for (const p of [
+        [Math.cos(t), Math.sin(t), 0],
+        [0, Math.cos(t), Math.sin(t)],
+        [Math.cos(t), 0, Math.sin(t)],
+      ]) {
         const [x, y] = ndc(transform(m, [p[0] * 1.2, p[1] * 1.2, p[2] * 1.2, 1]));
         expect(Math.abs(x)).toBeLessThan(1);
         expect(Math.abs(y)).toBeLessThan(1);
@@ -43,7 +47,11 @@ describe('tileTransform', () => {
     const H = 60;
     const tile = [30, 20, 25, 15] as const;
     const [sx, sy, ox, oy] = tileTransform(W, H, tile);
-    for (const [px, py] of [[30, 20], [54, 34], [40, 27]]) {
+    for (const [px, py] of [
+      [30, 20],
+      [54, 34],
+      [40, 27],
+    ]) {
       const full = [((px + 0.5) / W) * 2 - 1, ((py + 0.5) / H) * 2 - 1];
       const inTile = [full[0] * sx + ox, full[1] * sy + oy];
       expect(((inTile[0] + 1) / 2) * tile[2] - 0.5).toBeCloseTo(px - tile[0], 9);

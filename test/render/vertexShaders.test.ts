@@ -17,11 +17,18 @@ describe('vertex shaders', () => {
     expect(validate(planeVertexShader())).toBe('');
     expect(validate(sampleVertexShader())).toBe('');
     expect(validate(shapeVertexShader())).toBe('');
-    expect(validate(shapeVertexShader('uniform float u_amount;\nfloat tg_displacement() { return u_amount * sin(tg_position.x + tg_time); }'))).toBe('');
+    expect(
+      validate(
+        shapeVertexShader(
+          'uniform float u_amount;\nfloat tg_displacement() { return u_amount * sin(tg_position.x + tg_time); }',
+        ),
+      ),
+    ).toBe('');
   });
 
-  it('accept the compiler\'s vertex stage without main(), or a bare chunk declaring tg_time itself', () => {
-    const prefix = '#version 300 es\nprecision highp float;\nout vec3 tg_position;\nout vec3 tg_normal;\nout vec2 tg_uv;\nuniform float tg_time;\nuniform float u_n0_amount;\nfloat tg_displacement() { return u_n0_amount * tg_position.y + tg_time; }\n';
+  it("accept the compiler's vertex stage without main(), or a bare chunk declaring tg_time itself", () => {
+    const prefix =
+      '#version 300 es\nprecision highp float;\nout vec3 tg_position;\nout vec3 tg_normal;\nout vec2 tg_uv;\nuniform float tg_time;\nuniform float u_n0_amount;\nfloat tg_displacement() { return u_n0_amount * tg_position.y + tg_time; }\n';
     const full = shapeVertexShader(prefix);
     expect(full.startsWith(prefix)).toBe(true);
     expect(full.match(/#version/g)).toHaveLength(1);
@@ -33,7 +40,13 @@ describe('vertex shaders', () => {
   });
 
   it('bake a fixed slice depth in as a literal of the same 32-bit value', () => {
-    for (const [depth, literal] of [[0, '0.0'], [2, '2.0'], [-0.25, '-0.25'], [0.1, String(Math.fround(0.1))], [1e-8, String(Math.fround(1e-8))]] as const) {
+    for (const [depth, literal] of [
+      [0, '0.0'],
+      [2, '2.0'],
+      [-0.25, '-0.25'],
+      [0.1, String(Math.fround(0.1))],
+      [1e-8, String(Math.fround(1e-8))],
+    ] as const) {
       const source = planeVertexShader(depth);
       expect(source).toContain(`vec3(tg_sliceRect.xy + a_uv * tg_sliceRect.zw, ${literal})`);
       expect(source).not.toContain('tg_sliceDepth');

@@ -52,7 +52,13 @@ export function fidelityGraph(type: SumType, basis: string, cycles: number, filt
     nodes: [
       { id: 'pos', type: 'input/position', position: [0, 0], params: {} },
       { id: 'scale', type: 'math/multiply', position: [150, 0], params: { b: cycles } },
-      { id: 'sum', type, position: [300, 0], params: { octaves: 12, lacunarity: 2, gain: type === 'fractal/ridged' ? 2 : 0.5, filtered }, settings: { basis } },
+      {
+        id: 'sum',
+        type,
+        position: [300, 0],
+        params: { octaves: 12, lacunarity: 2, gain: type === 'fractal/ridged' ? 2 : 0.5, filtered },
+        settings: { basis },
+      },
       { id: 'k', type: 'math/multiply', position: [450, 0], params: { b: 0.35 } },
       { id: 'grey', type: 'math/add', position: [600, 0], params: { b: 0.5 - 0.35 * sumCentre(type, basis) } },
     ],
@@ -80,7 +86,9 @@ function boxDown(img: Image): Float64Array {
   const size = img.width / TRUTH_SAMPLES;
   const out = new Float64Array(size * size);
   for (let y = 0; y < img.height; y++) {
-    for (let x = 0; x < img.width; x++) out[Math.floor(y / TRUTH_SAMPLES) * size + Math.floor(x / TRUTH_SAMPLES)] += img.data[(y * img.width + x) * 4] / 255;
+    for (let x = 0; x < img.width; x++)
+      out[Math.floor(y / TRUTH_SAMPLES) * size + Math.floor(x / TRUTH_SAMPLES)] +=
+        img.data[(y * img.width + x) * 4] / 255;
   }
   return out.map((v) => v / TRUTH_SAMPLES ** 2);
 }
@@ -93,9 +101,21 @@ export interface Frame {
 }
 
 /** The three renders of `rect` (a texture-space square [x, y, w, w]) at size x size. */
-export async function renderFrame(type: SumType, basis: string, cycles: number, rect: readonly [number, number, number, number], size: number): Promise<Frame> {
+export async function renderFrame(
+  type: SumType,
+  basis: string,
+  cycles: number,
+  rect: readonly [number, number, number, number],
+  size: number,
+): Promise<Frame> {
   const part = { width: size, height: size, sliceRect: rect, target };
-  const truth = boxDown(await render(fidelityGraph(type, basis, cycles, false), { ...part, width: size * TRUTH_SAMPLES, height: size * TRUTH_SAMPLES }));
+  const truth = boxDown(
+    await render(fidelityGraph(type, basis, cycles, false), {
+      ...part,
+      width: size * TRUTH_SAMPLES,
+      height: size * TRUTH_SAMPLES,
+    }),
+  );
   const filtered = grey(await render(fidelityGraph(type, basis, cycles, true), part));
   const unfiltered = grey(await render(fidelityGraph(type, basis, cycles, false), part));
   return { truth, filtered, unfiltered };
@@ -145,7 +165,13 @@ export interface Shimmer {
  * before around a fixed centre, starting at the footprint of `cycles` cells across
  * `IMAGE_PIXELS`; the mean absolute change of a pixel from one frame to the next.
  */
-export async function shimmer(type: SumType, basis: string, cycles: number, size: number, frames: number): Promise<Shimmer> {
+export async function shimmer(
+  type: SumType,
+  basis: string,
+  cycles: number,
+  size: number,
+  frames: number,
+): Promise<Shimmer> {
   const sequence: Frame[] = [];
   for (let t = 0; t < frames; t++) {
     const width = (size / IMAGE_PIXELS) * 1.02 ** t;

@@ -15,7 +15,9 @@ export function requireMesa(): EglDevice {
   try {
     return sharedDevice();
   } catch (e) {
-    throw new Error(`the Mesa EGL addon did not load: ${message(e)}; run npm ci (it builds the addon) and scripts/setup-system.sh (it installs Mesa EGL/GLES)`);
+    throw new Error(
+      `the Mesa EGL addon did not load: ${message(e)}; run npm ci (it builds the addon) and scripts/setup-system.sh (it installs Mesa EGL/GLES)`,
+    );
   }
 }
 

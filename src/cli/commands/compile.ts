@@ -40,18 +40,31 @@ export const compileCommand: Command = {
       output: { type: 'string', short: 'o' },
     });
     if (args.values.help) return write(io.stdout, help + '\n').then(() => EXIT.ok);
-    if (args.positionals.length !== 1) throw usageError(`compile takes one GRAPH file, got ${args.positionals.length}`, 'compile');
+    if (args.positionals.length !== 1)
+      throw usageError(`compile takes one GRAPH file, got ${args.positionals.length}`, 'compile');
     const target = parseTarget(str(args, 'target'), 'compile');
     const stage = choice(args, 'stage', ['fragment', 'vertex'] as const, 'fragment', 'compile');
     const format = choice(args, 'format', ['glsl', 'shadertoy', 'json'] as const, 'glsl', 'compile');
-    if (format === 'shadertoy' && stage === 'vertex') throw usageError('--format shadertoy is for the fragment stage (Shadertoy has no vertex stage)', 'compile');
+    if (format === 'shadertoy' && stage === 'vertex')
+      throw usageError('--format shadertoy is for the fragment stage (Shadertoy has no vertex stage)', 'compile');
     const { file, doc, warnings } = await loadGraph(args.positionals[0]);
     for (const w of warnings) await write(io.stderr, formatDiagnostic(file, w) + '\n');
     const result = compile(doc, { target, stage });
     const errors = result.diagnostics.filter((d) => d.severity === 'error');
-    for (const d of result.diagnostics) if (d.severity === 'warning') await write(io.stderr, formatDiagnostic(file, d) + '\n');
-    if (errors.length || !result.source) throw new CliError(errors.map((d) => formatDiagnostic(file, d)).join('\n') || `${file}: the graph did not compile`, EXIT.input, true);
-    const text = format === 'glsl' ? result.source : format === 'shadertoy' ? toShadertoy(result) : JSON.stringify(result, null, 2) + '\n';
+    for (const d of result.diagnostics)
+      if (d.severity === 'warning') await write(io.stderr, formatDiagnostic(file, d) + '\n');
+    if (errors.length || !result.source)
+      throw new CliError(
+        errors.map((d) => formatDiagnostic(file, d)).join('\n') || `${file}: the graph did not compile`,
+        EXIT.input,
+        true,
+      );
+    const text =
+      format === 'glsl'
+        ? result.source
+        : format === 'shadertoy'
+          ? toShadertoy(result)
+          : JSON.stringify(result, null, 2) + '\n';
     const output = str(args, 'output');
     if (output === undefined) await write(io.stdout, text);
     else {

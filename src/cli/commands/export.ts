@@ -42,7 +42,7 @@ cannot write the output).`;
 /** `texgraph export`. */
 export const exportCommand: Command = {
   name: 'export',
-  summary: 'export a graph\'s material as a texture set for glTF, Godot, Unity, Unreal, Blender',
+  summary: "export a graph's material as a texture set for glTF, Godot, Unity, Unreal, Blender",
   help,
   async run(argv, io) {
     const args = parse('export', argv, {
@@ -62,15 +62,28 @@ export const exportCommand: Command = {
     const [width, height] = size(str(args, 'size') ?? '1024', MAX, 'export');
     if (width !== height) throw usageError(`--size must be square (N or NxN), got ${width}x${height}`, 'export');
     const level = num(args, 'level', 6, 'export');
-    if (!Number.isInteger(level) || level < 0 || level > 9) throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'export');
+    if (!Number.isInteger(level) || level < 0 || level > 9)
+      throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'export');
     const graph = args.positionals[0];
-    const name = setName(str(args, 'name') ?? basename(graph).replace(/\.json$/i, '').replace(/\.texgraph$/i, ''));
+    const name = setName(
+      str(args, 'name') ??
+        basename(graph)
+          .replace(/\.json$/i, '')
+          .replace(/\.texgraph$/i, ''),
+    );
     const { file, doc, warnings } = await loadGraph(graph);
     for (const w of warnings) await write(io.stderr, formatDiagnostic(file, w) + '\n');
     openDevice();
     let files;
     try {
-      files = await exportSet(doc, { preset, size: width, name, tileable: args.values.tileable === true, level, glb: args.values.glb === true });
+      files = await exportSet(doc, {
+        preset,
+        size: width,
+        name,
+        tileable: args.values.tileable === true,
+        level,
+        glb: args.values.glb === true,
+      });
     } catch (e) {
       const { lines, code } = reportError(e, file);
       throw new CliError(lines.join('\n'), code, true);

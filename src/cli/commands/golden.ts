@@ -54,10 +54,12 @@ export const goldenCommand: Command = {
       results: { type: 'string' },
     });
     if (args.values.help) return write(io.stdout, help + '\n').then(() => EXIT.ok);
-    if (args.positionals.length !== 1) throw usageError(`golden takes one DIR, got ${args.positionals.length}`, 'golden');
+    if (args.positionals.length !== 1)
+      throw usageError(`golden takes one DIR, got ${args.positionals.length}`, 'golden');
     const dir = args.positionals[0];
     const dirProblem = await notAFolder(dir);
-    if (dirProblem) throw new CliError(`${dir}: ${dirProblem} (DIR is the folder holding the golden images)`, EXIT.input);
+    if (dirProblem)
+      throw new CliError(`${dir}: ${dirProblem} (DIR is the folder holding the golden images)`, EXIT.input);
     const graphDirs = (args.values.graphs as string[] | undefined) ?? [dir];
     const cases: GoldenCase[] = [];
     for (const g of graphDirs) {
@@ -68,10 +70,15 @@ export const goldenCommand: Command = {
     if (args.values.library) cases.push(...libraryCases());
     const names = new Set<string>();
     for (const c of cases) {
-      if (names.has(c.name)) throw new CliError(`two cases are named "${c.name}" (${c.origin}); rename one graph file`, EXIT.input);
+      if (names.has(c.name))
+        throw new CliError(`two cases are named "${c.name}" (${c.origin}); rename one graph file`, EXIT.input);
       names.add(c.name);
     }
-    if (cases.length === 0) throw new CliError(`no cases: ${graphDirs.join(', ')} hold no *.json graphs (add --library for the node library)`, EXIT.input);
+    if (cases.length === 0)
+      throw new CliError(
+        `no cases: ${graphDirs.join(', ')} hold no *.json graphs (add --library for the node library)`,
+        EXIT.input,
+      );
     openDevice();
     const update = args.values.update === true;
     const results = await runGolden(cases, {
@@ -80,13 +87,21 @@ export const goldenCommand: Command = {
       update,
       onResult: (r: GoldenResult) => {
         if (r.status === 'pass') return;
-        const stream = r.status === 'updated' || r.status === 'created' || (r.status === 'stale' && update) ? io.stdout : io.stderr;
+        const stream =
+          r.status === 'updated' || r.status === 'created' || (r.status === 'stale' && update) ? io.stdout : io.stderr;
         stream.write(`${r.status}: ${r.message}\n`);
       },
     });
     const count = (s: GoldenResult['status']) => results.filter((r) => r.status === s).length;
     const bad = count('fail') + count('missing') + count('error');
-    const summary = [`${count('pass')} passed`, bad ? `${bad} failed` : '', count('updated') ? `${count('updated')} updated` : '', count('created') ? `${count('created')} created` : ''].filter(Boolean).join(', ');
+    const summary = [
+      `${count('pass')} passed`,
+      bad ? `${bad} failed` : '',
+      count('updated') ? `${count('updated')} updated` : '',
+      count('created') ? `${count('created')} created` : '',
+    ]
+      .filter(Boolean)
+      .join(', ');
     await write(io.stdout, `golden: ${results.length} cases: ${summary}\n`);
     // An update fixes failures and missing goldens, but not cases that cannot render.
     return count('error') || (!update && bad) ? EXIT.input : EXIT.ok;

@@ -76,14 +76,24 @@ type RenderSettings = RenderOptions & { readonly level: number };
  * after their files. Names are checked across all the graphs, so every shard of a
  * batch refuses the same clash.
  */
-function outputsFor(graphs: readonly string[], output: string, shard: Shard | undefined): { batch: boolean; list: [string, string][] } {
+function outputsFor(
+  graphs: readonly string[],
+  output: string,
+  shard: Shard | undefined,
+): { batch: boolean; list: [string, string][] } {
   // one graph: -o is the file (a folder there is refused, as by compile) unless it ends in a slash
   if (graphs.length === 1 && !shard && !/[\\/]$/.test(output)) return { batch: false, list: [[graphs[0], output]] };
   const byName = new Map<string, string>();
   const list = graphs.map((graph): [string, string] => {
-    const name = basename(graph).replace(/\.json$/i, '').replace(/\.texgraph$/i, '');
+    const name = basename(graph)
+      .replace(/\.json$/i, '')
+      .replace(/\.texgraph$/i, '');
     const other = byName.get(name);
-    if (other !== undefined) throw usageError(`${other} and ${graph} would both render to ${join(output, `${name}.png`)}: render them into different folders`, 'render');
+    if (other !== undefined)
+      throw usageError(
+        `${other} and ${graph} would both render to ${join(output, `${name}.png`)}: render them into different folders`,
+        'render',
+      );
     byName.set(name, graph);
     return [graph, join(output, `${name}.png`)];
   });
@@ -98,12 +108,21 @@ function outputsFor(graphs: readonly string[], output: string, shard: Shard | un
 }
 
 /** Renders one graph file into `output`, whole or not at all. */
-async function renderOne(graph: string, output: string, options: RenderSettings, io: CliIo, quiet: boolean): Promise<void> {
+async function renderOne(
+  graph: string,
+  output: string,
+  options: RenderSettings,
+  io: CliIo,
+  quiet: boolean,
+): Promise<void> {
   const { file, doc, warnings } = await loadGraph(graph);
   for (const w of warnings) await write(io.stderr, formatDiagnostic(file, w) + '\n');
   openDevice();
   const { width, height } = options;
-  const bar = io.stderr.isTTY && !quiet && width * height >= 1 << 20 ? progressBar(io.stderr, `rendering ${basename(file)} ${width}x${height}`) : null;
+  const bar =
+    io.stderr.isTTY && !quiet && width * height >= 1 << 20
+      ? progressBar(io.stderr, `rendering ${basename(file)} ${width}x${height}`)
+      : null;
   // Whole or nothing: a failed render or a full disk leaves no file under the output's name.
   let out;
   try {
@@ -154,9 +173,11 @@ export const renderCommand: Command = {
     const [width, height] = size(str(args, 'size') ?? '1024x1024', MAX, 'render');
     const shape = choice<Shape>(args, 'shape', SHAPES, 'plane', 'render');
     const tileable = args.values.tileable === true;
-    if (tileable && shape !== 'plane') throw usageError(`--tileable needs --shape plane (got ${shape}): only the 2D slice can repeat`, 'render');
+    if (tileable && shape !== 'plane')
+      throw usageError(`--tileable needs --shape plane (got ${shape}): only the 2D slice can repeat`, 'render');
     const level = num(args, 'level', DEFAULT_PNG_LEVEL, 'render');
-    if (!Number.isInteger(level) || level < 0 || level > 9) throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'render');
+    if (!Number.isInteger(level) || level < 0 || level > 9)
+      throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'render');
     const options: RenderSettings = {
       width,
       height,
@@ -172,7 +193,10 @@ export const renderCommand: Command = {
     const shard = shardText === undefined ? undefined : parseShard(shardText, 'render');
     const jobs = outputsFor(args.positionals, output, shard);
     if (shard && jobs.list.length === 0) {
-      await write(io.stderr, `texgraph: shard ${shard.index}/${shard.total} has no graphs to render (${args.positionals.length} graphs in ${shard.total} parts)\n`);
+      await write(
+        io.stderr,
+        `texgraph: shard ${shard.index}/${shard.total} has no graphs to render (${args.positionals.length} graphs in ${shard.total} parts)\n`,
+      );
       return EXIT.ok;
     }
     if (!jobs.batch) {

@@ -36,12 +36,25 @@ export function parsePoints(text: string, source: string): number[][] {
   try {
     value = JSON.parse(text);
   } catch (e) {
-    throw new CliError(`${source}: not JSON: ${(e as Error).message}; expected an array of [x, y, z] positions`, EXIT.input, true);
+    throw new CliError(
+      `${source}: not JSON: ${(e as Error).message}; expected an array of [x, y, z] positions`,
+      EXIT.input,
+      true,
+    );
   }
-  if (!Array.isArray(value)) throw new CliError(`${source}: expected a JSON array of [x, y, z] positions, got ${value === null ? 'null' : typeof value}`, EXIT.input, true);
+  if (!Array.isArray(value))
+    throw new CliError(
+      `${source}: expected a JSON array of [x, y, z] positions, got ${value === null ? 'null' : typeof value}`,
+      EXIT.input,
+      true,
+    );
   value.forEach((p: unknown, i) => {
     if (!Array.isArray(p) || p.length !== 3 || !p.every((c) => typeof c === 'number' && Number.isFinite(c))) {
-      throw new CliError(`${source}: [${i}]: expected [x, y, z] with three finite numbers, got ${JSON.stringify(p)}`, EXIT.input, true);
+      throw new CliError(
+        `${source}: [${i}]: expected [x, y, z] with three finite numbers, got ${JSON.stringify(p)}`,
+        EXIT.input,
+        true,
+      );
     }
   });
   return value as number[][];
@@ -50,23 +63,36 @@ export function parsePoints(text: string, source: string): number[][] {
 /** `texgraph sample`. */
 export const sampleCommand: Command = {
   name: 'sample',
-  summary: 'print a graph\'s values at [x, y, z] positions read from stdin (32-bit floats)',
+  summary: "print a graph's values at [x, y, z] positions read from stdin (32-bit floats)",
   help,
   async run(argv, io) {
-    const args = parse('sample', argv, { target: { type: 'string' }, time: { type: 'string' }, points: { type: 'string' } });
+    const args = parse('sample', argv, {
+      target: { type: 'string' },
+      time: { type: 'string' },
+      points: { type: 'string' },
+    });
     if (args.values.help) return write(io.stdout, help + '\n').then(() => EXIT.ok);
-    if (args.positionals.length !== 1) throw usageError(`sample takes one GRAPH file, got ${args.positionals.length}`, 'sample');
+    if (args.positionals.length !== 1)
+      throw usageError(`sample takes one GRAPH file, got ${args.positionals.length}`, 'sample');
     const target = parseTarget(str(args, 'target'), 'sample');
     const time = num(args, 'time', 0, 'sample');
     const pointsFile = str(args, 'points');
     const { file, doc, warnings } = await loadGraph(args.positionals[0]);
     for (const w of warnings) await write(io.stderr, formatDiagnostic(file, w) + '\n');
-    if (!pointsFile && (io.stdin as { isTTY?: boolean }).isTTY) throw usageError('sample reads the points from stdin: pipe them in (texgraph sample g.json < points.json) or pass --points FILE', 'sample');
+    if (!pointsFile && (io.stdin as { isTTY?: boolean }).isTTY)
+      throw usageError(
+        'sample reads the points from stdin: pipe them in (texgraph sample g.json < points.json) or pass --points FILE',
+        'sample',
+      );
     let text: string;
     try {
       text = pointsFile ? await readFile(pointsFile, 'utf8') : await readAll(io.stdin);
     } catch (e) {
-      throw new CliError(`${pointsFile ?? 'stdin'}: cannot read the points: ${readErrorReason(e, 'points file')}`, EXIT.input, true);
+      throw new CliError(
+        `${pointsFile ?? 'stdin'}: cannot read the points: ${readErrorReason(e, 'points file')}`,
+        EXIT.input,
+        true,
+      );
     }
     const points = parsePoints(text, pointsFile ?? 'stdin');
     openDevice();

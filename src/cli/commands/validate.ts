@@ -4,7 +4,14 @@ import { mapGlslLog } from '../../compiler/mapGlslLog';
 import { resolvePorts } from '../../compiler/resolvePorts';
 import type { CompileOptions, CompileTarget } from '../../compiler/types';
 import type { Diagnostic } from '../../graph/diagnostic';
-import { GROUP_OUTPUT_TYPE, GROUP_TYPE, OUTPUT_TYPE, type GraphDocument, type NodeInstance, type Scope } from '../../graph/types';
+import {
+  GROUP_OUTPUT_TYPE,
+  GROUP_TYPE,
+  OUTPUT_TYPE,
+  type GraphDocument,
+  type NodeInstance,
+  type Scope,
+} from '../../graph/types';
 import { validateGlsl, type GlslValidation } from '../../node/glslang';
 import { parse } from '../args';
 import type { Command } from '../command';
@@ -81,7 +88,11 @@ function validateDocument(file: string, doc: GraphDocument): { lines: string[]; 
       const verdict = glslang(result.source, check.options.stage === 'vertex' ? 'vert' : 'frag');
       if (!verdict.ok) {
         const mapped = mapGlslLog(verdict.log, result);
-        found.push(...(mapped.length ? mapped : [{ severity: 'error' as const, code: 'glsl', message: verdict.log.trim() }]).map((d) => ({ ...d, message: `${check.label}: glslangValidator: ${d.message}` })));
+        found.push(
+          ...(mapped.length ? mapped : [{ severity: 'error' as const, code: 'glsl', message: verdict.log.trim() }]).map(
+            (d) => ({ ...d, message: `${check.label}: glslangValidator: ${d.message}` }),
+          ),
+        );
       }
     }
     for (const d of found) {

@@ -32,16 +32,44 @@ export interface KeyChord {
   readonly key: string;
 }
 
-const NAMED = new Set(['Tab', 'Delete', 'Backspace', 'Home', 'End', 'Escape', 'Enter', 'F1', 'F2', 'F3', 'F4', 'F5', 'F6', 'F7', 'F8', 'F9', 'F10', 'F11', 'F12']);
+const NAMED = new Set([
+  'Tab',
+  'Delete',
+  'Backspace',
+  'Home',
+  'End',
+  'Escape',
+  'Enter',
+  'F1',
+  'F2',
+  'F3',
+  'F4',
+  'F5',
+  'F6',
+  'F7',
+  'F8',
+  'F9',
+  'F10',
+  'F11',
+  'F12',
+]);
 
 /** Parses 'Ctrl+Shift+Z'; throws on a key no keyboard event names (the registry's test calls it for every key). */
 export function parseKey(text: string): KeyChord {
   const parts = text === '+' ? ['+'] : text.endsWith('++') ? [...text.slice(0, -2).split('+'), '+'] : text.split('+');
   const key = parts.pop()!;
   const mods = new Set(parts);
-  for (const m of mods) if (m !== 'Ctrl' && m !== 'Shift' && m !== 'Alt') throw new Error(`"${text}": unknown modifier "${m}" (use Ctrl, Shift, Alt)`);
-  if (!(key.length === 1 || NAMED.has(key))) throw new Error(`"${text}": "${key}" is not a key (one character, or ${[...NAMED].join(', ')})`);
-  return { ctrl: mods.has('Ctrl'), shift: mods.has('Shift'), alt: mods.has('Alt'), key: key.length === 1 ? key.toLowerCase() : key };
+  for (const m of mods)
+    if (m !== 'Ctrl' && m !== 'Shift' && m !== 'Alt')
+      throw new Error(`"${text}": unknown modifier "${m}" (use Ctrl, Shift, Alt)`);
+  if (!(key.length === 1 || NAMED.has(key)))
+    throw new Error(`"${text}": "${key}" is not a key (one character, or ${[...NAMED].join(', ')})`);
+  return {
+    ctrl: mods.has('Ctrl'),
+    shift: mods.has('Shift'),
+    alt: mods.has('Alt'),
+    key: key.length === 1 ? key.toLowerCase() : key,
+  };
 }
 
 /** Whether Shift is part of a key's meaning: for letters and named keys; a symbol such as '+' or '?' may need Shift to be typed at all. */
@@ -50,20 +78,28 @@ function shiftCounts(key: string): boolean {
 }
 
 /** Whether a keyboard event is this chord (Cmd counts as Ctrl). */
-export function matchesKey(chord: KeyChord, e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'shiftKey' | 'altKey'>): boolean {
+export function matchesKey(
+  chord: KeyChord,
+  e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'shiftKey' | 'altKey'>,
+): boolean {
   const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
   if (key !== chord.key || chord.ctrl !== (e.ctrlKey || e.metaKey) || chord.alt !== e.altKey) return false;
   return !shiftCounts(chord.key) || chord.shift === e.shiftKey;
 }
 
 /** The command of `scope` whose keys an event presses, or null. */
-export function commandForKey<T>(commands: readonly Command<T>[], scope: CommandScope, e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'shiftKey' | 'altKey'>): Command<T> | null {
+export function commandForKey<T>(
+  commands: readonly Command<T>[],
+  scope: CommandScope,
+  e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'shiftKey' | 'altKey'>,
+): Command<T> | null {
   return commands.find((c) => c.scope === scope && c.keys.some((k) => matchesKey(parseKey(k), e))) ?? null;
 }
 
 /** A command's keys as menus show them ('Ctrl Shift Z'); the first key only unless `all`. */
 export function keyLabel(command: Pick<Command<unknown>, 'keys'>, all = false): string {
-  const shown = (k: string) => (k === '+' ? '+' : k.replace(/\+(?!$)/g, ' ')).replace(/^-$/, '−').replace('Escape', 'Esc');
+  const shown = (k: string) =>
+    (k === '+' ? '+' : k.replace(/\+(?!$)/g, ' ')).replace(/^-$/, '−').replace('Escape', 'Esc');
   return (all ? command.keys : command.keys.slice(0, 1)).map(shown).join('  ·  ');
 }
 

@@ -57,7 +57,15 @@ interface FrameKey {
 }
 
 function sameKey(a: FrameKey | null, b: FrameKey): boolean {
-  return a !== null && a.version === b.version && a.zoom === b.zoom && a.path === b.path && a.width === b.width && a.height === b.height && a.dpr === b.dpr;
+  return (
+    a !== null &&
+    a.version === b.version &&
+    a.zoom === b.zoom &&
+    a.path === b.path &&
+    a.width === b.width &&
+    a.height === b.height &&
+    a.dpr === b.dpr
+  );
 }
 
 /** A camera move of more than this in one frame (CSS px) is a jump (frame selection, a script), not a drag. */
@@ -131,8 +139,22 @@ export class PanLayer {
    * on screen and whether the layer shows them, in which case the caller draws the exact
    * picture once the pan rests (the layer's offset is rounded to whole device pixels).
    */
-  frame(ctx: CanvasRenderingContext2D, camera: Camera, dpr: number, version: number, draw: SceneDraw, exact = false): { shown: ShownNode[]; cached: boolean } {
-    const key: FrameKey = { version, zoom: camera.zoom, path: (camera.path ?? []).join('/'), width: camera.width, height: camera.height, dpr };
+  frame(
+    ctx: CanvasRenderingContext2D,
+    camera: Camera,
+    dpr: number,
+    version: number,
+    draw: SceneDraw,
+    exact = false,
+  ): { shown: ShownNode[]; cached: boolean } {
+    const key: FrameKey = {
+      version,
+      zoom: camera.zoom,
+      path: (camera.path ?? []).join('/'),
+      width: camera.width,
+      height: camera.height,
+      dpr,
+    };
     const last = this.last;
     const step = last ? apart(last, camera) : 0;
     const panning = sameKey(last?.key ?? null, key) && step > 0 && step <= jumpOf(camera);
@@ -149,11 +171,19 @@ export class PanLayer {
     const td = layer.td;
     const k = camera.zoom * dpr;
     // the view in layer device px, offset by whole device pixels so the compositor does not resample the tiles
-    const vx = Math.round((camera.x - layer.x) * k), vy = Math.round((camera.y - layer.y) * k);
-    const vw = Math.round(camera.width * dpr), vh = Math.round(camera.height * dpr);
-    const span = { i0: Math.floor(vx / td), i1: Math.floor((vx + vw - 1) / td), j0: Math.floor(vy / td), j1: Math.floor((vy + vh - 1) / td) };
+    const vx = Math.round((camera.x - layer.x) * k),
+      vy = Math.round((camera.y - layer.y) * k);
+    const vw = Math.round(camera.width * dpr),
+      vh = Math.round(camera.height * dpr);
+    const span = {
+      i0: Math.floor(vx / td),
+      i1: Math.floor((vx + vw - 1) / td),
+      j0: Math.floor(vy / td),
+      j1: Math.floor((vy + vh - 1) / td),
+    };
     const missing: [number, number][] = [];
-    for (let j = span.j0; j <= span.j1; j++) for (let i = span.i0; i <= span.i1; i++) if (!layer.tiles.has(tileKey(i, j))) missing.push([i, j]);
+    for (let j = span.j0; j <= span.j1; j++)
+      for (let i = span.i0; i <= span.i1; i++) if (!layer.tiles.has(tileKey(i, j))) missing.push([i, j]);
     if (missing.length) this.drawTiles(layer, missing, camera, dpr, draw);
     this.drawAhead(layer, span, { x: camera.x - last!.x, y: camera.y - last!.y }, camera, dpr, draw);
     this.recycle(layer, span);
@@ -215,7 +245,16 @@ export class PanLayer {
     const el = document.createElement('div');
     el.className = 'tg-pan-layer';
     el.setAttribute('aria-hidden', 'true');
-    Object.assign(el.style, { position: 'absolute', left: '0', top: '0', width: '0', height: '0', pointerEvents: 'none', display: 'none', willChange: 'transform' });
+    Object.assign(el.style, {
+      position: 'absolute',
+      left: '0',
+      top: '0',
+      width: '0',
+      height: '0',
+      pointerEvents: 'none',
+      display: 'none',
+      willChange: 'transform',
+    });
     this.under.after(el);
     this.element = el;
     this.scratch = document.createElement('canvas').getContext('2d', context2dSettings(this.raster, false));
@@ -226,7 +265,14 @@ export class PanLayer {
   /** A new layer around the camera. */
   private start(key: FrameKey, camera: Camera): void {
     this.drop();
-    this.layer = { key, td: Math.round(TILE_CSS * key.dpr), x: camera.x, y: camera.y, tiles: new Map(), nodes: new Map() };
+    this.layer = {
+      key,
+      td: Math.round(TILE_CSS * key.dpr),
+      x: camera.x,
+      y: camera.y,
+      tiles: new Map(),
+      nodes: new Map(),
+    };
     this.starts++;
   }
 
@@ -234,22 +280,39 @@ export class PanLayer {
    * Draws tiles: the scene once over the rectangle that holds them all (clipped to them),
    * then each tile's pixels into its canvas.
    */
-  private drawTiles(layer: Layer, which: readonly [number, number][], camera: Camera, dpr: number, draw: SceneDraw): void {
+  private drawTiles(
+    layer: Layer,
+    which: readonly [number, number][],
+    camera: Camera,
+    dpr: number,
+    draw: SceneDraw,
+  ): void {
     const td = layer.td;
     // one tile is drawn in a canvas of its size: what goes to the GPU is the whole scratch canvas
     const ctx = which.length === 1 ? this.tileScratch! : this.scratch!;
-    const i0 = Math.min(...which.map((t) => t[0])), j0 = Math.min(...which.map((t) => t[1]));
-    const cols = Math.max(...which.map((t) => t[0])) - i0 + 1, rows = Math.max(...which.map((t) => t[1])) - j0 + 1;
-    const w = cols * td, h = rows * td;
+    const i0 = Math.min(...which.map((t) => t[0])),
+      j0 = Math.min(...which.map((t) => t[1]));
+    const cols = Math.max(...which.map((t) => t[0])) - i0 + 1,
+      rows = Math.max(...which.map((t) => t[1])) - j0 + 1;
+    const w = cols * td,
+      h = rows * td;
     if (ctx.canvas.width < w || ctx.canvas.height < h) {
       ctx.canvas.width = Math.max(ctx.canvas.width, w);
       ctx.canvas.height = Math.max(ctx.canvas.height, h);
     }
     // the layer's device pixel (X, Y) shows the world point at layer + (X - view width / 2) / (zoom * dpr)
     const k = camera.zoom * dpr;
-    const cam: Camera = { ...camera, x: layer.x + (i0 * td + w / 2 - camera.width * dpr / 2) / k, y: layer.y + (j0 * td + h / 2 - camera.height * dpr / 2) / k, width: w / dpr, height: h / dpr };
+    const cam: Camera = {
+      ...camera,
+      x: layer.x + (i0 * td + w / 2 - (camera.width * dpr) / 2) / k,
+      y: layer.y + (j0 * td + h / 2 - (camera.height * dpr) / 2) / k,
+      width: w / dpr,
+      height: h / dpr,
+    };
     const whole = which.length === cols * rows;
-    const damage = whole ? undefined : which.map(([i, j]) => ({ x: ((i - i0) * td) / dpr, y: ((j - j0) * td) / dpr, w: td / dpr, h: td / dpr }));
+    const damage = whole
+      ? undefined
+      : which.map(([i, j]) => ({ x: ((i - i0) * td) / dpr, y: ((j - j0) * td) / dpr, w: td / dpr, h: td / dpr }));
     ctx.save();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.beginPath();
@@ -260,26 +323,40 @@ export class PanLayer {
     ctx.restore();
     this.draws++;
     // the nodes found, moved to layer CSS px
-    const ox = (i0 * td) / dpr, oy = (j0 * td) / dpr;
-    for (const s of shown) layer.nodes.set(`${s.path.join('/')}|${s.id}`, { ...s, transform: { zoom: s.transform.zoom, x: s.transform.x + ox, y: s.transform.y + oy } });
+    const ox = (i0 * td) / dpr,
+      oy = (j0 * td) / dpr;
+    for (const s of shown)
+      layer.nodes.set(`${s.path.join('/')}|${s.id}`, {
+        ...s,
+        transform: { zoom: s.transform.zoom, x: s.transform.x + ox, y: s.transform.y + oy },
+      });
     for (const [i, j] of which) {
       const tile = this.tileAt(layer, i, j, dpr);
-      const sx = (i - i0) * td, sy = (j - j0) * td;
+      const sx = (i - i0) * td,
+        sy = (j - j0) * td;
       tile.ctx.drawImage(ctx.canvas, sx, sy, td, td, 0, 0, td, td);
       this.tilesDrawn++;
     }
   }
 
   /** Draws a few of the missing tiles in the ring around the view, those the pan heads for first. */
-  private drawAhead(layer: Layer, span: { i0: number; i1: number; j0: number; j1: number }, motion: { x: number; y: number }, camera: Camera, dpr: number, draw: SceneDraw): void {
+  private drawAhead(
+    layer: Layer,
+    span: { i0: number; i1: number; j0: number; j1: number },
+    motion: { x: number; y: number },
+    camera: Camera,
+    dpr: number,
+    draw: SceneDraw,
+  ): void {
     const ring: [number, number][] = [];
     for (let j = span.j0 - 1; j <= span.j1 + 1; j++) {
       for (let i = span.i0 - 1; i <= span.i1 + 1; i++) if (!layer.tiles.has(tileKey(i, j))) ring.push([i, j]);
     }
     if (!ring.length) return;
     // the view's centre a few frames on, in tiles
-    const ahead = 12 * camera.zoom / TILE_CSS;
-    const cx = (span.i0 + span.i1 + 1) / 2 + motion.x * ahead, cy = (span.j0 + span.j1 + 1) / 2 + motion.y * ahead;
+    const ahead = (12 * camera.zoom) / TILE_CSS;
+    const cx = (span.i0 + span.i1 + 1) / 2 + motion.x * ahead,
+      cy = (span.j0 + span.j1 + 1) / 2 + motion.y * ahead;
     ring.sort((a, b) => Math.hypot(a[0] + 0.5 - cx, a[1] + 0.5 - cy) - Math.hypot(b[0] + 0.5 - cx, b[1] + 0.5 - cy));
     const t0 = performance.now();
     for (const t of ring.slice(0, AHEAD_PER_FRAME)) {
@@ -366,7 +443,8 @@ export class PanLayer {
     const view = inflate({ x: 0, y: 0, w: camera.width, h: camera.height }, nodeReach(camera.zoom) * camera.zoom);
     const shown: ShownNode[] = [];
     for (const s of layer.nodes.values()) {
-      if (intersects(screenRect(s, ox, oy), view)) shown.push({ ...s, transform: { zoom: s.transform.zoom, x: s.transform.x - ox, y: s.transform.y - oy } });
+      if (intersects(screenRect(s, ox, oy), view))
+        shown.push({ ...s, transform: { zoom: s.transform.zoom, x: s.transform.x - ox, y: s.transform.y - oy } });
     }
     return shown;
   }
@@ -380,6 +458,7 @@ function free(t: Tile): void {
 
 /** A node's rectangle in layer CSS px, less (ox, oy). */
 function screenRect(s: ShownNode, ox: number, oy: number): Rect {
-  const r = s.layout.rect, t = s.transform;
+  const r = s.layout.rect,
+    t = s.transform;
   return { x: r.x * t.zoom + t.x - ox, y: r.y * t.zoom + t.y - oy, w: r.w * t.zoom, h: r.h * t.zoom };
 }

@@ -28,7 +28,15 @@ export class ThumbnailAtlas {
   }
 
   /** Draws `pic` (known by `key`) into the world rectangle, through its atlas slot. */
-  draw(ctx: CanvasRenderingContext2D, key: string, pic: VersionedPicture, x: number, y: number, w: number, h: number): void {
+  draw(
+    ctx: CanvasRenderingContext2D,
+    key: string,
+    pic: VersionedPicture,
+    x: number,
+    y: number,
+    w: number,
+    h: number,
+  ): void {
     let slot = this.slots.get(key);
     if (!slot) {
       if (this.next >= SIDE * SIDE) {
@@ -40,7 +48,8 @@ export class ThumbnailAtlas {
       this.slots.set(key, slot);
       slot.version = -1;
     }
-    const sx = (slot.index % SIDE) * SLOT, sy = Math.floor(slot.index / SIDE) * SLOT;
+    const sx = (slot.index % SIDE) * SLOT,
+      sy = Math.floor(slot.index / SIDE) * SLOT;
     if (slot.version !== pic.version || slot.source !== pic.source || pic.version === undefined) {
       this.ctx.clearRect(sx, sy, SLOT, SLOT);
       this.ctx.drawImage(pic.source, sx, sy, SLOT, SLOT);

@@ -1,7 +1,14 @@
 /** Canvas 2D helpers: rounded rectangles, colour arithmetic, text fitting. */
 
 /** Adds a rounded rectangle path (per-corner radii: tl, tr, br, bl). */
-export function roundRect(ctx: CanvasRenderingContext2D, x: number, y: number, w: number, h: number, r: number | [number, number, number, number]): void {
+export function roundRect(
+  ctx: CanvasRenderingContext2D,
+  x: number,
+  y: number,
+  w: number,
+  h: number,
+  r: number | [number, number, number, number],
+): void {
   const [tl, tr, br, bl] = typeof r === 'number' ? [r, r, r, r] : r;
   ctx.moveTo(x + tl, y);
   ctx.lineTo(x + w - tr, y);
@@ -45,7 +52,8 @@ export function fitText(ctx: CanvasRenderingContext2D, text: string, maxWidth: n
   if (hit !== undefined) return hit;
   let out = text;
   if (ctx.measureText(text).width > maxWidth) {
-    let lo = 0, hi = text.length;
+    let lo = 0,
+      hi = text.length;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
       if (ctx.measureText(text.slice(0, mid) + '…').width <= maxWidth) lo = mid;

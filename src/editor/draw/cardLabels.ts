@@ -19,11 +19,20 @@ export const MAX_CARD_WIDTHS = 1.5;
  * other share a row; a pair too close for both texts gives each at least half the space
  * between their centres, and more to one whose neighbour is short.
  */
-export function cardLabelWidths(layouts: Iterable<NodeLayout>, zoom: number, textWidth: (title: string) => number): Map<NodeLayout, number> {
+export function cardLabelWidths(
+  layouts: Iterable<NodeLayout>,
+  zoom: number,
+  textWidth: (title: string) => number,
+): Map<NodeLayout, number> {
   const row = (CARD_LABEL_PX + 4) / zoom;
   const gap = GAP_PX / zoom;
   const items = [...layouts]
-    .map((l) => ({ l, cx: l.rect.x + l.rect.w / 2, y: l.rect.y, want: Math.min(textWidth(l.title) / zoom, l.rect.w * MAX_CARD_WIDTHS) }))
+    .map((l) => ({
+      l,
+      cx: l.rect.x + l.rect.w / 2,
+      y: l.rect.y,
+      want: Math.min(textWidth(l.title) / zoom, l.rect.w * MAX_CARD_WIDTHS),
+    }))
     .sort((a, b) => a.y - b.y);
   const limit = new Map<NodeLayout, number>(items.map((i) => [i.l, i.want]));
   for (let i = 0; i < items.length; i++) {

@@ -51,7 +51,13 @@ export function tokenColor(style: string): string {
 const ADVANCE = 0.6;
 
 /** Draws the code box; `mounted` when CodeMirror shows the text (only the box is drawn); `errorLines` are 1-based lines in the code. */
-export function drawCode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number, mounted: boolean, errorLines: readonly number[]): void {
+export function drawCode(
+  ctx: CanvasRenderingContext2D,
+  l: NodeLayout,
+  zoom: number,
+  mounted: boolean,
+  errorLines: readonly number[],
+): void {
   const code = l.code;
   if (!code) return;
   const { x, y, w, h } = code.rect;
@@ -67,7 +73,8 @@ export function drawCode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
   const lh = font * CODE_LINE;
   const lines = codeLines(code.text);
   const tA = codeTextAlpha(font, zoom);
-  const x0 = x + 4, y0 = y + 4;
+  const x0 = x + 4,
+    y0 = y + 4;
   ctx.save();
   ctx.beginPath();
   ctx.rect(x, y, w, h);
@@ -96,7 +103,13 @@ export function drawCode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
     ctx.strokeStyle = COLORS.error;
     ctx.lineWidth = Math.max(0.25, 1.2 / zoom);
     ctx.beginPath();
-    const len = Math.max(8, lines[line - 1].reduce((n, t) => n + t.text.length, 0)) * font * ADVANCE;
+    const len =
+      Math.max(
+        8,
+        lines[line - 1].reduce((n, t) => n + t.text.length, 0),
+      ) *
+      font *
+      ADVANCE;
     const step = font * 0.5;
     for (let sx = 0; sx <= len; sx += step) ctx.lineTo(x0 + sx, ly + ((sx / step) % 2 === 0 ? 0 : font * 0.18));
     ctx.stroke();
@@ -122,7 +135,14 @@ export function drawCode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
 const BUTTON_TEXT = 0.62;
 
 /** "GLSL · 12 lines" centred in the box at 10 screen px, when the box is big enough on screen to hold it. */
-function drawPlaceholder(ctx: CanvasRenderingContext2D, r: { x: number; y: number; w: number; h: number }, lines: number, editable: boolean, zoom: number, alpha: number): void {
+function drawPlaceholder(
+  ctx: CanvasRenderingContext2D,
+  r: { x: number; y: number; w: number; h: number },
+  lines: number,
+  editable: boolean,
+  zoom: number,
+  alpha: number,
+): void {
   const px = 10;
   if (r.h * zoom < px + 6 || alpha < 0.02) return;
   const short = `GLSL · ${lines} line${lines === 1 ? '' : 's'}`;

@@ -52,7 +52,11 @@ function drawTinyCard(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number
   if (r && s.preview) atlasFor(ctx).draw(ctx, l.node.id, s.preview, x + 4, r.y, w - 8, w - 8);
   if (s.selected || s.errors.length) {
     ctx.lineWidth = 2 / zoom;
-    ctx.strokeStyle = s.errors.some((d) => d.severity === 'error') ? COLORS.error : s.active ? COLORS.nodeActive : COLORS.nodeSelected;
+    ctx.strokeStyle = s.errors.some((d) => d.severity === 'error')
+      ? COLORS.error
+      : s.active
+        ? COLORS.nodeActive
+        : COLORS.nodeSelected;
     ctx.strokeRect(x, y, w, h);
   }
   // the label fades out with the card's size, from the card-sized to the smallest cards
@@ -125,7 +129,13 @@ export function drawNode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
       }
     }
     ctx.globalAlpha = detail;
-    drawCode(ctx, l, zoom, s.codeMounted, s.errors.filter((d) => d.line !== undefined && d.code !== 'glsl-output').map((d) => d.line ?? 0));
+    drawCode(
+      ctx,
+      l,
+      zoom,
+      s.codeMounted,
+      s.errors.filter((d) => d.line !== undefined && d.code !== 'glsl-output').map((d) => d.line ?? 0),
+    );
     ctx.globalAlpha = 1;
   }
   for (const p of l.outputs) drawSocket(ctx, p, zoom);
@@ -148,7 +158,13 @@ export function drawNode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
   drawCardLabel(ctx, l, zoom, s.labelWidth);
 }
 
-function drawPreview(ctx: CanvasRenderingContext2D, l: NodeLayout, pic: PreviewPicture | null, zoom: number, detail: number): void {
+function drawPreview(
+  ctx: CanvasRenderingContext2D,
+  l: NodeLayout,
+  pic: PreviewPicture | null,
+  zoom: number,
+  detail: number,
+): void {
   // far away the preview grows to fill the card below the (thin) header
   const { x: px, y: py, w: pw, h: ph } = shownPreviewRect(l, detail)!;
   ctx.save();
@@ -212,7 +228,12 @@ function drawErrorMark(ctx: CanvasRenderingContext2D, cx: number, cy: number, zo
 }
 
 /** The error message(s) under the node, wrapped to its width. */
-function drawErrorBadge(ctx: CanvasRenderingContext2D, l: NodeLayout, errors: readonly Diagnostic[], zoom: number): void {
+function drawErrorBadge(
+  ctx: CanvasRenderingContext2D,
+  l: NodeLayout,
+  errors: readonly Diagnostic[],
+  zoom: number,
+): void {
   const font = 9.5;
   const a = textAlpha(font, zoom);
   if (a < 0.02) return;
@@ -260,7 +281,12 @@ export function cardLabelFont(zoom: number): string {
 }
 
 /** Far away: the label at a constant, readable screen size above the card. */
-function drawCardLabel(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number, maxWidth = l.rect.w * MAX_CARD_WIDTHS): void {
+function drawCardLabel(
+  ctx: CanvasRenderingContext2D,
+  l: NodeLayout,
+  zoom: number,
+  maxWidth = l.rect.w * MAX_CARD_WIDTHS,
+): void {
   const a = cardLabelAlpha(zoom);
   const cardPx = l.rect.w * zoom;
   if (a < 0.02 || cardPx < 36) return;

@@ -11,8 +11,10 @@ export function drawOverlay(ctx: CanvasRenderingContext2D, o: ToolOverlay, zoom:
     strokeWire(ctx, o.from, o.to, zoom, { color, width: 2.4, dashed: o.valid === false });
     return;
   }
-  const x = Math.min(o.a.x, o.b.x), y = Math.min(o.a.y, o.b.y);
-  const w = Math.abs(o.a.x - o.b.x), h = Math.abs(o.a.y - o.b.y);
+  const x = Math.min(o.a.x, o.b.x),
+    y = Math.min(o.a.y, o.b.y);
+  const w = Math.abs(o.a.x - o.b.x),
+    h = Math.abs(o.a.y - o.b.y);
   ctx.fillStyle = COLORS.selectionBox;
   ctx.fillRect(x, y, w, h);
   ctx.lineWidth = 1 / zoom;

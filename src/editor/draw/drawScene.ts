@@ -113,7 +113,12 @@ function dimAround(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   const frame = f.scene.childFrame(parent, path[path.length - 1]);
   if (!frame) return;
   const t = f.scene.screenTransform(f.camera, parent);
-  const r = { x: frame.box.x * t.zoom + t.x, y: frame.box.y * t.zoom + t.y, w: frame.box.w * t.zoom, h: frame.box.h * t.zoom };
+  const r = {
+    x: frame.box.x * t.zoom + t.x,
+    y: frame.box.y * t.zoom + t.y,
+    w: frame.box.w * t.zoom,
+    h: frame.box.h * t.zoom,
+  };
   const { width: w, height: h } = f.camera;
   const fill = Math.max(r.w / w, r.h / h);
   const a = 0.78 * smoothstep(0.6, 0.9, fill);
@@ -131,13 +136,22 @@ function setTransform(ctx: CanvasRenderingContext2D, t: ScreenTransform, dpr: nu
 }
 
 /** Draws the graph at `path` through `t`, limited to the screen rectangle `clip`; `wires` scales the wires' opacity. */
-function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePath, t: ScreenTransform, clip: Rect, shown: ShownNode[], wires: number): void {
+function drawGraphAt(
+  ctx: CanvasRenderingContext2D,
+  f: SceneFrame,
+  path: ScopePath,
+  t: ScreenTransform,
+  clip: Rect,
+  shown: ShownNode[],
+  wires: number,
+): void {
   const g = f.graph(path);
   if (!g) return;
   const layouts = f.scene.layouts(path);
   setTransform(ctx, t, f.dpr);
   const z = t.zoom;
-  const world = (r: Rect, pad = 0): Rect => inflate({ x: (r.x - t.x) / z, y: (r.y - t.y) / z, w: r.w / z, h: r.h / z }, pad);
+  const world = (r: Rect, pad = 0): Rect =>
+    inflate({ x: (r.x - t.x) / z, y: (r.y - t.y) / z, w: r.w / z, h: r.h / z }, pad);
   const damage = f.damage?.map((d) => intersection(d, clip)).filter((d): d is Rect => d !== null) ?? null;
   // the grid of the part on screen (or of its damaged parts): a camera over each rectangle
   for (const r of damage ?? [clip]) {
@@ -147,7 +161,8 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
   const margin = nodeReach(z);
   const cull = world(clip, margin);
   const near = damage?.map((d) => world(d, margin)) ?? null;
-  const above = wires > 0.01 ? drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined) : [];
+  const above =
+    wires > 0.01 ? drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined) : [];
   // from every node of the graph, not those in view: a tile of the pan layer shortens a label as the next one does
   const labels = cardLabelAlpha(z) >= 0.02 ? labelWidths(ctx, layouts, z) : null;
   for (const id of g.order) {
@@ -173,10 +188,17 @@ function drawGraphAt(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePa
 }
 
 const titleWidths = new Map<string, number>();
-const labelWidthCache = new WeakMap<ReadonlyMap<string, NodeLayout>, { readonly zoom: number; readonly widths: Map<NodeLayout, number> }>();
+const labelWidthCache = new WeakMap<
+  ReadonlyMap<string, NodeLayout>,
+  { readonly zoom: number; readonly widths: Map<NodeLayout, number> }
+>();
 
 /** The card label widths of a graph at a zoom, kept while neither changes (a pan draws several tiles a frame). */
-function labelWidths(ctx: CanvasRenderingContext2D, layouts: ReadonlyMap<string, NodeLayout>, zoom: number): Map<NodeLayout, number> {
+function labelWidths(
+  ctx: CanvasRenderingContext2D,
+  layouts: ReadonlyMap<string, NodeLayout>,
+  zoom: number,
+): Map<NodeLayout, number> {
   const hit = labelWidthCache.get(layouts);
   if (hit && hit.zoom === zoom) return hit.widths;
   const widths = cardLabelWidths(layouts.values(), zoom, (title) => titleWidth(ctx, title));
@@ -201,7 +223,10 @@ function titleWidth(ctx: CanvasRenderingContext2D, title: string): number {
 /** Two cards peeking out behind a group node: it holds more than one node. */
 function drawStack(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number): void {
   const { x, y, w, h } = l.rect;
-  for (const [d, fill] of [[7, '#1f1f23'], [3.5, '#26262a']] as const) {
+  for (const [d, fill] of [
+    [7, '#1f1f23'],
+    [3.5, '#26262a'],
+  ] as const) {
     ctx.beginPath();
     roundRect(ctx, x + d, y + d, w, h, 6);
     ctx.fillStyle = fill;
@@ -215,7 +240,15 @@ function drawStack(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: number): 
 }
 
 /** A group node's frame: its inner graph, clipped to the frame, then the frame's border and name on top. */
-function drawFrame(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePath, l: NodeLayout, t: ScreenTransform, clip: Rect, shown: ShownNode[]): void {
+function drawFrame(
+  ctx: CanvasRenderingContext2D,
+  f: SceneFrame,
+  path: ScopePath,
+  l: NodeLayout,
+  t: ScreenTransform,
+  clip: Rect,
+  shown: ShownNode[],
+): void {
   const box = l.inner as Rect;
   const z = t.zoom;
   const detail = detailAlpha(z);
@@ -230,7 +263,11 @@ function drawFrame(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePath
   ctx.globalAlpha = 1;
   const frame = f.scene.childFrame(path, l.node.id);
   if (frame && visible && screen.w >= MIN_FRAME_PX) {
-    const inner: ScreenTransform = { zoom: z * frame.transform.s, x: t.x + frame.transform.x * z, y: t.y + frame.transform.y * z };
+    const inner: ScreenTransform = {
+      zoom: z * frame.transform.s,
+      x: t.x + frame.transform.x * z,
+      y: t.y + frame.transform.y * z,
+    };
     ctx.save();
     ctx.beginPath();
     roundRect(ctx, box.x, box.y, box.w, box.h, FRAME_RADIUS);
@@ -262,7 +299,9 @@ function drawFrame(ctx: CanvasRenderingContext2D, f: SceneFrame, path: ScopePath
 }
 
 function intersection(a: Rect, b: Rect): Rect | null {
-  const x = Math.max(a.x, b.x), y = Math.max(a.y, b.y);
-  const x1 = Math.min(a.x + a.w, b.x + b.w), y1 = Math.min(a.y + a.h, b.y + b.h);
+  const x = Math.max(a.x, b.x),
+    y = Math.max(a.y, b.y);
+  const x1 = Math.min(a.x + a.w, b.x + b.w),
+    y1 = Math.min(a.y + a.h, b.y + b.h);
   return x1 > x && y1 > y ? { x, y, w: x1 - x, h: y1 - y } : null;
 }

@@ -18,7 +18,15 @@ function box(ctx: CanvasRenderingContext2D, x: number, y: number, w: number, h: 
   ctx.fill();
 }
 
-function text(ctx: CanvasRenderingContext2D, s: string, x: number, y: number, align: CanvasTextAlign, color: string, maxW: number): void {
+function text(
+  ctx: CanvasRenderingContext2D,
+  s: string,
+  x: number,
+  y: number,
+  align: CanvasTextAlign,
+  color: string,
+  maxW: number,
+): void {
   // widget shapes stay visible further out than their text, which fades by its own size and is dropped once unreadable
   const px = Number(/(\d+(?:\.\d+)?)px/.exec(ctx.font)?.[1] ?? FONT);
   const opacity = textAlpha(px, textZoom);
@@ -36,7 +44,15 @@ export function setWidgetTextZoom(zoom: number): void {
   textZoom = zoom;
 }
 
-function drawText(ctx: CanvasRenderingContext2D, s: string, x: number, y: number, align: CanvasTextAlign, color: string, maxW: number): void {
+function drawText(
+  ctx: CanvasRenderingContext2D,
+  s: string,
+  x: number,
+  y: number,
+  align: CanvasTextAlign,
+  color: string,
+  maxW: number,
+): void {
   ctx.textAlign = align;
   ctx.fillStyle = color;
   ctx.fillText(fitText(ctx, s, maxW), x, y);
@@ -48,7 +64,14 @@ export function isRamp(v: unknown): v is RampValue {
 }
 
 /** Fills `ctx` with a ramp's gradient over a rectangle. */
-export function fillRamp(ctx: CanvasRenderingContext2D, ramp: RampValue, x: number, y: number, w: number, h: number): void {
+export function fillRamp(
+  ctx: CanvasRenderingContext2D,
+  ramp: RampValue,
+  x: number,
+  y: number,
+  w: number,
+  h: number,
+): void {
   const stops = [...ramp.stops].sort((a, b) => a.pos - b.pos);
   const g = ctx.createLinearGradient(x, 0, x + w, 0);
   if (stops.length === 0) g.addColorStop(0, '#000');
@@ -56,7 +79,8 @@ export function fillRamp(ctx: CanvasRenderingContext2D, ramp: RampValue, x: numb
     const pos = Math.min(1, Math.max(0, s.pos));
     g.addColorStop(pos, linearToCss(s.color));
     // constant interpolation: hold each colour until the next stop
-    if (ramp.interpolation === 'constant' && i + 1 < stops.length) g.addColorStop(Math.min(1, Math.max(pos, stops[i + 1].pos - 1e-4)), linearToCss(s.color));
+    if (ramp.interpolation === 'constant' && i + 1 < stops.length)
+      g.addColorStop(Math.min(1, Math.max(pos, stops[i + 1].pos - 1e-4)), linearToCss(s.color));
   });
   ctx.fillStyle = g;
   ctx.fillRect(x, y, w, h);
@@ -119,7 +143,8 @@ export function drawWidget(ctx: CanvasRenderingContext2D, w: WidgetLayout, zoom:
     }
     case 'color': {
       text(ctx, label, x + 2, cy, 'left', COLORS.textDim, width * 0.45);
-      const sx = x + width * 0.45, sw = width * 0.55;
+      const sx = x + width * 0.45,
+        sw = width * 0.55;
       drawChecker(ctx, sx, y, sw, h);
       ctx.beginPath();
       roundRect(ctx, sx, y, sw, h, 3);
@@ -157,7 +182,9 @@ export function drawWidget(ctx: CanvasRenderingContext2D, w: WidgetLayout, zoom:
     }
     case 'enum': {
       box(ctx, x, y, width, h, bg);
-      const options = w.setting ? w.setting.options.map((o) => ({ value: o.value, label: o.label })) : (w.spec.options ?? []).map((o) => ({ value: String(o.value), label: o.label }));
+      const options = w.setting
+        ? w.setting.options.map((o) => ({ value: o.value, label: o.label }))
+        : (w.spec.options ?? []).map((o) => ({ value: String(o.value), label: o.label }));
       const current = options.find((o) => o.value === String(w.value))?.label ?? String(w.value);
       text(ctx, '▾', x + width - 6, cy, 'right', COLORS.textDim, 10);
       text(ctx, `${label}: ${current}`, x + 6, cy, 'left', COLORS.widgetText, width - 20);
@@ -186,7 +213,8 @@ function drawChecker(ctx: CanvasRenderingContext2D, x: number, y: number, w: num
   ctx.fillRect(x, y, w, h);
   ctx.fillStyle = '#555';
   const s = h / 2;
-  for (let i = 0; i * s < w; i++) for (let j = 0; j < 2; j++) if ((i + j) % 2 === 0) ctx.fillRect(x + i * s, y + j * s, Math.min(s, w - i * s), s);
+  for (let i = 0; i * s < w; i++)
+    for (let j = 0; j < 2; j++) if ((i + j) % 2 === 0) ctx.fillRect(x + i * s, y + j * s, Math.min(s, w - i * s), s);
 }
 
 function drawDice(ctx: CanvasRenderingContext2D, x: number, y: number, s: number, zoom: number): void {
@@ -196,7 +224,13 @@ function drawDice(ctx: CanvasRenderingContext2D, x: number, y: number, s: number
   ctx.fill();
   ctx.fillStyle = '#eee';
   const r = Math.max(0.7, s * 0.07);
-  for (const [dx, dy] of [[0.33, 0.33], [0.67, 0.67], [0.5, 0.5], [0.67, 0.33], [0.33, 0.67]]) {
+  for (const [dx, dy] of [
+    [0.33, 0.33],
+    [0.67, 0.67],
+    [0.5, 0.5],
+    [0.67, 0.33],
+    [0.33, 0.67],
+  ]) {
     ctx.beginPath();
     ctx.arc(x + s * dx, y + s * dy, r, 0, Math.PI * 2);
     ctx.fill();

@@ -49,7 +49,8 @@ const LABEL_FONT = 9;
 /** The pill's rectangle around `at` (world units: the pill scales with the graph). */
 function labelRect(ctx: CanvasRenderingContext2D, at: Point, text: string): Rect {
   ctx.font = `500 ${LABEL_FONT}px ${FONT_SANS}`;
-  const w = ctx.measureText(text).width + 8, h = LABEL_FONT + 5;
+  const w = ctx.measureText(text).width + 8,
+    h = LABEL_FONT + 5;
   return { x: at.x - w / 2, y: at.y - h / 2, w, h };
 }
 
@@ -122,7 +123,12 @@ export function drawWires(
       path.moveTo(p0.x, p0.y);
       path.bezierCurveTo(p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);
     }
-    if (conv !== '') labels.push({ at: wirePoint(a.socket, b.socket, 0.5), text: conv, ends: [layouts.get(e.from.node)!.rect, layouts.get(e.to.node)!.rect] });
+    if (conv !== '')
+      labels.push({
+        at: wirePoint(a.socket, b.socket, 0.5),
+        text: conv,
+        ends: [layouts.get(e.from.node)!.rect, layouts.get(e.to.node)!.rect],
+      });
   }
   const before = ctx.globalAlpha;
   ctx.globalAlpha = before * opacity;
@@ -151,7 +157,8 @@ export function drawWires(
 
 /** The bounding box of four points. */
 function hull(a: Point, b: Point, c: Point, d: Point): Rect {
-  const x = Math.min(a.x, b.x, c.x, d.x), y = Math.min(a.y, b.y, c.y, d.y);
+  const x = Math.min(a.x, b.x, c.x, d.x),
+    y = Math.min(a.y, b.y, c.y, d.y);
   return { x, y, w: Math.max(a.x, b.x, c.x, d.x) - x, h: Math.max(a.y, b.y, c.y, d.y) - y };
 }
 

@@ -40,7 +40,12 @@ export class Breadcrumb {
       crumb.className = 'tg-crumb' + (i === titles.length - 1 ? ' current' : '');
       crumb.textContent = i > 0 ? `▣ ${title}` : title;
       crumb.dataset.depth = String(i);
-      crumb.title = i === titles.length - 1 ? (i === 0 ? 'The root graph' : 'The group the view is in (Tab leaves it)') : 'Zoom out to here';
+      crumb.title =
+        i === titles.length - 1
+          ? i === 0
+            ? 'The root graph'
+            : 'The group the view is in (Tab leaves it)'
+          : 'Zoom out to here';
       const target = path.slice(0, i);
       crumb.addEventListener('click', () => this.go(target));
       this.element.appendChild(crumb);

@@ -6,7 +6,15 @@
  * pasting group nodes with their definitions. Each command is one transaction, one undo step.
  */
 import type { Operation } from '../../graph/operation';
-import type { GraphDocument, GroupDefinition, InterfacePort, NodeInstance, ParamValue, PortType, Scope } from '../../graph/types';
+import type {
+  GraphDocument,
+  GroupDefinition,
+  InterfacePort,
+  NodeInstance,
+  ParamValue,
+  PortType,
+  Scope,
+} from '../../graph/types';
 import { GROUP_INPUT_TYPE, GROUP_OUTPUT_TYPE, GROUP_TYPE, OUTPUT_TYPE } from '../../graph/types';
 import { newId } from '../../graph/newId';
 import { isPortType } from '../../graph/portCompatible';
@@ -59,7 +67,8 @@ export class GroupCommands {
     const g = graphAtPath(this.doc, this.host.selectionPath);
     if (!g) return { ids: [], fixed: 0 };
     const selected = g.nodes.filter((n) => this.host.selection.has(n.id));
-    const isFixed = (n: NodeInstance) => n.type === OUTPUT_TYPE || n.type === GROUP_INPUT_TYPE || n.type === GROUP_OUTPUT_TYPE;
+    const isFixed = (n: NodeInstance) =>
+      n.type === OUTPUT_TYPE || n.type === GROUP_INPUT_TYPE || n.type === GROUP_OUTPUT_TYPE;
     return { ids: selected.filter((n) => !isFixed(n)).map((n) => n.id), fixed: selected.filter(isFixed).length };
   }
 
@@ -76,14 +85,26 @@ export class GroupCommands {
     if (!g) return;
     const { ids, fixed } = this.groupable();
     if (ids.length === 0) {
-      this.host.notify(fixed ? 'The output and a group’s inputs and outputs stay where they are: select other nodes to group' : 'Select the nodes to group first (click, Shift-click or Ctrl-drag a box), then Ctrl+G', 'info');
+      this.host.notify(
+        fixed
+          ? 'The output and a group’s inputs and outputs stay where they are: select other nodes to group'
+          : 'Select the nodes to group first (click, Shift-click or Ctrl-drag a box), then Ctrl+G',
+        'info',
+      );
       return;
     }
     const group = newId(Object.keys(this.doc.groups), 'group');
-    const instance = newId(g.nodes.map((n) => n.id), 'group');
-    if (!this.dispatch([{ kind: 'group', scope: g.scope, nodes: ids, group, instance, name: 'Group' }], 'Group')) return;
+    const instance = newId(
+      g.nodes.map((n) => n.id),
+      'group',
+    );
+    if (!this.dispatch([{ kind: 'group', scope: g.scope, nodes: ids, group, instance, name: 'Group' }], 'Group'))
+      return;
     this.host.setSelection([instance], instance, path);
-    this.host.notify(`Grouped ${ids.length} node${ids.length > 1 ? 's' : ''}: name the group, zoom in (or Tab) to see inside, Ctrl+Alt+G ungroups`, 'info');
+    this.host.notify(
+      `Grouped ${ids.length} node${ids.length > 1 ? 's' : ''}: name the group, zoom in (or Tab) to see inside, Ctrl+Alt+G ungroups`,
+      'info',
+    );
     const l = this.host.scene.layouts(path).get(instance);
     if (l) this.renameGroup(l.node, path, this.host.screenRectOf(l.header, path));
   }
@@ -96,36 +117,59 @@ export class GroupCommands {
     const groups = this.ungroupable();
     if (groups.length === 0) return this.host.notify('Select a group node to ungroup', 'info');
     const before = new Set(g.nodes.map((n) => n.id));
-    if (!this.dispatch(groups.map((node) => ({ kind: 'ungroup' as const, scope: g.scope, node })), 'Ungroup')) return;
+    if (
+      !this.dispatch(
+        groups.map((node) => ({ kind: 'ungroup' as const, scope: g.scope, node })),
+        'Ungroup',
+      )
+    )
+      return;
     const after = graphAtPath(this.doc, path)?.nodes ?? [];
-    this.host.setSelection(after.filter((n) => !before.has(n.id)).map((n) => n.id), undefined, path);
+    this.host.setSelection(
+      after.filter((n) => !before.has(n.id)).map((n) => n.id),
+      undefined,
+      path,
+    );
   }
 
   /** Renames a group definition through a text entry over a group node's header; false for other nodes. */
   renameFromHeader(node: NodeInstance, path: ScopePath, rect: Rect): boolean {
-    if (node.type !== GROUP_TYPE || node.group === undefined || !Object.hasOwn(this.doc.groups, node.group)) return false;
+    if (node.type !== GROUP_TYPE || node.group === undefined || !Object.hasOwn(this.doc.groups, node.group))
+      return false;
     this.renameGroup(node, path, rect);
     return true;
   }
 
   private renameGroup(node: NodeInstance, path: ScopePath, rect: Rect): void {
-    const def = node.group !== undefined && Object.hasOwn(this.doc.groups, node.group) ? this.doc.groups[node.group] : undefined;
+    const def =
+      node.group !== undefined && Object.hasOwn(this.doc.groups, node.group) ? this.doc.groups[node.group] : undefined;
     if (!def) return;
-    this.host.textEntry({ x: rect.x, y: rect.y, w: Math.max(160, rect.w), h: Math.max(22, rect.h) }, node.label ?? def.name, (text) => {
-      const name = text.trim();
-      if (!name) return;
-      // the label, when the node has one, is what the header shows
-      const ops: Operation[] = node.label !== undefined ? [{ kind: 'relabel', scope: graphAtPath(this.doc, path)!.scope, node: node.id, label: name }] : [{ kind: 'renameGroup', group: def.id, name }];
-      this.dispatch(ops, 'Rename group');
-    });
+    this.host.textEntry(
+      { x: rect.x, y: rect.y, w: Math.max(160, rect.w), h: Math.max(22, rect.h) },
+      node.label ?? def.name,
+      (text) => {
+        const name = text.trim();
+        if (!name) return;
+        // the label, when the node has one, is what the header shows
+        const ops: Operation[] =
+          node.label !== undefined
+            ? [{ kind: 'relabel', scope: graphAtPath(this.doc, path)!.scope, node: node.id, label: name }]
+            : [{ kind: 'renameGroup', group: def.id, name }];
+        this.dispatch(ops, 'Rename group');
+      },
+    );
   }
 
   /** What Tab does with the pointer at `screen`: enter the group there, leave the one the view is in, or nothing. */
   tabTarget(screen: Point): { readonly action: 'enter' | 'leave'; readonly path: ScopePath } | null {
     const hit = this.host.hitAtScreen(screen);
     const view = this.host.viewPath;
-    const node = 'node' in hit.hit ? graphAtPath(this.doc, hit.path)?.nodes.find((n) => n.id === (hit.hit as { node: string }).node) : undefined;
-    const into = node?.type === GROUP_TYPE && this.host.scene.childFrame(hit.path, node.id) ? [...hit.path, node.id] : null;
+    const node =
+      'node' in hit.hit
+        ? graphAtPath(this.doc, hit.path)?.nodes.find((n) => n.id === (hit.hit as { node: string }).node)
+        : undefined;
+    const into =
+      node?.type === GROUP_TYPE && this.host.scene.childFrame(hit.path, node.id) ? [...hit.path, node.id] : null;
     // a group the view is already in is left, not entered again
     if (into && !isPrefix(into, view)) return { action: 'enter', path: into };
     if (hit.path.length > view.length && isPrefix(view, hit.path)) return { action: 'enter', path: hit.path };
@@ -190,7 +234,19 @@ export class GroupCommands {
     if (!def.nodes.some((n) => n.type === ioType)) {
       const xs = def.nodes.map((n) => n.position[0]);
       const x = xs.length ? (side === 'input' ? Math.min(...xs) - 240 : Math.max(...xs) + 240) : 0;
-      ops.unshift({ kind: 'addNode', scope: { kind: 'group', id: group }, node: { id: newId(def.nodes.map((n) => n.id), side), type: ioType, position: [x, def.nodes[0]?.position[1] ?? 0], params: {} } });
+      ops.unshift({
+        kind: 'addNode',
+        scope: { kind: 'group', id: group },
+        node: {
+          id: newId(
+            def.nodes.map((n) => n.id),
+            side,
+          ),
+          type: ioType,
+          position: [x, def.nodes[0]?.position[1] ?? 0],
+          params: {},
+        },
+      });
     }
     return this.dispatch(ops, 'Add port');
   }
@@ -203,12 +259,18 @@ export class GroupCommands {
     const widget = l?.widgets.find((w) => w.param === param && w.target === 'param');
     const socket = l?.inputs.find((p) => p.name === param);
     if (!widget || !socket) {
-      this.host.notify(`"${param}" cannot be promoted: it is set by its widget only and takes no wire, and a group parameter is fed through one`, 'error');
+      this.host.notify(
+        `"${param}" cannot be promoted: it is set by its widget only and takes no wire, and a group parameter is fed through one`,
+        'error',
+      );
       return false;
     }
     const type = promotedType(widget.kind, widget.value, socket.type);
     if (!type) {
-      this.host.notify(`"${param}" cannot be promoted: a group parameter is a number, vector, colour, integer or toggle that can also be wired`, 'error');
+      this.host.notify(
+        `"${param}" cannot be promoted: a group parameter is a number, vector, colour, integer or toggle that can also be wired`,
+        'error',
+      );
       return false;
     }
     const plan = promoteParamOps(this.doc, { group: g.group.id, node, param, type, value: widget.value });
@@ -226,8 +288,12 @@ export class GroupCommands {
   /** The definitions pasted nodes need, as operations, and the clipboard with group ids as they end up. */
   pasteGroups(data: ClipboardData, target: Scope): { ops: Operation[]; data: ClipboardData } | string {
     if (!data.groups || Object.keys(data.groups).length === 0) {
-      const missing = data.nodes.find((n) => n.type === GROUP_TYPE && (n.group === undefined || !Object.hasOwn(this.doc.groups, n.group)));
-      return missing ? `cannot paste group node "${missing.id}": the clipboard does not hold its definition; copy it again` : { ops: [], data };
+      const missing = data.nodes.find(
+        (n) => n.type === GROUP_TYPE && (n.group === undefined || !Object.hasOwn(this.doc.groups, n.group)),
+      );
+      return missing
+        ? `cannot paste group node "${missing.id}": the clipboard does not hold its definition; copy it again`
+        : { ops: [], data };
     }
     const inserted = insertGroups(this.doc, data.groups, target);
     if (typeof inserted === 'string') return inserted;
@@ -236,7 +302,8 @@ export class GroupCommands {
 
   /** Operations adding a saved node's definitions for an instance in `target`, and the id of its definition in the document. */
   insertSaved(saved: SavedNode, target: Scope): { ops: Operation[]; group: string } | string {
-    const mark = (def: GroupDefinition): GroupDefinition => (def.id === saved.root ? { ...def, origin: { id: saved.id, version: saved.version } } : def);
+    const mark = (def: GroupDefinition): GroupDefinition =>
+      def.id === saved.root ? { ...def, origin: { id: saved.id, version: saved.version } } : def;
     const inserted = insertGroups(this.doc, saved.groups, target, mark);
     if (typeof inserted === 'string') return inserted;
     return { ops: inserted.ops, group: inserted.ids.get(saved.root) ?? saved.root };
@@ -253,14 +320,21 @@ export class GroupCommands {
       return false;
     }
     const def = saved.groups[saved.root];
-    const next: GroupDefinition = { ...def, id: group, nodes: def.nodes.map((n) => renameGroupRef(n, inserted.ids)), origin: { id: saved.id, version: saved.version } };
+    const next: GroupDefinition = {
+      ...def,
+      id: group,
+      nodes: def.nodes.map((n) => renameGroupRef(n, inserted.ids)),
+      origin: { id: saved.id, version: saved.version },
+    };
     const ops: Operation[] = [...inserted.ops, { kind: 'replaceGroup', group: next }];
     // wires on ports the saved version no longer has would dangle: they go
     for (const scope of scopesUsing(this.doc, group)) {
       const g = scope.kind === 'root' ? this.doc : this.doc.groups[scope.id];
       const instances = new Set(g.nodes.filter((n) => n.type === GROUP_TYPE && n.group === group).map((n) => n.id));
       for (const e of g.edges) {
-        const stale = (instances.has(e.to.node) && !next.inputs.some((p) => p.name === e.to.port)) || (instances.has(e.from.node) && !next.outputs.some((p) => p.name === e.from.port));
+        const stale =
+          (instances.has(e.to.node) && !next.inputs.some((p) => p.name === e.to.port)) ||
+          (instances.has(e.from.node) && !next.outputs.some((p) => p.name === e.from.port));
         if (stale) ops.push({ kind: 'disconnect', scope, edge: e.id });
       }
     }
@@ -272,7 +346,8 @@ export class GroupCommands {
 function scopesUsing(doc: GraphDocument, group: string): Scope[] {
   const out: Scope[] = [];
   if (doc.nodes.some((n) => n.type === GROUP_TYPE && n.group === group)) out.push({ kind: 'root' });
-  for (const id of Object.keys(doc.groups)) if (doc.groups[id].nodes.some((n) => n.type === GROUP_TYPE && n.group === group)) out.push({ kind: 'group', id });
+  for (const id of Object.keys(doc.groups))
+    if (doc.groups[id].nodes.some((n) => n.type === GROUP_TYPE && n.group === group)) out.push({ kind: 'group', id });
   return out;
 }
 
@@ -283,11 +358,20 @@ function promotedType(kind: string, value: ParamValue, declared: string | undefi
   if (declared === 'genType' || declared === undefined) {
     if (typeof value === 'number') return 'float';
     if (typeof value === 'boolean') return 'bool';
-    if (Array.isArray(value) && value.length >= 2 && value.length <= 4) return (['vec2', 'vec3', 'vec4'] as const)[value.length - 2];
+    if (Array.isArray(value) && value.length >= 2 && value.length <= 4)
+      return (['vec2', 'vec3', 'vec4'] as const)[value.length - 2];
   }
   return null;
 }
 
 function zero(type: PortType): ParamValue {
-  return type === 'vec2' ? [0, 0] : type === 'vec3' ? [0, 0, 0] : type === 'vec4' ? [0, 0, 0, 1] : type === 'bool' ? false : 0;
+  return type === 'vec2'
+    ? [0, 0]
+    : type === 'vec3'
+      ? [0, 0, 0]
+      : type === 'vec4'
+        ? [0, 0, 0, 1]
+        : type === 'bool'
+          ? false
+          : 0;
 }

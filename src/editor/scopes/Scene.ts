@@ -42,7 +42,10 @@ interface CachedLayouts {
 export class Scene {
   private current: GraphDocument;
   private readonly cache = new Map<string, CachedLayouts>();
-  private readonly boundsCache = new Map<string, { readonly layouts: Map<string, NodeLayout>; readonly bounds: Rect | null }>();
+  private readonly boundsCache = new Map<
+    string,
+    { readonly layouts: Map<string, NodeLayout>; readonly bounds: Rect | null }
+  >();
   private readonly visiting = new Set<string>();
   /** Inner extents kept while a gesture runs (see freeze). */
   private frozen: Map<string, Rect | null> | null = null;
@@ -60,7 +63,8 @@ export class Scene {
   /** Follows a new document; layouts of unchanged nodes are kept. */
   setDoc(doc: GraphDocument): void {
     this.current = doc;
-    for (const key of [...this.cache.keys()]) if (key !== '' && !Object.hasOwn(doc.groups, key.slice(2))) this.cache.delete(key);
+    for (const key of [...this.cache.keys()])
+      if (key !== '' && !Object.hasOwn(doc.groups, key.slice(2))) this.cache.delete(key);
   }
 
   /** Node layouts of a scope's graph, in its own units. */
@@ -70,11 +74,21 @@ export class Scene {
     const graph = scope.kind === 'root' ? doc : Object.hasOwn(doc.groups, scope.id) ? doc.groups[scope.id] : undefined;
     if (!graph) return new Map();
     const hit = this.cache.get(key);
-    if (hit && hit.epoch === this.epoch && hit.nodes === graph.nodes && hit.edges === graph.edges && hit.groups === doc.groups) return hit.layouts;
+    if (
+      hit &&
+      hit.epoch === this.epoch &&
+      hit.nodes === graph.nodes &&
+      hit.edges === graph.edges &&
+      hit.groups === doc.groups
+    )
+      return hit.layouts;
     if (this.visiting.has(key)) return new Map(); // a definition that contains itself: drawn empty inside
     this.visiting.add(key);
     try {
-      const layouts = layoutGraph(doc, graph.nodes, graph.edges, hit?.layouts, { scope, innerBounds: (g) => this.innerBounds(g) });
+      const layouts = layoutGraph(doc, graph.nodes, graph.edges, hit?.layouts, {
+        scope,
+        innerBounds: (g) => this.innerBounds(g),
+      });
       this.cache.set(key, { epoch: this.epoch, nodes: graph.nodes, edges: graph.edges, groups: doc.groups, layouts });
       return layouts;
     } finally {
@@ -144,7 +158,8 @@ export class Scene {
     const a = this.toRoot(from);
     const b = this.toRoot(to);
     if (!a || !b) return cam;
-    const rx = cam.x * a.s + a.x, ry = cam.y * a.s + a.y;
+    const rx = cam.x * a.s + a.x,
+      ry = cam.y * a.s + a.y;
     return { ...cam, x: (rx - b.x) / b.s, y: (ry - b.y) / b.s, zoom: (cam.zoom / a.s) * b.s, path: to };
   }
 
@@ -206,7 +221,12 @@ export class Scene {
       const frame = this.childFrame(path.slice(0, i), path[i]);
       if (!frame) break;
       const t = this.screenTransform(cam, path.slice(0, i));
-      const r = { x: frame.box.x * t.zoom + t.x, y: frame.box.y * t.zoom + t.y, w: frame.box.w * t.zoom, h: frame.box.h * t.zoom };
+      const r = {
+        x: frame.box.x * t.zoom + t.x,
+        y: frame.box.y * t.zoom + t.y,
+        w: frame.box.w * t.zoom,
+        h: frame.box.h * t.zoom,
+      };
       if (!(r.x <= 0 && r.y <= 0 && r.x + r.w >= cam.width && r.y + r.h >= cam.height)) break;
       start = path.slice(0, i + 1);
     }
@@ -217,14 +237,16 @@ export class Scene {
   framing(path: ScopePath, cam: Camera, margin = 40, maxZoom = 1.2): Camera {
     const layouts = this.layouts(path);
     const box = union([...layouts.values()].map((l) => l.rect)) ?? { x: -200, y: -100, w: 400, h: 200 };
-    const w = Math.max(1, cam.width - 2 * margin), h = Math.max(1, cam.height - 2 * margin);
+    const w = Math.max(1, cam.width - 2 * margin),
+      h = Math.max(1, cam.height - 2 * margin);
     const zoom = clamp(Math.min(w / Math.max(box.w, 1), h / Math.max(box.h, 1), maxZoom), 0.02, 16);
     return { ...cam, path, zoom, x: box.x + box.w / 2, y: box.y + box.h / 2 };
   }
 
   /** A rectangle of the graph at `path` in another graph's units (null when either path names nothing). */
   rectIn(rect: Rect, from: ScopePath, to: ScopePath): Rect | null {
-    const a = this.toRoot(from), b = this.toRoot(to);
+    const a = this.toRoot(from),
+      b = this.toRoot(to);
     if (!a || !b) return null;
     const root = applyRect(a, rect);
     return { x: (root.x - b.x) / b.s, y: (root.y - b.y) / b.s, w: root.w / b.s, h: root.h / b.s };

@@ -10,7 +10,10 @@ import { newId } from '../../graph/newId';
 import type { Operation } from '../../graph/operation';
 
 /** The definitions `nodes` use, directly or through nesting, by id. */
-export function groupClosure(groups: Readonly<Record<string, GroupDefinition>>, nodes: readonly NodeInstance[]): Record<string, GroupDefinition> {
+export function groupClosure(
+  groups: Readonly<Record<string, GroupDefinition>>,
+  nodes: readonly NodeInstance[],
+): Record<string, GroupDefinition> {
   const out: Record<string, GroupDefinition> = {};
   const work = [...nodes];
   while (work.length) {
@@ -41,7 +44,12 @@ export function renameGroupRef(node: NodeInstance, ids: ReadonlyMap<string, stri
  * Operations adding `groups` to `doc` for nodes pasted into `target`, or why they cannot
  * go there (a definition pasted into itself would contain itself).
  */
-export function insertGroups(doc: GraphDocument, groups: Readonly<Record<string, GroupDefinition>>, target: Scope, mark?: (def: GroupDefinition) => GroupDefinition): GroupInsert | string {
+export function insertGroups(
+  doc: GraphDocument,
+  groups: Readonly<Record<string, GroupDefinition>>,
+  target: Scope,
+  mark?: (def: GroupDefinition) => GroupDefinition,
+): GroupInsert | string {
   const ids = new Map<string, string>();
   const taken = new Set(Object.keys(doc.groups));
   const incoming = Object.keys(groups);
@@ -62,7 +70,7 @@ export function insertGroups(doc: GraphDocument, groups: Readonly<Record<string,
   }
   for (const id of incoming) if (!ids.has(id)) fresh(id);
   // an identical definition is reused only when everything nested in it is reused too
-  for (let changed = true; changed; ) {
+  for (let changed = true; changed;) {
     changed = false;
     for (const id of [...reused]) {
       const nested = groups[id].nodes.flatMap((n) => (n.type === GROUP_TYPE && n.group !== undefined ? [n.group] : []));
@@ -75,7 +83,8 @@ export function insertGroups(doc: GraphDocument, groups: Readonly<Record<string,
   if (target.kind === 'group') {
     // reused ids only: a renamed copy is a new definition, and cannot be the target itself
     for (const id of incoming) {
-      if (ids.get(id) === target.id) return `cannot paste group "${groups[id].name}" inside itself: a group cannot contain an instance of itself; paste it outside the group`;
+      if (ids.get(id) === target.id)
+        return `cannot paste group "${groups[id].name}" inside itself: a group cannot contain an instance of itself; paste it outside the group`;
     }
   }
   const ops: Operation[] = [];

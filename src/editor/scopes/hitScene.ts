@@ -42,4 +42,3 @@ export function hitScene(scene: Scene, cam: Camera, screen: Point, graphs: Scene
   }
   return { path, hit: { kind: 'empty' }, world: screen, transform: t };
 }
-

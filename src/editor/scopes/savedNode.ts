@@ -38,11 +38,27 @@ export function savedNodeProblem(value: unknown): string | null {
   if (typeof v.id !== 'string' || !v.id) return 'it has no id';
   if (typeof v.name !== 'string') return `node "${v.id}" has no name`;
   if (typeof v.version !== 'number' || !Number.isFinite(v.version)) return `node "${v.id}" has no version number`;
-  if (typeof v.groups !== 'object' || v.groups === null || typeof v.root !== 'string' || !Object.hasOwn(v.groups, v.root)) return `node "${v.id}" does not hold its group definition "${String(v.root)}"`;
+  if (
+    typeof v.groups !== 'object' ||
+    v.groups === null ||
+    typeof v.root !== 'string' ||
+    !Object.hasOwn(v.groups, v.root)
+  )
+    return `node "${v.id}" does not hold its group definition "${String(v.root)}"`;
   for (const [key, g] of Object.entries(v.groups)) {
-    if (typeof g !== 'object' || g === null || g.id !== key || !Array.isArray(g.nodes) || !Array.isArray(g.edges) || !Array.isArray(g.inputs) || !Array.isArray(g.outputs)) return `node "${v.id}": group "${key}" is not a group definition`;
+    if (
+      typeof g !== 'object' ||
+      g === null ||
+      g.id !== key ||
+      !Array.isArray(g.nodes) ||
+      !Array.isArray(g.edges) ||
+      !Array.isArray(g.inputs) ||
+      !Array.isArray(g.outputs)
+    )
+      return `node "${v.id}": group "${key}" is not a group definition`;
     for (const n of g.nodes) {
-      if (n.type === GROUP_TYPE && (n.group === undefined || !Object.hasOwn(v.groups, n.group))) return `node "${v.id}": group "${key}" uses group "${String(n.group)}", which the file does not hold`;
+      if (n.type === GROUP_TYPE && (n.group === undefined || !Object.hasOwn(v.groups, n.group)))
+        return `node "${v.id}": group "${key}" uses group "${String(n.group)}", which the file does not hold`;
     }
   }
   return null;

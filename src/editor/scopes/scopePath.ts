@@ -60,7 +60,8 @@ export function pathTitles(doc: GraphDocument, path: ScopePath): string[] {
   let nodes = doc.nodes;
   for (const id of path) {
     const node = nodes.find((n) => n.id === id);
-    const group = node?.group !== undefined && Object.hasOwn(doc.groups, node.group) ? doc.groups[node.group] : undefined;
+    const group =
+      node?.group !== undefined && Object.hasOwn(doc.groups, node.group) ? doc.groups[node.group] : undefined;
     if (!node || !group) break;
     titles.push(node.label && node.label.trim() ? node.label : group.name);
     nodes = group.nodes;

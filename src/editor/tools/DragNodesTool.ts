@@ -37,7 +37,8 @@ export class DragNodesTool implements Tool {
     const dy = p.world.y - this.start.world.y;
     const next = new Map<string, readonly [number, number]>();
     for (const [id, [x, y]] of this.startPositions) {
-      let nx = x + dx, ny = y + dy;
+      let nx = x + dx,
+        ny = y + dy;
       if (p.ctrl) {
         nx = Math.round(nx / GRID) * GRID;
         ny = Math.round(ny / GRID) * GRID;

@@ -22,7 +22,9 @@ export class PanTool implements Tool {
     if (!this.moved && Math.hypot(dx, dy) < DRAG_THRESHOLD_PX) return;
     this.moved = true;
     // pan from the camera at press time so rounding never accumulates
-    this.ctx.setCamera(panBy({ ...this.startCamera, width: this.ctx.camera().width, height: this.ctx.camera().height }, dx, dy));
+    this.ctx.setCamera(
+      panBy({ ...this.startCamera, width: this.ctx.camera().width, height: this.ctx.camera().height }, dx, dy),
+    );
   }
 
   up(): void {

@@ -74,7 +74,14 @@ export interface ToolContext {
 
 /** Live drawing state a tool shows (wire being dragged, selection box). */
 export type ToolOverlay =
-  | { readonly kind: 'wire'; readonly from: Point; readonly to: Point; readonly type: PortLayout['type']; readonly reverse: boolean; readonly valid: boolean | null }
+  | {
+      readonly kind: 'wire';
+      readonly from: Point;
+      readonly to: Point;
+      readonly type: PortLayout['type'];
+      readonly reverse: boolean;
+      readonly valid: boolean | null;
+    }
   | { readonly kind: 'box'; readonly a: Point; readonly b: Point }
   | null;
 

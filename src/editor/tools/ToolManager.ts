@@ -55,7 +55,10 @@ export class ToolManager {
           this.ctx.ui.openPalette(p.screen, p.world);
           return;
         }
-        this.tool = p.shift || p.ctrl ? new BoxSelectTool(this.ctx, p, p.shift) : new PanTool(this.ctx, p, () => this.ctx.setSelection([]));
+        this.tool =
+          p.shift || p.ctrl
+            ? new BoxSelectTool(this.ctx, p, p.shift)
+            : new PanTool(this.ctx, p, () => this.ctx.setSelection([]));
         return;
       case 'socket':
         this.tool = new WireTool(this.ctx, p, hit.node, hit.port);
@@ -124,7 +127,12 @@ export class ToolManager {
   private isDoubleClick(p: ToolPointer, kind: string, node: string | null): boolean {
     const last = this.lastClick;
     this.lastClick = { time: p.time, x: p.screen.x, y: p.screen.y, kind, node };
-    const hit = last !== null && p.time - last.time < DOUBLE_CLICK_MS && Math.hypot(p.screen.x - last.x, p.screen.y - last.y) < DOUBLE_CLICK_PX && last.kind === kind && last.node === node;
+    const hit =
+      last !== null &&
+      p.time - last.time < DOUBLE_CLICK_MS &&
+      Math.hypot(p.screen.x - last.x, p.screen.y - last.y) < DOUBLE_CLICK_PX &&
+      last.kind === kind &&
+      last.node === node;
     if (hit) this.lastClick = null;
     return hit;
   }

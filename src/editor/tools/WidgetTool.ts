@@ -5,7 +5,16 @@
  * colours, ramps and enums open their editor.
  */
 import type { WidgetLayout } from '../layout';
-import { clampValue, componentAt, componentOf, dragRate, isInteger, onSeedDice, snap, withComponent } from '../widgetValues';
+import {
+  clampValue,
+  componentAt,
+  componentOf,
+  dragRate,
+  isInteger,
+  onSeedDice,
+  snap,
+  withComponent,
+} from '../widgetValues';
 import { DRAG_THRESHOLD_PX, type Tool, type ToolContext, type ToolOverlay, type ToolPointer } from './Tool';
 
 const DRAGGABLE = new Set(['slider', 'number', 'vector', 'seed']);
@@ -50,7 +59,8 @@ export class WidgetTool implements Tool {
     }
     const w = this.widget;
     if (w.kind === 'toggle') this.ctx.actions.setParam(this.node, w.param, !(w.value === true || w.value === 1));
-    else if (w.kind === 'seed' && onSeedDice(w, p.world.x)) this.ctx.actions.setParam(this.node, w.param, Math.floor(Math.random() * 100000));
+    else if (w.kind === 'seed' && onSeedDice(w, p.world.x))
+      this.ctx.actions.setParam(this.node, w.param, Math.floor(Math.random() * 100000));
     else this.ctx.ui.editWidget(this.node, w, p.screen, this.component);
   }
 

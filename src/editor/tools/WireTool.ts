@@ -30,8 +30,13 @@ export class WireTool implements Tool {
     const existing = port.side === 'in' ? ctx.edgesInto(node, port.name)[0] : undefined;
     if (existing) {
       this.detached = existing;
-      const src = ctx.layouts().get(existing.from.node)?.outputs.find((o) => o.name === existing.from.port);
-      this.anchor = src ? { ref: existing.from, port: src, reverse: false } : { ref: { node, port: port.name }, port, reverse: true };
+      const src = ctx
+        .layouts()
+        .get(existing.from.node)
+        ?.outputs.find((o) => o.name === existing.from.port);
+      this.anchor = src
+        ? { ref: existing.from, port: src, reverse: false }
+        : { ref: { node, port: port.name }, port, reverse: true };
     } else {
       this.detached = null;
       this.anchor = { ref: { node, port: port.name }, port, reverse: port.side === 'in' };
@@ -39,11 +44,15 @@ export class WireTool implements Tool {
   }
 
   move(p: ToolPointer): void {
-    if (Math.hypot(p.screen.x - this.start.screen.x, p.screen.y - this.start.screen.y) >= DRAG_THRESHOLD_PX) this.moved = true;
+    if (Math.hypot(p.screen.x - this.start.screen.x, p.screen.y - this.start.screen.y) >= DRAG_THRESHOLD_PX)
+      this.moved = true;
     this.cursorWorld = p.world;
     const hit = this.ctx.hit(p.world);
     const wantSide = this.anchor.reverse ? 'out' : 'in';
-    this.target = hit.kind === 'socket' && hit.port.side === wantSide ? { ref: { node: hit.node, port: hit.port.name }, port: hit.port } : null;
+    this.target =
+      hit.kind === 'socket' && hit.port.side === wantSide
+        ? { ref: { node: hit.node, port: hit.port.name }, port: hit.port }
+        : null;
     this.ctx.redraw();
   }
 
@@ -60,7 +69,13 @@ export class WireTool implements Tool {
     if (this.target) {
       if (this.problem() !== null) return;
       const [from, to] = this.anchor.reverse ? [this.target.ref, this.anchor.ref] : [this.anchor.ref, this.target.ref];
-      if (this.detached && this.detached.from.node === from.node && this.detached.from.port === from.port && this.isSameInput(to)) return;
+      if (
+        this.detached &&
+        this.detached.from.node === from.node &&
+        this.detached.from.port === from.port &&
+        this.isSameInput(to)
+      )
+        return;
       a.beginGesture();
       if (this.detached) a.disconnect(this.detached.id);
       a.connect(from, to);
@@ -71,7 +86,8 @@ export class WireTool implements Tool {
       a.disconnect(this.detached.id);
       return;
     }
-    if (!this.anchor.reverse) this.ctx.ui.openPalette(p.screen, p.world, { ref: this.anchor.ref, type: this.anchor.port.type });
+    if (!this.anchor.reverse)
+      this.ctx.ui.openPalette(p.screen, p.world, { ref: this.anchor.ref, type: this.anchor.port.type });
   }
 
   private isSameInput(to: PortRef): boolean {

@@ -69,7 +69,10 @@ export class ColorPicker {
   private drag(el: HTMLCanvasElement, f: (x: number, y: number) => void): void {
     const at = (e: PointerEvent) => {
       const r = el.getBoundingClientRect();
-      f(Math.min(1, Math.max(0, (e.clientX - r.left) / r.width)), Math.min(1, Math.max(0, (e.clientY - r.top) / r.height)));
+      f(
+        Math.min(1, Math.max(0, (e.clientX - r.left) / r.width)),
+        Math.min(1, Math.max(0, (e.clientY - r.top) / r.height)),
+      );
     };
     el.addEventListener('pointerdown', (e) => {
       el.setPointerCapture(e.pointerId);

@@ -14,7 +14,8 @@ export function evalRamp(ramp: RampValue, t: number): [number, number, number, n
   if (stops.length === 0) return [0, 0, 0, 1];
   if (t <= stops[0].pos) return [...stops[0].color];
   for (let i = 0; i + 1 < stops.length; i++) {
-    const a = stops[i], b = stops[i + 1];
+    const a = stops[i],
+      b = stops[i + 1];
     if (t <= b.pos) {
       if (ramp.interpolation === 'constant') return [...a.color];
       let f = (t - a.pos) / Math.max(1e-6, b.pos - a.pos);
@@ -58,7 +59,9 @@ export class RampEditor {
     this.bar.addEventListener('pointerdown', (e) => this.addAt(e));
     this.pos.addEventListener('change', () => this.update(this.selected, { pos: clamp01(Number(this.pos.value)) }));
     this.pos.addEventListener('keydown', (e) => e.stopPropagation());
-    this.interp.addEventListener('change', () => this.commit({ ...this.ramp, interpolation: this.interp.value as RampInterpolation }));
+    this.interp.addEventListener('change', () =>
+      this.commit({ ...this.ramp, interpolation: this.interp.value as RampInterpolation }),
+    );
     this.element.querySelector('.tg-ramp-del')!.addEventListener('click', () => this.remove(this.selected));
     this.element.addEventListener('keydown', (e) => {
       if ((e.key === 'Delete' || e.key === 'x') && e.target === this.element) this.remove(this.selected);

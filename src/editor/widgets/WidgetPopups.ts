@@ -105,7 +105,10 @@ export class WidgetPopups {
   }
 
   private setParam(node: string, name: string, value: ParamValue): void {
-    this.store.dispatch({ ops: [{ kind: 'setParam', scope: this.scope(), node, name, value }], label: 'Change parameter' });
+    this.store.dispatch({
+      ops: [{ kind: 'setParam', scope: this.scope(), node, name, value }],
+      label: 'Change parameter',
+    });
   }
 
   /** Opens the editor for a widget whose screen rectangle (relative to the editor) is `rect`. */
@@ -117,18 +120,28 @@ export class WidgetPopups {
       case 'seed':
       case 'vector': {
         const n = Math.max(1, w.size);
-        const sub = w.kind === 'vector' ? { x: rect.x + (rect.w / n) * component, y: rect.y, w: rect.w / n, h: rect.h } : rect;
+        const sub =
+          w.kind === 'vector' ? { x: rect.x + (rect.w / n) * component, y: rect.y, w: rect.w / n, h: rect.h } : rect;
         const value = componentOf(w.value, component);
-        this.textEntry(sub, formatNumber(value, isInteger(w)), (text) => {
-          const x = parseNumberEntry(text);
-          if (x === null) return;
-          this.setParam(node, w.param, withComponent(w.value, component, clampValue(x, w.spec, isInteger(w))));
-        }, true);
+        this.textEntry(
+          sub,
+          formatNumber(value, isInteger(w)),
+          (text) => {
+            const x = parseNumberEntry(text);
+            if (x === null) return;
+            this.setParam(node, w.param, withComponent(w.value, component, clampValue(x, w.spec, isInteger(w))));
+          },
+          true,
+        );
         return;
       }
       case 'color':
         return this.popup(rect, (el) => {
-          const picker = new ColorPicker(Array.isArray(w.value) ? (w.value as number[]) : [0, 0, 0, 1], (c) => this.setParam(node, w.param, Array.isArray(w.value) && w.value.length === 3 ? c.slice(0, 3) : c), !(Array.isArray(w.value) && w.value.length === 3));
+          const picker = new ColorPicker(
+            Array.isArray(w.value) ? (w.value as number[]) : [0, 0, 0, 1],
+            (c) => this.setParam(node, w.param, Array.isArray(w.value) && w.value.length === 3 ? c.slice(0, 3) : c),
+            !(Array.isArray(w.value) && w.value.length === 3),
+          );
           el.appendChild(picker.element);
         });
       case 'ramp':
@@ -163,8 +176,10 @@ export class WidgetPopups {
   }
 
   private place(el: HTMLElement, anchor: Rect): void {
-    const pw = this.parent.clientWidth, ph = this.parent.clientHeight;
-    const w = el.offsetWidth, h = el.offsetHeight;
+    const pw = this.parent.clientWidth,
+      ph = this.parent.clientHeight;
+    const w = el.offsetWidth,
+      h = el.offsetHeight;
     const x = Math.min(Math.max(6, anchor.x), pw - w - 6);
     const below = anchor.y + anchor.h + 4;
     const y = below + h < ph ? below : Math.max(6, anchor.y - h - 4);
@@ -175,14 +190,20 @@ export class WidgetPopups {
   private menu(node: string, w: WidgetLayout, anchor: Rect): void {
     const el = document.createElement('div');
     el.className = 'tg-popup tg-menu';
-    const options = w.setting ? w.setting.options.map((o) => ({ value: o.value as string | number, label: o.label })) : (w.spec.options ?? []).map((o) => ({ value: o.value as string | number, label: o.label }));
+    const options = w.setting
+      ? w.setting.options.map((o) => ({ value: o.value as string | number, label: o.label }))
+      : (w.spec.options ?? []).map((o) => ({ value: o.value as string | number, label: o.label }));
     for (const o of options) {
       const item = document.createElement('div');
       item.className = 'tg-menu-item' + (String(o.value) === String(w.value) ? ' selected' : '');
       item.textContent = o.label;
       item.addEventListener('click', () => {
         this.close(true);
-        if (w.target === 'setting') this.store.dispatch({ ops: [{ kind: 'setSetting', scope: this.scope(), node, name: w.param, value: String(o.value) }], label: 'Change setting' });
+        if (w.target === 'setting')
+          this.store.dispatch({
+            ops: [{ kind: 'setSetting', scope: this.scope(), node, name: w.param, value: String(o.value) }],
+            label: 'Change setting',
+          });
         else this.setParam(node, w.param, o.value);
       });
       el.appendChild(item);
@@ -203,7 +224,13 @@ export class WidgetPopups {
     input.className = 'tg-text-entry' + (numeric ? ' numeric' : '');
     input.value = initial;
     input.spellcheck = false;
-    Object.assign(input.style, { left: `${rect.x}px`, top: `${rect.y}px`, width: `${rect.w}px`, height: `${rect.h}px`, fontSize: `${Math.max(11, Math.min(16, rect.h * 0.55))}px` });
+    Object.assign(input.style, {
+      left: `${rect.x}px`,
+      top: `${rect.y}px`,
+      width: `${rect.w}px`,
+      height: `${rect.h}px`,
+      fontSize: `${Math.max(11, Math.min(16, rect.h * 0.55))}px`,
+    });
     this.parent.appendChild(input);
     let done = false;
     const finish = (ok: boolean) => {

@@ -14,7 +14,17 @@ export function srgbToLinear(x: number): number {
 
 /** sRGB [0,1]^3 -> "#rrggbb". */
 export function rgbToHex(rgb: readonly number[]): string {
-  return '#' + rgb.slice(0, 3).map((v) => Math.round(Math.min(1, Math.max(0, v)) * 255).toString(16).padStart(2, '0')).join('');
+  return (
+    '#' +
+    rgb
+      .slice(0, 3)
+      .map((v) =>
+        Math.round(Math.min(1, Math.max(0, v)) * 255)
+          .toString(16)
+          .padStart(2, '0'),
+      )
+      .join('')
+  );
 }
 
 /** "#rrggbb" (or "rrggbb", "#rgb") -> sRGB [0,1]^3; null when not a colour. */
@@ -28,7 +38,8 @@ export function hexToRgb(hex: string): [number, number, number] | null {
 
 /** RGB -> HSV, all in [0, 1]. */
 export function rgbToHsv(r: number, g: number, b: number): [number, number, number] {
-  const max = Math.max(r, g, b), min = Math.min(r, g, b);
+  const max = Math.max(r, g, b),
+    min = Math.min(r, g, b);
   const d = max - min;
   let h = 0;
   if (d > 0) {
@@ -44,6 +55,17 @@ export function rgbToHsv(r: number, g: number, b: number): [number, number, numb
 export function hsvToRgb(h: number, s: number, v: number): [number, number, number] {
   const i = Math.floor(h * 6) % 6;
   const f = h * 6 - Math.floor(h * 6);
-  const p = v * (1 - s), q = v * (1 - f * s), t = v * (1 - (1 - f) * s);
-  return ([[v, t, p], [q, v, p], [p, v, t], [p, q, v], [t, p, v], [v, p, q]] as const)[i < 0 ? 0 : i].slice() as [number, number, number];
+  const p = v * (1 - s),
+    q = v * (1 - f * s),
+    t = v * (1 - (1 - f) * s);
+  return (
+    [
+      [v, t, p],
+      [q, v, p],
+      [p, v, t],
+      [p, q, v],
+      [t, p, v],
+      [v, p, q],
+    ] as const
+  )[i < 0 ? 0 : i].slice() as [number, number, number];
 }

@@ -5,7 +5,8 @@ const brightnessContrast: NodeDefinition = {
   type: 'color/brightness_contrast',
   title: 'Brightness/Contrast',
   category: 'color',
-  description: 'Adds brightness and scales contrast about mid-grey: max((1 + contrast) rgb + brightness - contrast / 2, 0).',
+  description:
+    'Adds brightness and scales contrast about mid-grey: max((1 + contrast) rgb + brightness - contrast / 2, 0).',
   keywords: ['brightness', 'contrast', 'levels', 'exposure', 'adjust'],
   reference: 'Blender Bright/Contrast node',
   shader: 'color/brightness_contrast',

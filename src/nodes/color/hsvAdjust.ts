@@ -11,7 +11,13 @@ const hsvAdjust: NodeDefinition = {
   shader: 'color/hsv_adjust',
   inputs: {
     color: { default: [0.8, 0.3, 0.2, 1], widget: 'color' },
-    hue_shift: { default: 0, widget: 'slider', softMin: -0.5, softMax: 0.5, description: 'Turns (0.5 = complementary).' },
+    hue_shift: {
+      default: 0,
+      widget: 'slider',
+      softMin: -0.5,
+      softMax: 0.5,
+      description: 'Turns (0.5 = complementary).',
+    },
     saturation: { default: 1, widget: 'slider', min: 0, softMax: 2 },
     value: { default: 1, widget: 'slider', min: 0, softMax: 2 },
   },

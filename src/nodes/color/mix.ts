@@ -5,7 +5,8 @@ const mix: NodeDefinition = {
   type: 'color/mix',
   title: 'Mix Colours',
   category: 'color',
-  description: 'Blends colour b over colour a by a factor with a blend mode: mix, multiply, screen, overlay, add, subtract, difference, darken or lighten.',
+  description:
+    'Blends colour b over colour a by a factor with a blend mode: mix, multiply, screen, overlay, add, subtract, difference, darken or lighten.',
   keywords: ['mix colors', 'blend', 'blend mode', 'multiply', 'screen', 'overlay', 'add', 'composite', 'layer'],
   reference: 'W3C Compositing and Blending Level 1 (blend mode formulas)',
   shader: 'color/mix_colors',

@@ -7,11 +7,4 @@ import twist from './twist';
 import domainWarp from './domainWarp';
 
 /** Coordinate nodes, in palette order. */
-export const coordNodes: readonly NodeDefinition[] = [
-  translate,
-  rotate,
-  rotateEuler,
-  scale,
-  twist,
-  domainWarp,
-];
+export const coordNodes: readonly NodeDefinition[] = [translate, rotate, rotateEuler, scale, twist, domainWarp];

@@ -9,7 +9,12 @@ const translate: NodeDefinition = {
   keywords: ['move', 'offset', 'shift', 'position', 'mapping'],
   shader: 'coord/translate',
   inputs: {
-    p: { default: [0, 0, 0], widget: 'vector', implicit: 'position', description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.' },
+    p: {
+      default: [0, 0, 0],
+      widget: 'vector',
+      implicit: 'position',
+      description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.',
+    },
     offset: { default: [0, 0, 0], widget: 'vector' },
   },
 };

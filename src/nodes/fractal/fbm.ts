@@ -7,13 +7,30 @@ const fbm: NodeDefinition = {
   type: 'fractal/fbm',
   title: 'Fractal Sum (fBm)',
   category: 'fractal',
-  description: 'Sum of octaves of noise, each lacunarity times finer and gain times weaker: clouds, terrain, natural detail. Range about [-2, 2] for gain 0.5 (the basis range times (1 - gain^octaves) / (1 - gain)).',
-  keywords: ['fbm', 'fractional brownian motion', 'fractal', 'octaves', 'fractal sum', '1/f', 'clouds', 'terrain', 'musgrave'],
+  description:
+    'Sum of octaves of noise, each lacunarity times finer and gain times weaker: clouds, terrain, natural detail. Range about [-2, 2] for gain 0.5 (the basis range times (1 - gain^octaves) / (1 - gain)).',
+  keywords: [
+    'fbm',
+    'fractional brownian motion',
+    'fractal',
+    'octaves',
+    'fractal sum',
+    '1/f',
+    'clouds',
+    'terrain',
+    'musgrave',
+  ],
   reference: 'F. K. Musgrave, fBm, in Ebert et al., Texturing and Modeling: A Procedural Approach',
   shader: 'fractal/fbm',
   inputs: {
     ...octaveInputs,
-    gain: { default: 0.5, min: 0, softMax: 1, widget: 'slider', description: 'Amplitude ratio between successive octaves (lacunarity^-H).' },
+    gain: {
+      default: 0.5,
+      min: 0,
+      softMax: 1,
+      widget: 'slider',
+      description: 'Amplitude ratio between successive octaves (lacunarity^-H).',
+    },
   },
   settings: [basisSetting],
 };

@@ -7,15 +7,29 @@ const ridged: NodeDefinition = {
   type: 'fractal/ridged',
   title: 'Ridged Multifractal',
   category: 'fractal',
-  description: 'Octaves of (offset - |noise|)^2, each weighted by the one before, so sharp ridges gather detail: mountain ranges, veins. Range [0, about 2] for the defaults.',
+  description:
+    'Octaves of (offset - |noise|)^2, each weighted by the one before, so sharp ridges gather detail: mountain ranges, veins. Range [0, about 2] for the defaults.',
   keywords: ['ridged', 'multifractal', 'musgrave', 'mountains', 'ridges', 'terrain', 'fractal', 'octaves'],
-  reference: 'F. K. Musgrave, RidgedMultifractal, in Ebert et al., Texturing and Modeling: A Procedural Approach, ch. 16',
+  reference:
+    'F. K. Musgrave, RidgedMultifractal, in Ebert et al., Texturing and Modeling: A Procedural Approach, ch. 16',
   shader: 'fractal/ridged',
   inputs: {
     ...octaveInputs,
-    H: { default: 1, min: 0, softMax: 2, widget: 'slider', description: 'Fractal increment: octave i has amplitude lacunarity^(-H i).' },
+    H: {
+      default: 1,
+      min: 0,
+      softMax: 2,
+      widget: 'slider',
+      description: 'Fractal increment: octave i has amplitude lacunarity^(-H i).',
+    },
     offset: { default: 1, softMin: 0, softMax: 2, widget: 'slider', description: 'Raises the ridges; about 1.' },
-    gain: { default: 2, min: 0, softMax: 4, widget: 'slider', description: 'How strongly each octave\'s signal weights the next.' },
+    gain: {
+      default: 2,
+      min: 0,
+      softMax: 4,
+      widget: 'slider',
+      description: "How strongly each octave's signal weights the next.",
+    },
   },
   settings: [basisSetting],
 };

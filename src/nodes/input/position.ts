@@ -5,7 +5,8 @@ const position: NodeDefinition = {
   type: 'input/position',
   title: 'Position',
   category: 'input',
-  description: 'The texture-space position of the shaded point (solid textures are functions of it), and its x, y and z.',
+  description:
+    'The texture-space position of the shaded point (solid textures are functions of it), and its x, y and z.',
   keywords: ['coordinates', 'point', 'p', 'xyz', 'object', 'generated', 'location'],
   shader: 'input/texture_position',
 };

@@ -5,7 +5,8 @@ const remap: NodeDefinition = {
   type: 'math/remap',
   title: 'Remap',
   category: 'math',
-  description: 'Maps x linearly from the range [from min, from max] to [to min, to max], component-wise, optionally clamped to the target range.',
+  description:
+    'Maps x linearly from the range [from min, from max] to [to min, to max], component-wise, optionally clamped to the target range.',
   keywords: ['map range', 'rescale', 'normalise', 'normalize', 'fit', 'linear map'],
   shader: 'math/remap',
   inputs: {

@@ -5,7 +5,8 @@ const sineWave: NodeDefinition = {
   type: 'math/sine_wave',
   title: 'Sine Wave',
   category: 'math',
-  description: 'A sine wave of x with a frequency (cycles per unit), a phase (in cycles) and an amplitude; in [-amplitude, amplitude].',
+  description:
+    'A sine wave of x with a frequency (cycles per unit), a phase (in cycles) and an amplitude; in [-amplitude, amplitude].',
   keywords: ['sin', 'oscillator', 'periodic', 'frequency', 'phase', 'stripes', 'marble'],
   shader: 'math/sine_wave',
   inputs: {

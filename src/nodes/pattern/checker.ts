@@ -9,7 +9,12 @@ const checker: NodeDefinition = {
   keywords: ['checkerboard', 'chess', 'squares', 'tiles', 'cubes'],
   shader: 'pattern/checker',
   inputs: {
-    p: { default: [0, 0, 0], widget: 'vector', implicit: 'position', description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.' },
+    p: {
+      default: [0, 0, 0],
+      widget: 'vector',
+      implicit: 'position',
+      description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.',
+    },
     scale: { default: 4, widget: 'slider', softMin: 0, softMax: 20, description: 'Squares per unit.' },
   },
 };

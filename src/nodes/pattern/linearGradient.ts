@@ -9,7 +9,12 @@ const linearGradient: NodeDefinition = {
   keywords: ['gradient', 'ramp', 'linear', 'fade', 'blend'],
   shader: 'pattern/linear_gradient',
   inputs: {
-    p: { default: [0, 0, 0], widget: 'vector', implicit: 'position', description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.' },
+    p: {
+      default: [0, 0, 0],
+      widget: 'vector',
+      implicit: 'position',
+      description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.',
+    },
     start: { default: [-1, 0, 0], widget: 'vector' },
     end: { default: [1, 0, 0], widget: 'vector' },
   },

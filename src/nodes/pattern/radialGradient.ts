@@ -9,7 +9,12 @@ const radialGradient: NodeDefinition = {
   keywords: ['gradient', 'angle', 'angular', 'sweep', 'conic', 'polar'],
   shader: 'pattern/radial_gradient',
   inputs: {
-    p: { default: [0, 0, 0], widget: 'vector', implicit: 'position', description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.' },
+    p: {
+      default: [0, 0, 0],
+      widget: 'vector',
+      implicit: 'position',
+      description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.',
+    },
     center: { default: [0, 0, 0], widget: 'vector' },
   },
 };

@@ -9,7 +9,12 @@ const sphericalGradient: NodeDefinition = {
   keywords: ['gradient', 'radial', 'circle', 'sphere', 'falloff', 'vignette', 'distance'],
   shader: 'pattern/spherical_gradient',
   inputs: {
-    p: { default: [0, 0, 0], widget: 'vector', implicit: 'position', description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.' },
+    p: {
+      default: [0, 0, 0],
+      widget: 'vector',
+      implicit: 'position',
+      description: 'The point to evaluate at: connect a Position or UV. Unconnected, it is the texture position.',
+    },
     center: { default: [0, 0, 0], widget: 'vector' },
     radius: { default: 1, widget: 'slider', min: 0, softMax: 4 },
   },

@@ -5,7 +5,8 @@ const dot: NodeDefinition = {
   type: 'vector/dot',
   title: 'Dot Product',
   category: 'vector',
-  description: 'The dot product of a and b: the cosine of the angle between unit vectors, a projection, a facing ratio.',
+  description:
+    'The dot product of a and b: the cosine of the angle between unit vectors, a projection, a facing ratio.',
   keywords: ['dot', 'scalar product', 'projection', 'cosine', 'facing'],
   shader: 'vector/dot_product',
   inputs: {

@@ -196,12 +196,17 @@ export class MainPreview {
     const solid = (s: MainShape) => s !== '2d';
     if (solid(shape) !== solid(this.shapeValue)) this.needsCompile = true;
     this.shapeValue = shape;
-    if (shape !== '2d') this.cameraValue = { ...this.cameraValue, distance: framingDistance(shape, this.cameraValue.fovY) };
+    if (shape !== '2d')
+      this.cameraValue = { ...this.cameraValue, distance: framingDistance(shape, this.cameraValue.fovY) };
     this.invalidate();
   }
 
   setCamera(camera: OrbitCamera): void {
-    this.cameraValue = { ...camera, distance: Math.min(MAX_DISTANCE, Math.max(MIN_DISTANCE, camera.distance)), pitch: Math.max(-1.5, Math.min(1.5, camera.pitch)) };
+    this.cameraValue = {
+      ...camera,
+      distance: Math.min(MAX_DISTANCE, Math.max(MIN_DISTANCE, camera.distance)),
+      pitch: Math.max(-1.5, Math.min(1.5, camera.pitch)),
+    };
     this.invalidate();
   }
 
@@ -282,14 +287,23 @@ export class MainPreview {
 
   private hasWork(): boolean {
     // Nothing can be drawn before a program first links: a pending draw without one is no work.
-    return (this.needsCompile && this.doc !== null) || ((this.needsDraw || this.needsRefine) && this.good !== null) || this.current?.program.state === 'pending';
+    return (
+      (this.needsCompile && this.doc !== null) ||
+      ((this.needsDraw || this.needsRefine) && this.good !== null) ||
+      this.current?.program.state === 'pending'
+    );
   }
 
   private frame(): void {
     this.scheduled = false;
     if (this.disposed || this.device.lost) return;
     if (this.needsCompile && this.doc) this.compile(this.doc);
-    if (this.current && this.current.program.state === 'pending' && this.cache.update(this.current.program) !== 'pending') this.settle();
+    if (
+      this.current &&
+      this.current.program.state === 'pending' &&
+      this.cache.update(this.current.program) !== 'pending'
+    )
+      this.settle();
     if (this.needsUniforms && this.doc) this.refreshUniforms(this.doc);
     if (this.playing && this.animated) this.timeValue = (this.now() - this.playOrigin) / 1000;
     const animating = this.playing && this.animated;
@@ -299,7 +313,11 @@ export class MainPreview {
     // Refine a reduced frame once changes stop; never queue a frame while the last is still on the GPU.
     const wanted = this.needsDraw || animating || (this.needsRefine && !interacting);
     if (wanted && this.good && this.pacer.ready()) this.draw(this.good, interacting);
-    const again = this.current?.program.state === 'pending' || animating || (this.needsCompile && this.doc !== null) || ((this.needsDraw || this.needsRefine) && this.good !== null);
+    const again =
+      this.current?.program.state === 'pending' ||
+      animating ||
+      (this.needsCompile && this.doc !== null) ||
+      ((this.needsDraw || this.needsRefine) && this.good !== null);
     if (again) {
       this.scheduled = true;
       this.schedule(() => this.frame());
@@ -321,7 +339,17 @@ export class MainPreview {
       // this error and show that graph as if it were this one. Keep the last good one.
       if (this.current && this.current !== this.good) this.cache.release(this.current.program);
       this.current = this.good;
-      this.setErrors(errors.length > 0 ? errors : [{ severity: 'error', code: 'no-source', message: 'The compiler produced no shader for the graph output and gave no reason.' }]);
+      this.setErrors(
+        errors.length > 0
+          ? errors
+          : [
+              {
+                severity: 'error',
+                code: 'no-source',
+                message: 'The compiler produced no shader for the graph output and gave no reason.',
+              },
+            ],
+      );
       return;
     }
     const solid = this.solid();
@@ -341,7 +369,16 @@ export class MainPreview {
       return;
     }
     const time = usesTime(fragment.source) || (vertex !== null && usesTime(vertex.source));
-    const stage: Stage = { fragment, vertex, vertexSource, fragmentSource, program: this.cache.acquire(vertexSource, fragmentSource), uniforms, time, solid };
+    const stage: Stage = {
+      fragment,
+      vertex,
+      vertexSource,
+      fragmentSource,
+      program: this.cache.acquire(vertexSource, fragmentSource),
+      uniforms,
+      time,
+      solid,
+    };
     if (current && current !== this.good) this.cache.release(current.program);
     this.current = stage;
     if (stage.program.state !== 'pending') this.settle();
@@ -361,7 +398,17 @@ export class MainPreview {
       const log = error?.log ?? '';
       const result = error?.stage === 'vertex' ? current.vertex : current.fragment;
       const mapped = error && error.stage !== 'link' && result ? this.compiler.mapGlslLog(log, result) : [];
-      this.setErrors(mapped.length > 0 ? mapped : [{ severity: 'error', code: 'glsl', message: `The main preview's ${error?.stage ?? 'link'} stage failed: ${log.trim() || 'no log'}` }]);
+      this.setErrors(
+        mapped.length > 0
+          ? mapped
+          : [
+              {
+                severity: 'error',
+                code: 'glsl',
+                message: `The main preview's ${error?.stage ?? 'link'} stage failed: ${log.trim() || 'no log'}`,
+              },
+            ],
+      );
     }
   }
 
@@ -397,7 +444,8 @@ export class MainPreview {
     const [fullW, fullH] = this.size();
     // While changes stream in, shade only as many pixels as the GPU managed in its budget.
     const allowance = this.pacer.allowance;
-    const scale = interacting && fullW * fullH > allowance ? Math.max(MIN_SCALE, Math.sqrt(allowance / (fullW * fullH))) : 1;
+    const scale =
+      interacting && fullW * fullH > allowance ? Math.max(MIN_SCALE, Math.sqrt(allowance / (fullW * fullH))) : 1;
     const w = Math.max(1, Math.round(fullW * scale));
     const h = Math.max(1, Math.round(fullH * scale));
     this.needsRefine = scale < 1;
@@ -409,7 +457,13 @@ export class MainPreview {
       uniforms.tg_lightDirection = { type: 'vec3', value: headlight(this.cameraValue) };
       uniforms.tg_displacementScale = { type: 'float', value: this.displacementScale };
     }
-    const params = { program: stage.program.program!, mesh: this.mesh(stage.solid ? this.shapeValue : '2d'), uniforms, clear: this.background, depthTest: stage.solid };
+    const params = {
+      program: stage.program.program!,
+      mesh: this.mesh(stage.solid ? this.shapeValue : '2d'),
+      uniforms,
+      clear: this.background,
+      depthTest: stage.solid,
+    };
     if (this.ownDevice) {
       this.device.setCanvasSize(w, h);
       this.device.draw({ ...params, target: null });
@@ -434,7 +488,10 @@ export class MainPreview {
       const pixels = flipRows(this.device.readPixels(this.target) as Uint8Array, w, h);
       const image = new ImageData(pixels as Uint8ClampedArray<ArrayBuffer>, w, h);
       if (w === fullW && h === fullH) this.context2d?.putImageData(image, 0, 0);
-      else void createImageBitmap(image).then((bitmap) => (this.context2d?.drawImage(bitmap, 0, 0, fullW, fullH), bitmap.close()));
+      else
+        void createImageBitmap(image).then(
+          (bitmap) => (this.context2d?.drawImage(bitmap, 0, 0, fullW, fullH), bitmap.close()),
+        );
     }
     this.pacer.endFrame();
     this.frameDrawn();
@@ -469,7 +526,8 @@ export class MainPreview {
   }
 
   private view(w: number, h: number): SurfaceView {
-    if (this.shapeValue !== '2d') return { shape: shapeOf(this.shapeValue), camera: this.cameraValue, time: this.timeValue };
+    if (this.shapeValue !== '2d')
+      return { shape: shapeOf(this.shapeValue), camera: this.cameraValue, time: this.timeValue };
     return { shape: 'plane', sliceRect: squareTexelSlice(this.sliceValue, w, h), time: this.timeValue };
   }
 
@@ -521,7 +579,12 @@ export class MainPreview {
       drag = { ...drag, x: e.clientX, y: e.clientY };
       if (this.shapeValue === '2d') {
         const scale = this.sliceValue[3] / Math.max(1, canvas.clientHeight || canvas.height);
-        this.setSlice([this.sliceValue[0] - dx * scale, this.sliceValue[1] + dy * scale, this.sliceValue[2], this.sliceValue[3]]);
+        this.setSlice([
+          this.sliceValue[0] - dx * scale,
+          this.sliceValue[1] + dy * scale,
+          this.sliceValue[2],
+          this.sliceValue[3],
+        ]);
       } else {
         const c = this.cameraValue;
         this.setCamera({ ...c, yaw: c.yaw - dx * 0.01, pitch: c.pitch + dy * 0.01 });
@@ -565,17 +628,20 @@ export class MainPreview {
   }
 }
 
-
 function shapeOf(shape: Exclude<MainShape, '2d'>): Shape {
   // The 3D plane uses the solid path (camera, displacement); 'plane' for surfaceView means the 2D slice.
   return shape === 'plane' ? 'sphere' : shape;
 }
 
 /** Roughly the radius each shape shows from a three-quarter view (the cube's corners reach sqrt 3, but never all at once). */
-const SHAPE_RADIUS: Readonly<Record<Exclude<MainShape, '2d'>, number>> = { sphere: 1, cylinder: 1.3, cube: 1.45, plane: 1.15 };
+const SHAPE_RADIUS: Readonly<Record<Exclude<MainShape, '2d'>, number>> = {
+  sphere: 1,
+  cylinder: 1.3,
+  cube: 1.45,
+  plane: 1.15,
+};
 
 /** The camera distance at which a shape fills about 80% of the view's height, leaving room for displacement. */
 function framingDistance(shape: Exclude<MainShape, '2d'>, fovY: number): number {
   return (1.25 * SHAPE_RADIUS[shape]) / Math.sin(fovY / 2);
 }
-

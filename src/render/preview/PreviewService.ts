@@ -173,7 +173,11 @@ export class PreviewService {
   private disposed = false;
   private readonly unsubscribe: (() => void) | null;
   private readonly pacer: GpuPacer;
-  private upstream: { edges: GraphDocument['edges']; into: Map<string, string[]> | null; counts: Map<string, number> } | null = null;
+  private upstream: {
+    edges: GraphDocument['edges'];
+    into: Map<string, string[]> | null;
+    counts: Map<string, number>;
+  } | null = null;
 
   constructor(device: PreviewDevice, options: PreviewServiceOptions = {}) {
     this.device = device;
@@ -185,7 +189,9 @@ export class PreviewService {
     this.maxEntries = options.maxEntries ?? 512;
     this.cpuImages = options.cpuImages ?? false;
     this.makeSurface = options.surface ?? (() => createCanvasSurface({ cpu: this.cpuImages }));
-    this.schedule = options.schedule ?? ((cb) => (typeof requestAnimationFrame === 'function' ? requestAnimationFrame(() => cb()) : setTimeout(cb, 16)));
+    this.schedule =
+      options.schedule ??
+      ((cb) => (typeof requestAnimationFrame === 'function' ? requestAnimationFrame(() => cb()) : setTimeout(cb, 16)));
     this.now = options.now ?? (() => performance.now());
     this.unsubscribe = device.onContextEvent?.((event) => this.onContextEvent(event)) ?? null;
     this.pacer = new GpuPacer(device, this.now, { gpuBudgetMs: options.gpuBudgetMsPerFrame });
@@ -197,7 +203,13 @@ export class PreviewService {
   }
 
   /** Time spent in preview frames (work per animation frame, for the debug overlay and benchmarks). */
-  get timing(): { readonly frames: number; readonly lastMs: number; readonly maxMs: number; readonly totalMs: number; readonly recentMs: readonly number[] } {
+  get timing(): {
+    readonly frames: number;
+    readonly lastMs: number;
+    readonly maxMs: number;
+    readonly totalMs: number;
+    readonly recentMs: readonly number[];
+  } {
     return { ...this.frameTiming, recentMs: [...this.recentFrames] };
   }
 
@@ -286,7 +298,12 @@ export class PreviewService {
       width: entry.width,
       height: entry.height,
       version: entry.version,
-      stale: failed || entry.needsCompile || entry.needsRender || entry.current !== entry.good || entry.issued !== entry.shown,
+      stale:
+        failed ||
+        entry.needsCompile ||
+        entry.needsRender ||
+        entry.current !== entry.good ||
+        entry.issued !== entry.shown,
       diagnostics: entry.diagnostics,
     };
   }
@@ -303,8 +320,10 @@ export class PreviewService {
     const size = entry.size;
     const px = Math.min(size - 1, Math.max(0, Math.floor(u * size)));
     // Image row from the top -> GL row from the bottom.
-    const row = entry.mode === 'plot' ? Math.floor(size / 2) : size - 1 - Math.min(size - 1, Math.max(0, Math.floor(v * size)));
-    if (entry.readout && entry.readout.version === entry.version && entry.readout.px === px && entry.readout.py === row) return entry.readout.value;
+    const row =
+      entry.mode === 'plot' ? Math.floor(size / 2) : size - 1 - Math.min(size - 1, Math.max(0, Math.floor(v * size)));
+    if (entry.readout && entry.readout.version === entry.version && entry.readout.px === px && entry.readout.py === row)
+      return entry.readout.value;
     const float = this.device.floatTargets !== false;
     const format: TargetFormat = float ? 'rgba32f' : 'rgba8';
     const target = this.target(1, 1, format);
@@ -312,7 +331,8 @@ export class PreviewService {
     this.drawState(state, target, mode, size, [px, row, 1, 1], false);
     const pixel = this.device.readPixels(target);
     const scale = float ? 1 : 1 / 255;
-    const value = pixel[3] * scale === NO_SURFACE ? null : Array.from(pixel.subarray(0, state.channels), (x) => x * scale);
+    const value =
+      pixel[3] * scale === NO_SURFACE ? null : Array.from(pixel.subarray(0, state.channels), (x) => x * scale);
     entry.readout = { version: entry.version, px, py: row, value };
     return value;
   }
@@ -450,7 +470,12 @@ export class PreviewService {
     this.pacer.endFrame();
     const spent = this.now() - start;
     const t = this.frameTiming;
-    this.frameTiming = { frames: t.frames + 1, lastMs: spent, maxMs: Math.max(t.maxMs, spent), totalMs: t.totalMs + spent };
+    this.frameTiming = {
+      frames: t.frames + 1,
+      lastMs: spent,
+      maxMs: Math.max(t.maxMs, spent),
+      totalMs: t.totalMs + spent,
+    };
     this.recentFrames.push(spent);
     if (this.recentFrames.length > 256) this.recentFrames.shift();
     this.emitChanges();
@@ -545,7 +570,9 @@ export class PreviewService {
     markOnce('tg:preview-compile');
     // The output node's preview is the graph output itself (what the main preview and the CLI show).
     const isOutput = entry.path.length === 0 && doc.nodes.some((n) => n.id === entry.node && n.type === OUTPUT_TYPE);
-    const target: CompileTarget = isOutput ? { kind: 'output' } : { kind: 'node', node: entry.node, port: entry.port, path: entry.path };
+    const target: CompileTarget = isOutput
+      ? { kind: 'output' }
+      : { kind: 'node', node: entry.node, port: entry.port, path: entry.path };
     const result = this.compiler.compile(doc, { target });
     const errors = result.diagnostics.filter((d) => d.severity === 'error');
     if (errors.length > 0 || result.source === '') {
@@ -604,7 +631,15 @@ export class PreviewService {
       entry.diagnostics =
         mapped.length > 0
           ? mapped
-          : [{ severity: 'error', code: 'glsl', message: `The ${error?.stage ?? 'link'} stage failed to compile: ${log.trim()}`, node: entry.node, path: entry.path }];
+          : [
+              {
+                severity: 'error',
+                code: 'glsl',
+                message: `The ${error?.stage ?? 'link'} stage failed to compile: ${log.trim()}`,
+                node: entry.node,
+                path: entry.path,
+              },
+            ];
       this.changed.add(entry.key);
     }
   }
@@ -689,7 +724,14 @@ export class PreviewService {
     );
   }
 
-  private drawState(state: Compiled, target: TargetHandle | null, mode: 'slice' | 'sphere', size: number, tile: PixelRect, lit: boolean): void {
+  private drawState(
+    state: Compiled,
+    target: TargetHandle | null,
+    mode: 'slice' | 'sphere',
+    size: number,
+    tile: PixelRect,
+    lit: boolean,
+  ): void {
     const view = this.view(mode);
     const uniforms: Record<string, UniformInput> = { ...state.uniforms, ...viewUniforms(view, size, size, tile) };
     if (mode === 'sphere') {
@@ -709,7 +751,9 @@ export class PreviewService {
   }
 
   private view(mode: 'slice' | 'sphere'): SurfaceView {
-    return mode === 'sphere' ? { shape: 'sphere', camera: DEFAULT_CAMERA, time: this.time } : { shape: 'plane', time: this.time };
+    return mode === 'sphere'
+      ? { shape: 'sphere', camera: DEFAULT_CAMERA, time: this.time }
+      : { shape: 'plane', time: this.time };
   }
 
   private mesh(shape: Shape): MeshHandle {
@@ -788,5 +832,11 @@ function headlight(): [number, number, number] {
 }
 
 function noSourceDiagnostic(entry: Entry): Diagnostic {
-  return { severity: 'error', code: 'no-source', message: `The compiler produced no shader for node "${entry.node}" and gave no reason; check that the node has an output.`, node: entry.node, path: entry.path };
+  return {
+    severity: 'error',
+    code: 'no-source',
+    message: `The compiler produced no shader for node "${entry.node}" and gave no reason; check that the node has an output.`,
+    node: entry.node,
+    path: entry.path,
+  };
 }

@@ -30,7 +30,8 @@ export function createCanvasSurface(options: { readonly cpu?: boolean } = {}): P
   let canvas: OffscreenCanvas | HTMLCanvasElement | null = null;
   let context: OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D | null = null;
   let bitmap: ImageBitmap | null = null;
-  const blank = () => (canvas ??= typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(1, 1) : document.createElement('canvas'));
+  const blank = () =>
+    (canvas ??= typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(1, 1) : document.createElement('canvas'));
   return {
     get source(): CanvasImageSource {
       return bitmap ?? blank();
@@ -42,10 +43,19 @@ export function createCanvasSurface(options: { readonly cpu?: boolean } = {}): P
       if (c.width !== width || c.height !== height || !context) {
         c.width = width;
         c.height = height;
-        context = c.getContext('2d', context2dSettings(options.cpu ? 'cpu' : 'gpu')) as OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D | null;
+        context = c.getContext('2d', context2dSettings(options.cpu ? 'cpu' : 'gpu')) as
+          OffscreenCanvasRenderingContext2D | CanvasRenderingContext2D | null;
       }
       if (!context) return;
-      context.putImageData(new ImageData(new Uint8ClampedArray(pixels.buffer as ArrayBuffer, pixels.byteOffset, pixels.byteLength), width, height), 0, 0);
+      context.putImageData(
+        new ImageData(
+          new Uint8ClampedArray(pixels.buffer as ArrayBuffer, pixels.byteOffset, pixels.byteLength),
+          width,
+          height,
+        ),
+        0,
+        0,
+      );
     },
     putBitmap(next) {
       bitmap?.close();
@@ -62,6 +72,7 @@ export function createCanvasSurface(options: { readonly cpu?: boolean } = {}): P
 export function flipRows(pixels: Uint8Array, width: number, height: number): Uint8ClampedArray {
   const out = new Uint8ClampedArray(pixels.length);
   const stride = width * 4;
-  for (let y = 0; y < height; y++) out.set(pixels.subarray((height - 1 - y) * stride, (height - y) * stride), y * stride);
+  for (let y = 0; y < height; y++)
+    out.set(pixels.subarray((height - 1 - y) * stride, (height - y) * stride), y * stride);
   return out;
 }

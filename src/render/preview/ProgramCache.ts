@@ -153,7 +153,18 @@ export class ProgramCache {
     const base = hashSources(vertexSource, fragmentSource);
     let key = base;
     for (let i = 1; this.entries.has(key); i++) key = `${base}#${i}`;
-    const entry: Entry = { key, vertexSource, fragmentSource, state: 'pending', program: null, error: null, pending: null, fence: null, refs: 0, lastUsed: 0 };
+    const entry: Entry = {
+      key,
+      vertexSource,
+      fragmentSource,
+      state: 'pending',
+      program: null,
+      error: null,
+      pending: null,
+      fence: null,
+      refs: 0,
+      lastUsed: 0,
+    };
     if (isParallel(this.device)) {
       entry.pending = this.device.beginProgram(vertexSource, fragmentSource);
       // Asking for the link status of a program the GPU process has not reached blocks the page

@@ -52,7 +52,7 @@ export function documentChange(prev: GraphDocument | null, next: GraphDocument):
   }
   // A structural change inside a definition restructures every instance of it, and so
   // every definition holding such an instance, up to the root.
-  for (let grew = changedDefs.size > 0; grew; ) {
+  for (let grew = changedDefs.size > 0; grew;) {
     grew = false;
     for (const [id, def] of Object.entries(next.groups)) {
       const hit = def.nodes.filter((n) => n.group !== undefined && changedDefs.has(n.group)).map((n) => n.id);

@@ -6,7 +6,11 @@
  * on the slice. The main preview's 2D view and PNG export share it, so an export at the
  * view's aspect is the view's picture at another resolution.
  */
-export function squareTexelSlice(slice: readonly [number, number, number, number], width: number, height: number): [number, number, number, number] {
+export function squareTexelSlice(
+  slice: readonly [number, number, number, number],
+  width: number,
+  height: number,
+): [number, number, number, number] {
   const [x, y, sw, sh] = slice;
   const aspect = width / height;
   const rw = aspect >= 1 ? sw * aspect : sw;

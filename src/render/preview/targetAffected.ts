@@ -22,9 +22,11 @@ export function targetAffected(doc: GraphDocument, change: DocumentChange, targe
   let edges: readonly Edge[] = doc.edges;
   let graphChange: GraphChange | undefined = change.root;
   for (let level = 0; level <= target.path.length; level++) {
-    const focus = level < target.path.length ? target.path[level] : (target.node ?? nodes.find((n) => n.type === OUTPUT_TYPE)?.id);
+    const focus =
+      level < target.path.length ? target.path[level] : (target.node ?? nodes.find((n) => n.type === OUTPUT_TYPE)?.id);
     if (focus === undefined) return true;
-    if (graphChange && graphChange.structural.size > 0 && upstreamHits(focus, edges, graphChange.structural)) return true;
+    if (graphChange && graphChange.structural.size > 0 && upstreamHits(focus, edges, graphChange.structural))
+      return true;
     if (level === target.path.length) break;
     const instance = nodes.find((n) => n.id === focus);
     const def = instance?.group !== undefined ? doc.groups[instance.group] : undefined;

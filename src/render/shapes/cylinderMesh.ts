@@ -24,7 +24,10 @@ export function cylinderMesh(segments = 96, rows = 48): MeshData {
     normals.set(nrm, k * 3);
     uvs.set(uv, k * 2);
   };
-  const around = (i: number): [number, number] => [Math.sin((i / segments) * 2 * Math.PI), Math.cos((i / segments) * 2 * Math.PI)];
+  const around = (i: number): [number, number] => [
+    Math.sin((i / segments) * 2 * Math.PI),
+    Math.cos((i / segments) * 2 * Math.PI),
+  ];
   ys.forEach((y, j) => {
     for (let i = 0; i <= segments; i++) {
       const [x, z] = around(i);

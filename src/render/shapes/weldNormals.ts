@@ -6,7 +6,8 @@
  */
 
 /** Rounds a coordinate so positions computed along different faces compare equal. */
-const key = (p: Float32Array, i: number): string => `${Math.round(p[i] * 1e5)},${Math.round(p[i + 1] * 1e5)},${Math.round(p[i + 2] * 1e5)}`;
+const key = (p: Float32Array, i: number): string =>
+  `${Math.round(p[i] * 1e5)},${Math.round(p[i + 1] * 1e5)},${Math.round(p[i + 2] * 1e5)}`;
 
 /** Rewrites `normals` in place (three floats per vertex) so coincident vertices share one normal. */
 export function weldNormals(positions: Float32Array, normals: Float32Array): void {

@@ -19,7 +19,9 @@ export interface GuestProgram {
 }
 
 /** A program, or the stage that failed with the driver's log ('lost' when the context is gone). */
-export type GuestProgramResult = { readonly ok: true; readonly program: GuestProgram } | { readonly ok: false; readonly stage: 'vertex' | 'fragment' | 'link' | 'lost'; readonly log: string };
+export type GuestProgramResult =
+  | { readonly ok: true; readonly program: GuestProgram }
+  | { readonly ok: false; readonly stage: 'vertex' | 'fragment' | 'link' | 'lost'; readonly log: string };
 
 /** One draw: a program over a shape, into the canvas, a framebuffer of the host's, or a texture. */
 export interface GuestDraw {
@@ -56,9 +58,19 @@ export class GuestContext {
   constructor(readonly gl: WebGL2RenderingContext) {}
 
   /** A WebGL2 context of a canvas for a renderer of its own (unpremultiplied, preserved); throws with what to do when there is none. */
-  static open(canvas: HTMLCanvasElement | OffscreenCanvas, attributes?: WebGLContextAttributes): WebGL2RenderingContext {
-    const gl = canvas.getContext('webgl2', { premultipliedAlpha: false, preserveDrawingBuffer: true, ...attributes }) as WebGL2RenderingContext | null;
-    if (!gl) throw new Error('createRenderer: this canvas has no WebGL2 context (getContext("webgl2") returned null: WebGL2 is unavailable, or the canvas already has a 2D or WebGL1 context); use a fresh canvas in a browser with WebGL2');
+  static open(
+    canvas: HTMLCanvasElement | OffscreenCanvas,
+    attributes?: WebGLContextAttributes,
+  ): WebGL2RenderingContext {
+    const gl = canvas.getContext('webgl2', {
+      premultipliedAlpha: false,
+      preserveDrawingBuffer: true,
+      ...attributes,
+    }) as WebGL2RenderingContext | null;
+    if (!gl)
+      throw new Error(
+        'createRenderer: this canvas has no WebGL2 context (getContext("webgl2") returned null: WebGL2 is unavailable, or the canvas already has a 2D or WebGL1 context); use a fresh canvas in a browser with WebGL2',
+      );
     return gl;
   }
 
@@ -98,8 +110,10 @@ export class GuestContext {
     const linked = gl.getProgramParameter(program, gl.LINK_STATUS) as boolean;
     let failure: GuestProgramResult | null = null;
     if (!linked) {
-      if (!gl.getShaderParameter(fs, gl.COMPILE_STATUS)) failure = { ok: false, stage: 'fragment', log: gl.getShaderInfoLog(fs) ?? '' };
-      else if (!gl.getShaderParameter(vs, gl.COMPILE_STATUS)) failure = { ok: false, stage: 'vertex', log: gl.getShaderInfoLog(vs) ?? '' };
+      if (!gl.getShaderParameter(fs, gl.COMPILE_STATUS))
+        failure = { ok: false, stage: 'fragment', log: gl.getShaderInfoLog(fs) ?? '' };
+      else if (!gl.getShaderParameter(vs, gl.COMPILE_STATUS))
+        failure = { ok: false, stage: 'vertex', log: gl.getShaderInfoLog(vs) ?? '' };
       else failure = { ok: false, stage: 'link', log: gl.getProgramInfoLog(program) ?? '' };
     }
     gl.detachShader(program, vs);
@@ -132,18 +146,30 @@ export class GuestContext {
    * while the size stays; linear filtering, mipmaps, repeat wrapping). Solids get a depth
    * buffer of that size. Mipmaps are rebuilt afterwards when asked.
    */
-  drawToTexture(params: Omit<GuestDraw, 'viewport'>, width: number, height: number, options: { readonly mipmaps: boolean; readonly texture?: WebGLTexture }): WebGLTexture {
+  drawToTexture(
+    params: Omit<GuestDraw, 'viewport'>,
+    width: number,
+    height: number,
+    options: { readonly mipmaps: boolean; readonly texture?: WebGLTexture },
+  ): WebGLTexture {
     const gl = this.gl;
     return asGuest(gl, () => {
       const texture = options.texture ?? this.ownTexture(width, height, options.mipmaps);
       this.framebuffer ??= gl.createFramebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
       gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, params.clear ? this.depthBuffer(width, height) : null);
+      gl.framebufferRenderbuffer(
+        gl.FRAMEBUFFER,
+        gl.DEPTH_ATTACHMENT,
+        gl.RENDERBUFFER,
+        params.clear ? this.depthBuffer(width, height) : null,
+      );
       const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
       if (status !== gl.FRAMEBUFFER_COMPLETE) {
         this.detach();
-        throw new Error(`renderToTexture: the texture cannot be drawn into (framebuffer status 0x${status.toString(16)}); pass an RGBA8 texture of at least ${width} x ${height}, or none to use the renderer's own`);
+        throw new Error(
+          `renderToTexture: the texture cannot be drawn into (framebuffer status 0x${status.toString(16)}); pass an RGBA8 texture of at least ${width} x ${height}, or none to use the renderer's own`,
+        );
       }
       this.drawIn(params, [0, 0, width, height]);
       // Detached so the host may sample the texture without a feedback loop on our framebuffer.
@@ -227,7 +253,12 @@ export class GuestContext {
       gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
     }
     gl.bindVertexArray(null);
-    return { vao, buffers, count: mesh.indices ? mesh.indices.length : mesh.positions.length / 3, indexed: mesh.indices !== undefined };
+    return {
+      vao,
+      buffers,
+      count: mesh.indices ? mesh.indices.length : mesh.positions.length / 3,
+      indexed: mesh.indices !== undefined,
+    };
   }
 
   private depthBuffer(width: number, height: number): WebGLRenderbuffer {
@@ -266,7 +297,12 @@ export class GuestContext {
 }
 
 /** Sets `uniforms` on `program`, the program in use; locations are looked up once into `locations`. */
-function setUniforms(gl: WebGL2RenderingContext, program: WebGLProgram, locations: Map<string, WebGLUniformLocation | null>, uniforms: Readonly<Record<string, UniformInput>>): void {
+function setUniforms(
+  gl: WebGL2RenderingContext,
+  program: WebGLProgram,
+  locations: Map<string, WebGLUniformLocation | null>,
+  uniforms: Readonly<Record<string, UniformInput>>,
+): void {
   for (const [name, input] of Object.entries(uniforms)) {
     let location = locations.get(name);
     if (location === undefined) {
@@ -278,7 +314,12 @@ function setUniforms(gl: WebGL2RenderingContext, program: WebGLProgram, location
 }
 
 /** Sets `uniforms` on a program of the host's (glslFunction's uniforms in its shader), leaving its current program bound. */
-export function uploadToHostProgram(gl: WebGL2RenderingContext, program: WebGLProgram, locations: Map<string, WebGLUniformLocation | null>, uniforms: Readonly<Record<string, UniformInput>>): void {
+export function uploadToHostProgram(
+  gl: WebGL2RenderingContext,
+  program: WebGLProgram,
+  locations: Map<string, WebGLUniformLocation | null>,
+  uniforms: Readonly<Record<string, UniformInput>>,
+): void {
   const previous = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram | null;
   if (previous !== program) gl.useProgram(program);
   setUniforms(gl, program, locations, uniforms);

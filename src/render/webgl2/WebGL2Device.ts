@@ -114,7 +114,9 @@ export class WebGL2Device implements Device {
     };
     const gl = canvas.getContext('webgl2', attributes) as WebGL2RenderingContext | null;
     if (!gl) {
-      throw new Error('WebGL2 is not available in this browser (getContext("webgl2") returned null); previews need WebGL2 — try a current Chrome, Firefox or Safari, or enable hardware acceleration.');
+      throw new Error(
+        'WebGL2 is not available in this browser (getContext("webgl2") returned null); previews need WebGL2 — try a current Chrome, Firefox or Safari, or enable hardware acceleration.',
+      );
     }
     this.gl = gl;
     canvas.addEventListener('webglcontextlost', this.onLost as EventListener);
@@ -210,7 +212,9 @@ export class WebGL2Device implements Device {
 
   createTarget(width: number, height: number, format: TargetFormat): TargetHandle {
     if (format === 'rgba32f' && !this.floatOk) {
-      throw new Error('RGBA32F render targets need the WebGL extension EXT_color_buffer_float, which this browser does not offer; use an rgba8 target (values are then clamped to [0, 1]).');
+      throw new Error(
+        'RGBA32F render targets need the WebGL extension EXT_color_buffer_float, which this browser does not offer; use an rgba8 target (values are then clamped to [0, 1]).',
+      );
     }
     const w = Math.max(1, Math.floor(width));
     const h = Math.max(1, Math.floor(height));
@@ -233,7 +237,10 @@ export class WebGL2Device implements Device {
     const gl = this.gl;
     const program = this.programs.get(params.program.id);
     const mesh = this.meshes.get(params.mesh.id);
-    if (!program) throw new Error(`draw: program ${params.program.id} does not exist (deleted, or not finished: call pollProgram until it returns a result).`);
+    if (!program)
+      throw new Error(
+        `draw: program ${params.program.id} does not exist (deleted, or not finished: call pollProgram until it returns a result).`,
+      );
     if (!mesh) throw new Error(`draw: mesh ${params.mesh.id} does not exist (deleted?).`);
     if (!program.program) this.rebuildProgram(program);
     if (!mesh.vao) this.buildMesh(mesh);
@@ -405,11 +412,21 @@ export class WebGL2Device implements Device {
     const done = this.programs.get(pending.id);
     if (done) return { ok: true, program: { id: pending.id } };
     const record = this.pending.get(pending.id);
-    if (!record) return { ok: false, error: { stage: 'link', log: `program ${pending.id} was deleted before it finished linking` } };
+    if (!record)
+      return {
+        ok: false,
+        error: { stage: 'link', log: `program ${pending.id} was deleted before it finished linking` },
+      };
     const gl = this.gl;
     if (this.lost || !record.program) {
       this.pending.delete(pending.id);
-      return { ok: false, error: { stage: 'link', log: 'the WebGL context is lost; the program will be built again once the browser restores it' } };
+      return {
+        ok: false,
+        error: {
+          stage: 'link',
+          log: 'the WebGL context is lost; the program will be built again once the browser restores it',
+        },
+      };
     }
     if (!wait && this.parallel && !gl.getProgramParameter(record.program, COMPLETION_STATUS_KHR)) return null;
     this.pending.delete(pending.id);
@@ -442,9 +459,14 @@ export class WebGL2Device implements Device {
   private programError(record: ProgramRecord): ProgramError {
     const gl = this.gl;
     const [vs, fs] = record.shaders;
-    if (fs && !gl.getShaderParameter(fs, gl.COMPILE_STATUS)) return { stage: 'fragment', log: gl.getShaderInfoLog(fs) ?? '' };
-    if (vs && !gl.getShaderParameter(vs, gl.COMPILE_STATUS)) return { stage: 'vertex', log: gl.getShaderInfoLog(vs) ?? '' };
-    return { stage: 'link', log: (record.program && gl.getProgramInfoLog(record.program)) || 'link failed without a log' };
+    if (fs && !gl.getShaderParameter(fs, gl.COMPILE_STATUS))
+      return { stage: 'fragment', log: gl.getShaderInfoLog(fs) ?? '' };
+    if (vs && !gl.getShaderParameter(vs, gl.COMPILE_STATUS))
+      return { stage: 'vertex', log: gl.getShaderInfoLog(vs) ?? '' };
+    return {
+      stage: 'link',
+      log: (record.program && gl.getProgramInfoLog(record.program)) || 'link failed without a log',
+    };
   }
 
   private releaseProgram(record: ProgramRecord): void {
@@ -541,7 +563,9 @@ export class WebGL2Device implements Device {
       gl.deleteTexture(texture);
       gl.deleteRenderbuffer(depth);
       gl.deleteFramebuffer(framebuffer);
-      throw new Error(`createTarget: a ${width}x${height} ${format} framebuffer is incomplete (status 0x${status.toString(16)}); try a smaller size or an rgba8 target.`);
+      throw new Error(
+        `createTarget: a ${width}x${height} ${format} framebuffer is incomplete (status 0x${status.toString(16)}); try a smaller size or an rgba8 target.`,
+      );
     }
     record.texture = texture;
     record.depth = depth;

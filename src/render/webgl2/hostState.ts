@@ -4,7 +4,18 @@
  * own state cache stays true and it needs no reset call.
  */
 
-const CAPABILITIES = ['BLEND', 'CULL_FACE', 'DEPTH_TEST', 'SCISSOR_TEST', 'STENCIL_TEST', 'POLYGON_OFFSET_FILL', 'SAMPLE_ALPHA_TO_COVERAGE', 'SAMPLE_COVERAGE', 'RASTERIZER_DISCARD', 'DITHER'] as const;
+const CAPABILITIES = [
+  'BLEND',
+  'CULL_FACE',
+  'DEPTH_TEST',
+  'SCISSOR_TEST',
+  'STENCIL_TEST',
+  'POLYGON_OFFSET_FILL',
+  'SAMPLE_ALPHA_TO_COVERAGE',
+  'SAMPLE_COVERAGE',
+  'RASTERIZER_DISCARD',
+  'DITHER',
+] as const;
 
 type Capability = (typeof CAPABILITIES)[number];
 

@@ -8,7 +8,12 @@ export type UniformData = number | boolean | readonly number[];
 export type UploadKind = UniformType | 'mat3' | 'mat4';
 
 /** Uploads `value` to `location` of the program currently in use. */
-export function uploadUniform(gl: WebGL2RenderingContext, location: WebGLUniformLocation, type: UploadKind, value: UniformData | Float32Array): void {
+export function uploadUniform(
+  gl: WebGL2RenderingContext,
+  location: WebGLUniformLocation,
+  type: UploadKind,
+  value: UniformData | Float32Array,
+): void {
   switch (type) {
     case 'float':
       gl.uniform1f(location, Number(value));

@@ -5,11 +5,18 @@ import { codeNode, Harness, makeDoc, NOISE_CODE, TINT_CODE } from '../harness';
 
 function setup(edges = true) {
   const doc = makeDoc(
-    [codeNode('a', NOISE_CODE, 0, 0, { scale: 2 }), codeNode('b', TINT_CODE, 400, 40), codeNode('c', TINT_CODE, 400, 500)],
+    [
+      codeNode('a', NOISE_CODE, 0, 0, { scale: 2 }),
+      codeNode('b', TINT_CODE, 400, 40),
+      codeNode('c', TINT_CODE, 400, 500),
+    ],
     edges ? [{ id: 'e1', from: { node: 'a', port: 'out' }, to: { node: 'b', port: 'x' } }] : [],
   );
   const h = new Harness(doc);
-  const tm = new ToolManager(h, { renameNode: (n) => h.calls.push(['rename', n]), convertToCode: (n) => h.calls.push(['convert', n]) });
+  const tm = new ToolManager(h, {
+    renameNode: (n) => h.calls.push(['rename', n]),
+    convertToCode: (n) => h.calls.push(['convert', n]),
+  });
   const screenOf = (x: number, y: number) => worldToScreen(h.cam, { x, y });
   return { h, tm, screenOf };
 }
@@ -95,7 +102,8 @@ describe('tool state machines', () => {
   it('shift-drag on empty space box-selects, adding to the selection', () => {
     const { h, tm, screenOf } = setup();
     h.sel = new Set(['c']);
-    const a = screenOf(-50, -50), b = screenOf(600, 100);
+    const a = screenOf(-50, -50),
+      b = screenOf(600, 100);
     tm.down(h.at(a, { shift: true }));
     tm.move(h.at(b, { shift: true }));
     expect(tm.overlay()).toMatchObject({ kind: 'box' });
@@ -106,7 +114,13 @@ describe('tool state machines', () => {
   it('dragging from an output to a compatible input connects them as one step', () => {
     const { h, tm } = setup(false);
     const out = worldToScreen(h.cam, h.layouts().get('a')!.outputs[0].socket);
-    const inp = worldToScreen(h.cam, h.layouts().get('c')!.inputs.find((p) => p.name === 'x')!.socket);
+    const inp = worldToScreen(
+      h.cam,
+      h
+        .layouts()
+        .get('c')!
+        .inputs.find((p) => p.name === 'x')!.socket,
+    );
     tm.down(h.at(out));
     tm.move(h.at(inp));
     expect(tm.overlay()).toMatchObject({ kind: 'wire', valid: true });
@@ -137,15 +151,33 @@ describe('tool state machines', () => {
 
   it('dragging a connected input end away disconnects; onto another input reconnects', () => {
     const { h, tm } = setup();
-    const end = worldToScreen(h.cam, h.layouts().get('b')!.inputs.find((p) => p.name === 'x')!.socket);
+    const end = worldToScreen(
+      h.cam,
+      h
+        .layouts()
+        .get('b')!
+        .inputs.find((p) => p.name === 'x')!.socket,
+    );
     tm.down(h.at(end));
     tm.up(h.at({ x: end.x - 150, y: end.y + 300 }));
     expect(h.calls).toEqual([['disconnect', 'e1']]);
     expect(h.doc.edges).toEqual([]);
 
     const { h: h2, tm: tm2 } = setup();
-    const end2 = worldToScreen(h2.cam, h2.layouts().get('b')!.inputs.find((p) => p.name === 'x')!.socket);
-    const other = worldToScreen(h2.cam, h2.layouts().get('c')!.inputs.find((p) => p.name === 'x')!.socket);
+    const end2 = worldToScreen(
+      h2.cam,
+      h2
+        .layouts()
+        .get('b')!
+        .inputs.find((p) => p.name === 'x')!.socket,
+    );
+    const other = worldToScreen(
+      h2.cam,
+      h2
+        .layouts()
+        .get('c')!
+        .inputs.find((p) => p.name === 'x')!.socket,
+    );
     tm2.down(h2.at(end2));
     tm2.move(h2.at(other));
     tm2.up(h2.at(other));
@@ -156,7 +188,10 @@ describe('tool state machines', () => {
   it('dragging a slider changes the value as one gesture; Shift drags ten times finer', () => {
     const { h, tm } = setup(false);
     h.cam = { ...h.cam, zoom: 2 };
-    const w = h.layouts().get('a')!.widgets.find((x) => x.param === 'scale')!;
+    const w = h
+      .layouts()
+      .get('a')!
+      .widgets.find((x) => x.param === 'scale')!;
     const s = worldToScreen(h.cam, { x: w.rect.x + w.rect.w / 2, y: w.rect.y + w.rect.h / 2 });
     tm.down(h.at(s));
     tm.move(h.at({ x: s.x + 50, y: s.y }));
@@ -177,7 +212,10 @@ describe('tool state machines', () => {
 
   it('clicking a slider without dragging opens typed entry and changes nothing', () => {
     const { h, tm } = setup(false);
-    const w = h.layouts().get('a')!.widgets.find((x) => x.param === 'scale')!;
+    const w = h
+      .layouts()
+      .get('a')!
+      .widgets.find((x) => x.param === 'scale')!;
     const s = worldToScreen(h.cam, { x: w.rect.x + 30, y: w.rect.y + 5 });
     tm.down(h.at(s));
     tm.up(h.at(s));

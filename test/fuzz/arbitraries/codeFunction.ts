@@ -25,7 +25,28 @@ export interface GeneratedCode {
   readonly outputs: readonly ExpectedPort[];
 }
 
-const WORDS = ['p', 'q', 'k', 'v', 'w', 't', 'amount', 'scale', 'seed', 'mask', 'value', 'height', 'col', 'shade', 'warp', 'base', 'edge', 'rate', 'mix', 'uv'];
+const WORDS = [
+  'p',
+  'q',
+  'k',
+  'v',
+  'w',
+  't',
+  'amount',
+  'scale',
+  'seed',
+  'mask',
+  'value',
+  'height',
+  'col',
+  'shade',
+  'warp',
+  'base',
+  'edge',
+  'rate',
+  'mix',
+  'uv',
+];
 const CONCRETE: readonly PortType[] = ['float', 'vec2', 'vec3', 'vec4', 'int', 'bool'];
 
 interface Var {
@@ -91,9 +112,19 @@ class Exprs {
       case 'vec4':
         return this.vecExpr(type, d);
       case 'int':
-        return this.ch.pick([() => `int(${this.expr('float', d)})`, () => `(${this.expr('int', d)} + ${this.ch.int(5)})`, () => `(${this.expr('int', d)} * 2)`, () => `int(sign(${this.expr('float', d)}))`])();
+        return this.ch.pick([
+          () => `int(${this.expr('float', d)})`,
+          () => `(${this.expr('int', d)} + ${this.ch.int(5)})`,
+          () => `(${this.expr('int', d)} * 2)`,
+          () => `int(sign(${this.expr('float', d)}))`,
+        ])();
       case 'bool':
-        return this.ch.pick([() => `(${this.expr('float', d)} > ${this.num()})`, () => `!${this.expr('bool', d)}`, () => `(${this.expr('bool', d)} && ${this.expr('bool', d)})`, () => `(${this.expr('int', d)} == 2)`])();
+        return this.ch.pick([
+          () => `(${this.expr('float', d)} > ${this.num()})`,
+          () => `!${this.expr('bool', d)}`,
+          () => `(${this.expr('bool', d)} && ${this.expr('bool', d)})`,
+          () => `(${this.expr('int', d)} == 2)`,
+        ])();
       default:
         return this.ch.pick([
           () => `genType(${this.expr('float', d)})`,
@@ -151,7 +182,11 @@ class Exprs {
       () => `sin(${this.expr(type, d)})`,
       () => `normalize(${this.expr(type, d)} + ${type}(1.5))`,
     ];
-    if (type === 'vec3') options.push(() => `vec3(${this.expr('vec2', d)}, ${this.expr('float', d)})`, () => `${this.expr('vec4', d)}.xyz`);
+    if (type === 'vec3')
+      options.push(
+        () => `vec3(${this.expr('vec2', d)}, ${this.expr('float', d)})`,
+        () => `${this.expr('vec4', d)}.xyz`,
+      );
     if (type === 'vec2') options.push(() => `${this.expr('vec3', d)}.zy`);
     if (type === 'vec4') {
       options.push(() => `vec4(${this.expr('vec3', d)}, 1.0)`);
@@ -230,17 +265,32 @@ export function generateCode(ch: Choices, maxParams = 5): GeneratedCode {
   if (ch.chance(0.3)) {
     const acc = names.next();
     const i = names.next();
-    body.push(`    float ${acc} = 0.0;`, `    for (int ${i} = 0; ${i} < ${1 + ch.int(8)}; ${i}++) {`, `        ${acc} += float(${i}) * ${exprs.expr('float')};`, '    }');
+    body.push(
+      `    float ${acc} = 0.0;`,
+      `    for (int ${i} = 0; ${i} < ${1 + ch.int(8)}; ${i}++) {`,
+      `        ${acc} += float(${i}) * ${exprs.expr('float')};`,
+      '    }',
+    );
     vars.push({ name: acc, type: 'float' });
   }
   if (ch.chance(0.2)) {
     const flag = names.next();
-    body.push(`    float ${flag} = 1.0;`, `    if (${exprs.expr('bool')}) {`, `        ${flag} = ${exprs.expr('float')};`, '    }');
+    body.push(
+      `    float ${flag} = 1.0;`,
+      `    if (${exprs.expr('bool')}) {`,
+      `        ${flag} = ${exprs.expr('float')};`,
+      '    }',
+    );
     vars.push({ name: flag, type: 'float' });
   }
   for (const o of outParams) body.push(`    ${o.name} = ${exprs.expr(o.type)};`);
   if (returnType !== 'void') body.push(`    return ${exprs.expr(returnType)};`);
   lines.push(`${returnType} ${entry}(${params.join(', ')}) {`, ...body, '}');
   if (ch.chance(0.2)) lines.push('/* end */');
-  return { code: lines.join('\n') + (ch.chance(0.7) ? '\n' : ''), generic: generic && signatureGeneric, inputs, outputs };
+  return {
+    code: lines.join('\n') + (ch.chance(0.7) ? '\n' : ''),
+    generic: generic && signatureGeneric,
+    inputs,
+    outputs,
+  };
 }

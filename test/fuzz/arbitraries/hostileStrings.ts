@@ -44,7 +44,23 @@ export const hostileText: fc.Arbitrary<string> = fc.oneof(
 );
 
 /** Ids within ID_PATTERN that are GLSL words or generated names, behind a zero-padded index so they sort like the plain ids. */
-const ID_WORDS = ['main', 'void', 'float', 'uniform', 'gl_FragColor', 'tg_position', 'u_n0_x', 'c0_0', 'n1_add', 'g0', '-', '_', '__', 'define', 'x--y'];
+const ID_WORDS = [
+  'main',
+  'void',
+  'float',
+  'uniform',
+  'gl_FragColor',
+  'tg_position',
+  'u_n0_x',
+  'c0_0',
+  'n1_add',
+  'g0',
+  '-',
+  '_',
+  '__',
+  'define',
+  'x--y',
+];
 
 /** A Strings that writes `pool`'s hostile texts wherever a user string goes. */
 export function hostileStrings(pool: readonly string[]): Strings {
@@ -74,7 +90,11 @@ export function commentedCode(pool: readonly string[]): Strings['code'] {
   // does a backslash at its end: line continuation, tested on its own), */ ends a block.
   // Control characters are refused anywhere in a code node (graph/codeText.ts: NUL ends the
   // text for GLSL compilers, a lone CR ends a // comment early); tested on their own.
-  const line = (s: string) => s.replace(/[\r\n\u2028\u2029]/g, ' ').replace(/[\u0000-\u0008\u000b-\u001f\u007f]/g, '').replace(/\\+$/, '');
+  const line = (s: string) =>
+    s
+      .replace(/[\r\n\u2028\u2029]/g, ' ')
+      .replace(/[\u0000-\u0008\u000b-\u001f\u007f]/g, '')
+      .replace(/\\+$/, '');
   // Block comments stay on one line too: the compiler refuses a line starting with # even
   // inside a block comment (conservative: the parser keeps directives as opaque lines).
   const block = (s: string) => line(s).replace(/\*\//g, '* /');
@@ -84,7 +104,10 @@ export function commentedCode(pool: readonly string[]): Strings['code'] {
   return (_ch, code) => {
     const first = code.indexOf('\n');
     const head = `// ${line(next())}\n`;
-    const body = first < 0 ? `${code} /* ${block(next())} */` : `${code.slice(0, first)} /* ${block(next())} */${code.slice(first)}`;
+    const body =
+      first < 0
+        ? `${code} /* ${block(next())} */`
+        : `${code.slice(0, first)} /* ${block(next())} */${code.slice(first)}`;
     return head + body;
   };
 }

@@ -23,7 +23,8 @@ export function locations(value: unknown): { path: Path; value: unknown }[] {
     if (item.path.length >= MAX_DEPTH) continue;
     const v = item.value;
     if (Array.isArray(v)) v.forEach((c, i) => work.push({ path: [...item.path, i], value: c }));
-    else if (typeof v === 'object' && v !== null) for (const k of Object.keys(v)) work.push({ path: [...item.path, k], value: (v as Record<string, unknown>)[k] });
+    else if (typeof v === 'object' && v !== null)
+      for (const k of Object.keys(v)) work.push({ path: [...item.path, k], value: (v as Record<string, unknown>)[k] });
   }
   return out;
 }
@@ -44,7 +45,13 @@ export function clone<T>(value: T, depth = 0): T {
   if (Array.isArray(value)) return value.map((v) => clone(v, depth + 1)) as T;
   if (typeof value !== 'object' || value === null) return value;
   const out: Record<string, unknown> = {};
-  for (const k of Object.keys(value)) Object.defineProperty(out, k, { value: clone((value as Record<string, unknown>)[k], depth + 1), enumerable: true, writable: true, configurable: true });
+  for (const k of Object.keys(value))
+    Object.defineProperty(out, k, {
+      value: clone((value as Record<string, unknown>)[k], depth + 1),
+      enumerable: true,
+      writable: true,
+      configurable: true,
+    });
   return out as T;
 }
 
@@ -52,7 +59,13 @@ export function clone<T>(value: T, depth = 0): T {
 export function setAt(root: unknown, path: Path, value: unknown): unknown {
   if (path.length === 0) return value;
   const parent = at(root, path.slice(0, -1));
-  if (typeof parent === 'object' && parent !== null) Object.defineProperty(parent, path[path.length - 1], { value, enumerable: true, writable: true, configurable: true });
+  if (typeof parent === 'object' && parent !== null)
+    Object.defineProperty(parent, path[path.length - 1], {
+      value,
+      enumerable: true,
+      writable: true,
+      configurable: true,
+    });
   return root;
 }
 
@@ -65,7 +78,9 @@ export function deepValue(depth: number, kind: 'array' | 'object'): unknown {
 
 /** The same nesting as JSON text (JSON.stringify of such a value would recurse). */
 export function deepText(depth: number, kind: 'array' | 'object'): string {
-  return kind === 'array' ? '['.repeat(depth) + '0' + ']'.repeat(depth) : '{"a":'.repeat(depth) + '0' + '}'.repeat(depth);
+  return kind === 'array'
+    ? '['.repeat(depth) + '0' + ']'.repeat(depth)
+    : '{"a":'.repeat(depth) + '0' + '}'.repeat(depth);
 }
 
 /** Stand-ins for 10,000-level nested values (see hostileValue). */
@@ -86,13 +101,43 @@ export const RESERVED = ['__proto__', 'constructor', 'prototype'] as const;
 export const hostileString: fc.Arbitrary<string> = fc.oneof(
   fc.string({ unit: 'binary', maxLength: 40 }),
   fc.string({ unit: fc.integer({ min: 0, max: 0x1f }).map((c) => String.fromCharCode(c)), maxLength: 10 }),
-  fc.constantFrom('', '\u0000', '\ud800', '\udfff', 'a\u2028b\u2029', '\u202eevil', '\ufeff', 'e\u0301', '🎨🖌️', '\\', '"', '\u001b[2J\u001b]0;pwned\u0007', '__proto__', 'constructor', 'toString', 'hasOwnProperty'),
+  fc.constantFrom(
+    '',
+    '\u0000',
+    '\ud800',
+    '\udfff',
+    'a\u2028b\u2029',
+    '\u202eevil',
+    '\ufeff',
+    'e\u0301',
+    '🎨🖌️',
+    '\\',
+    '"',
+    '\u001b[2J\u001b]0;pwned\u0007',
+    '__proto__',
+    'constructor',
+    'toString',
+    'hasOwnProperty',
+  ),
   fc.integer({ min: 1000, max: 100_000 }).map((n) => 'x'.repeat(n)),
 );
 
 /** Hostile numbers: non-finite, huge, tiny, negative zero, past 2^53. */
 export const hostileNumber: fc.Arbitrary<number> = fc.oneof(
-  fc.constantFrom(NaN, Infinity, -Infinity, -0, 1e308, -1e308, Number.MAX_VALUE, Number.MIN_VALUE, 2 ** 53 + 2, -(2 ** 63), 2 ** 31, 0.1 + 0.2),
+  fc.constantFrom(
+    NaN,
+    Infinity,
+    -Infinity,
+    -0,
+    1e308,
+    -1e308,
+    Number.MAX_VALUE,
+    Number.MIN_VALUE,
+    2 ** 53 + 2,
+    -(2 ** 63),
+    2 ** 31,
+    0.1 + 0.2,
+  ),
   fc.double(),
 );
 
@@ -117,7 +162,15 @@ export type Mutation =
 export const mutationArb: fc.Arbitrary<Mutation> = fc.oneof(
   { weight: 5, arbitrary: fc.record({ kind: fc.constant('replace' as const), where: fc.nat(), value: hostileValue }) },
   { weight: 1, arbitrary: fc.record({ kind: fc.constant('delete' as const), where: fc.nat() }) },
-  { weight: 2, arbitrary: fc.record({ kind: fc.constant('add' as const), where: fc.nat(), key: fc.oneof(fc.constantFrom(...RESERVED), hostileString), value: hostileValue }) },
+  {
+    weight: 2,
+    arbitrary: fc.record({
+      kind: fc.constant('add' as const),
+      where: fc.nat(),
+      key: fc.oneof(fc.constantFrom(...RESERVED), hostileString),
+      value: hostileValue,
+    }),
+  },
   { weight: 1, arbitrary: fc.record({ kind: fc.constant('duplicate' as const), where: fc.nat() }) },
 );
 
@@ -145,7 +198,8 @@ export function mutate(doc: unknown, mutations: readonly Mutation[]): { value: u
       if (Array.isArray(parent) && typeof key === 'number') {
         if (m.kind === 'delete') parent.splice(key, 1);
         else parent.splice(key, 0, clone(parent[key]));
-      } else if (typeof parent === 'object' && parent !== null && m.kind === 'delete') delete (parent as Record<string, unknown>)[key];
+      } else if (typeof parent === 'object' && parent !== null && m.kind === 'delete')
+        delete (parent as Record<string, unknown>)[key];
       changed.push(target.path.slice(0, -1));
     }
   }

@@ -20,12 +20,19 @@ function number(ch: Choices, spec: InputSpec): number {
 /** A colour ramp of 1 to 16 stops, positions in any order. */
 export function rampValue(ch: Choices): RampValue {
   const count = 1 + ch.int(16);
-  const stops = Array.from({ length: count }, () => ({ pos: ch.unit(), color: [ch.unit(), ch.unit(), ch.unit(), ch.unit()] as [number, number, number, number] }));
+  const stops = Array.from({ length: count }, () => ({
+    pos: ch.unit(),
+    color: [ch.unit(), ch.unit(), ch.unit(), ch.unit()] as [number, number, number, number],
+  }));
   return { interpolation: ch.pick(['linear', 'constant', 'smooth'] as const), stops };
 }
 
 /** A value for an input of `type` (a port type, 'ramp', 'float[16]' or 'vec4[16]'). */
-export function paramValue(ch: Choices, type: PortType | 'ramp' | 'float[16]' | 'vec4[16]', spec: InputSpec = {}): ParamValue {
+export function paramValue(
+  ch: Choices,
+  type: PortType | 'ramp' | 'float[16]' | 'vec4[16]',
+  spec: InputSpec = {},
+): ParamValue {
   if (spec.options && spec.options.length) return ch.pick(spec.options).value;
   switch (type) {
     case 'ramp':

@@ -9,7 +9,15 @@
  */
 import fc from 'fast-check';
 import { canConvert } from '../../../src/graph/conversions';
-import type { Edge, GraphDocument, GroupDefinition, InterfacePort, NodeInstance, ParamValue, PortType } from '../../../src/graph/types';
+import type {
+  Edge,
+  GraphDocument,
+  GroupDefinition,
+  InterfacePort,
+  NodeInstance,
+  ParamValue,
+  PortType,
+} from '../../../src/graph/types';
 import { libraryNodes } from '../../../src/nodes/library';
 import { definitionPorts } from '../../../src/nodes/ports';
 import type { InputSpec, NodeDefinition } from '../../../src/nodes/types';
@@ -184,16 +192,30 @@ class Builder {
     if (k < LIBRARY.length) {
       const def = LIBRARY[k];
       const ports = definitionPorts(def);
-      plan = { inputs: ports.inputs.map((p) => ({ name: p.name, type: p.type, connectable: p.connectable, spec: p.spec })), outputs: ports.outputs };
+      plan = {
+        inputs: ports.inputs.map((p) => ({ name: p.name, type: p.type, connectable: p.connectable, spec: p.spec })),
+        outputs: ports.outputs,
+      };
       node = this.node(def.type, id, this.settings(ch, def));
     } else if (k < LIBRARY.length + 12) {
       const generated = generateCode(ch);
-      plan = { inputs: generated.inputs.map((p) => ({ name: p.name, type: p.type as PlanInput['type'], connectable: p.type !== 'ramp' && !p.type.endsWith('[16]'), spec: {} })), outputs: generated.outputs as PlanNode['outputs'] };
+      plan = {
+        inputs: generated.inputs.map((p) => ({
+          name: p.name,
+          type: p.type as PlanInput['type'],
+          connectable: p.type !== 'ramp' && !p.type.endsWith('[16]'),
+          spec: {},
+        })),
+        outputs: generated.outputs as PlanNode['outputs'],
+      };
       node = { ...this.node('code', id), code: this.strings.code(ch, generated.code) };
       this.code.push({ scope: where, node: id, expected: generated });
     } else {
       const def = groups[(k - LIBRARY.length - 12) % groups.length];
-      plan = { inputs: def.inputs.map((p) => ({ name: p.name, type: p.type, connectable: true, spec: {} })), outputs: def.outputs };
+      plan = {
+        inputs: def.inputs.map((p) => ({ name: p.name, type: p.type, connectable: true, spec: {} })),
+        outputs: def.outputs,
+      };
       node = { ...this.node('group', id), group: def.id };
     }
     this.coverage.types.add(node.type);
@@ -202,12 +224,14 @@ class Builder {
     const connected = new Set(scope.edges.filter((e) => e.to.node === id).map((e) => e.to.port));
     for (const input of plan.inputs) {
       if (connected.has(input.name) || !ch.chance(0.6)) continue;
-      const type = input.type === 'genType' ? (ch.chance(0.5) ? 'float' : ch.pick(['vec2', 'vec3', 'vec4'] as const)) : input.type;
+      const type =
+        input.type === 'genType' ? (ch.chance(0.5) ? 'float' : ch.pick(['vec2', 'vec3', 'vec4'] as const)) : input.type;
       params[input.name] = paramValue(ch, type, input.spec);
     }
     Object.assign(params, this.strings.extraParams(ch));
     scope.nodes.push({ ...node, params, ...this.cosmetics(ch) });
-    for (const out of plan.outputs) scope.sources.push({ node: id, port: out.name, type: out.type === 'genType' ? genType : out.type, used: false });
+    for (const out of plan.outputs)
+      scope.sources.push({ node: id, port: out.name, type: out.type === 'genType' ? genType : out.type, used: false });
   }
 
   /** Wires the node's connectable inputs; returns what genType resolves to. */
@@ -215,7 +239,9 @@ class Builder {
     const chosen = new Map<string, Source>();
     for (const input of plan.inputs) {
       if (!input.connectable || !ch.chance(0.7)) continue;
-      const fits = scope.sources.filter((s) => (input.type === 'genType' ? true : canConvert(s.type, input.type as PortType)));
+      const fits = scope.sources.filter((s) =>
+        input.type === 'genType' ? true : canConvert(s.type, input.type as PortType),
+      );
       if (!fits.length) continue;
       const fresh = fits.filter((s) => !s.used);
       chosen.set(input.name, ch.pick(fresh.length && ch.chance(0.7) ? fresh : fits));
@@ -223,9 +249,15 @@ class Builder {
     // Dropping a wire can only narrow genType, and narrowing only helps bool sources: repeat until every wire converts.
     let genType: PortType = 'float';
     for (;;) {
-      const widths = plan.inputs.filter((p) => p.type === 'genType' && chosen.has(p.name)).map((p) => WIDTH[chosen.get(p.name)!.type]);
+      const widths = plan.inputs
+        .filter((p) => p.type === 'genType' && chosen.has(p.name))
+        .map((p) => WIDTH[chosen.get(p.name)!.type]);
       genType = BY_WIDTH[Math.max(0, ...widths)];
-      const bad = plan.inputs.find((p) => chosen.has(p.name) && !canConvert(chosen.get(p.name)!.type, p.type === 'genType' ? genType : (p.type as PortType)));
+      const bad = plan.inputs.find(
+        (p) =>
+          chosen.has(p.name) &&
+          !canConvert(chosen.get(p.name)!.type, p.type === 'genType' ? genType : (p.type as PortType)),
+      );
       if (!bad) break;
       chosen.delete(bad.name);
     }
@@ -235,7 +267,11 @@ class Builder {
       source.used = true;
       const to = input.type === 'genType' ? genType : (input.type as PortType);
       this.coverage.conversions.add(`${source.type}->${to}`);
-      scope.edges.push({ id: this.strings.edgeId(this.edgeCount++), from: { node: source.node, port: source.port }, to: { node: id, port: input.name } });
+      scope.edges.push({
+        id: this.strings.edgeId(this.edgeCount++),
+        from: { node: source.node, port: source.port },
+        to: { node: id, port: input.name },
+      });
     }
     return genType;
   }
@@ -248,7 +284,11 @@ class Builder {
     const source = ch.pick(fresh.length && ch.chance(0.8) ? fresh : fits);
     source.used = true;
     this.coverage.conversions.add(`${source.type}->${type}`);
-    scope.edges.push({ id: this.strings.edgeId(this.edgeCount++), from: { node: source.node, port: source.port }, to: { node, port } });
+    scope.edges.push({
+      id: this.strings.edgeId(this.edgeCount++),
+      from: { node: source.node, port: source.port },
+      to: { node, port },
+    });
   }
 
   private settings(ch: Choices, def: NodeDefinition): Record<string, string> | undefined {
@@ -272,12 +312,22 @@ class Builder {
   }
 
   node(type: string, id: string, settings?: Record<string, string>): NodeInstance {
-    return { id, type, position: [this.nodeCount * 180, (this.nodeCount % 3) * 120], params: {}, ...(settings ? { settings } : {}) };
+    return {
+      id,
+      type,
+      position: [this.nodeCount * 180, (this.nodeCount % 3) * 120],
+      params: {},
+      ...(settings ? { settings } : {}),
+    };
   }
 }
 
 /** Builds the document a plan describes, recording coverage. */
-export function buildGraph(plan: GraphPlan, strings: Strings = PLAIN_STRINGS, coverage: Coverage = newCoverage()): BuiltGraph {
+export function buildGraph(
+  plan: GraphPlan,
+  strings: Strings = PLAIN_STRINGS,
+  coverage: Coverage = newCoverage(),
+): BuiltGraph {
   const b = new Builder(strings, coverage);
   const groups = b.groups(plan.groups);
   const root: BuiltScope = { nodes: [], edges: [], sources: [], code: [] };
@@ -296,7 +346,9 @@ export function buildGraph(plan: GraphPlan, strings: Strings = PLAIN_STRINGS, co
     nodes: root.nodes,
     edges: root.edges,
     groups: Object.fromEntries(groups.map((g) => [g.id, g])),
-    ...(docCh.chance(0.5) ? { view: { x: docCh.between(-500, 500), y: docCh.between(-500, 500), zoom: 0.1 + docCh.unit() * 4 } } : {}),
+    ...(docCh.chance(0.5)
+      ? { view: { x: docCh.between(-500, 500), y: docCh.between(-500, 500), zoom: 0.1 + docCh.unit() * 4 } }
+      : {}),
   };
   const consumed = new Set(root.edges.map((e) => e.from.node));
   const sinks = root.nodes.filter((n) => n.type !== 'output/surface' && !consumed.has(n.id)).map((n) => n.id);

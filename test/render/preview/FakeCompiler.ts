@@ -16,22 +16,32 @@ export class FakeCompiler implements PreviewCompiler {
     const node = target && target.kind === 'node' ? target.node : 'out';
     this.calls.push(node);
     const nodes = new Map(doc.nodes.map((n) => [n.id, n]));
-    if (!nodes.has(node)) return { source: '', uniforms: [], nodeLines: [], diagnostics: [{ severity: 'error', code: 'unknown-node', message: `no node ${node}`, node }] };
+    if (!nodes.has(node))
+      return {
+        source: '',
+        uniforms: [],
+        nodeLines: [],
+        diagnostics: [{ severity: 'error', code: 'unknown-node', message: `no node ${node}`, node }],
+      };
     const seen = new Set<string>([node]);
     const stack = [node];
     while (stack.length) {
       const id = stack.pop()!;
-      for (const e of doc.edges) if (e.to.node === id && !seen.has(e.from.node)) {
-        seen.add(e.from.node);
-        stack.push(e.from.node);
-      }
+      for (const e of doc.edges)
+        if (e.to.node === id && !seen.has(e.from.node)) {
+          seen.add(e.from.node);
+          stack.push(e.from.node);
+        }
     }
     const ids = [...seen].sort();
     const lines = ['#version 300 es', 'precision highp float;', 'uniform float tg_time;', 'out vec4 tg_fragColor;'];
     const uniforms: UniformBinding[] = [];
     for (const id of ids) {
       const n = nodes.get(id)!;
-      const inputs = doc.edges.filter((e) => e.to.node === id).map((e) => `${e.from.node}.${e.from.port}->${e.to.port}`).sort();
+      const inputs = doc.edges
+        .filter((e) => e.to.node === id)
+        .map((e) => `${e.from.node}.${e.from.port}->${e.to.port}`)
+        .sort();
       lines.push(`// ${id} ${n.type} ${JSON.stringify(n.settings ?? {})} ${inputs.join(',')} ${n.code ?? ''}`);
       for (const [param, value] of Object.entries(n.params)) {
         const name = `u_${id}_${param}`;

@@ -1,5 +1,15 @@
 /** A Device that records calls instead of drawing: lets the cache and scheduler be tested in Node. */
-import type { Device, DeviceStats, DrawParams, MeshData, MeshHandle, ProgramHandle, ProgramResult, TargetFormat, TargetHandle } from '../../../src/render/Device';
+import type {
+  Device,
+  DeviceStats,
+  DrawParams,
+  MeshData,
+  MeshHandle,
+  ProgramHandle,
+  ProgramResult,
+  TargetFormat,
+  TargetHandle,
+} from '../../../src/render/Device';
 
 export class FakeDevice implements Device {
   readonly info = { kind: 'fake', renderer: 'fake', version: 'fake', maxTextureSize: 4096, maxRenderbufferSize: 4096 };
@@ -19,7 +29,8 @@ export class FakeDevice implements Device {
   createProgram(vs: string, fs: string): ProgramResult {
     this.compiles += 2;
     this.links++;
-    if (fs.includes(this.failMarker)) return { ok: false, error: { stage: 'fragment', log: 'ERROR: 0:3: syntax error' } };
+    if (fs.includes(this.failMarker))
+      return { ok: false, error: { stage: 'fragment', log: 'ERROR: 0:3: syntax error' } };
     const id = this.next++;
     this.live.set(id, { vs, fs });
     return { ok: true, program: { id } };

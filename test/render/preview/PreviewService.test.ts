@@ -5,18 +5,43 @@ import type { PreviewSurface } from '../../../src/render/preview/PreviewSurface'
 import { FakeCompiler } from './FakeCompiler';
 import { FakeDevice } from './FakeDevice';
 
-const node = (id: string, type: string, params: NodeInstance['params'] = {}, code?: string): NodeInstance => ({ id, type, position: [0, 0], params, code });
-const edge = (from: string, to: string, port = 'a'): Edge => ({ id: `${from}-${to}-${port}`, from: { node: from, port: 'out' }, to: { node: to, port } });
+const node = (id: string, type: string, params: NodeInstance['params'] = {}, code?: string): NodeInstance => ({
+  id,
+  type,
+  position: [0, 0],
+  params,
+  code,
+});
+const edge = (from: string, to: string, port = 'a'): Edge => ({
+  id: `${from}-${to}-${port}`,
+  from: { node: from, port: 'out' },
+  to: { node: to, port },
+});
 
 // noise -> mix -> out ; side -> sideSink (not upstream of mix)
 const doc0: GraphDocument = {
   format: 'texgraph/1',
-  nodes: [node('noise', 'noise/perlin3', { scale: 2 }), node('mix', 'math/add', { b: 0.5 }), node('side', 'code', {}, 'float f() { return 1.0; }'), node('sideSink', 'math/add'), node('out', 'output/surface')],
+  nodes: [
+    node('noise', 'noise/perlin3', { scale: 2 }),
+    node('mix', 'math/add', { b: 0.5 }),
+    node('side', 'code', {}, 'float f() { return 1.0; }'),
+    node('sideSink', 'math/add'),
+    node('out', 'output/surface'),
+  ],
   edges: [edge('noise', 'mix'), edge('mix', 'out', 'color'), edge('side', 'sideSink')],
   groups: {},
 };
-const edit = (doc: GraphDocument, id: string, f: (n: NodeInstance) => NodeInstance): GraphDocument => ({ ...doc, nodes: doc.nodes.map((n) => (n.id === id ? f(n) : n)) });
-const request = (id: string, size = 64, mode: PreviewRequest['mode'] = 'slice'): PreviewRequest => ({ key: previewKey([], id), path: [], node: id, size, mode });
+const edit = (doc: GraphDocument, id: string, f: (n: NodeInstance) => NodeInstance): GraphDocument => ({
+  ...doc,
+  nodes: doc.nodes.map((n) => (n.id === id ? f(n) : n)),
+});
+const request = (id: string, size = 64, mode: PreviewRequest['mode'] = 'slice'): PreviewRequest => ({
+  key: previewKey([], id),
+  path: [],
+  node: id,
+  size,
+  mode,
+});
 const ALL = ['noise', 'mix', 'side', 'sideSink', 'out'].map((id) => request(id));
 
 class RecordingSurface implements PreviewSurface {
@@ -79,7 +104,12 @@ describe('PreviewService images', () => {
     const device = new SnapshotDevice();
     const surfaces: RecordingSurface[] = [];
     const frames: (() => void)[] = [];
-    const service = new PreviewService(device, { compiler: new FakeCompiler(), cpuImages, surface: () => (surfaces.push(new RecordingSurface()), surfaces.at(-1)!), schedule: (cb) => frames.push(cb) });
+    const service = new PreviewService(device, {
+      compiler: new FakeCompiler(),
+      cpuImages,
+      surface: () => (surfaces.push(new RecordingSurface()), surfaces.at(-1)!),
+      schedule: (cb) => frames.push(cb),
+    });
     service.setDocument(doc0);
     service.setVisible([request('noise'), request('mix')]);
     while (frames.length > 0) frames.shift()!();
