@@ -2,7 +2,7 @@
  * Code nodes at the size people paste, in the editor (figures printed, not timed
  * assertions): a graph with a 2,000-line code node opens and previews; typing one
  * character in the node's code editor gives an updated node preview (the figure includes
- * the overlay's 350 ms commit delay), and the keystroke's own main-thread work (CodeMirror
+ * the overlay's 150 ms commit delay), and the keystroke's own main-thread work (CodeMirror
  * and what texgraph does synchronously with it) is read from the Event Timing API, which
  * reports only events of 16 ms or more. Then the same with a 10,000-line node.
  */
@@ -118,7 +118,7 @@ for (const lines of [2000, 10000]) {
     const previews = runs.map((r) => r.preview.toFixed(0)).join(', ');
     const events = runs.map((r) => (r.longestEvent === null ? '<16' : r.longestEvent.toFixed(1))).join(', ');
     console.log(
-      `${lines}-line code node: load ${loadMs.toFixed(0)} ms, first previews settled ${firstPreview} ms; typing one character -> updated preview ${previews} ms (350 ms of it the commit delay); longest key-event processing ${events} ms`,
+      `${lines}-line code node: load ${loadMs.toFixed(0)} ms, first previews settled ${firstPreview} ms; typing one character -> updated preview ${previews} ms (150 ms of it the commit delay); longest key-event processing ${events} ms`,
     );
   });
 }
