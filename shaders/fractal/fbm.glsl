@@ -11,14 +11,26 @@
 // +-(1 - gain^octaves) / (1 - gain) times the basis range; [-2, 2] for gain 0.5 and a
 // [-1, 1] basis.
 float fbm(vec3 p, float w, float octaves, float lacunarity, float gain, vec3 period, bool filtered) {
-    float footprint = filtered ? tg_footprint(p) : 0.0;
+    float sum = 0.0;
+    float f = 1.0;
+    float amp = 1.0;
+    if (!filtered) {
+        // one sample an octave, the same sum as the plan below gives at footprint 0, without
+        // its grid loops (llvmpipe ran those several times slower even for one sample)
+        for (int i = 0; i < 16; i++) {
+            float count = clamp(octaves - float(i), 0.0, 1.0);
+            if (count <= 0.0) break;
+            sum += count * amp * basis_noise(vec4(p, w) * f, period * f);
+            f *= lacunarity;
+            amp *= gain;
+        }
+        return sum;
+    }
+    float footprint = tg_footprint(p);
     vec3 dx = tg_pixel_dx(p);
     vec3 dy = tg_pixel_dy(p);
     float onset = basis_filter(0.0).z;
     float mean = basis_stats().x;
-    float sum = 0.0;
-    float f = 1.0;
-    float amp = 1.0;
     for (int i = 0; i < 16; i++) { // a constant bound: a shared graph cannot hang the GPU
         vec3 plan = tg_fractal_octave_plan(octaves, i, footprint * f, onset);
         if (plan.x <= 0.0) break;
