@@ -30,8 +30,8 @@ export const PIXEL_DERIVATIVES: readonly string[] = [
   'vec3 tg_pixel_dy(vec3 p) { return dFdy(p); }',
 ];
 
-/** The interface and prelude of the fragment stage (docs/architecture.md, compiler/types.ts). */
-const FRAGMENT_HEADER = [
+/** The fragment stage's version line, precisions, inputs, time and output, in every fragment program. */
+export const FRAGMENT_INTERFACE: readonly string[] = [
   '#version 300 es',
   'precision highp float;',
   'precision highp int;',
@@ -40,8 +40,10 @@ const FRAGMENT_HEADER = [
   'in vec2 tg_uv;',
   'uniform float tg_time;',
   'out vec4 tg_fragColor;',
-  ...PIXEL_DERIVATIVES,
 ];
+
+/** The interface and prelude of the fragment stage (docs/architecture.md, compiler/types.ts). */
+const FRAGMENT_HEADER = [...FRAGMENT_INTERFACE, ...PIXEL_DERIVATIVES];
 
 /** The vertex stage's attributes and matrix, left out when the renderer writes its own main(). */
 const VERTEX_INPUTS = [

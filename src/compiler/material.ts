@@ -30,7 +30,7 @@ import { emitCalls, inputExpr, localOf, type ScopeContext } from './emitScope';
 import { Definitions } from './groupFunction';
 import { upstream } from './prune';
 import { edgeOnPort, scopeGraph } from './scopeGraph';
-import { assemble, PIXEL_DERIVATIVES } from './assemble';
+import { assemble, FRAGMENT_INTERFACE, PIXEL_DERIVATIVES } from './assemble';
 import type { CompileResult } from './types';
 
 /** The channels of a material, in the Output node's order. */
@@ -92,14 +92,7 @@ const MATERIAL_STRUCT = [
 
 /** The material program's interface: the fragment interface with tg_position redirected to tg_p. */
 const MATERIAL_HEADER = [
-  '#version 300 es',
-  'precision highp float;',
-  'precision highp int;',
-  'in vec3 tg_position;',
-  'in vec3 tg_normal;',
-  'in vec2 tg_uv;',
-  'uniform float tg_time;',
-  'out vec4 tg_fragColor;',
+  ...FRAGMENT_INTERFACE,
   '// The shaded point; graph functions read tg_p instead, the point tg_material() evaluates at.',
   'vec3 tg_shadedPosition() { return tg_position; }',
   'vec3 tg_p;',
