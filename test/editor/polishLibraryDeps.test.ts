@@ -5,7 +5,7 @@
  */
 import { parser } from '@shaderfrog/glsl-parser/index.js';
 import { describe, expect, it } from 'vitest';
-import { functionCalls } from '../../src/compiler/functionCalls';
+import { functionCalls } from '../support/parsedFunctionCalls';
 import {
   calledNames,
   defaultChoice,

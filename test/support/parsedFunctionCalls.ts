@@ -1,5 +1,6 @@
 /**
- * The functions a parsed GLSL text calls but does not define, read from the parser's
+ * The oracle for the compiler's call scan (test/editor/polishLibraryDeps.test.ts): the
+ * functions a GLSL text parsed by @shaderfrog/glsl-parser calls but does not define, read from its
  * scope index (function_call nodes), never from identifier scans: a parameter or local
  * named like a library function is not a call to it.
  */
