@@ -8,12 +8,11 @@
  * target, so it computes exactly what a render shows: the shader interface becomes
  * private globals, main() becomes a function returning the colour, and every global name
  * (uniforms, library functions, constants, tg_time) is prefixed with `texgraph_NAME_`
- * through the GLSL parser's scope index, so two graphs and the caller's own code can
+ * (compiler/prefixGlobals.ts), so two graphs and the caller's own code can
  * share one shader without name clashes. Nothing here needs a GL context.
  */
-import { generate, parser } from '@shaderfrog/glsl-parser/index.js';
-import { renameBindings, renameFunctions, renameTypes } from '@shaderfrog/glsl-parser/parser/utils.js';
 import { compile } from '../compiler/compile';
+import { prefixGlobals } from '../compiler/prefixGlobals';
 import type { CompileTarget, UniformBinding, UniformType } from '../compiler/types';
 import type { Diagnostic } from '../graph/diagnostic';
 import type { GraphDocument, PortType } from '../graph/types';
@@ -96,12 +95,6 @@ export function glslFunction(doc: GraphDocument, options: GlslFunctionOptions): 
   const prefix = `${name}_`;
   const body = asFunctionBody(compiled.source, options.stage ?? 'fragment');
   if (typeof body !== 'string') return { ok: false, diagnostics: [...compiled.diagnostics, body] };
-  const ast = parser.parse(body, { quiet: true });
-  const global = ast.scopes[0];
-  const mangle = (n: string) => prefix + n;
-  global.bindings = renameBindings(global.bindings, mangle);
-  global.functions = renameFunctions(global.functions, mangle);
-  global.types = renameTypes(global.types, mangle);
   const entry = [
     `// ${name}: the texgraph graph${doc.name ? ` "${doc.name.replace(/[^\x20-\x7e]|\*\//g, '?')}"` : ''} as a function of the texture-space point p.`,
     `vec4 ${name}(vec3 p, vec3 n, vec2 uv) {`,
@@ -114,7 +107,7 @@ export function glslFunction(doc: GraphDocument, options: GlslFunctionOptions): 
     `    return ${name}(p, vec3(0.0, 0.0, 1.0), p.xy);`,
     '}',
   ];
-  const source = `${generate(ast).trimEnd()}\n${entry.join('\n')}\n`;
+  const source = `${prefixGlobals(body, prefix).trimEnd()}\n${entry.join('\n')}\n`;
   const timeUniform = `${prefix}tg_time`;
   const uniforms: FunctionUniform[] = [
     { name: timeUniform, type: 'float', value: 0 },
