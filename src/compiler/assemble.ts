@@ -113,7 +113,11 @@ export function assemble(
 
 function absolute(r: BlockRange, offset: number): NodeLineRange {
   const range = { path: r.path, node: r.node, kind: r.kind, start: r.start + offset, end: r.end + offset };
-  return r.codeLine === undefined ? range : { ...range, codeLine: r.codeLine };
+  return {
+    ...range,
+    ...(r.codeLine === undefined ? {} : { codeLine: r.codeLine }),
+    ...(r.names === undefined ? {} : { names: r.names }),
+  };
 }
 
 function declaration(binding: UniformBinding): string {

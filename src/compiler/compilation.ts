@@ -113,6 +113,7 @@ export class Compilation {
       start: 0,
       end: block.lines.length - 1,
       codeLine: 1,
+      names: Object.fromEntries(analysis.defined.map((name, i) => [`c${hit.k}_${i}`, name])),
     });
     return `c${hit.k}_${entry}`;
   }

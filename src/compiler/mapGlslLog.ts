@@ -65,7 +65,9 @@ export function rangeAt(nodeLines: readonly NodeLineRange[], line: number): Node
 
 /** Turns a driver or glslang info log into diagnostics on nodes (and lines of code nodes' own code). */
 export function mapGlslLog(log: string, result: Pick<CompileResult, 'nodeLines'>): Diagnostic[] {
-  return parseGlslLog(log).map((entry) => {
+  const names = codeNames(result.nodeLines);
+  return parseGlslLog(log).map((logged) => {
+    const entry = { ...logged, message: logged.message.replace(/\bc\d+_\d+\b/g, (n) => names.get(n) ?? n) };
     const range = entry.line > 0 ? rangeAt(result.nodeLines, entry.line) : undefined;
     if (!range) {
       return {
@@ -103,4 +105,11 @@ export function mapGlslLog(log: string, result: Pick<CompileResult, 'nodeLines'>
       message: `${where} (generated line ${entry.line}): ${entry.message}`,
     };
   });
+}
+
+/** The generated names of code nodes' functions (c0_1) -> the names their authors wrote. */
+function codeNames(nodeLines: readonly NodeLineRange[]): Map<string, string> {
+  const names = new Map<string, string>();
+  for (const r of nodeLines) for (const [generated, name] of Object.entries(r.names ?? {})) names.set(generated, name);
+  return names;
 }

@@ -77,6 +77,8 @@ export interface NodeLineRange {
   readonly start: number;
   readonly end: number;
   readonly codeLine?: number;
+  /** For 'code': the generated name of each function the code defines -> the name the user wrote. */
+  readonly names?: Readonly<Record<string, string>>;
 }
 
 export type { Diagnostic, DiagnosticSeverity } from '../graph/diagnostic';

@@ -27,6 +27,22 @@ describe('mapGlslLog', () => {
     expect(mapped[0].message).toContain("'return'");
   });
 
+  it("names the code's functions as the user wrote them, not as the compiler renamed them", () => {
+    const code = 'float helper(float a) {\n    return a;\n}\nfloat f(float x) {\n    return helper(vec2(x));\n}\n';
+    const d = doc(
+      [node('a', 'math/add'), codeNode('k', code), node('o', 'output/surface')],
+      [edge('a.out', 'k.x'), edge('k.out', 'o.color')],
+    );
+    const r = compile(d);
+    const v = validateGlsl(r.source);
+    expect(v.ok).toBe(false);
+    expect(v.log).toMatch(/'c\d+_0'/);
+    const mapped = mapGlslLog(v.log, r);
+    expect(mapped[0]).toMatchObject({ node: 'k', line: 5 });
+    expect(mapped[0].message).toContain("'helper'");
+    expect(mapped.map((m) => m.message).join('\n')).not.toMatch(/\bc\d+_\d+\b/);
+  });
+
   it('inside a group, names the instance path', () => {
     const G = group(
       'G',
