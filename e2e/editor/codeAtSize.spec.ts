@@ -100,7 +100,7 @@ for (const lines of [2000, 10000]) {
     const firstPreview = Date.now() - t0;
     expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.length)).toBe(3);
     const codeEditor = page.locator('.tg-code[data-node="big"]');
-    await page.evaluate(() => (window as any).__texgraph.editor.zoomToCode('big', true, []));
+    await page.evaluate(() => (window as any).__texgraph.editor.view.zoomToCode('big', true, []));
     await expect(codeEditor).toBeVisible({ timeout: 60_000 });
     await settle(page);
     await codeEditor.locator('.cm-content').focus();

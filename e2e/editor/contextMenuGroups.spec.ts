@@ -40,7 +40,7 @@ async function sortedDoc(page: Page): Promise<string> {
 }
 
 async function animationDone(page: Page): Promise<void> {
-  await page.waitForFunction(() => !(window as any).__texgraph.editor.animating);
+  await page.waitForFunction(() => !(window as any).__texgraph.editor.view.animating);
   await settle(page);
 }
 

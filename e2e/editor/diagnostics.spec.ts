@@ -37,7 +37,7 @@ test('a fixed GLSL error leaves the node, its code and the status bar after zoom
   expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.name)).toBe('Marble');
 
   // "sin(x + turbulence)" as code, zoomed in with the wheel over its code until it is editable (about 443%)
-  await page.evaluate((id) => (window as any).__texgraph.editor.convertToCode(id), NODE);
+  await page.evaluate((id) => (window as any).__texgraph.editor.edits.convertToCode(id), NODE);
   await settle(page);
   const editable = page.locator(`.tg-code.editable[data-node="${NODE}"]`);
   for (let i = 0; i < 40 && ((await shown(page)).zoom < 4.4 || !(await editable.count())); i++) {

@@ -122,7 +122,7 @@ test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => 
   const header = await nodePart(page, scale, 'header', 0.3, 0.5);
   await page.mouse.click(header.x, header.y);
   await page.keyboard.press('.');
-  await page.waitForFunction(() => !(window as any).__texgraph.editor.animating);
+  await page.waitForFunction(() => !(window as any).__texgraph.editor.view.animating);
   await settle(page);
   const slider = await nodePart(page, scale, { widget: 'uniform_factor' }, 0.3, 0.5);
   await drag(page, slider, { x: slider.x + 70, y: slider.y });
@@ -203,7 +203,7 @@ test('build, tweak, break, fix, undo and reload a texture', async ({ page }) => 
   expect(differing(first, await mainPixels(page))).toBeLessThan(0.01);
 
   // 9. make a change, reload, and find the graph (and the view) as it was
-  await page.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
+  await page.evaluate(() => (window as any).__texgraph.editor.view.frameAll(false));
   await page.keyboard.press('Control+Shift+Z'); // redo the first add: one node more than the start
   const saved = await docJson(page);
   expect(saved).not.toBe(start);

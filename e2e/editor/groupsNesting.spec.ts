@@ -28,7 +28,7 @@ async function openExample(page: Page, file: string): Promise<void> {
 }
 
 async function animationDone(page: Page): Promise<void> {
-  await page.waitForFunction(() => !(window as any).__texgraph.editor.animating);
+  await page.waitForFunction(() => !(window as any).__texgraph.editor.view.animating);
   await settle(page);
 }
 
@@ -164,7 +164,7 @@ test('inside a group: copy/paste, undo/redo, promote a parameter, edit the inter
   expect(layout).toContain('b:slider');
   const pixels = await mainPixels(page);
   const links = (await stats(page)).programLinks;
-  await page.evaluate(() => (window as any).__texgraph.editor.setParam('turbulence', 'b', 2, []));
+  await page.evaluate(() => (window as any).__texgraph.editor.edits.setParam('turbulence', 'b', 2, []));
   await settle(page);
   expect(maxDifference(pixels, await mainPixels(page))).toBeGreaterThan(20);
   expect((await stats(page)).programLinks).toBe(links);
@@ -220,7 +220,7 @@ test('inside a group: copy/paste, undo/redo, promote a parameter, edit the inter
   await other.close();
 
   // an inner node turned into code and broken: the error shows on it, and on the group node outside
-  await page.evaluate(() => (window as any).__texgraph.editor.convertToCode('abs2', ['turbulence']));
+  await page.evaluate(() => (window as any).__texgraph.editor.edits.convertToCode('abs2', ['turbulence']));
   expect(
     await page.evaluate(
       () => (window as any).__texgraph.editor.doc.groups.turbulence.nodes.find((n: any) => n.id === 'abs2').type,

@@ -79,7 +79,7 @@ test('an autosave that does not open is kept, says why, and stays downloadable b
   expect(first.text).toBe(expected);
   // the app works on another graph and autosaves it over the "current" state
   const id = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes[0].id);
-  await page.evaluate((n) => (window as any).__texgraph.editor.relabel(n, 'after the failure', []), id);
+  await page.evaluate((n) => (window as any).__texgraph.editor.edits.relabel(n, 'after the failure', []), id);
   await autosaved(page);
   await page.reload();
   await settle(page);
@@ -194,7 +194,7 @@ test('code nodes in a share link do not run before the user agrees: notice, Revi
   expect(ran.main).toEqual([]);
   const pixels = await mainPixels(page);
   expect(contrast(pixels)).toBeGreaterThan(5);
-  await page.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
+  await page.evaluate(() => (window as any).__texgraph.editor.view.frameAll(false));
   await settle(page);
   await page.screenshot({ path: 'test-results/hardening/code-ran.png' });
   // run once is run: a reload does not ask again
@@ -334,7 +334,7 @@ test('unknown node types open as placeholders: drawn, editable, never compiled, 
   await page.evaluate(() => {
     const ed = (window as any).__texgraph.editor;
     ed.store.dispatch({ ops: [{ kind: 'moveNode', scope: { kind: 'root' }, node: 'fx', position: [320, 40] }] });
-    ed.relabel('fx', 'Warp (newer)', []);
+    ed.edits.relabel('fx', 'Warp (newer)', []);
     ed.setSelection(['fx'], 'fx', []);
   });
   const moved = JSON.parse(await nodeJson(page, 'fx'));
@@ -344,8 +344,8 @@ test('unknown node types open as placeholders: drawn, editable, never compiled, 
   await page.locator('.tg-graph-canvas').focus();
   await page.evaluate(async () => {
     const ed = (window as any).__texgraph.editor;
-    await ed.copySelection();
-    await ed.paste();
+    await ed.clipboard.copy();
+    await ed.clipboard.paste();
   });
   const copies = await page.evaluate(() =>
     (window as any).__texgraph.editor.doc.nodes.filter((n: any) => n.type === 'future/warp').map((n: any) => n.params),
@@ -393,7 +393,7 @@ test('a quota error is reported, the graph stays open, and the next change is sa
   await settle(page);
   await page.evaluate(() => ((window as any).__storageFull = true));
   const id = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes[0].id);
-  await page.evaluate((n) => (window as any).__texgraph.editor.relabel(n, 'unsaved work', []), id);
+  await page.evaluate((n) => (window as any).__texgraph.editor.edits.relabel(n, 'unsaved work', []), id);
   await page.evaluate(() => (window as any).__texgraph.app.autosave.flush());
   const message = 'Autosave failed: storage is full. Your graph is still open: save it to a file with Ctrl+S.';
   await expect(page.locator('.tg-status-text')).toHaveText(message);
@@ -402,7 +402,7 @@ test('a quota error is reported, the graph stays open, and the next change is sa
   expect(JSON.parse((await nodeJson(page, id))!).label).toBe('unsaved work');
   // room again: the next change is written, and the notice goes
   await page.evaluate(() => ((window as any).__storageFull = false));
-  await page.evaluate((n) => (window as any).__texgraph.editor.relabel(n, 'saved at last', []), id);
+  await page.evaluate((n) => (window as any).__texgraph.editor.edits.relabel(n, 'saved at last', []), id);
   await autosaved(page);
   await expect(page.locator('[data-notice=autosave]')).toHaveCount(0);
   await page.reload();
@@ -417,7 +417,7 @@ test('a save cut short (its transaction never commits, as when the tab dies) res
   await page.goto('/');
   await settle(page);
   const id = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes[0].id);
-  await page.evaluate((n) => (window as any).__texgraph.editor.relabel(n, 'complete', []), id);
+  await page.evaluate((n) => (window as any).__texgraph.editor.edits.relabel(n, 'complete', []), id);
   await autosaved(page);
   const complete = await docJson(page);
   // the next save's records are queued, then the transaction is aborted before it commits
@@ -430,7 +430,7 @@ test('a save cut short (its transaction never commits, as when the tab dies) res
       return req;
     };
   });
-  await page.evaluate((n) => (window as any).__texgraph.editor.relabel(n, 'cut short', []), id);
+  await page.evaluate((n) => (window as any).__texgraph.editor.edits.relabel(n, 'cut short', []), id);
   await page.evaluate(() => (window as any).__texgraph.app.autosave.flush());
   await expect.poll(() => page.evaluate(() => (window as any).__texgraph.app.autosave.failures)).toBe(1);
   const reopen = async () => {
@@ -447,7 +447,7 @@ test('a save cut short (its transaction never commits, as when the tab dies) res
   await page.evaluate((n) => {
     IDBObjectStore.prototype.put = (window as any).__put;
     const tg = (window as any).__texgraph;
-    tg.editor.relabel(n, 'in flight', []);
+    tg.editor.edits.relabel(n, 'in flight', []);
     void tg.app.autosave.flush();
   }, id);
   await page.close({ runBeforeUnload: false });
@@ -513,7 +513,7 @@ test('after a lost WebGL context every preview renders again, the graph is uncha
     const ed = (window as any).__texgraph.editor;
     const node = ed.doc.nodes.find((x: any) => x.id === n);
     const name = Object.keys(node.params).find((k) => typeof node.params[k] === 'number') ?? 'octaves';
-    ed.setParam(n, name, (typeof node.params[name] === 'number' ? node.params[name] : 2) + 1, []);
+    ed.edits.setParam(n, name, (typeof node.params[name] === 'number' ? node.params[name] : 2) + 1, []);
   }, noise);
   await settle(page);
   expect(
@@ -609,7 +609,7 @@ test('pasted code nodes from elsewhere wait for Run code; duplicating the graphâ
   await page.goto('/');
   await settle(page);
   const clip = { format: 'texgraph/clipboard', nodes: [CODE_DOC.nodes[1]], edges: [] };
-  await page.evaluate((text) => (window as any).__texgraph.editor.paste(text), JSON.stringify(clip));
+  await page.evaluate((text) => (window as any).__texgraph.editor.clipboard.paste(text), JSON.stringify(clip));
   const notice = page.locator('[data-notice=code]');
   await expect(notice).toContainText('The pasted nodes contain 1 GLSL code node: Tint. Their code has not run.');
   const pasted = await page.evaluate(
@@ -626,7 +626,7 @@ test('pasted code nodes from elsewhere wait for Run code; duplicating the graphâ
     await page.evaluate((m) => ((window as any).__shaderSources as string[]).some((s) => s.includes(m)), MARK),
   ).toBe(true);
   // the same code pasted again is already the user's: no notice
-  await page.evaluate((text) => (window as any).__texgraph.editor.paste(text), JSON.stringify(clip));
+  await page.evaluate((text) => (window as any).__texgraph.editor.clipboard.paste(text), JSON.stringify(clip));
   await expect
     .poll(() =>
       page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.filter((n: any) => n.type === 'code').length),
@@ -710,7 +710,7 @@ test('a share link opened over the autosaved graph sets that graph aside: Open i
   await page.goto('/');
   await settle(page);
   const id = await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes[0].id);
-  await page.evaluate((n) => (window as any).__texgraph.editor.relabel(n, 'my own work', []), id);
+  await page.evaluate((n) => (window as any).__texgraph.editor.edits.relabel(n, 'my own work', []), id);
   await autosaved(page);
   const mine = JSON.parse(await docJson(page));
   // a link opened in a new page load (a hash change alone opens nothing)

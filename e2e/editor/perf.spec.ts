@@ -293,7 +293,7 @@ test('panning a 500-node graph by mouse drags: every pan moves the camera (frame
       lines.push(panLine(`${label}, ${layer ? 'moving the layer' : 'drawing frames'}`, f));
     }
   };
-  await page.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
+  await page.evaluate(() => (window as any).__texgraph.editor.view.frameAll(false));
   await settle(page);
   await both(page, '500 nodes, all on screen');
   // closer: about a tenth of the graph on screen, previews and widgets drawn
@@ -321,7 +321,7 @@ test('panning a 500-node graph by mouse drags: every pan moves the camera (frame
     await gpu.goto('/?raster=gpu');
     await settle(gpu);
     await bigGraph(gpu, 500);
-    await gpu.evaluate(() => (window as any).__texgraph.editor.frameAll(false));
+    await gpu.evaluate(() => (window as any).__texgraph.editor.view.frameAll(false));
     await settle(gpu);
     await both(gpu, '500 nodes, all on screen, GPU raster', 2000, 1);
     await gpu.close();

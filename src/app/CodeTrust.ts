@@ -73,7 +73,7 @@ export class CodeTrust {
         'info',
       );
     ed.setSelection([first.node], first.node, first.path);
-    ed.zoomToCode(first.node, true, first.path);
+    ed.view.zoomToCode(first.node, true, first.path);
   }
 
   /** The user agreed: code runs, the previews compile again. */

@@ -31,7 +31,11 @@ export class ClipboardCommands {
   /** What was copied last, for pages that may not read the system clipboard. */
   private fallback = '';
 
-  constructor(private readonly editor: ClipboardHost) {}
+  constructor(
+    private readonly editor: ClipboardHost,
+    /** Sees pasted nodes before they reach the document (the app holds back code from elsewhere). */
+    private readonly beforePaste?: (data: ClipboardData) => void,
+  ) {}
 
   /** Duplicates the selected nodes with the wires among them, offset a little. */
   duplicate(): void {
@@ -59,8 +63,8 @@ export class ClipboardCommands {
     }
   }
 
-  /** Pastes nodes from the clipboard (or `text`) at the pointer, into the graph under it; `before` sees them first. */
-  async paste(text?: string, before?: (data: ClipboardData) => void): Promise<void> {
+  /** Pastes nodes from the clipboard (or `text`) at the pointer, into the graph under it. */
+  async paste(text?: string): Promise<void> {
     const ed = this.editor;
     let source = text;
     if (source === undefined) {
@@ -79,7 +83,7 @@ export class ClipboardCommands {
     const pointer = ed.canvas.pointer;
     const path = ed.pathAt(pointer);
     const at = screenToWorld(ed.scene.convert(ed.camera, path), pointer);
-    before?.(data);
+    this.beforePaste?.(data);
     this.pasteData(data, [Math.round(at.x), Math.round(at.y)], 'Paste', path);
   }
 

@@ -112,12 +112,12 @@ export class Inspector {
     const label = input('text', node.label ?? '');
     label.placeholder = typeTitle(this.editor.doc, node);
     label.setAttribute('aria-label', 'Label');
-    label.addEventListener('change', () => this.editor.relabel(node.id, label.value, path));
+    label.addEventListener('change', () => this.editor.edits.relabel(node.id, label.value, path));
     sec.appendChild(row('Label', label));
     const color = input('color', node.color ?? categoryColor(nodeCategory(node)));
     color.setAttribute('aria-label', 'Colour');
-    color.addEventListener('change', () => this.editor.recolour(node.id, color.value, path));
-    const reset = button('Reset', () => this.editor.recolour(node.id, undefined, path));
+    color.addEventListener('change', () => this.editor.edits.recolour(node.id, color.value, path));
+    const reset = button('Reset', () => this.editor.edits.recolour(node.id, undefined, path));
     reset.disabled = node.color === undefined;
     reset.title = 'Back to the category colour';
     sec.appendChild(row('Colour', color, reset));
@@ -129,7 +129,7 @@ export class Inspector {
       ['off', 'Off'],
     ])
       mode.add(new Option(t, v, undefined, (node.preview ?? 'slice') === v));
-    mode.addEventListener('change', () => this.editor.setPreviewMode(node.id, mode.value as 'slice', path));
+    mode.addEventListener('change', () => this.editor.edits.setPreviewMode(node.id, mode.value as 'slice', path));
     sec.appendChild(row('Preview', mode));
     const group = groupSection(this.editor, node, path, this.saved);
     if (group) this.element.appendChild(group);
@@ -172,7 +172,7 @@ export class Inspector {
   }
 
   private setParam(node: string, name: string, value: ParamValue): void {
-    this.editor.setParam(node, name, value, this.path);
+    this.editor.edits.setParam(node, name, value, this.path);
   }
 
   /** A DOM control for one widget. */

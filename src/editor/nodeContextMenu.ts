@@ -22,8 +22,10 @@ export interface NodeMenuHost {
   hitAtScreen(screen: Point): SceneHit;
   graphAt(path: ScopePath): { readonly nodes: readonly NodeInstance[]; readonly edges: readonly Edge[] };
   setSelection(ids: Iterable<string>, active?: string | null, path?: ScopePath): void;
-  setPreviewMode(node: string, preview: NodeInstance['preview'], path?: ScopePath): void;
-  convertToCode(id: string, path?: ScopePath): void;
+  readonly edits: {
+    setPreviewMode(node: string, preview: NodeInstance['preview'], path?: ScopePath): void;
+    convertToCode(id: string, path?: ScopePath): void;
+  };
   renameNode(id: string, path?: ScopePath): void;
   frameSelection(): void;
 }
@@ -42,8 +44,8 @@ export function openNodeMenu(editor: NodeMenuHost, menu: NodeMenu, clientX: numb
     editor.setSelection(editor.selection, node.id, path);
   else editor.setSelection([node.id], node.id, path);
   menu.show(node, clientX, clientY, {
-    setPreview: (mode) => editor.setPreviewMode(node.id, mode, path),
-    ...(codeConversionProblem(node) === null ? { convertToCode: () => editor.convertToCode(node.id, path) } : {}),
+    setPreview: (mode) => editor.edits.setPreviewMode(node.id, mode, path),
+    ...(codeConversionProblem(node) === null ? { convertToCode: () => editor.edits.convertToCode(node.id, path) } : {}),
     rename: () => editor.renameNode(node.id, path),
     frame: () => editor.frameSelection(),
     group: groupMenuCommands(editor, node, { x: clientX - r.left, y: clientY - r.top }),

@@ -16,7 +16,7 @@ import { nodePortsOf } from './nodePorts';
 /** Why a change was made, for listeners (autosave, previews, view). */
 export type ChangeOrigin = 'edit' | 'undo' | 'redo' | 'bail' | 'load';
 
-/** A change listener: the new and previous documents. */
+/** A change listener: the new and the previous document, and why it changed (not the transaction: undo, redo and load have none). */
 export type StoreListener = (doc: GraphDocument, prev: GraphDocument, origin: ChangeOrigin) => void;
 
 /** Port types for the graph layer's connect checks, from the same resolver the editor draws with. */

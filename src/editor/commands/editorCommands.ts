@@ -18,20 +18,17 @@ export interface Editor {
     ungroupSelection(): void;
     tab(screen: Point): void;
   };
+  readonly clipboard: { duplicate(): void; copy(): Promise<void>; paste(): Promise<void> };
+  readonly edits: { deleteSelection(): void };
+  readonly view: { frameAll(): void; zoomBy(factor: number): void };
   undo(): void;
   redo(): void;
   openPalette(): void;
-  duplicateSelection(): void;
-  copySelection(): Promise<void>;
-  paste(): Promise<void>;
-  deleteSelection(): void;
   renameNode(id: string): void;
   selectAll(): void;
   setSelection(ids: Iterable<string>): void;
   cancel(): void;
-  frameAll(): void;
   frameSelection(): void;
-  zoomBy(factor: number): void;
 }
 
 const editor = (c: Omit<Command<Editor>, 'scope'>): Command<Editor> => ({ ...c, scope: 'editor' });
@@ -66,23 +63,29 @@ export const EDITOR_COMMANDS: readonly Command<Editor>[] = [
     label: 'Duplicate',
     keys: ['Shift+D'],
     section: 'Add and edit',
-    run: (e) => e.duplicateSelection(),
+    run: (e) => e.clipboard.duplicate(),
   }),
-  editor({ id: 'copy', label: 'Copy', keys: ['Ctrl+C'], section: 'Add and edit', run: (e) => void e.copySelection() }),
-  editor({ id: 'paste', label: 'Paste', keys: ['Ctrl+V'], section: 'Add and edit', run: (e) => void e.paste() }),
+  editor({ id: 'copy', label: 'Copy', keys: ['Ctrl+C'], section: 'Add and edit', run: (e) => void e.clipboard.copy() }),
+  editor({
+    id: 'paste',
+    label: 'Paste',
+    keys: ['Ctrl+V'],
+    section: 'Add and edit',
+    run: (e) => void e.clipboard.paste(),
+  }),
   editor({
     id: 'cut',
     label: 'Cut',
     keys: ['Ctrl+X'],
     section: 'Add and edit',
-    run: (e) => void e.copySelection().then(() => e.deleteSelection()),
+    run: (e) => void e.clipboard.copy().then(() => e.edits.deleteSelection()),
   }),
   editor({
     id: 'delete',
     label: 'Delete',
     keys: ['X', 'Delete', 'Backspace'],
     section: 'Add and edit',
-    run: (e) => e.deleteSelection(),
+    run: (e) => e.edits.deleteSelection(),
   }),
   editor({
     id: 'rename',
@@ -108,7 +111,7 @@ export const EDITOR_COMMANDS: readonly Command<Editor>[] = [
     section: 'Select',
     run: (e) => e.cancel(),
   }),
-  editor({ id: 'frame-all', label: 'Frame all', keys: ['Home'], section: 'View', run: (e) => e.frameAll() }),
+  editor({ id: 'frame-all', label: 'Frame all', keys: ['Home'], section: 'View', run: (e) => e.view.frameAll() }),
   editor({
     id: 'frame-selected',
     label: 'Frame selected',
@@ -122,9 +125,9 @@ export const EDITOR_COMMANDS: readonly Command<Editor>[] = [
     keys: ['+', '='],
     also: 'wheel  ·  pinch',
     section: 'View',
-    run: (e) => e.zoomBy(1.25),
+    run: (e) => e.view.zoomBy(1.25),
   }),
-  editor({ id: 'zoom-out', label: 'Zoom out', keys: ['-', '_'], section: 'View', run: (e) => e.zoomBy(0.8) }),
+  editor({ id: 'zoom-out', label: 'Zoom out', keys: ['-', '_'], section: 'View', run: (e) => e.view.zoomBy(0.8) }),
   editor({
     id: 'group',
     label: 'Group selection',

@@ -185,6 +185,14 @@ export class GroupCommands {
     else this.goTo(target.path);
   }
 
+  /** Double-click on a node of the graph at `path`: a group node zooms in (true); other nodes do nothing (false). */
+  open(id: string, path: ScopePath): boolean {
+    const node = graphAtPath(this.doc, path)?.nodes.find((n) => n.id === id);
+    if (node?.type !== GROUP_TYPE || !this.host.scene.childFrame(path, id)) return false;
+    this.enter([...path, id]);
+    return true;
+  }
+
   /** Zooms into the graph at `path` until its nodes fill the view. */
   enter(path: ScopePath): void {
     this.host.animateTo(this.host.scene.framing(path, this.host.camera, 48, 1.2), true, ENTER_MS);
