@@ -1,19 +1,19 @@
 /** Orders and type-checks a set of nodes of one graph, reporting cycles and graph problems once. */
 import type { Compilation } from './compilation';
 import { topologicalOrder } from './order';
-import type { ScopeGraph } from './scopeGraph';
+import type { IndexedGraph } from './indexedGraph';
 import { typecheck, type TypeState } from './typecheck';
 
 /** Type state of one graph plus what was already reported about it. */
 export interface CheckedScope extends TypeState {
-  readonly graph: ScopeGraph;
+  readonly graph: IndexedGraph;
   /** Group instance path diagnostics name ([] for the root). */
   readonly path: readonly string[];
   readonly reported: Set<string>;
 }
 
 /** A fresh state for `graph`. */
-export function checkedScope(graph: ScopeGraph, path: readonly string[]): CheckedScope {
+export function checkedScope(graph: IndexedGraph, path: readonly string[]): CheckedScope {
   return { graph, path, typed: new Map(), failed: new Set(), reported: new Set() };
 }
 

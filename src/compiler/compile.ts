@@ -1,7 +1,7 @@
 /**
  * compile(): graph -> one GLSL ES 3.00 shader (docs/architecture.md, "The compiler contract").
  *
- * Stages: resolve ports (resolvePorts.ts, lazily per node through scopeGraph.ts) -> prune
+ * Stages: resolve ports (resolvePorts.ts, lazily per node through indexedGraph.ts) -> prune
  * to what the target depends on (prune.ts) -> order topologically, ties by id (order.ts)
  * -> typecheck in that order (typecheck.ts; genType flows downstream, so typing needs the
  * order) -> emit (emitScope.ts, groupFunction.ts, assemble.ts). Pruning comes before
@@ -25,7 +25,7 @@ import { Compilation, type BlockRange } from './compilation';
 import { emitCalls, inputExpr, localOf, type ScopeContext } from './emitScope';
 import { Definitions, targetOutput } from './groupFunction';
 import { upstream } from './prune';
-import { edgeOnPort, scopeGraph, type ScopeGraph } from './scopeGraph';
+import { edgeOnPort, indexedGraph, type IndexedGraph } from './indexedGraph';
 import type { CompileOptions, CompileResult, CompileTarget } from './types';
 import { deepestGroup, MAX_GROUP_DEPTH } from '../graph/groupDepth';
 import { groupDefinition } from '../graph/scopeGraph';
@@ -55,7 +55,7 @@ function compileUnguarded(doc: GraphDocument, options: CompileOptions): CompileR
   const c = new Compilation(doc, stage);
   // Group functions are built recursively: a document that skipped parseDocument could nest 100,000 deep.
   if (tooDeep(c, doc)) return failed(c);
-  const root = scopeGraph(doc, { kind: 'root' });
+  const root = indexedGraph(doc, { kind: 'root' });
   const plan = planRoot(c, root, options.target ?? { kind: 'output' });
   if (!plan) return failed(c);
   const sorted = [...plan.numbered].sort();
@@ -124,7 +124,7 @@ interface RootPlan {
   value(ctx: ScopeContext, scope: CheckedScope): { readonly expr: string; readonly type: PortType } | null;
 }
 
-function planRoot(c: Compilation, root: ScopeGraph, target: CompileTarget): RootPlan | null {
+function planRoot(c: Compilation, root: IndexedGraph, target: CompileTarget): RootPlan | null {
   if (target.kind === 'output') return planOutput(c, root);
   const path = target.path ?? [];
   const id = path.length ? path[0] : target.node;
@@ -166,7 +166,7 @@ function planRoot(c: Compilation, root: ScopeGraph, target: CompileTarget): Root
 const all = () => true;
 
 /** The root graph's one Output node; reports a missing or second one. */
-export function outputNode(c: Compilation, root: ScopeGraph): NodeInstance | null {
+export function outputNode(c: Compilation, root: IndexedGraph): NodeInstance | null {
   const outputs = root.nodes.filter((n) => n.type === OUTPUT_TYPE && root.byId.get(n.id) === n);
   if (outputs.length !== 1) {
     c.error({
@@ -183,7 +183,7 @@ export function outputNode(c: Compilation, root: ScopeGraph): NodeInstance | nul
   return outputs[0];
 }
 
-function planOutput(c: Compilation, root: ScopeGraph): RootPlan | null {
+function planOutput(c: Compilation, root: IndexedGraph): RootPlan | null {
   const output = outputNode(c, root);
   if (!output) return null;
   const port = c.stage === 'fragment' ? 'color' : 'displacement';
@@ -216,7 +216,7 @@ function planOutput(c: Compilation, root: ScopeGraph): RootPlan | null {
 function probeOf(
   c: Compilation,
   definitions: Definitions,
-  root: ScopeGraph,
+  root: IndexedGraph,
   probe: NonNullable<RootPlan['probe']>,
 ): ScopeContext['probe'] | null {
   const instance = root.byId.get(probe.instance) as NodeInstance;
@@ -228,7 +228,7 @@ function probeOf(
 /** Rank by id of every group definition reachable from the numbered root nodes. */
 export function definitionIndex(
   doc: GraphDocument,
-  root: ScopeGraph,
+  root: IndexedGraph,
   numbered: ReadonlySet<string>,
 ): Map<string, number> {
   const found = new Set<string>();

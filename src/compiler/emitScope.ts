@@ -8,7 +8,7 @@ import type { PortType } from '../graph/types';
 import { analyseCode } from './codeNode';
 import { settingsChoice, type SettingsChoice } from './libraryFunctions';
 import type { BlockRange, Compilation } from './compilation';
-import type { ScopeGraph } from './scopeGraph';
+import type { IndexedGraph } from './indexedGraph';
 import type { TypedNode } from './typecheck';
 import { rampUniforms, uniformValue } from './uniformValue';
 import type { Signature } from '../nodes/signature';
@@ -17,7 +17,7 @@ import type { UniformBinding, UniformType } from './types';
 
 /** A graph being emitted, with its generated names. */
 export interface ScopeContext {
-  readonly graph: ScopeGraph;
+  readonly graph: IndexedGraph;
   readonly typed: ReadonlyMap<string, TypedNode>;
   /** The generated index k of each node (n<k>). */
   readonly number: ReadonlyMap<string, number>;

@@ -14,7 +14,7 @@ import { checkedScope, checkScope, type CheckedScope } from './checkScope';
 import type { BlockRange, Compilation, GroupFunction } from './compilation';
 import { emitCalls, inputExpr, localOf, type ScopeContext } from './emitScope';
 import { upstream } from './prune';
-import { scopeGraph } from './scopeGraph';
+import { indexedGraph } from './indexedGraph';
 import { groupDefinition } from '../graph/scopeGraph';
 
 /** A definition's emitted probe: the function and the type of the value it writes. */
@@ -91,7 +91,7 @@ export class Definitions {
     const def = groupDefinition(this.c.doc, id);
     const d = this.index.get(id);
     if (!def || d === undefined) return null; // reported by resolvePorts as missing-group
-    const graph = scopeGraph(this.c.doc, { kind: 'group', id });
+    const graph = indexedGraph(this.c.doc, { kind: 'group', id });
     const number = new Map([...graph.byId.keys()].sort().map((nodeId, k) => [nodeId, k]));
     const plan = { def, d, scope: checkedScope(graph, instancePath), number };
     this.plans.set(id, plan);

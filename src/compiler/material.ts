@@ -29,7 +29,7 @@ import { definitionIndex, failed, outputNode, toVec4, tooDeep } from './compile'
 import { emitCalls, inputExpr, localOf, type ScopeContext } from './emitScope';
 import { Definitions } from './groupFunction';
 import { upstream } from './prune';
-import { edgeOnPort, scopeGraph } from './scopeGraph';
+import { edgeOnPort, indexedGraph } from './indexedGraph';
 import { assemble, FRAGMENT_INTERFACE, PIXEL_DERIVATIVES } from './assemble';
 import type { CompileResult } from './types';
 
@@ -124,7 +124,7 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
   const channels = new Set<MaterialChannel>(options.channels ?? MATERIAL_CHANNELS);
   const c = new Compilation(doc, 'fragment');
   if (tooDeep(c, doc)) return failed(c);
-  const root = scopeGraph(doc, { kind: 'root' });
+  const root = indexedGraph(doc, { kind: 'root' });
   const output = outputNode(c, root);
   if (!output) return failed(c);
   const numbered = upstream(root, [output.id]);

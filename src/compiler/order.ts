@@ -3,7 +3,7 @@
  * what Array.prototype.sort() without a comparator uses: locale-independent), so the same
  * structure always gives the same order whatever the order of the JSON arrays.
  */
-import { incomingOf, type ScopeGraph } from './scopeGraph';
+import { incomingOf, type IndexedGraph } from './indexedGraph';
 
 /** The order of `set` and the cycles that prevent ordering the rest. */
 export interface Ordering {
@@ -17,7 +17,7 @@ export interface Ordering {
  * pass `set` already sorted by id with each id's rank (the caller numbers nodes that way).
  */
 export function topologicalOrder(
-  graph: ScopeGraph,
+  graph: IndexedGraph,
   set: ReadonlySet<string>,
   sorted?: { readonly ids: readonly string[]; readonly rank: ReadonlyMap<string, number> },
 ): Ordering {
@@ -61,7 +61,7 @@ export function topologicalOrder(
 }
 
 /** Cycles among nodes that could not be ordered (each such node is on or behind a cycle). */
-function findCycles(graph: ScopeGraph, stuck: readonly string[]): string[][] {
+function findCycles(graph: IndexedGraph, stuck: readonly string[]): string[][] {
   const inStuck = new Set(stuck);
   const done = new Set<string>();
   const cycles: string[][] = [];

@@ -1,8 +1,8 @@
 /** Pruning: only what a target depends on is compiled. */
-import { incomingOf, type ScopeGraph } from './scopeGraph';
+import { incomingOf, type IndexedGraph } from './indexedGraph';
 
 /** The nodes `starts` depend on (the starts included), following edges upstream. */
-export function upstream(graph: ScopeGraph, starts: Iterable<string>): Set<string> {
+export function upstream(graph: IndexedGraph, starts: Iterable<string>): Set<string> {
   const seen = new Set<string>();
   const stack: string[] = [];
   for (const id of starts) {

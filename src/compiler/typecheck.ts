@@ -9,7 +9,7 @@ import type { Diagnostic } from '../graph/diagnostic';
 import type { Edge, NodeInstance, PortType } from '../graph/types';
 import type { InputPort } from '../nodes/ports';
 import type { ResolvedPorts } from './resolvePorts';
-import { edgeOnPort, type ScopeGraph } from './scopeGraph';
+import { edgeOnPort, type IndexedGraph } from './indexedGraph';
 
 /** The concrete type an input receives. */
 export type InputType = PortType | 'ramp' | 'float[16]' | 'vec4[16]';
@@ -54,7 +54,7 @@ const BY_WIDTH: readonly PortType[] = ['float', 'float', 'vec2', 'vec3', 'vec4']
  * ends in `failed`; only the first cause is reported, and nodes already known are skipped.
  */
 export function typecheck(
-  graph: ScopeGraph,
+  graph: IndexedGraph,
   order: readonly string[],
   path: readonly string[],
   state: TypeState,
@@ -90,7 +90,7 @@ export function typecheck(
 }
 
 function typeNode(
-  graph: ScopeGraph,
+  graph: IndexedGraph,
   node: NodeInstance,
   ports: ResolvedPorts,
   typed: ReadonlyMap<string, TypedNode>,
@@ -132,7 +132,7 @@ function typeNode(
         continue;
       }
       const source = typed.get(from);
-      if (!source) continue; // a dangling edge, reported by scopeGraph
+      if (!source) continue; // a dangling edge, reported by indexedGraph
       const output = indexOfName(source.ports.outputs, edge.from.port);
       if (output < 0) {
         edgeError(
@@ -202,7 +202,7 @@ function isGeneric(ports: ResolvedPorts): boolean {
 }
 
 function edgeError(
-  graph: ScopeGraph,
+  graph: IndexedGraph,
   edge: Edge,
   end: 'from' | 'to' | null,
   where: { readonly path: readonly string[] },

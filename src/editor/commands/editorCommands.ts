@@ -1,6 +1,6 @@
 /**
  * The graph editor's commands, with their default keys (Blender's node editor where it
- * has the shortcut). Editor.ts runs them from the keyboard; the app's menus, the context
+ * has the shortcut). EditorKeys.ts runs them from the keyboard; the app's menus, the context
  * menu, the help overlay and the embed API read them from here.
  */
 import type { Point } from '../geometry';

@@ -9,7 +9,7 @@ import { resolvePorts, type PortProblem, type ResolvedPorts } from './resolvePor
 import { groupDefinition } from '../graph/scopeGraph';
 
 /** A graph of the document, indexed. */
-export interface ScopeGraph {
+export interface IndexedGraph {
   readonly scope: Scope;
   readonly group?: GroupDefinition;
   readonly nodes: readonly NodeInstance[];
@@ -43,19 +43,19 @@ const ENDS = ['from', 'to'] as const;
 
 // Documents are immutable, so an index built once serves every compile of the same
 // document: the editor compiles one preview per node of a document after each edit.
-const cache = new WeakMap<GraphDocument, Map<string, ScopeGraph>>();
+const cache = new WeakMap<GraphDocument, Map<string, IndexedGraph>>();
 
 /** The indexed graph of `scope` (cached per document object). Diagnostics found here carry no path; the caller adds it. */
-export function scopeGraph(doc: GraphDocument, scope: Scope): ScopeGraph {
+export function indexedGraph(doc: GraphDocument, scope: Scope): IndexedGraph {
   let graphs = cache.get(doc);
   if (!graphs) cache.set(doc, (graphs = new Map()));
   const key = scope.kind === 'root' ? '' : `g:${scope.id}`;
   let graph = graphs.get(key);
-  if (!graph) graphs.set(key, (graph = buildScopeGraph(doc, scope)));
+  if (!graph) graphs.set(key, (graph = buildIndexedGraph(doc, scope)));
   return graph;
 }
 
-function buildScopeGraph(doc: GraphDocument, scope: Scope): ScopeGraph {
+function buildIndexedGraph(doc: GraphDocument, scope: Scope): IndexedGraph {
   const group = scope.kind === 'group' ? groupDefinition(doc, scope.id) : undefined;
   const nodes = scope.kind === 'root' ? doc.nodes : (group?.nodes ?? []);
   const edges = scope.kind === 'root' ? doc.edges : (group?.edges ?? []);
@@ -150,7 +150,7 @@ function buildScopeGraph(doc: GraphDocument, scope: Scope): ScopeGraph {
 }
 
 /** The incoming edges of a node, one per connected input (empty when none). */
-export function incomingOf(graph: ScopeGraph, id: string): readonly Edge[] {
+export function incomingOf(graph: IndexedGraph, id: string): readonly Edge[] {
   return graph.incoming.get(id) ?? EMPTY;
 }
 
