@@ -331,9 +331,9 @@ export class Editor {
     this.popups.rename(id, path);
   }
 
-  /** A one-line text entry over a screen rectangle (a group's name). */
-  textEntry(rect: Rect, value: string, commit: (text: string) => void): void {
-    this.popups.textEntry(rect, value, commit);
+  /** A one-line text entry over a screen rectangle (a group's name); `onTab` runs after Tab commits it. */
+  textEntry(rect: Rect, value: string, commit: (text: string) => void, onTab?: () => void): void {
+    this.popups.textEntry(rect, value, commit, onTab);
   }
 
   animateTo(target: Camera, animate: boolean, ms?: number): void {

@@ -6,7 +6,7 @@
  * wireable parameter that promotes it to a parameter of the group.
  */
 import type { GroupDefinition, InterfacePort, NodeInstance, PortType } from '../graph/types';
-import { GROUP_TYPE } from '../graph/types';
+import { GROUP_INPUT_TYPE, GROUP_OUTPUT_TYPE, GROUP_TYPE } from '../graph/types';
 import type { Editor } from './Editor';
 import type { SavedNodesHost } from './scopes/savedNode';
 import type { ScopePath } from './scopes/scopePath';
@@ -36,7 +36,9 @@ export function groupSection(
   box.appendChild(row('Name', name));
   const uses = countInstances(editor, def.id);
   const info = el('p', 'tg-insp-desc');
-  info.textContent = `${def.nodes.length} nodes inside${uses > 1 ? `, ${uses} group nodes share them: an edit inside changes every one` : ''}. Zoom in on the frame, or Tab, to see and edit them.`;
+  // the group's input and output nodes are its interface, not nodes the user grouped
+  const inside = def.nodes.filter((n) => n.type !== GROUP_INPUT_TYPE && n.type !== GROUP_OUTPUT_TYPE).length;
+  info.textContent = `${inside} node${inside === 1 ? '' : 's'} inside${uses > 1 ? `, ${uses} group nodes share them: an edit inside changes every one` : ''}. Zoom in on the frame, or Tab, to see and edit them.`;
   box.appendChild(info);
   const actions = el('div', 'tg-insp-actions');
   actions.append(

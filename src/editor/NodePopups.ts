@@ -58,9 +58,9 @@ export class NodePopups {
     );
   }
 
-  /** A one-line text entry over a screen rectangle (renames). */
-  textEntry(rect: Rect, value: string, commit: (text: string) => void): void {
-    this.popups.textEntry(rect, value, commit);
+  /** A one-line text entry over a screen rectangle (renames); `onTab` runs after Tab commits it. */
+  textEntry(rect: Rect, value: string, commit: (text: string) => void, onTab?: () => void): void {
+    this.popups.textEntry(rect, value, commit, onTab ? { onTab } : {});
   }
 
   dispose(): void {

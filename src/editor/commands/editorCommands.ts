@@ -146,7 +146,7 @@ export const EDITOR_COMMANDS: readonly Command<Editor>[] = [
   }),
   editor({
     id: 'enter-group',
-    label: 'Enter or leave the group under the cursor',
+    label: 'Enter the group under the cursor or selected, or leave the one in view',
     keys: ['Tab'],
     also: 'double-click a group',
     section: 'Groups',

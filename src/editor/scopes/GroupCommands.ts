@@ -42,7 +42,7 @@ export interface GroupHost {
   animateTo(target: Camera, animate: boolean, ms?: number): void;
   hitAtScreen(screen: Point): SceneHit;
   screenRectOf(rect: Rect, path: ScopePath): Rect;
-  textEntry(rect: Rect, value: string, commit: (text: string) => void): void;
+  textEntry(rect: Rect, value: string, commit: (text: string) => void, onTab?: () => void): void;
   notify(message: string, kind: 'info' | 'error'): void;
 }
 
@@ -157,10 +157,15 @@ export class GroupCommands {
             : [{ kind: 'renameGroup', group: def.id, name }];
         this.dispatch(ops, 'Rename group');
       },
+      // Tab in the name goes on into the group, as Tab on a selected group does
+      () => this.enter([...path, node.id]),
     );
   }
 
-  /** What Tab does with the pointer at `screen`: enter the group there, leave the one the view is in, or nothing. */
+  /**
+   * What Tab does with the pointer at `screen`: enter the group there, else the one group
+   * node selected (Ctrl+G selects the new group), else leave the group the view is in.
+   */
   tabTarget(screen: Point): { readonly action: 'enter' | 'leave'; readonly path: ScopePath } | null {
     const hit = this.host.hitAtScreen(screen);
     const view = this.host.viewPath;
@@ -173,14 +178,25 @@ export class GroupCommands {
     // a group the view is already in is left, not entered again
     if (into && !isPrefix(into, view)) return { action: 'enter', path: into };
     if (hit.path.length > view.length && isPrefix(view, hit.path)) return { action: 'enter', path: hit.path };
+    const selected = this.selectedGroup();
+    if (selected && !isPrefix(selected, view)) return { action: 'enter', path: selected };
     if (view.length > 0) return { action: 'leave', path: view.slice(0, -1) };
     return null;
   }
 
-  /** Tab: into the group under the cursor, else out of the group the view is in. */
+  /** The path into the group node that is the whole selection, when it has a frame to enter; else null. */
+  private selectedGroup(): ScopePath | null {
+    if (this.host.selection.size !== 1) return null;
+    const [id] = this.host.selection;
+    const path = this.host.selectionPath;
+    const node = graphAtPath(this.doc, path)?.nodes.find((n) => n.id === id);
+    return node?.type === GROUP_TYPE && this.host.scene.childFrame(path, id) ? [...path, id] : null;
+  }
+
+  /** Tab: into the group under the cursor or the selected group, else out of the group the view is in. */
   tab(screen: Point): void {
     const target = this.tabTarget(screen);
-    if (!target) return this.host.notify('Tab enters a group: point at a group node first', 'info');
+    if (!target) return this.host.notify('Tab enters a group: select a group node or point at one first', 'info');
     if (target.action === 'enter') this.enter(target.path);
     else this.goTo(target.path);
   }

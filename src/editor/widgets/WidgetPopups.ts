@@ -131,7 +131,7 @@ export class WidgetPopups {
             if (x === null) return;
             this.setParam(node, w.param, withComponent(w.value, component, clampValue(x, w.spec, isInteger(w))));
           },
-          true,
+          { numeric: true },
         );
         return;
       }
@@ -217,8 +217,16 @@ export class WidgetPopups {
     this.current = { element: el, close: () => {} };
   }
 
-  /** An input over `rect`; Enter or leaving commits, Escape cancels. */
-  textEntry(rect: Rect, initial: string, commit: (text: string) => void, numeric = false): void {
+  /**
+   * An input over `rect`; Enter or leaving commits, Escape cancels. With `onTab`, Tab
+   * commits and then runs it (a group's name: Tab goes on into the group).
+   */
+  textEntry(
+    rect: Rect,
+    initial: string,
+    commit: (text: string) => void,
+    { numeric = false, onTab }: { numeric?: boolean; onTab?: () => void } = {},
+  ): void {
     this.close(true);
     const input = document.createElement('input');
     input.className = 'tg-text-entry' + (numeric ? ' numeric' : '');
@@ -244,6 +252,11 @@ export class WidgetPopups {
       e.stopPropagation();
       if (e.key === 'Enter') finish(true);
       else if (e.key === 'Escape') finish(false);
+      else if (e.key === 'Tab' && onTab) {
+        e.preventDefault();
+        finish(true);
+        onTab();
+      }
     });
     input.addEventListener('blur', () => finish(true));
     this.current = { element: input, close: (ok) => finish(ok) };

@@ -17,6 +17,7 @@ import { DEFAULT_CAMERA, cameraEye } from '../OrbitCamera';
 import { shapeMesh, type Shape } from '../shapes/shapeMesh';
 import { viewUniforms, viewVertexShader, type PixelRect, type SurfaceView } from '../surfaceView';
 import { uniformInputs } from '../uniformInputs';
+import { graphAtPath } from '../../graph/pathGraph';
 import { documentChange, type DocumentChange } from './documentChange';
 import { litFragment } from './litFragment';
 import { plotPixels } from './plotPixels';
@@ -230,6 +231,12 @@ export class PreviewService {
     const change = documentChange(this.doc, doc);
     this.doc = doc;
     for (const entry of this.entries.values()) {
+      // a node deleted, or moved into a group (Ctrl+G), has no preview here any more: its
+      // entry would compile to "not a node of the graph" and count as an error
+      if (!graphAtPath(doc, entry.path)?.nodes.some((n) => n.id === entry.node)) {
+        this.drop(entry);
+        continue;
+      }
       if (!entry.current && !entry.good) entry.needsCompile = true;
       else if (targetAffected(doc, change, entry)) entry.needsCompile = true;
       else if (change.params && this.markStaleUniforms(entry, change)) {
@@ -779,13 +786,15 @@ export class PreviewService {
   private evict(): void {
     if (this.entries.size <= this.maxEntries) return;
     const hidden = [...this.entries.values()].filter((e) => !e.visible).sort((a, b) => a.lastSeen - b.lastSeen);
-    for (let i = 0; i < hidden.length && this.entries.size > this.maxEntries; i++) {
-      const entry = hidden[i];
-      if (entry.current) this.cache.release(entry.current.program);
-      if (entry.good && entry.good !== entry.current) this.cache.release(entry.good.program);
-      entry.surface?.dispose?.();
-      this.entries.delete(entry.key);
-    }
+    for (let i = 0; i < hidden.length && this.entries.size > this.maxEntries; i++) this.drop(hidden[i]);
+  }
+
+  /** Forgets a preview: its programs go back to the cache, its surface is freed. */
+  private drop(entry: Entry): void {
+    if (entry.current) this.cache.release(entry.current.program);
+    if (entry.good && entry.good !== entry.current) this.cache.release(entry.good.program);
+    entry.surface?.dispose?.();
+    this.entries.delete(entry.key);
   }
 
   private onContextEvent(event: 'lost' | 'restored'): void {

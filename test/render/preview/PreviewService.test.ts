@@ -294,6 +294,25 @@ describe('PreviewService', () => {
     expect(device.links).toBe(0);
   });
 
+  it('forgets the preview of a node that leaves the graph (deleted, or moved into a group): no error is left behind', () => {
+    const { service, runFrames } = setUp();
+    service.setDocument(doc0);
+    service.setVisible(ALL);
+    runFrames();
+    expect(service.get(previewKey([], 'side'))?.version).toBeGreaterThan(0);
+    // the next frame's requests come after the document: compiling 'side' first would say "no node side"
+    service.setDocument({ ...doc0, nodes: doc0.nodes.filter((n) => n.id !== 'side'), edges: doc0.edges.slice(0, 2) });
+    runFrames();
+    expect(service.currentDiagnostics()).toEqual([]);
+    expect(service.get(previewKey([], 'side'))).toBeNull();
+    // undo: the node is back, and so is its preview when it is drawn again
+    service.setDocument(doc0);
+    service.setVisible(ALL);
+    runFrames();
+    expect(service.get(previewKey([], 'side'))?.version).toBeGreaterThan(0);
+    expect(service.currentDiagnostics()).toEqual([]);
+  });
+
   it('notifies listeners with the keys that changed', () => {
     const { service, runFrames } = setUp();
     const seen: string[][] = [];
