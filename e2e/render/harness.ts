@@ -5,6 +5,7 @@
  */
 import type { GraphDocument } from '../../src/graph/types';
 import { MainPreview, type MainShape } from '../../src/render/preview/MainPreview';
+import { attachMainPreviewInput } from '../../src/editor/mainPreviewInput';
 import { PreviewService, type PreviewRequest } from '../../src/render/preview/PreviewService';
 import { WebGL2Device } from '../../src/render/webgl2/WebGL2Device';
 import { renderCase, type CaseImage, type CaseOptions } from './renderCase';
@@ -21,6 +22,7 @@ interface Setup {
 let device: WebGL2Device | null = null;
 let service: PreviewService | null = null;
 let main: MainPreview | null = null;
+let stopInput: (() => void) | null = null;
 let visible: PreviewRequest[] = [];
 let currentDoc: GraphDocument | null = null;
 // The extension object must be kept: getExtension returns null while the context is lost.
@@ -90,7 +92,8 @@ const harness = {
         floatTargets: device.floatTargets,
         parallelCompile: device.parallelCompile,
       };
-    main = new MainPreview(mainCanvas, options.shared ? device : undefined);
+    main = new MainPreview(mainCanvas, options.shared ? device : new WebGL2Device(mainCanvas));
+    stopInput = attachMainPreviewInput(mainCanvas, main);
     main.onChange(() => {
       document.getElementById('mainInfo')!.textContent =
         main!.lastError.map((d) => d.message).join('\n') ||
@@ -103,6 +106,8 @@ const harness = {
     };
   },
   teardown(): void {
+    stopInput?.();
+    stopInput = null;
     main?.dispose();
     service?.dispose();
     device?.dispose();

@@ -7,7 +7,6 @@
  * knowing what a program would contain costs no GPU work.
  */
 import type { CompileOptions, CompileResult, Diagnostic } from '../compiler/types';
-import type { GraphDocument } from '../graph/types';
 import type { PreviewCompiler } from '../render/preview/PreviewCompiler';
 import { defaultPreviewCompiler } from '../render/preview/defaultPreviewCompiler';
 
@@ -24,7 +23,8 @@ export class CodeGate {
 
   constructor(private readonly base: PreviewCompiler = defaultPreviewCompiler) {
     this.compiler = {
-      compile: (doc, options) => this.compile(doc, options),
+      compile: (doc, options) => this.gate(base.compile(doc, options), options),
+      compileMaterial: (doc) => this.gate(base.compileMaterial(doc), { target: { kind: 'output' } }),
       uniformValues: base.uniformValues,
       mapGlslLog: base.mapGlslLog,
     };
@@ -45,8 +45,8 @@ export class CodeGate {
     this.held = false;
   }
 
-  private compile(doc: GraphDocument, options: CompileOptions): CompileResult {
-    const result = this.base.compile(doc, options);
+  /** The result, or in its place errors on the code nodes it runs while they are held back. */
+  private gate(result: CompileResult, options: CompileOptions): CompileResult {
     if (!this.held) return result;
     const code = result.nodeLines.filter((r) => r.kind === 'code');
     if (code.length === 0) return result;

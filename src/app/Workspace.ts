@@ -8,6 +8,7 @@ import { Inspector } from '../editor/Inspector';
 import type { MainShape } from '../render/preview/MainPreview';
 import { DocumentSession, type SessionOptions } from '../session/DocumentSession';
 import type { GraphDocument } from '../graph/types';
+import { attachMainPreviewInput } from '../editor/mainPreviewInput';
 import { buildPreviewBar, showPreviewState } from './previewBar';
 
 /** The graph section and the side panels; the host puts it where it wants it. */
@@ -60,7 +61,10 @@ export class Workspace {
         : null;
     const main = this.session.main;
     main?.setShape(shape);
-    if (main) this.cleanups.push(main.onChange(() => showPreviewState(root, main)));
+    if (main) {
+      this.cleanups.push(main.onChange(() => showPreviewState(root, main)));
+      this.cleanups.push(attachMainPreviewInput(root.querySelector<HTMLCanvasElement>('.tg-main-canvas')!, main));
+    }
     if (preview) buildPreviewBar(root, main, shape, () => showPreviewState(root, main));
   }
 

@@ -1,4 +1,5 @@
-/** The main preview's header controls (shape buttons, play/pause), shared by the app and createEditor. */
+/** The main preview's header controls (shape buttons, channel view, play/pause), shared by the app and createEditor. */
+import type { MaterialView } from '../render/materialShading';
 import type { MainPreview, MainShape } from '../render/preview/MainPreview';
 
 /** The shapes the main preview offers, in button order, with their labels. */
@@ -10,9 +11,21 @@ export const PREVIEW_SHAPES: readonly (readonly [MainShape, string])[] = [
   ['2d', '2D'],
 ];
 
+/** What the channel view offers: the lit picture, or one material channel alone. */
+export const PREVIEW_CHANNELS: readonly (readonly [MaterialView, string])[] = [
+  ['shaded', 'Lit'],
+  ['baseColor', 'Base colour'],
+  ['roughness', 'Roughness'],
+  ['metallic', 'Metallic'],
+  ['normal', 'Normal'],
+  ['height', 'Height'],
+  ['occlusion', 'Occlusion'],
+  ['emission', 'Emission'],
+];
+
 /**
- * Fills `root`'s `.tg-shapes` with one button per shape (the `initial` one active) and
- * wires its `.tg-play` button to play/pause `main`; `onPlayToggled` runs after each toggle
+ * Fills `root`'s `.tg-shapes` with one button per shape (the `initial` one active) followed
+ * by the channel view (a select, `.tg-channel`), and wires its `.tg-play` button to play/pause `main`; `onPlayToggled` runs after each toggle
  * (to refresh the button and the error line).
  */
 export function buildPreviewBar(
@@ -34,6 +47,18 @@ export function buildPreviewBar(
     });
     holder.appendChild(b);
   }
+  const channel = doc.createElement('select');
+  channel.className = 'tg-channel';
+  channel.title = 'What the preview shows: the lit material or one channel alone';
+  for (const [value, label] of PREVIEW_CHANNELS) {
+    const option = doc.createElement('option');
+    option.value = value;
+    option.textContent = label;
+    channel.appendChild(option);
+  }
+  channel.value = main?.channel ?? 'shaded';
+  channel.addEventListener('change', () => main?.setChannel(channel.value as MaterialView));
+  holder.after(channel);
   root.querySelector('.tg-play')!.addEventListener('click', () => {
     if (!main) return;
     if (main.isPlaying) main.pause();

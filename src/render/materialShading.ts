@@ -8,6 +8,7 @@
  */
 import { librarySource } from '../compiler/librarySource';
 import type { UniformInput } from './Device';
+import { headlight, PLANE_CAMERA } from './headlight';
 
 /** What a material view shows: the shaded material or one channel; the index is tg_materialView. */
 export const MATERIAL_VIEWS = [
@@ -55,8 +56,8 @@ void main() {
 `;
 }
 
-/** The plane's fixed light: from the upper left, in front (as the solids' headlight). */
-const PLANE_LIGHT: [number, number, number] = [-0.4, 0.55, 0.73];
+/** The plane's light: the headlight of a camera that sees it straight on. */
+const PLANE_LIGHT = headlight(PLANE_CAMERA);
 
 /**
  * Uniforms of materialShadingMain: the view, and for the plane its fixed light and eye.

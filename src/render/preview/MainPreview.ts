@@ -1,29 +1,37 @@
 /**
  * The main preview panel: the graph's result on a sphere, cube, cylinder or plane under an
- * orbit camera (drag to orbit, wheel to zoom, double-click to reset), or as a 2D view
- * (drag to pan, wheel to zoom). Solids are displaced along the normal by the output's
- * displacement input (the compiler's vertex stage) and lit simply; time runs (play/pause)
- * when the shaders read tg_time. A parameter edit updates uniforms only; on a GLSL error
- * the last good picture stays and `lastError` says why.
+ * orbit camera, or as a 2D view of a texture rectangle (the editor's mainPreviewInput turns
+ * pointer input into setCamera / setSlice). Solids are displaced along the normal by the
+ * output's displacement input (the compiler's vertex stage). A colour graph is lit by the
+ * headlight; a material graph (output inputs beyond colour and displacement) is shaded as
+ * glTF's metallic-roughness model (materialShading.ts), and the channel view shows one of
+ * its channels alone, on every shape and in 2D; switching channels sets a uniform. Time
+ * runs (play/pause) when the shaders read tg_time. A parameter edit updates uniforms only;
+ * on a GLSL error the last good picture stays and `lastError` says why. It draws through
+ * the Device interface: into its own device's canvas, through a shared device's scratch
+ * canvas, or into a target read back into a 2D canvas.
  */
 import type { GraphDocument } from '../../graph/types';
 import type { CompileResult, Diagnostic } from '../../compiler/types';
+import { usesMaterialInputs } from '../../compiler/material';
 import type { DeviceStats, MeshHandle, TargetHandle, UniformInput } from '../Device';
 import { DEFAULT_CAMERA, type OrbitCamera } from '../OrbitCamera';
+import { materialShadingMain, materialViewUniforms, type MaterialView } from '../materialShading';
 import { shapeMesh, type Shape } from '../shapes/shapeMesh';
 import { viewUniforms, type SurfaceView } from '../surfaceView';
 import { uniformInputs } from '../uniformInputs';
 import { planeVertexShader } from '../vertexShaders';
-import { WebGL2Device } from '../webgl2/WebGL2Device';
 import { defaultPreviewCompiler } from './defaultPreviewCompiler';
 import { displacedVertexShader } from './displacedVertexShader';
 import { documentChange } from './documentChange';
 import { gridPlaneMesh } from './gridPlaneMesh';
 import { litFragment } from './litFragment';
-import { headlight, NO_DISPLACEMENT } from '../litSolid';
+import { litSolidUniforms, NO_DISPLACEMENT } from '../litSolid';
 import type { PreviewCompiler } from './PreviewCompiler';
 import { flipRows } from './PreviewSurface';
 import { ProgramCache, type CachedProgram } from './ProgramCache';
+import { ProgramSlot } from './ProgramSlot';
+import type { PreviewDevice } from './PreviewService';
 import { usesTime } from './usesTime';
 import { squareTexelSlice } from './squareTexelSlice';
 import { markOnce } from './markOnce';
@@ -31,6 +39,15 @@ import { GpuPacer } from './GpuPacer';
 
 /** What the main preview shows the texture on. */
 export type MainShape = 'plane' | 'sphere' | 'cube' | 'cylinder' | '2d';
+
+/** What the main preview draws with: any Device; a WebGL2Device adds the canvas paths. */
+export interface MainPreviewDevice extends PreviewDevice {
+  /** The device's canvas: when it is the preview's own, the preview draws straight into it and owns the device. */
+  readonly canvas?: unknown;
+  useCanvasAsDisplay?(): void;
+  setCanvasSize?(width: number, height: number): void;
+  readCanvasPixels?(rect?: readonly [number, number, number, number]): Uint8Array;
+}
 
 /** Options of a MainPreview. */
 export interface MainPreviewOptions {
@@ -52,6 +69,8 @@ interface Stage {
   uniforms: Record<string, UniformInput>;
   readonly time: boolean;
   readonly solid: boolean;
+  /** The material program (materialShading.ts): tg_materialView picks the channel. */
+  readonly material: boolean;
 }
 
 const MIN_DISTANCE = 1.6;
@@ -66,7 +85,7 @@ const MAX_DISTANCE = 12;
 /** The 3D/2D result panel; see the file comment. */
 export class MainPreview {
   readonly canvas: HTMLCanvasElement;
-  private readonly device: WebGL2Device;
+  private readonly device: MainPreviewDevice;
   private readonly ownDevice: boolean;
   private readonly context2d: CanvasRenderingContext2D | null;
   private readonly cache: ProgramCache;
@@ -86,8 +105,10 @@ export class MainPreview {
   private timeValue = 0;
   private playing = false;
   private playOrigin = 0;
-  private current: Stage | null = null;
-  private good: Stage | null = null;
+  private readonly slot: ProgramSlot<Stage>;
+  private channelValue: MaterialView = 'shaded';
+  /** Whether the document's output uses material inputs (then solids are PBR-shaded). */
+  private materialInputs = false;
   private needsCompile = false;
   private needsUniforms = false;
   private needsDraw = false;
@@ -111,21 +132,31 @@ export class MainPreview {
   /** The canvas's layout size, for when it has no CSS size to read. */
   private layoutSize: [number, number] | null = null;
 
-  constructor(canvas: HTMLCanvasElement, device?: WebGL2Device, options: MainPreviewOptions = {}) {
+  /**
+   * `device` either draws into `canvas` itself (a WebGL2Device made on it: the preview owns
+   * and disposes it) or is shared (the node previews'): then the picture goes to the
+   * canvas's 2D context.
+   */
+  constructor(canvas: HTMLCanvasElement, device: MainPreviewDevice, options: MainPreviewOptions = {}) {
     this.canvas = canvas;
-    this.ownDevice = !device || device.canvas === canvas;
-    this.device = device ?? new WebGL2Device(canvas);
+    this.ownDevice = device.canvas === canvas;
+    this.device = device;
+    if (this.ownDevice && !(device.useCanvasAsDisplay && device.setCanvasSize && device.readCanvasPixels))
+      throw new Error(
+        'MainPreview: a device on the preview canvas must draw to it (useCanvasAsDisplay, setCanvasSize)',
+      );
     this.context2d = this.ownDevice ? null : canvas.getContext('2d');
-    if (this.ownDevice) this.device.useCanvasAsDisplay();
+    if (this.ownDevice) this.device.useCanvasAsDisplay?.();
     this.cache = new ProgramCache(this.device);
+    this.slot = new ProgramSlot<Stage>(this.cache);
     this.compiler = options.compiler ?? defaultPreviewCompiler;
     this.schedule = options.schedule ?? ((cb) => requestAnimationFrame(() => cb()));
     this.now = options.now ?? (() => performance.now());
     this.background = options.background ?? [0.12, 0.12, 0.14, 1];
-    this.cleanups.push(this.device.onContextEvent((event) => this.onContextEvent(event)));
+    const stop = this.device.onContextEvent?.((event) => this.onContextEvent(event));
+    if (stop) this.cleanups.push(stop);
     // The main preview may queue more GPU work per frame than a node preview: it is one picture.
     this.pacer = new GpuPacer(this.device, this.now, { gpuBudgetMs: 12, initialUnits: Number.POSITIVE_INFINITY });
-    this.listenToPointer();
     if (typeof ResizeObserver !== 'undefined') {
       const observer = new ResizeObserver(() => this.invalidate());
       observer.observe(canvas);
@@ -140,7 +171,7 @@ export class MainPreview {
 
   /** Whether the graph reads tg_time, i.e. whether play/pause means anything. */
   get animated(): boolean {
-    return this.good?.time ?? this.current?.time ?? false;
+    return this.slot.good?.time ?? this.slot.current?.time ?? false;
   }
 
   get isPlaying(): boolean {
@@ -158,6 +189,11 @@ export class MainPreview {
 
   get shape(): MainShape {
     return this.shapeValue;
+  }
+
+  /** What the picture shows: 'shaded' (lit) or one material channel alone. */
+  get channel(): MaterialView {
+    return this.channelValue;
   }
 
   get camera(): OrbitCamera {
@@ -179,7 +215,10 @@ export class MainPreview {
     if (doc === this.doc) return;
     const change = documentChange(this.doc, doc);
     this.doc = doc;
-    if (change.structural || !this.current) this.needsCompile = true;
+    const materialInputs = usesMaterialInputs(doc);
+    if (materialInputs !== this.materialInputs) this.needsCompile = true;
+    this.materialInputs = materialInputs;
+    if (change.structural || !this.slot.current) this.needsCompile = true;
     else if (change.params) this.needsUniforms = true;
     this.invalidate();
   }
@@ -199,6 +238,25 @@ export class MainPreview {
     if (shape !== '2d')
       this.cameraValue = { ...this.cameraValue, distance: framingDistance(shape, this.cameraValue.fovY) };
     this.invalidate();
+  }
+
+  /**
+   * Shows one material channel alone, or 'shaded' for the lit picture. Within the material
+   * program this is a uniform (no compile); a colour graph compiles once into the material
+   * program for a channel and back for 'shaded'.
+   */
+  setChannel(channel: MaterialView): void {
+    if (channel === this.channelValue) return;
+    const before = this.usesMaterialProgram();
+    this.channelValue = channel;
+    if (this.usesMaterialProgram() !== before) this.needsCompile = true;
+    this.invalidate();
+  }
+
+  /** Back to the first view: the default camera framing the shape, or the whole texture in 2D. */
+  resetView(): void {
+    if (this.shapeValue === '2d') this.setSlice([0, 0, 1, 1]);
+    else this.setCamera({ ...DEFAULT_CAMERA, distance: framingDistance(this.shapeValue, DEFAULT_CAMERA.fovY) });
   }
 
   setCamera(camera: OrbitCamera): void {
@@ -261,13 +319,15 @@ export class MainPreview {
   readPixels(): { width: number; height: number; data: Uint8ClampedArray } {
     const [w, h] = this.size();
     if (this.context2d) return { width: w, height: h, data: this.context2d.getImageData(0, 0, w, h).data };
-    return { width: w, height: h, data: flipRows(this.device.readCanvasPixels([0, 0, w, h]), w, h) };
+    const pixels = this.device.readCanvasPixels?.([0, 0, w, h]) ?? new Uint8Array(w * h * 4);
+    return { width: w, height: h, data: flipRows(pixels, w, h) };
   }
 
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
     for (const cleanup of this.cleanups) cleanup();
+    this.slot.release();
     this.cache.dispose();
     for (const mesh of this.meshes.values()) this.device.deleteMesh(mesh);
     if (this.target) this.device.deleteTarget(this.target);
@@ -289,8 +349,8 @@ export class MainPreview {
     // Nothing can be drawn before a program first links: a pending draw without one is no work.
     return (
       (this.needsCompile && this.doc !== null) ||
-      ((this.needsDraw || this.needsRefine) && this.good !== null) ||
-      this.current?.program.state === 'pending'
+      ((this.needsDraw || this.needsRefine) && this.slot.good !== null) ||
+      this.slot.pending
     );
   }
 
@@ -298,12 +358,7 @@ export class MainPreview {
     this.scheduled = false;
     if (this.disposed || this.device.lost) return;
     if (this.needsCompile && this.doc) this.compile(this.doc);
-    if (
-      this.current &&
-      this.current.program.state === 'pending' &&
-      this.cache.update(this.current.program) !== 'pending'
-    )
-      this.settle();
+    if (this.slot.poll()) this.settle();
     if (this.needsUniforms && this.doc) this.refreshUniforms(this.doc);
     if (this.playing && this.animated) this.timeValue = (this.now() - this.playOrigin) / 1000;
     const animating = this.playing && this.animated;
@@ -312,12 +367,13 @@ export class MainPreview {
     const interacting = animating || this.now() - this.lastChange < SETTLE_MS || this.quietFrames < SETTLE_FRAMES;
     // Refine a reduced frame once changes stop; never queue a frame while the last is still on the GPU.
     const wanted = this.needsDraw || animating || (this.needsRefine && !interacting);
-    if (wanted && this.good && this.pacer.ready()) this.draw(this.good, interacting);
+    const good = this.slot.good;
+    if (wanted && good && this.pacer.ready()) this.draw(good, interacting);
     const again =
-      this.current?.program.state === 'pending' ||
+      this.slot.pending ||
       animating ||
       (this.needsCompile && this.doc !== null) ||
-      ((this.needsDraw || this.needsRefine) && this.good !== null);
+      ((this.needsDraw || this.needsRefine) && this.slot.good !== null);
     if (again) {
       this.scheduled = true;
       this.schedule(() => this.frame());
@@ -329,16 +385,21 @@ export class MainPreview {
     return this.shapeValue !== '2d';
   }
 
+  /** A channel view, or a solid showing a material, needs the material program. */
+  private usesMaterialProgram(): boolean {
+    return this.channelValue !== 'shaded' || (this.solid() && this.materialInputs);
+  }
+
   private compile(doc: GraphDocument): void {
     this.needsCompile = false;
     markOnce('tg:main-compile');
-    const fragment = this.compiler.compile(doc, { target: { kind: 'output' } });
+    const material = this.usesMaterialProgram();
+    const fragment = material
+      ? this.compiler.compileMaterial(doc)
+      : this.compiler.compile(doc, { target: { kind: 'output' } });
     const errors = fragment.diagnostics.filter((d) => d.severity === 'error');
     if (errors.length > 0 || fragment.source === '') {
-      // A program still linking belongs to an earlier graph: settling it later would clear
-      // this error and show that graph as if it were this one. Keep the last good one.
-      if (this.current && this.current !== this.good) this.cache.release(this.current.program);
-      this.current = this.good;
+      this.slot.fallBack();
       this.setErrors(
         errors.length > 0
           ? errors
@@ -359,9 +420,13 @@ export class MainPreview {
       if (vertex.source === '' || vertex.diagnostics.some((d) => d.severity === 'error')) vertex = null;
     }
     const vertexSource = solid ? displacedVertexShader(vertex?.source ?? NO_DISPLACEMENT) : planeVertexShader();
-    const fragmentSource = solid ? litFragment(fragment.source, { shadingNormal: true }) : fragment.source;
+    const fragmentSource = material
+      ? fragment.source + materialShadingMain()
+      : solid
+        ? litFragment(fragment.source, { shadingNormal: true })
+        : fragment.source;
     const uniforms = { ...uniformInputs(vertex?.uniforms ?? []), ...uniformInputs(fragment.uniforms) };
-    const current = this.current;
+    const current = this.slot.current;
     if (current && current.vertexSource === vertexSource && current.fragmentSource === fragmentSource) {
       current.uniforms = uniforms;
       if (current.program.state !== 'failed') this.setErrors([]);
@@ -378,22 +443,21 @@ export class MainPreview {
       uniforms,
       time,
       solid,
+      material,
     };
-    if (current && current !== this.good) this.cache.release(current.program);
-    this.current = stage;
+    this.slot.adopt(stage);
     if (stage.program.state !== 'pending') this.settle();
   }
 
   private settle(): void {
-    const current = this.current;
+    const current = this.slot.current;
+    const state = this.slot.settle();
     if (!current) return;
-    if (current.program.state === 'ready') {
+    if (state === 'ready') {
       markOnce('tg:main-linked');
-      if (this.good && this.good !== current) this.cache.release(this.good.program);
-      this.good = current;
       this.needsDraw = true;
       this.setErrors([]);
-    } else if (current.program.state === 'failed') {
+    } else if (state === 'failed') {
       const error = current.program.error;
       const log = error?.log ?? '';
       const result = error?.stage === 'vertex' ? current.vertex : current.fragment;
@@ -414,8 +478,7 @@ export class MainPreview {
 
   private refreshUniforms(doc: GraphDocument): void {
     this.needsUniforms = false;
-    for (const stage of new Set([this.current, this.good])) {
-      if (!stage) continue;
+    for (const stage of this.slot.stages()) {
       const vertex = stage.vertex ? this.compiler.uniformValues(doc, stage.vertex) : [];
       stage.uniforms = { ...uniformInputs(vertex), ...uniformInputs(this.compiler.uniformValues(doc, stage.fragment)) };
     }
@@ -452,11 +515,8 @@ export class MainPreview {
     this.pacer.add(w * h);
     const view = this.view(w, h);
     const uniforms: Record<string, UniformInput> = { ...stage.uniforms, ...viewUniforms(view, w, h) };
-    if (stage.solid) {
-      uniforms.tg_lighting = { type: 'float', value: 1 };
-      uniforms.tg_lightDirection = { type: 'vec3', value: headlight(this.cameraValue) };
-      uniforms.tg_displacementScale = { type: 'float', value: this.displacementScale };
-    }
+    if (stage.solid) Object.assign(uniforms, litSolidUniforms(this.cameraValue, this.displacementScale));
+    if (stage.material) Object.assign(uniforms, materialViewUniforms(this.channelValue, stage.solid));
     const params = {
       program: stage.program.program!,
       mesh: this.mesh(stage.solid ? this.shapeValue : '2d'),
@@ -465,19 +525,20 @@ export class MainPreview {
       depthTest: stage.solid,
     };
     if (this.ownDevice) {
-      this.device.setCanvasSize(w, h);
+      this.device.setCanvasSize?.(w, h);
       this.device.draw({ ...params, target: null });
     } else {
       if (this.canvas.width !== fullW || this.canvas.height !== fullH) {
         this.canvas.width = fullW;
         this.canvas.height = fullH;
       }
-      if (this.device.canvasIsScratch) {
+      const { ensureCanvasSize, snapshot } = this.device;
+      if (this.device.canvasIsScratch && ensureCanvasSize && snapshot) {
         // Draw in the shared device's scratch buffer and copy it over on the GPU (no read-back).
-        this.device.ensureCanvasSize(w, h);
+        ensureCanvasSize.call(this.device, w, h);
         this.device.draw({ ...params, target: null, viewport: [0, 0, w, h] });
         this.pacer.endFrame();
-        this.present(this.device.snapshot([0, 0, w, h]), fullW, fullH);
+        this.present(snapshot.call(this.device, [0, 0, w, h]), fullW, fullH);
         return;
       }
       if (!this.target || this.target.width !== w || this.target.height !== h) {
@@ -486,12 +547,15 @@ export class MainPreview {
       }
       this.device.draw({ ...params, target: this.target });
       const pixels = flipRows(this.device.readPixels(this.target) as Uint8Array, w, h);
-      const image = new ImageData(pixels as Uint8ClampedArray<ArrayBuffer>, w, h);
-      if (w === fullW && h === fullH) this.context2d?.putImageData(image, 0, 0);
-      else
-        void createImageBitmap(image).then(
-          (bitmap) => (this.context2d?.drawImage(bitmap, 0, 0, fullW, fullH), bitmap.close()),
-        );
+      const context = this.context2d;
+      if (context) {
+        const image = new ImageData(pixels as Uint8ClampedArray<ArrayBuffer>, w, h);
+        if (w === fullW && h === fullH) context.putImageData(image, 0, 0);
+        else
+          void createImageBitmap(image).then(
+            (bitmap) => (context.drawImage(bitmap, 0, 0, fullW, fullH), bitmap.close()),
+          );
+      }
     }
     this.pacer.endFrame();
     this.frameDrawn();
@@ -550,11 +614,7 @@ export class MainPreview {
     if (event === 'lost') return;
     this.pacer.reset();
     this.cache.forgetUnfinished();
-    if (this.current && this.current.program.state !== 'ready') {
-      if (this.current !== this.good) this.cache.release(this.current.program);
-      this.current = this.good;
-      this.needsCompile = true;
-    }
+    if (this.slot.restored()) this.needsCompile = true;
     this.invalidate();
   }
 
@@ -562,69 +622,6 @@ export class MainPreview {
     const waiters = this.idleWaiters;
     this.idleWaiters = [];
     for (const resolve of waiters) resolve();
-  }
-
-  private listenToPointer(): void {
-    const canvas = this.canvas;
-    let drag: { x: number; y: number; id: number } | null = null;
-    const down = (e: PointerEvent) => {
-      if (e.button !== 0) return;
-      drag = { x: e.clientX, y: e.clientY, id: e.pointerId };
-      canvas.setPointerCapture?.(e.pointerId);
-    };
-    const move = (e: PointerEvent) => {
-      if (!drag || e.pointerId !== drag.id) return;
-      const dx = e.clientX - drag.x;
-      const dy = e.clientY - drag.y;
-      drag = { ...drag, x: e.clientX, y: e.clientY };
-      if (this.shapeValue === '2d') {
-        const scale = this.sliceValue[3] / Math.max(1, canvas.clientHeight || canvas.height);
-        this.setSlice([
-          this.sliceValue[0] - dx * scale,
-          this.sliceValue[1] + dy * scale,
-          this.sliceValue[2],
-          this.sliceValue[3],
-        ]);
-      } else {
-        const c = this.cameraValue;
-        this.setCamera({ ...c, yaw: c.yaw - dx * 0.01, pitch: c.pitch + dy * 0.01 });
-      }
-    };
-    const up = (e: PointerEvent) => {
-      if (drag && e.pointerId === drag.id) drag = null;
-    };
-    const wheel = (e: WheelEvent) => {
-      e.preventDefault();
-      const factor = Math.exp(e.deltaY * 0.0015);
-      if (this.shapeValue === '2d') {
-        // Zoom about the cursor: the texture point under it stays put.
-        const rect = canvas.getBoundingClientRect();
-        const fx = rect.width ? (e.clientX - rect.left) / rect.width : 0.5;
-        const fy = rect.height ? 1 - (e.clientY - rect.top) / rect.height : 0.5;
-        const [x, y, w, h] = this.sliceValue;
-        this.setSlice([x + fx * w * (1 - factor), y + fy * h * (1 - factor), w * factor, h * factor]);
-      } else {
-        this.setCamera({ ...this.cameraValue, distance: this.cameraValue.distance * factor });
-      }
-    };
-    const reset = () => {
-      if (this.shapeValue === '2d') this.setSlice([0, 0, 1, 1]);
-      else this.setCamera({ ...DEFAULT_CAMERA, distance: framingDistance(this.shapeValue, DEFAULT_CAMERA.fovY) });
-    };
-    canvas.addEventListener('pointerdown', down);
-    canvas.addEventListener('pointermove', move);
-    canvas.addEventListener('pointerup', up);
-    canvas.addEventListener('pointercancel', up);
-    canvas.addEventListener('wheel', wheel, { passive: false });
-    canvas.addEventListener('dblclick', reset);
-    this.cleanups.push(() => {
-      canvas.removeEventListener('pointerdown', down);
-      canvas.removeEventListener('pointermove', move);
-      canvas.removeEventListener('pointerup', up);
-      canvas.removeEventListener('pointercancel', up);
-      canvas.removeEventListener('wheel', wheel);
-      canvas.removeEventListener('dblclick', reset);
-    });
   }
 }
 

@@ -9,6 +9,8 @@ import type { CompileOptions, CompileResult, Diagnostic, UniformBinding } from '
 export interface PreviewCompiler {
   /** compile(doc, options) from the compiler contract. */
   compile(doc: GraphDocument, options: CompileOptions): CompileResult;
+  /** compileMaterial(doc) (compiler/material.ts): the output as a material, for the PBR shading and the channel views. */
+  compileMaterial(doc: GraphDocument): CompileResult;
   /** The bindings of `result` with their values taken from `doc` (same structure), without recompiling. */
   uniformValues(doc: GraphDocument, result: Pick<CompileResult, 'uniforms'>): readonly UniformBinding[];
   /** A driver's GLSL info log as diagnostics on the nodes whose lines it names. */

@@ -13,7 +13,8 @@ import { OUTPUT_TYPE, type GraphDocument } from '../../graph/types';
 import { nodeKey } from '../../graph/nodeKey';
 import type { CompileResult, CompileTarget, Diagnostic, UniformBinding } from '../../compiler/types';
 import type { Device, DeviceStats, MeshHandle, TargetFormat, TargetHandle, UniformInput } from '../Device';
-import { DEFAULT_CAMERA, cameraEye } from '../OrbitCamera';
+import { DEFAULT_CAMERA } from '../OrbitCamera';
+import { headlight } from '../headlight';
 import { shapeMesh, type Shape } from '../shapes/shapeMesh';
 import { viewUniforms, viewVertexShader, type PixelRect, type SurfaceView } from '../surfaceView';
 import { uniformInputs } from '../uniformInputs';
@@ -23,6 +24,7 @@ import { plotPixels } from './plotPixels';
 import type { PreviewCompiler } from './PreviewCompiler';
 import { createCanvasSurface, flipRows, type PreviewSurface, type SurfaceFactory } from './PreviewSurface';
 import { ProgramCache, type CachedProgram } from './ProgramCache';
+import { ProgramSlot } from './ProgramSlot';
 import { GpuPacer, type FenceDevice } from './GpuPacer';
 import { targetAffected } from './targetAffected';
 import { usesTime } from './usesTime';
@@ -123,8 +125,8 @@ interface Entry {
   size: number;
   visible: boolean;
   lastSeen: number;
-  current: Compiled | null;
-  good: Compiled | null;
+  /** The latest compile and the last good one (drawn). */
+  readonly slot: ProgramSlot<Compiled>;
   needsCompile: boolean;
   needsRender: boolean;
   needsUniforms: boolean;
@@ -230,7 +232,7 @@ export class PreviewService {
     const change = documentChange(this.doc, doc);
     this.doc = doc;
     for (const entry of this.entries.values()) {
-      if (!entry.current && !entry.good) entry.needsCompile = true;
+      if (!entry.slot.current && !entry.slot.good) entry.needsCompile = true;
       else if (targetAffected(doc, change, entry)) entry.needsCompile = true;
       else if (change.params && this.markStaleUniforms(entry, change)) {
         entry.needsUniforms = true;
@@ -262,7 +264,7 @@ export class PreviewService {
       if (entry.mode !== request.mode) {
         const rebuild = (entry.mode === 'sphere') !== (request.mode === 'sphere');
         entry.mode = request.mode;
-        if (rebuild && entry.current) this.useResult(entry, entry.current.result);
+        if (rebuild && entry.slot.current) this.useResult(entry, entry.slot.current.result);
         entry.needsRender = true;
       }
       if (entry.size !== size) {
@@ -281,7 +283,7 @@ export class PreviewService {
   setTime(seconds: number): void {
     if (seconds === this.time) return;
     this.time = seconds;
-    for (const entry of this.entries.values()) if (entry.good?.time) entry.needsRender = true;
+    for (const entry of this.entries.values()) if (entry.slot.good?.time) entry.needsRender = true;
     this.kick();
   }
 
@@ -302,7 +304,7 @@ export class PreviewService {
         failed ||
         entry.needsCompile ||
         entry.needsRender ||
-        entry.current !== entry.good ||
+        entry.slot.current !== entry.slot.good ||
         entry.issued !== entry.shown,
       diagnostics: entry.diagnostics,
     };
@@ -315,7 +317,7 @@ export class PreviewService {
    */
   valueAt(key: PreviewKey, u: number, v: number): number[] | null {
     const entry = this.entries.get(key);
-    const state = entry?.good;
+    const state = entry?.slot.good;
     if (!entry || !state || this.device.lost || state.program.state !== 'ready' || !state.program.program) return null;
     const size = entry.size;
     const px = Math.min(size - 1, Math.max(0, Math.floor(u * size)));
@@ -388,8 +390,7 @@ export class PreviewService {
       size: this.renderSize(request.size),
       visible: true,
       lastSeen: this.frameNo,
-      current: null,
-      good: null,
+      slot: new ProgramSlot<Compiled>(this.cache),
       needsCompile: true,
       needsRender: true,
       needsUniforms: false,
@@ -419,8 +420,7 @@ export class PreviewService {
       return false;
     };
     let any = false;
-    for (const state of new Set([entry.current, entry.good])) {
-      if (!state) continue;
+    for (const state of entry.slot.stages()) {
       for (const b of state.result.uniforms) {
         if (!hit(b)) continue;
         state.stale.add(b);
@@ -486,16 +486,13 @@ export class PreviewService {
   private step(canRender: (units: number) => boolean): boolean {
     // Every entry, hidden ones too: a program still compiling holds back the next (see below).
     for (const entry of this.entries.values()) {
-      const current = entry.current;
-      if (current && current.program.state === 'pending') {
-        if (this.cache.update(current.program) !== 'pending') {
-          this.settle(entry);
-          return true;
-        }
+      if (entry.slot.poll()) {
+        this.settle(entry);
+        return true;
       }
     }
     for (const entry of this.entries.values()) {
-      if (entry.visible && entry.needsRender && !entry.needsCompile && entry.good) {
+      if (entry.visible && entry.needsRender && !entry.needsCompile && entry.slot.good) {
         if (!canRender(entry.mode === 'plot' ? entry.size : entry.size * entry.size)) break;
         this.render(entry);
         return true;
@@ -559,8 +556,8 @@ export class PreviewService {
     for (const entry of this.entries.values()) {
       if (!entry.visible) continue;
       if (entry.needsCompile && this.doc) return true;
-      if (entry.needsRender && entry.good) return true;
-      if (entry.current?.program.state === 'pending') return true;
+      if (entry.needsRender && entry.slot.good) return true;
+      if (entry.slot.pending) return true;
     }
     return false;
   }
@@ -588,12 +585,12 @@ export class PreviewService {
     const view = this.view(entry.mode === 'sphere' ? 'sphere' : 'slice');
     const vertexSource = viewVertexShader(view);
     const fragmentSource = entry.mode === 'sphere' ? litFragment(result.source) : result.source;
-    const current = entry.current;
+    const current = entry.slot.current;
     if (current && current.vertexSource === vertexSource && current.fragmentSource === fragmentSource) {
       current.result = result;
       current.uniforms = uniformInputs(result.uniforms);
       current.stale.clear();
-      if (entry.good === current) entry.needsRender = true;
+      if (entry.slot.good === current) entry.needsRender = true;
       if (current.program.state === 'ready') this.clearDiagnostics(entry);
       return;
     }
@@ -607,24 +604,22 @@ export class PreviewService {
       time: usesTime(result.source),
       channels: CHANNELS[result.outputType ?? 'vec4'] ?? 4,
     };
-    if (current && current !== entry.good) this.cache.release(current.program);
-    entry.current = compiled;
+    entry.slot.adopt(compiled);
     if (compiled.program.state !== 'pending') this.settle(entry);
   }
 
   /** The current program finished: it becomes the good one, or its error is reported. */
   private settle(entry: Entry): void {
-    const current = entry.current;
+    const current = entry.slot.current;
+    const state = entry.slot.settle();
     if (!current) return;
-    if (current.program.state === 'ready') {
+    if (state === 'ready') {
       markOnce('tg:preview-linked');
-      if (entry.good && entry.good !== current) this.cache.release(entry.good.program);
-      entry.good = current;
       entry.needsRender = true;
       this.clearDiagnostics(entry);
       return;
     }
-    if (current.program.state === 'failed') {
+    if (state === 'failed') {
       const error = current.program.error;
       const log = error?.log ?? 'the program failed without a log';
       const mapped = error?.stage === 'fragment' ? this.compiler.mapGlslLog(log, current.result) : [];
@@ -651,13 +646,13 @@ export class PreviewService {
   }
 
   private render(entry: Entry): void {
-    const state = entry.good!;
+    const state = entry.slot.good!;
     entry.needsRender = false;
     markOnce('tg:preview-draw');
     if (entry.needsUniforms && this.doc) {
       entry.needsUniforms = false;
       this.refreshUniforms(state, this.doc);
-      if (entry.current && entry.current !== state) this.refreshUniforms(entry.current, this.doc);
+      if (entry.slot.current && entry.slot.current !== state) this.refreshUniforms(entry.slot.current, this.doc);
     }
     const size = entry.size;
     let pixels: Uint8ClampedArray;
@@ -736,7 +731,7 @@ export class PreviewService {
     const uniforms: Record<string, UniformInput> = { ...state.uniforms, ...viewUniforms(view, size, size, tile) };
     if (mode === 'sphere') {
       uniforms.tg_lighting = { type: 'float', value: lit ? 1 : 0 };
-      uniforms.tg_lightDirection = { type: 'vec3', value: headlight() };
+      uniforms.tg_lightDirection = { type: 'vec3', value: headlight(DEFAULT_CAMERA) };
     }
     this.device.draw({
       program: state.program.program!,
@@ -781,8 +776,7 @@ export class PreviewService {
     const hidden = [...this.entries.values()].filter((e) => !e.visible).sort((a, b) => a.lastSeen - b.lastSeen);
     for (let i = 0; i < hidden.length && this.entries.size > this.maxEntries; i++) {
       const entry = hidden[i];
-      if (entry.current) this.cache.release(entry.current.program);
-      if (entry.good && entry.good !== entry.current) this.cache.release(entry.good.program);
+      entry.slot.release();
       entry.surface?.dispose?.();
       this.entries.delete(entry.key);
     }
@@ -798,12 +792,7 @@ export class PreviewService {
     this.pacer.reset();
     this.cache.forgetUnfinished();
     for (const entry of this.entries.values()) {
-      const current = entry.current;
-      if (current && current.program.state !== 'ready') {
-        if (current !== entry.good) this.cache.release(current.program);
-        entry.current = entry.good;
-        entry.needsCompile = true;
-      }
+      if (entry.slot.restored()) entry.needsCompile = true;
       entry.needsRender = true;
     }
     this.kick();
@@ -821,14 +810,6 @@ export class PreviewService {
     this.idleWaiters = [];
     for (const resolve of waiters) resolve();
   }
-}
-
-/** A light from over the viewer's left shoulder, in object space (the preview sphere does not rotate). */
-function headlight(): [number, number, number] {
-  const eye = cameraEye(DEFAULT_CAMERA);
-  const l = [eye[0] - 1.2, eye[1] + 1.5, eye[2] + 0.4];
-  const n = Math.hypot(l[0], l[1], l[2]);
-  return [l[0] / n, l[1] / n, l[2] / n];
 }
 
 function noSourceDiagnostic(entry: Entry): Diagnostic {

@@ -5,6 +5,8 @@
  * tg_lighting = 0 turns the shading off (value reads) in the same program.
  */
 
+import { librarySource } from '../../compiler/librarySource';
+
 const MAIN = /\bvoid\s+main\s*\(\s*(?:void\s*)?\)/;
 
 /** Options of litFragment. */
@@ -13,21 +15,19 @@ export interface LitOptions {
   readonly shadingNormal?: boolean;
 }
 
-/** The fragment shader with diffuse + ambient lighting from tg_lightDirection (object space). */
+let headlightSource: string | null = null;
+
+/** The fragment shader lit by the headlight from tg_lightDirection (object space; tg_headlight.glsl). */
 export function litFragment(source: string, options: LitOptions = {}): string {
   if (!MAIN.test(source)) return source;
   const normal = options.shadingNormal ? 'tg_shadingNormal' : 'tg_normal';
-  // Nearly half of the light is ambient so the dark side still shows the texture.
+  headlightSource ??= librarySource(['shading/tg_headlight']);
   return `${source.replace(MAIN, 'void tg_unlitMain()')}
-${options.shadingNormal ? 'in vec3 tg_shadingNormal;\n' : ''}uniform float tg_lighting;
+${headlightSource}${options.shadingNormal ? 'in vec3 tg_shadingNormal;\n' : ''}uniform float tg_lighting;
 uniform vec3 tg_lightDirection;
 void main() {
   tg_unlitMain();
-  if (tg_lighting > 0.5) {
-    vec3 n = normalize(${normal});
-    float diffuse = max(dot(n, normalize(tg_lightDirection)), 0.0);
-    tg_fragColor.rgb *= 0.45 + 0.55 * diffuse;
-  }
+  if (tg_lighting > 0.5) tg_fragColor.rgb = tg_headlight(tg_fragColor.rgb, normalize(${normal}), normalize(tg_lightDirection));
 }
 `;
 }

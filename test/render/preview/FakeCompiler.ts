@@ -53,6 +53,17 @@ export class FakeCompiler implements PreviewCompiler {
     return { source: lines.join('\n'), uniforms, nodeLines: [], diagnostics: [], outputType: 'float' };
   }
 
+  /** The output's program without main, as compileMaterial's (a renderer appends main); marked "// material". */
+  compileMaterial(doc: GraphDocument): CompileResult {
+    const result = this.compile(doc, { target: { kind: 'output' } });
+    if (!result.source) return result;
+    const lines = result.source.split('\n').filter((l) => !l.startsWith('void main()'));
+    return {
+      ...result,
+      source: [...lines, '// material', 'TgMaterial tg_material() { TgMaterial m; return m; }', ''].join('\n'),
+    };
+  }
+
   uniformValues(doc: GraphDocument, result: Pick<CompileResult, 'uniforms'>): readonly UniformBinding[] {
     const nodes = new Map(doc.nodes.map((n) => [n.id, n]));
     this.recomputed.push(...result.uniforms);
