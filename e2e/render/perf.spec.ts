@@ -1,10 +1,12 @@
 /**
  * Cost checks on a 200-node graph in headless Chromium (SwiftShader, two shared cores): a
  * slider drag links and compiles nothing and redraws only the previews downstream of the
- * parameter. The preview work per frame depends on the machine's speed: it is printed, not
+ * parameter; on a material graph the main preview's channel views link nothing either. The preview work per frame depends on the machine's speed: it is printed, not
  * asserted.
  */
+import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
+import type { GraphDocument } from '../../src/graph/types';
 import { chainDoc } from './docs';
 import { openHarness } from './openHarness';
 
@@ -49,4 +51,57 @@ test('a slider drag on a 200-node graph: 0 links, 0 compiles, only the previews 
     if (index >= 8 || image.node === 'out') expect(image.version, image.node).toBeGreaterThan(1);
     else expect(image.version, image.node).toBe(1);
   }
+});
+
+test('a slider drag and the channel views on a material graph (rusted metal) link nothing in the main preview', async ({
+  page,
+}) => {
+  test.setTimeout(300_000);
+  await openHarness(page);
+  // A small main preview: on SwiftShader a full-size frame of this material takes seconds.
+  await page.addStyleTag({ content: '#main { width: 96px !important; height: 96px !important; }' });
+  await page.evaluate(() => window.harness.setup({ shared: true }));
+  const doc = JSON.parse(readFileSync('public/examples/rusted-metal.json', 'utf8')) as GraphDocument;
+  await page.evaluate((d) => window.harness.setDocument(d), doc);
+  await page.evaluate(
+    (r) => window.harness.show(r),
+    ['rough', 'output'].map((id) => ({ key: `|${id}`, path: [], node: id, size: 48, mode: 'slice' as const })),
+  );
+  await page.evaluate(() => window.harness.idle());
+  const state = await page.evaluate(() => window.harness.mainState());
+  expect(state.frames).toBeGreaterThan(0);
+  expect(state.errors).toEqual([]);
+  const drag = await page.evaluate(
+    (v) => window.harness.dragParam('rough', 'b', v),
+    Array.from({ length: 12 }, (_, i) => 0.9 - 0.05 * i),
+  );
+  console.log(`[perf] rusted metal, drag of 12 steps: ${JSON.stringify({ ...drag, timing: undefined })}`);
+  expect(drag.links).toBe(0);
+  expect(drag.compiles).toBe(0);
+  // Every channel view is the same program with another tg_materialView: 0 links, a different picture.
+  const views = await page.evaluate(async () => {
+    const { device, main } = window.harness.internals();
+    const before = device!.stats.programLinks;
+    const sums: Record<string, number> = {};
+    for (const view of [
+      'baseColor',
+      'roughness',
+      'metallic',
+      'normal',
+      'height',
+      'occlusion',
+      'emission',
+      'shaded',
+    ] as const) {
+      main!.setChannel(view);
+      await window.harness.idle();
+      const { data } = main!.readPixels();
+      let sum = 0;
+      for (let i = 0; i < data.length; i += 4) sum += data[i] + data[i + 1] + data[i + 2];
+      sums[view] = sum;
+    }
+    return { links: device!.stats.programLinks - before, sums };
+  });
+  expect(views.links).toBe(0);
+  expect(new Set(Object.values(views.sums)).size).toBeGreaterThanOrEqual(6);
 });
