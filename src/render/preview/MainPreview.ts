@@ -385,9 +385,9 @@ export class MainPreview {
     return this.shapeValue !== '2d';
   }
 
-  /** A channel view, or a solid showing a material, needs the material program. */
+  /** A channel view, or a material lit (on a solid or in 2D), needs the material program. */
   private usesMaterialProgram(): boolean {
-    return this.channelValue !== 'shaded' || (this.solid() && this.materialInputs);
+    return this.channelValue !== 'shaded' || this.materialInputs;
   }
 
   private compile(doc: GraphDocument): void {

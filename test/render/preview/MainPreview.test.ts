@@ -159,6 +159,12 @@ describe('MainPreview', () => {
     expect(fragmentOfLastDraw()).toContain('tg_pbr_shade(');
     expect(lastDraw().uniforms.tg_materialView.value).toBe(0);
     expect(lastDraw().uniforms.tg_eye).toBeDefined();
+    // Lit in 2D too: the plane seen straight on, under the headlight.
+    main.setShape('2d');
+    run();
+    expect(fragmentOfLastDraw()).toContain('tg_pbr_shade(');
+    expect(lastDraw().uniforms.tg_orthographic.value).toBe(1);
+    expect(lastDraw().uniforms.tg_lightDirection).toBeDefined();
   });
 
   it('shows each material channel by a uniform, without linking', () => {
