@@ -7,6 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import type { GraphDocument } from '../../src/graph/types';
+import { MATERIAL_VIEWS } from '../../src/render/materialShading';
 import { chainDoc } from './docs';
 import { openHarness } from './openHarness';
 
@@ -79,20 +80,11 @@ test('a slider drag and the channel views on a material graph (rusted metal) lin
   expect(drag.links).toBe(0);
   expect(drag.compiles).toBe(0);
   // Every channel view is the same program with another tg_materialView: 0 links, a different picture.
-  const views = await page.evaluate(async () => {
+  const views = await page.evaluate(async (list) => {
     const { device, main } = window.harness.internals();
     const before = device!.stats.programLinks;
     const sums: Record<string, number> = {};
-    for (const view of [
-      'baseColor',
-      'roughness',
-      'metallic',
-      'normal',
-      'height',
-      'occlusion',
-      'emission',
-      'shaded',
-    ] as const) {
+    for (const view of list) {
       main!.setChannel(view);
       await window.harness.idle();
       const { data } = main!.readPixels();
@@ -101,7 +93,7 @@ test('a slider drag and the channel views on a material graph (rusted metal) lin
       sums[view] = sum;
     }
     return { links: device!.stats.programLinks - before, sums };
-  });
+  }, MATERIAL_VIEWS);
   expect(views.links).toBe(0);
   expect(new Set(Object.values(views.sums)).size).toBeGreaterThanOrEqual(6);
 });

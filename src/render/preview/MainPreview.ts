@@ -107,7 +107,7 @@ export class MainPreview {
   private playOrigin = 0;
   private readonly slot: ProgramSlot<Stage>;
   private channelValue: MaterialView = 'shaded';
-  /** Whether the document's output uses material inputs (then solids are PBR-shaded). */
+  /** Whether the document's output uses material inputs (then it is PBR-shaded, in 3D and 2D). */
   private materialInputs = false;
   private needsCompile = false;
   private needsUniforms = false;

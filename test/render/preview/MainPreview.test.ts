@@ -4,19 +4,13 @@
  * last good picture, shapes and material channels switch with the least GL work.
  */
 import { describe, expect, it } from 'vitest';
-import type { Edge, GraphDocument, NodeInstance } from '../../../src/graph/types';
+import type { Edge, GraphDocument } from '../../../src/graph/types';
 import { MATERIAL_VIEWS } from '../../../src/render/materialShading';
 import { MainPreview } from '../../../src/render/preview/MainPreview';
 import { FakeCompiler } from './FakeCompiler';
 import { FakeDevice } from './FakeDevice';
+import { node } from './graphParts';
 
-const node = (id: string, type: string, params: NodeInstance['params'] = {}, code?: string): NodeInstance => ({
-  id,
-  type,
-  position: [0, 0],
-  params,
-  code,
-});
 const edge = (from: string, to: string, port: string): Edge => ({
   id: `${from}-${to}-${port}`,
   from: { node: from, port: 'out' },

@@ -4,14 +4,8 @@ import { PreviewService, previewKey, type PreviewRequest } from '../../../src/re
 import type { PreviewSurface } from '../../../src/render/preview/PreviewSurface';
 import { FakeCompiler } from './FakeCompiler';
 import { FakeDevice } from './FakeDevice';
+import { node } from './graphParts';
 
-const node = (id: string, type: string, params: NodeInstance['params'] = {}, code?: string): NodeInstance => ({
-  id,
-  type,
-  position: [0, 0],
-  params,
-  code,
-});
 const edge = (from: string, to: string, port = 'a'): Edge => ({
   id: `${from}-${to}-${port}`,
   from: { node: from, port: 'out' },
