@@ -5,16 +5,17 @@
 // thousandths of full scale. Target: filtered at most 20 and below unfiltered. Then a
 // slow zoom-out (8 frames, 2% each, from 128 cycles across): the mean change of a pixel
 // from frame to frame, filtered and unfiltered against the supersampled animation's.
-// Last, what filtering costs: a 256x256 render of the fBm, filtered and unfiltered
-// (median of 5 after one warm-up, graph and GL compile included).
+// Last, what filtering costs: a 256x256 render of each sum, filtered and unfiltered
+// (median of 5 after one warm-up, graph and GL compile included), and the unfiltered
+// renders' times themselves (the sums' one-sample paths).
 import { render } from '../src/node/render';
 import { closeSharedDevice } from '../src/node/sharedDevice';
 import { BASES, fidelity, fidelityGraph, shimmer, type SumType } from '../test/support/fractalFidelity';
 import { median, type Bench, type Figure } from './bench';
 
-/** Median ms of a 256x256 render of the fBm over `basis` at `cycles` across. */
-async function renderMs(basis: string, cycles: number, filtered: boolean): Promise<number> {
-  const doc = fidelityGraph('fractal/fbm', basis, cycles, filtered);
+/** Median ms of a 256x256 render of `type` over `basis` at `cycles` across. */
+async function renderMs(type: SumType, basis: string, cycles: number, filtered: boolean): Promise<number> {
+  const doc = fidelityGraph(type, basis, cycles, filtered);
   const times: number[] = [];
   for (let i = 0; i < 6; i++) {
     const start = performance.now();
@@ -71,16 +72,18 @@ const bench: Bench = {
       unit: 'e-3 per frame',
       note: `${((s.unfiltered - s.truth) * 1000).toFixed(1)}e-3 from the supersampled`,
     });
-    for (const basis of ['perlin3', 'cellular_f1']) {
-      for (const cycles of [16, 64, 256]) {
-        const filtered = await renderMs(basis, cycles, true);
-        const unfiltered = await renderMs(basis, cycles, false);
-        figures.push({
-          label: `render time filtered / unfiltered: fbm ${basis} ${cycles} cycles`,
-          value: filtered / unfiltered,
-          unit: 'x',
-          note: `${filtered.toFixed(0)} ms / ${unfiltered.toFixed(0)} ms, 256x256`,
-        });
+    for (const type of SUMS) {
+      for (const basis of ['perlin3', 'cellular_f1']) {
+        for (const cycles of [16, 64, 256]) {
+          const filtered = await renderMs(type, basis, cycles, true);
+          const unfiltered = await renderMs(type, basis, cycles, false);
+          figures.push({
+            label: `render time filtered / unfiltered: ${type.slice(8)} ${basis} ${cycles} cycles`,
+            value: filtered / unfiltered,
+            unit: 'x',
+            note: `${filtered.toFixed(0)} ms / ${unfiltered.toFixed(0)} ms, 256x256`,
+          });
+        }
       }
     }
     closeSharedDevice();

@@ -1,7 +1,8 @@
 // fbm: fractional Brownian motion (Musgrave in Ebert et al., "Texturing and Modeling"):
 // sum over octaves i of gain^i * noise(lacunarity^i * (p, w)), where noise is the basis
 // chosen in the node's settings (basis_noise; period is scaled with the octave for
-// the tileable basis, w feeds 4D bases). gain = lacunarity^-H; 0.5 with lacunarity 2
+// the tileable basis, w feeds 4D bases; each octave shifted off the others' lattice
+// alignment by tg_fractal_octave_shift). gain = lacunarity^-H; 0.5 with lacunarity 2
 // is the classic 1/f sum. At most 16 octaves. Filtered, each octave estimates its
 // average over the pixel rather than its value at the centre (tg_fractal_octave_plan:
 // one sample, a grid of samples, or none), keeping the share basis_filter(footprint).x of its
@@ -20,7 +21,7 @@ float fbm(vec3 p, float w, float octaves, float lacunarity, float gain, vec3 per
         for (int i = 0; i < 16; i++) {
             float count = clamp(octaves - float(i), 0.0, 1.0);
             if (count <= 0.0) break;
-            sum += count * amp * basis_noise(vec4(p, w) * f, period * f);
+            sum += count * amp * basis_noise(vec4(p, w) * f + tg_fractal_octave_shift(i), period * f);
             f *= lacunarity;
             amp *= gain;
         }
@@ -37,13 +38,10 @@ float fbm(vec3 p, float w, float octaves, float lacunarity, float gain, vec3 per
         float n = mean;
         if (plan.y > 0.0) {
             n = 0.0;
-            for (int a = 0; a < 3; a++) {
-                if (float(a) >= plan.y) break;
-                for (int b = 0; b < 3; b++) {
-                    if (float(b) >= plan.y) break;
-                    vec2 o = tg_fractal_sample_offset(a, b, plan.y);
-                    n += basis_noise(vec4(p + o.x * dx + o.y * dy, w) * f, period * f);
-                }
+            vec3 q;
+            for (int k = 0; k < 16; k++) {
+                if (!tg_fractal_grid_point(k, plan.y, p, dx, dy, q)) break;
+                n += basis_noise(vec4(q, w) * f + tg_fractal_octave_shift(i), period * f);
             }
             n /= plan.y * plan.y;
         }

@@ -1,7 +1,8 @@
 // ridged: Musgrave's ridged multifractal (RidgedMultifractal in Ebert et al., "Texturing
 // and Modeling", ch. 16): each octave's signal is (offset - |noise|)^2, sharp ridges
-// where the noise crosses zero, weighted by clamp(previous signal * gain, 0, 1) so
-// detail gathers on the ridges, with amplitude lacunarity^(-H i). Musgrave's defaults:
+// where the noise crosses zero (each octave shifted by tg_fractal_octave_shift),
+// weighted by clamp(previous signal * gain, 0, 1) so detail gathers on the ridges, with
+// amplitude lacunarity^(-H i). Musgrave's defaults:
 // H 1, offset 1, gain 2. At most 16 octaves. Filtered, each octave estimates its signal's
 // average over the pixel (tg_fractal_octave_plan: one sample, a grid of samples, or none),
 // each sample's deviation from the signal's mean scaled by basis_filter().y; the weight
@@ -13,7 +14,24 @@
 // (a single chain of mean signals landed about 8% above it). Unfiltered, the chains are
 // one. Range: [0, offset^2 * sum of lacunarity^(-H i)]; about [0, 2] for the defaults.
 float ridged(vec3 p, float w, float octaves, float lacunarity, float H, float offset, float gain, vec3 period, bool filtered) {
-    float footprint = filtered ? tg_footprint(p) : 0.0;
+    float sum = 0.0;
+    float f = 1.0;
+    if (!filtered) {
+        // one sample an octave and one chain, the sum the plan below gives at footprint 0,
+        // without its grid loop (llvmpipe runs that several times slower even for one sample)
+        float weight = 1.0;
+        for (int i = 0; i < 16; i++) {
+            float count = clamp(octaves - float(i), 0.0, 1.0);
+            if (count <= 0.0) break;
+            float s = offset - abs(basis_noise(vec4(p, w) * f + tg_fractal_octave_shift(i), period * f));
+            s *= s;
+            sum += count * s * weight * pow(f, -H);
+            weight = clamp(s * weight * gain, 0.0, 1.0);
+            f *= lacunarity;
+        }
+        return sum;
+    }
+    float footprint = tg_footprint(p);
     vec3 dx = tg_pixel_dx(p);
     vec3 dy = tg_pixel_dy(p);
     float onset = basis_filter(0.0).w;
@@ -24,52 +42,44 @@ float ridged(vec3 p, float w, float octaves, float lacunarity, float H, float of
     low *= low; // the signal where |noise| is one spread above its mean
     high *= high; // and one spread below
     float middle = offset * offset - 2.0 * offset * stats.y + stats.z; // the signal's mean
+    // While octaves are sampled, every chain holds the same weight (one scalar); the
+    // chains part at the first octave no sample resolves, and later ones are not sampled.
+    float weight = 1.0;
     vec4 weightA = vec4(1.0);
     vec4 weightB = vec4(1.0);
-    float sum = 0.0;
-    float f = 1.0;
+    bool sampled = true;
     for (int i = 0; i < 16; i++) { // a constant bound: a shared graph cannot hang the GPU
         vec3 plan = tg_fractal_octave_plan(octaves, i, footprint * f, onset);
         if (plan.x <= 0.0) break;
-        float keep = plan.y == 0.0 ? 0.0 : plan.z > 0.0 ? basis_filter(plan.z).y : 1.0;
-        // Chain j takes the high value at octave i where bit (i mod 3) of j is set.
-        int bit = i - 3 * (i / 3);
-        vec4 drawA = bit == 0 ? vec4(low, high, low, high) : bit == 1 ? vec4(low, low, high, high) : vec4(low);
-        vec4 drawB = bit == 2 ? vec4(high) : drawA;
-        // Per grid sample: its signal in each chain, and the weight it gives the next
-        // octave; the chains average both (the weights after clamping each sample's).
-        vec4 signalA = vec4(0.0);
-        vec4 signalB = vec4(0.0);
-        vec4 nextA = vec4(0.0);
-        vec4 nextB = vec4(0.0);
-        float grid = max(plan.y, 1.0);
-        for (int a = 0; a < 3; a++) {
-            if (float(a) >= grid) break;
-            for (int b = 0; b < 3; b++) {
-                if (float(b) >= grid) break;
-                // A sample's signal at its point weights the next octave; its part of
-                // the pixel's average, scaled towards the mean by keep, goes in the sum.
-                vec4 pointA = drawA;
-                vec4 pointB = drawB;
-                vec4 partA = drawA;
-                vec4 partB = drawB;
-                if (plan.y > 0.0) {
-                    vec2 o = tg_fractal_sample_offset(a, b, plan.y);
-                    float s = offset - abs(basis_noise(vec4(p + o.x * dx + o.y * dy, w) * f, period * f));
-                    s *= s;
-                    pointA = pointB = vec4(s);
-                    partA = partB = vec4(keep < 1.0 ? mix(middle, s, keep) : s);
-                }
-                signalA += partA * weightA;
-                signalB += partB * weightB;
-                nextA += clamp(pointA * weightA * gain, 0.0, 1.0);
-                nextB += clamp(pointB * weightB * gain, 0.0, 1.0);
+        if (plan.y > 0.0 && sampled) {
+            float keep = plan.z > 0.0 ? basis_filter(plan.z).y : 1.0;
+            // A sample's signal at its point weights the next octave; its part of the
+            // pixel's average, scaled towards the mean by keep, goes in the sum. The weight
+            // passed on averages the samples' clamped weights.
+            float signal = 0.0;
+            float next = 0.0;
+            vec3 q;
+            for (int k = 0; k < 16; k++) {
+                if (!tg_fractal_grid_point(k, plan.y, p, dx, dy, q)) break;
+                float s = offset - abs(basis_noise(vec4(q, w) * f + tg_fractal_octave_shift(i), period * f));
+                s *= s;
+                signal += (keep < 1.0 ? mix(middle, s, keep) : s) * weight;
+                next += clamp(s * weight * gain, 0.0, 1.0);
             }
+            float samples = plan.y * plan.y;
+            sum += plan.x * signal / samples * pow(f, -H);
+            weight = next / samples;
+            weightA = weightB = vec4(weight);
+        } else {
+            sampled = false;
+            // Chain j takes the high value at octave i where bit (i mod 3) of j is set.
+            int bit = i - 3 * (i / 3);
+            vec4 drawA = bit == 0 ? vec4(low, high, low, high) : bit == 1 ? vec4(low, low, high, high) : vec4(low);
+            vec4 drawB = bit == 2 ? vec4(high) : drawA;
+            sum += plan.x * 0.125 * dot(drawA * weightA + drawB * weightB, vec4(1.0)) * pow(f, -H);
+            weightA = clamp(drawA * weightA * gain, 0.0, 1.0);
+            weightB = clamp(drawB * weightB * gain, 0.0, 1.0);
         }
-        float samples = grid * grid;
-        sum += plan.x * 0.125 * dot(signalA + signalB, vec4(1.0)) / samples * pow(f, -H);
-        weightA = nextA / samples;
-        weightB = nextB / samples;
         f *= lacunarity;
     }
     return sum;

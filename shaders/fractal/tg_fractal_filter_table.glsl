@@ -5,5 +5,10 @@
 vec2 tg_fractal_filter_table(vec2 table[17], float footprint) {
     float t = clamp(footprint * 4.0, 0.0, 16.0);
     int i = min(int(t), 15);
-    return mix(table[i], table[i + 1], t - float(i)) * (1.0 - smoothstep(3.0, 4.0, footprint));
+    // Below a quarter cell the share falls with the square of the footprint (a box's
+    // average departs from its centre's value by the noise's curvature times the
+    // footprint squared), not linearly: a line there fades the finest sampled octaves
+    // several times too much.
+    float s = t - float(i);
+    return mix(table[i], table[i + 1], i == 0 ? s * s : s) * (1.0 - smoothstep(3.0, 4.0, footprint));
 }

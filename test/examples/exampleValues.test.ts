@@ -85,11 +85,16 @@ describe('listing examples against the listings', () => {
   it('Listing 3: whiteColor * turbulence(position), the sum of |noise(p / scale) * scale|', async () => {
     const doc = load('listing3-turbulence.json');
     const octaves = num(doc, 'turbulence', 'octaves');
-    // Listing 3's loop, written out: scale halves from 1 while octaves remain.
+    // Listing 3's loop, written out: scale halves from 1 while octaves remain; each octave's
+    // point shifted as the turbulence node shifts it (tg_fractal_octave_shift), off the
+    // lattice planes the octaves of a z = 0 slice would otherwise all lie on.
+    const shift = [0.7548777, 0.5698403, 0.4301597];
     const listing3 = (p: readonly number[]) => {
       let t = 0;
-      for (let i = 0, scale = 1; i < octaves; i++, scale /= 2)
-        t += Math.abs(improvedNoise(p[0] / scale, p[1] / scale, p[2] / scale) * scale);
+      for (let i = 0, scale = 1; i < octaves; i++, scale /= 2) {
+        const q = p.map((v, k) => v / scale + (((i + 1) * shift[k]) % 1));
+        t += Math.abs(improvedNoise(q[0], q[1], q[2]) * scale);
+      }
       return t;
     };
     await expectGrey(doc, (p) => listing3(scaled(doc, p)), 5e-4);

@@ -20,39 +20,15 @@ afterAll(() => closeSharedDevice());
 const SIZE = 64;
 const CYCLES = [16, 64, 256];
 
-describe('filtered fBm against the 8x8 supersampled truth', () => {
-  it.each(BASES)(
-    'fbm over %s: RMSE at most 0.02 and below unfiltered at 16, 64 and 256 cycles across',
-    async (basis) => {
-      for (const cycles of CYCLES) {
-        const f = await fidelity('fractal/fbm', basis, cycles, SIZE);
-        const what = `${basis} at ${cycles} cycles: RMSE filtered ${f.filtered.toFixed(4)}, unfiltered ${f.unfiltered.toFixed(4)}`;
-        expect(f.filtered, what).toBeLessThanOrEqual(0.02);
-        expect(f.filtered, what).toBeLessThan(f.unfiltered);
-      }
-    },
-  );
-});
+const SUMS: readonly SumType[] = ['fractal/fbm', 'fractal/turbulence', 'fractal/ridged'];
 
-// Turbulence and ridged over the bases where they meet the target (see the bench for the rest).
-const SUMS: [SumType, string][] = [
-  ['fractal/turbulence', 'perlin3'],
-  ['fractal/turbulence', 'simplex3'],
-  ['fractal/turbulence', 'value3'],
-  ['fractal/turbulence', 'cellular_f2_minus_f1'],
-  ['fractal/ridged', 'perlin3'],
-  ['fractal/ridged', 'simplex3'],
-  ['fractal/ridged', 'value3'],
-  ['fractal/ridged', 'cellular_f1'],
-];
-
-describe('filtered turbulence and ridged against the 8x8 supersampled truth', () => {
-  it.each(SUMS)(
+describe('filtered fractal sums against the 8x8 supersampled truth', () => {
+  it.each(SUMS.flatMap((type) => BASES.map((basis) => [type, basis] as const)))(
     '%s over %s: RMSE at most 0.02 and below unfiltered at 16, 64 and 256 cycles across',
     async (type, basis) => {
       for (const cycles of CYCLES) {
         const f = await fidelity(type, basis, cycles, SIZE);
-        const what = `${type} ${basis} at ${cycles} cycles: RMSE filtered ${f.filtered.toFixed(4)}, unfiltered ${f.unfiltered.toFixed(4)}`;
+        const what = `${type} ${basis} at ${cycles} cycles: RMSE filtered ${f.filtered.toFixed(5)}, unfiltered ${f.unfiltered.toFixed(5)}`;
         expect(f.filtered, what).toBeLessThanOrEqual(0.02);
         expect(f.filtered, what).toBeLessThan(f.unfiltered);
       }

@@ -326,31 +326,38 @@ describe('cellular noise port', () => {
 describe('fractal sums port', () => {
   const basis: Basis = (q) => improvedNoise(q[0], q[1], q[2]);
   const p = [0.37, 1.91, -2.53];
+  // Octave i samples p * f shifted by the fractional parts of (i + 1) times these (tg_fractal_octave_shift).
+  const SHIFT = [0.7548777, 0.5698403, 0.4301597];
+  const octave = (q: readonly number[], i: number, f: number) => q.map((v, k) => v * f + (((i + 1) * SHIFT[k]) % 1));
+  const noiseAt = (q: readonly number[]) => improvedNoise(q[0], q[1], q[2]);
 
   it('fbm is the written-out octave sum, with fractional octaves blending the last', () => {
-    const n = (f: number) => improvedNoise(p[0] * f, p[1] * f, p[2] * f);
-    expect(fbm(basis, p, 0, 0.5, { octaves: 1, lacunarity: 2 })).toBe(n(1));
-    expect(fbm(basis, p, 0, 0.5, { octaves: 3, lacunarity: 2 })).toBeCloseTo(n(1) + 0.5 * n(2) + 0.25 * n(4), 14);
+    const n = (i: number, f: number) => noiseAt(octave(p, i, f));
+    expect(fbm(basis, p, 0, 0.5, { octaves: 1, lacunarity: 2 })).toBe(n(0, 1));
+    expect(fbm(basis, p, 0, 0.5, { octaves: 3, lacunarity: 2 })).toBeCloseTo(
+      n(0, 1) + 0.5 * n(1, 2) + 0.25 * n(2, 4),
+      14,
+    );
     expect(fbm(basis, p, 0, 0.6, { octaves: 2.25, lacunarity: 2.5 })).toBeCloseTo(
-      n(1) + 0.6 * n(2.5) + 0.25 * 0.36 * n(6.25),
+      n(0, 1) + 0.6 * n(1, 2.5) + 0.25 * 0.36 * n(2, 6.25),
       14,
     );
     expect(fbm(basis, p, 0, 0.5, { octaves: 0, lacunarity: 2 })).toBe(0);
   });
 
   it('turbulence sums |noise|', () => {
-    const n = (f: number) => Math.abs(improvedNoise(p[0] * f, p[1] * f, p[2] * f));
+    const n = (i: number, f: number) => Math.abs(noiseAt(octave(p, i, f)));
     expect(turbulence(basis, p, 0, 0.5, { octaves: 3, lacunarity: 2 })).toBeCloseTo(
-      n(1) + 0.5 * n(2) + 0.25 * n(4),
+      n(0, 1) + 0.5 * n(1, 2) + 0.25 * n(2, 4),
       14,
     );
   });
 
   it('ridged follows Musgrave: (offset - |n|)^2, weighted by the previous signal times gain', () => {
-    const n = (f: number) => improvedNoise(p[0] * f, p[1] * f, p[2] * f);
-    const s0 = (1 - Math.abs(n(1))) ** 2;
+    const n = (i: number, f: number) => noiseAt(octave(p, i, f));
+    const s0 = (1 - Math.abs(n(0, 1))) ** 2;
     const w1 = Math.min(Math.max(s0 * 2, 0), 1);
-    const s1 = (1 - Math.abs(n(2))) ** 2 * w1;
+    const s1 = (1 - Math.abs(n(1, 2))) ** 2 * w1;
     expect(ridged(basis, p, 0, 1, 1, 2, { octaves: 2, lacunarity: 2 })).toBeCloseTo(s0 + s1 * 0.5, 14);
   });
 
@@ -366,14 +373,20 @@ describe('fractal sums port', () => {
   const share = (x: number): [number, number] => [1 - x / 8, 1 - x / 4];
   const filter = { share, onset: [0.3, 0.3] as [number, number] };
   const pixel = { dx: [0.07, 0.0, 0.01], dy: [0.0, 0.07, -0.01] };
-  /** The average of basis g over an n x n grid over the pixel at frequency f. */
-  const gridMean = (g: (q: number[]) => number, f: number, n: number) => {
+  /** The average of basis g over an n x n grid over the pixel at octave i, frequency f. */
+  const gridMean = (g: (q: number[]) => number, i: number, f: number, n: number) => {
     let s = 0;
     for (let a = 0; a < n; a++) {
       for (let b = 0; b < n; b++) {
         const ox = (a + 0.5) / n - 0.5;
         const oy = (b + 0.5) / n - 0.5;
-        s += g(p.map((v, k) => (v + ox * pixel.dx[k] + oy * pixel.dy[k]) * f));
+        s += g(
+          octave(
+            p.map((v, k) => v + ox * pixel.dx[k] + oy * pixel.dy[k]),
+            i,
+            f,
+          ),
+        );
       }
     }
     return s / (n * n);
@@ -385,13 +398,14 @@ describe('fractal sums port', () => {
     // Octaves 0 and 1 (0.1 and 0.2 cells): one sample; 2 (0.4): 2x2, footprint 0.2 each;
     // 3 and 4 (0.8, 1.6): 3x3; 5 (3.2 cells, over 8 times the onset): the mean, 0.
     const expected =
-      share(0.1)[0] * gridMean(n, 1, 1) +
-      0.5 * share(0.2)[0] * gridMean(n, 2, 1) +
-      0.25 * share(0.2)[0] * gridMean(n, 4, 2) +
-      0.125 * share(0.8 / 3)[0] * gridMean(n, 8, 3) +
-      0.0625 * share(1.6 / 3)[0] * gridMean(n, 16, 3);
+      share(0.1)[0] * gridMean(n, 0, 1, 1) +
+      0.5 * share(0.2)[0] * gridMean(n, 1, 2, 1) +
+      0.25 * share(0.2)[0] * gridMean(n, 2, 4, 2) +
+      0.125 * share(0.8 / 3)[0] * gridMean(n, 3, 8, 3) +
+      0.0625 * share(1.6 / 3)[0] * gridMean(n, 4, 16, 3);
     expect(fbm(basis, p, 0, 0.5, params)).toBeCloseTo(expected, 12);
-    expect(fbm(basis, p, 0, 0.5, { ...params, filtered: false })).not.toBeCloseTo(expected, 3);
+    // the plan, not the plain sum: unfiltered lands a measurable distance away (1.6e-4 here)
+    expect(Math.abs(fbm(basis, p, 0, 0.5, { ...params, filtered: false }) - expected)).toBeGreaterThan(1e-5);
   });
 
   it('filtering fades |noise| towards its mean for turbulence, to the mean itself where no grid is sampled', () => {
@@ -408,8 +422,10 @@ describe('fractal sums port', () => {
     });
     const faded = (x: number, v: number) => m + share(x)[1] * (v - m);
     let expected =
-      faded(0.1, gridMean(a, 1, 1)) + 0.5 * faded(0.2, gridMean(a, 2, 1)) + 0.25 * faded(0.2, gridMean(a, 4, 2));
-    expected += 0.125 * faded(0.8 / 3, gridMean(a, 8, 3)) + 0.0625 * faded(1.6 / 3, gridMean(a, 16, 3));
+      faded(0.1, gridMean(a, 0, 1, 1)) +
+      0.5 * faded(0.2, gridMean(a, 1, 2, 1)) +
+      0.25 * faded(0.2, gridMean(a, 2, 4, 2));
+    expected += 0.125 * faded(0.8 / 3, gridMean(a, 3, 8, 3)) + 0.0625 * faded(1.6 / 3, gridMean(a, 4, 16, 3));
     for (let i = 5; i < 8; i++) expected += 0.5 ** i * m;
     expect(got).toBeCloseTo(expected, 12);
   });

@@ -7,7 +7,8 @@
  * - ridged: Musgrave's RidgedMultifractal (Texturing and Modeling, ch. 16): signal =
  *   (offset - |noise|)^2, each octave weighted by clamp(previous signal * gain, 0, 1),
  *   amplitudes lacunarity^(-H i).
- * Octave i is weighted by clamp(octaves - i, 0, 1) (fractional octaves blend the last
+ * Octave i samples its basis at (p, w) * lacunarity^i + fract((i + 1) * the R4 sequence's
+ * constants) (tg_fractal_octave_shift), and is weighted by clamp(octaves - i, 0, 1) (fractional octaves blend the last
  * one). When filtered, an octave whose lattice cells the footprint spans x of
  * (footprint * lacunarity^i) is the average of an N x N grid over the pixel (p + the
  * grid cell centres along dx and dy), scaled towards the octave's mean by the basis's
@@ -78,9 +79,28 @@ function gridPoints(p: readonly number[], n: number, params: FractalParams): num
 
 const mix = (a: number, b: number, t: number) => a * (1 - t) + b * t;
 
-function octaveArgs(p: readonly number[], w: number, f: number, period: readonly number[], float32: boolean) {
+/** tg_fractal_octave_shift's constants. */
+const SHIFT = [0.7548777, 0.5698403, 0.4301597, 0.3250296];
+
+function octaveArgs(
+  p: readonly number[],
+  w: number,
+  f: number,
+  i: number,
+  period: readonly number[],
+  float32: boolean,
+) {
   const r = float32 ? Math.fround : (x: number) => x;
-  const q: [number, number, number, number] = [r(p[0] * f), r(p[1] * f), r(p[2] * f), r(w * f)];
+  const shift = SHIFT.map((c) => {
+    const t = r(r(c) * (i + 1));
+    return t - Math.floor(t);
+  });
+  const q: [number, number, number, number] = [
+    r(r(p[0] * f) + shift[0]),
+    r(r(p[1] * f) + shift[1]),
+    r(r(p[2] * f) + shift[2]),
+    r(r(w * f) + shift[3]),
+  ];
   const per: [number, number, number] = [r(period[0] * f), r(period[1] * f), r(period[2] * f)];
   return { q, per };
 }
@@ -100,7 +120,7 @@ function sum(basis: Basis, p: readonly number[], w: number, gain: number, params
     let n = mean;
     if (samples > 0) {
       const values = gridPoints(p, samples, params).map((at) => {
-        const { q, per } = octaveArgs(at, w, f, period, params.float32 ?? false);
+        const { q, per } = octaveArgs(at, w, f, i, period, params.float32 ?? false);
         const v = basis(q, per);
         return abs ? Math.abs(v) : v;
       });
@@ -155,7 +175,7 @@ export function ridged(
       grid === 0
         ? [null]
         : gridPoints(p, grid, params).map((at) => {
-            const { q, per } = octaveArgs(at, w, f, period, params.float32 ?? false);
+            const { q, per } = octaveArgs(at, w, f, i, period, params.float32 ?? false);
             return (offset - Math.abs(basis(q, per))) ** 2;
           });
     let octave = 0;
