@@ -13,12 +13,22 @@ const req = (node: string, mode: 'slice' | 'sphere' | 'plot' = 'slice', size = 6
   mode,
 });
 
+/**
+ * Texture position at pixel (x, y counting up from the bottom) of a 64-pixel node preview:
+ * a node other than the output shows [-1.5, 2.5]^2 at z = 0.3 (render/preview/previewDisplay.ts).
+ */
+const nodeX = (x: number) => -1.5 + (4 * (x + 0.5)) / 64;
+const nodeY = (y: number) => -1.5 + 4 * (1 - (y + 0.5) / 64);
+const NODE_Z = 0.3;
+
 async function open(page: Page) {
   await openHarness(page);
   return page.evaluate(() => window.harness.setup());
 }
 
-test('renders texture position as colour: every pixel matches (u, 1 - v, 0)', async ({ page }) => {
+test("renders texture position as colour: the output's preview (u, 1 - v, 0), a node's its 4 x 4 slice at z = 0.3", async ({
+  page,
+}) => {
   const info = await open(page);
   expect(info.floatTargets).toBe(true);
   await page.evaluate((doc) => window.harness.setDocument(doc), positionDoc());
@@ -30,7 +40,10 @@ test('renders texture position as colour: every pixel matches (u, 1 - v, 0)', as
     expect(image.version).toBe(1);
     expect(image.stale).toBe(false);
     // Pixel centres: x = (i + 0.5) / 64, y counts up from the bottom row.
-    const err = maxError(image, (x, y) => [byte((x + 0.5) / 64), byte(1 - (y + 0.5) / 64), 0, 255]);
+    const err =
+      node === 'out'
+        ? maxError(image, (x, y) => [byte((x + 0.5) / 64), byte(1 - (y + 0.5) / 64), 0, 255])
+        : maxError(image, (x, y) => [byte(nodeX(x)), byte(nodeY(y)), byte(NODE_Z), 255]);
     expect(err).toBeLessThanOrEqual(2);
   }
 });
@@ -62,8 +75,8 @@ test('a broken code node keeps the last image, reports the error on the node, an
   await page.evaluate((r) => window.harness.show(r), [req('p'), req('k'), req('out')]);
   await page.evaluate(() => window.harness.idle());
   const good = (await page.evaluate((k) => window.harness.image(k), key('k')))!;
-  // zyx of (u, 1 - v, 0): blue = u, green = 1 - v, red = 0.
-  expect(maxError(good, (x, y) => [0, byte(1 - (y + 0.5) / 64), byte((x + 0.5) / 64), 255])).toBeLessThanOrEqual(2);
+  // zyx of the node slice's position: blue = x, green = y, red = z.
+  expect(maxError(good, (x, y) => [byte(NODE_Z), byte(nodeY(y)), byte(nodeX(x)), 255])).toBeLessThanOrEqual(2);
   const position = (await page.evaluate((k) => window.harness.image(k), key('p')))!;
 
   await page.evaluate((doc) => window.harness.setDocument(doc), codeDoc(BROKEN));
@@ -111,7 +124,7 @@ test('recovers from a lost WebGL context (WEBGL_lose_context): previews re-rende
   const after = (await page.evaluate((k) => window.harness.image(k), key('p')))!;
   const sphereAfter = (await page.evaluate((k) => window.harness.image(k), key('out')))!;
   expect(after.version).toBe(before.version + 1);
-  expect(maxError(after, (x, y) => [byte((x + 0.5) / 64), byte(1 - (y + 0.5) / 64), 0, 255])).toBeLessThanOrEqual(2);
+  expect(maxError(after, (x, y) => [byte(nodeX(x)), byte(nodeY(y)), byte(NODE_Z), 255])).toBeLessThanOrEqual(2);
   expect(sphereAfter.version).toBe(sphereBefore.version + 1);
   expect(sphereAfter.pixels).toEqual(sphereBefore.pixels);
   // The programs were rebuilt from their kept sources.
@@ -128,11 +141,11 @@ test('valueAt reads unclamped values from a float target', async ({ page }) => {
   await page.evaluate((r) => window.harness.show(r), [req('p')]);
   await page.evaluate(() => window.harness.idle());
   const v = (await page.evaluate((k) => window.harness.valueAt(k, 0.25, 0.25), key('p')))!;
-  // Pixel (16, 16 from the top) of 64: centre x = 16.5 / 64, y = 1 - 16.5 / 64.
+  // Pixel (16, 16 from the top) of 64, in the node slice: unclamped, x below 0.
   expect(v).toHaveLength(3);
-  expect(v[0]).toBeCloseTo(16.5 / 64, 5);
-  expect(v[1]).toBeCloseTo(1 - 16.5 / 64, 5);
-  expect(v[2]).toBeCloseTo(0, 6);
+  expect(v[0]).toBeCloseTo(nodeX(16), 5);
+  expect(v[1]).toBeCloseTo(nodeY(16), 5);
+  expect(v[2]).toBeCloseTo(NODE_Z, 6);
 });
 
 test('sphere mode lights a solid-colour sphere on a transparent background; plot mode draws the curve', async ({
@@ -160,10 +173,10 @@ test('sphere mode lights a solid-colour sphere on a transparent background; plot
   );
   await page.evaluate(() => window.harness.idle());
   const plot = (await page.evaluate((k) => window.harness.image(k), '|p:x'))!;
-  // The plot of x over x is the diagonal: at column c the curve sits at row margin + (1 - x) * (63 - 2 margin).
+  // The plot of x over x is the diagonal: at column c the curve sits at row margin + (1 - t) * (63 - 2 margin),
+  // t = c / 63 where the range widens to the slice's x from the first to the last pixel centre.
   for (const c of [4, 20, 40, 60]) {
-    const x = (c + 0.5) / 64;
-    const row = Math.round(4 + (1 - x) * (63 - 8));
+    const row = Math.round(4 + (1 - c / 63) * (63 - 8));
     expect(at(plot, c, row).slice(0, 3)).toEqual([240, 240, 240]);
   }
 });

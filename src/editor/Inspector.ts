@@ -13,7 +13,15 @@ import { categoryColor, nodeCategory, typeTitle } from './nodeStyle';
 import { ColorPicker } from './widgets/ColorPicker';
 import { RampEditor } from './widgets/RampEditor';
 import { parseNumberEntry } from './widgets/WidgetPopups';
-import { clampValue, componentOf, formatNumber, isInteger, sliderRange, withComponent } from './widgetValues';
+import {
+  clampValue,
+  componentOf,
+  formatNumber,
+  implicitName,
+  isInteger,
+  sliderRange,
+  withComponent,
+} from './widgetValues';
 import { groupSection, promoteButton } from './GroupInspector';
 import type { SavedNodesHost } from './scopes/savedNode';
 import { button, el, heading, input, row } from './inspectorDom';
@@ -124,6 +132,7 @@ export class Inspector {
     const mode = document.createElement('select');
     for (const [v, t] of [
       ['slice', '2D slice'],
+      ['raw', '2D slice, raw values'],
       ['sphere', 'Sphere'],
       ['plot', 'Plot'],
       ['off', 'Off'],
@@ -209,6 +218,13 @@ export class Inspector {
         return row(w.label, wrap);
       }
       case 'vector': {
+        const implicit = implicitName(w.spec);
+        if (implicit) {
+          // unconnected, the node reads the shader's coordinate here; the stored value is unused
+          const used = el('span', 'tg-insp-implicit');
+          used.textContent = `${implicit} (while unconnected)`;
+          return row(w.label, used);
+        }
         const wrap = el('div', 'tg-insp-vector');
         for (let i = 0; i < w.size; i++) {
           const num = input('text', formatNumber(componentOf(w.value, i)));

@@ -12,6 +12,7 @@ import { EDITOR_COMMANDS } from './commands/editorCommands';
 export const PREVIEW_MODES: readonly { readonly mode: NonNullable<NodeInstance['preview']>; readonly label: string }[] =
   [
     { mode: 'slice', label: '2D slice' },
+    { mode: 'raw', label: '2D slice, raw values' },
     { mode: 'sphere', label: 'Sphere' },
     { mode: 'plot', label: 'Plot (value along x)' },
     { mode: 'off', label: 'No preview' },

@@ -7,6 +7,7 @@ import type { Edge } from '../graph/types';
 import { contains, type Point } from './geometry';
 import { socketOf, type NodeLayout, type PortLayout, type WidgetLayout } from './layout';
 import { detailAlpha } from './semanticZoom';
+import { implicitName } from './widgetValues';
 import { distanceToWire } from './wires';
 
 /** The result of a hit test. */
@@ -51,7 +52,7 @@ export function hitTest(
     if (!l || !contains(l.rect, p)) continue;
     const id = l.node.id;
     if (detailAlpha(zoom) > 0.5) {
-      const widget = l.widgets.find((w) => w.kind !== 'label' && contains(w.rect, p));
+      const widget = l.widgets.find((w) => w.kind !== 'label' && !implicitName(w.spec) && contains(w.rect, p));
       if (widget) return { kind: 'widget', node: id, widget };
       if (l.code?.button && zoom * l.code.button.h >= 10 && contains(l.code.button, p))
         return { kind: 'convert', node: id };

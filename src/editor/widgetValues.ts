@@ -81,3 +81,14 @@ export function componentAt(w: WidgetLayout, worldX: number): number {
 export function onSeedDice(w: WidgetLayout, worldX: number): boolean {
   return w.kind === 'seed' && worldX >= w.rect.x + w.rect.w - w.rect.h;
 }
+
+const IMPLICIT_NAMES: Readonly<Record<NonNullable<InputSpec['implicit']>, string>> = {
+  position: 'texture position',
+  uv: 'texture uv',
+  normal: 'surface normal',
+};
+
+/** What an unconnected input with an implicit coordinate reads instead of its value ("texture position"), or null. */
+export function implicitName(spec: InputSpec): string | null {
+  return spec.implicit ? IMPLICIT_NAMES[spec.implicit] : null;
+}

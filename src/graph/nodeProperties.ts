@@ -115,7 +115,7 @@ export function recolour(doc: GraphDocument, scope: Scope, id: string, color: st
   });
 }
 
-const PREVIEWS: readonly string[] = ['slice', 'sphere', 'plot', 'off'];
+const PREVIEWS: readonly string[] = ['slice', 'raw', 'sphere', 'plot', 'off'];
 
 /** Sets (or clears) a node's preview mode. */
 export function setPreview(

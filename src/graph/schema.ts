@@ -134,7 +134,7 @@ function buildSchemas(strict: boolean) {
       code: v.optional(v.string(expected('GLSL source text'))),
       group: v.optional(v.string(expected('a group definition id'))),
       preview: v.optional(
-        v.picklist(['slice', 'sphere', 'plot', 'off'], expected('"slice", "sphere", "plot" or "off"')),
+        v.picklist(['slice', 'raw', 'sphere', 'plot', 'off'], expected('"slice", "raw", "sphere", "plot" or "off"')),
       ),
     },
     'a node object',

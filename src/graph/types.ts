@@ -54,8 +54,11 @@ export interface NodeInstance {
   readonly code?: string;
   /** Group definition id, for type "group". */
   readonly group?: string;
-  /** Per-node preview mode chosen in the editor. */
-  readonly preview?: 'slice' | 'sphere' | 'plot' | 'off';
+  /**
+   * Per-node preview mode chosen in the editor; 'slice' when absent. 'raw' is the slice
+   * with a signed output's values as they are (clipped at 0), not mapped from [-1, 1].
+   */
+  readonly preview?: 'slice' | 'raw' | 'sphere' | 'plot' | 'off';
 }
 
 /** One end of an edge: a node and one of its ports. */

@@ -84,4 +84,12 @@ export interface NodeDefinition {
   /** Metadata for the function's inputs, by parameter name. */
   readonly inputs?: Readonly<Record<string, InputSpec>>;
   readonly settings?: readonly SettingSpec[];
+  /**
+   * The range of the output where it is not [0, 1]: [-1, 1] for noise, whose negative half
+   * a plain picture clips to black. Node previews show it mapped from this range to
+   * black..white. A function of the node's settings where the choice decides (a sum over a
+   * cellular basis is in [0, 1] already: undefined).
+   */
+  readonly previewRange?:
+    readonly [number, number] | ((settings: Readonly<Record<string, string>>) => readonly [number, number] | undefined);
 }

@@ -13,6 +13,7 @@ import { shownPreviewRect } from '../shownPreviewRect';
 import { atlasFor } from './ThumbnailAtlas';
 import { drawWidget, setWidgetTextZoom } from './drawWidgets';
 import { drawPlaceholder } from './drawPlaceholder';
+import { rangeMark } from '../../render/preview/previewDisplay';
 import { CARD_LABEL_PX, MAX_CARD_WIDTHS } from './cardLabels';
 
 /** A node preview image as the canvas draws it (PreviewService's PreviewImage fits). */
@@ -23,6 +24,8 @@ export interface PreviewPicture {
   readonly stale: boolean;
   /** Bumps when the pixels change (PreviewImage has it); lets far-away previews be cached in an atlas. */
   readonly version?: number;
+  /** The range the picture is mapped from (a signed output's [-1, 1]): marked "±1" in its corner. */
+  readonly range?: readonly [number, number] | null;
 }
 
 /** Per-node state the drawing needs besides the layout. */
@@ -185,6 +188,7 @@ function drawPreview(
   ctx.lineWidth = 1 / zoom;
   ctx.strokeStyle = '#141416';
   ctx.stroke();
+  if (pic?.range && pw * zoom >= 48) drawRangeMark(ctx, rangeMark(pic.range), px, py + ph, zoom);
   if (pic?.stale) {
     // a small pulsing dot: a newer render is on its way
     ctx.beginPath();
@@ -192,6 +196,20 @@ function drawPreview(
     ctx.fillStyle = 'rgba(255,200,80,0.9)';
     ctx.fill();
   }
+}
+
+/** The mapped range ("±1") on a dark tab in the preview's bottom-left corner: black is -1 there, not 0. */
+function drawRangeMark(ctx: CanvasRenderingContext2D, mark: string, x: number, bottom: number, zoom: number): void {
+  // about 10 screen pixels high, never larger than at 100%
+  const size = 10 / Math.max(zoom, 1);
+  ctx.font = `${size}px ${FONT_SANS}`;
+  const w = ctx.measureText(mark).width + size * 0.6;
+  ctx.fillStyle = 'rgba(20,20,22,0.75)';
+  ctx.fillRect(x, bottom - size * 1.3, w, size * 1.3);
+  ctx.fillStyle = '#e8e8ea';
+  ctx.textBaseline = 'middle';
+  ctx.textAlign = 'left';
+  ctx.fillText(mark, x + size * 0.3, bottom - size * 0.65);
 }
 
 function drawSocket(ctx: CanvasRenderingContext2D, p: PortLayout, zoom: number): void {

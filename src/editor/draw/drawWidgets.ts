@@ -2,7 +2,7 @@
 import type { RampValue } from '../../graph/types';
 import { ROW_H, type WidgetLayout } from '../layout';
 import { COLORS, FONT_SANS } from '../theme';
-import { componentOf, formatNumber, isInteger, sliderRange } from '../widgetValues';
+import { componentOf, formatNumber, implicitName, isInteger, sliderRange } from '../widgetValues';
 import { fitText, linearToCss, roundRect } from './canvasUtil';
 import { textAlpha } from '../semanticZoom';
 
@@ -128,6 +128,12 @@ export function drawWidget(ctx: CanvasRenderingContext2D, w: WidgetLayout, zoom:
     case 'vector': {
       ctx.fillStyle = COLORS.textDim;
       text(ctx, label, x + 2, y - ROW_H / 2 + 1, 'left', COLORS.textDim, width);
+      const implicit = implicitName(w.spec);
+      if (implicit) {
+        // unconnected, the node reads this coordinate, not the (unused) stored value
+        text(ctx, implicit, x + 6, cy, 'left', COLORS.textDim, width - 12);
+        return;
+      }
       const n = Math.max(1, w.size);
       const gap = 2;
       const fw = (width - gap * (n - 1)) / n;

@@ -22,6 +22,8 @@ const fbm: NodeDefinition = {
   ],
   reference: 'F. K. Musgrave, fBm, in Ebert et al., Texturing and Modeling: A Procedural Approach',
   shader: 'fractal/fbm',
+  // signed but for the cellular bases, whose distances are >= 0
+  previewRange: (settings) => ((settings.basis ?? basisSetting.default).startsWith('cellular') ? undefined : [-1, 1]),
   inputs: {
     ...octaveInputs,
     gain: {

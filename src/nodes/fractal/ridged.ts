@@ -13,6 +13,8 @@ const ridged: NodeDefinition = {
   reference:
     'F. K. Musgrave, RidgedMultifractal, in Ebert et al., Texturing and Modeling: A Procedural Approach, ch. 16',
   shader: 'fractal/ridged',
+  // about [0, 2] for the defaults: shown whole rather than white above 1
+  previewRange: [0, 2],
   inputs: {
     ...octaveInputs,
     H: {

@@ -10,6 +10,7 @@ const perlin2: NodeDefinition = {
   keywords: ['perlin', 'gradient noise', 'improved noise', '2d', 'uv', 'random'],
   reference: 'S. Gustavson, noise1234 (2003-2005), 2D extension of K. Perlin, "Improving Noise", SIGGRAPH 2002',
   shader: 'noise/perlin2',
+  previewRange: [-1, 1],
   inputs: {
     p: {
       default: [0, 0],

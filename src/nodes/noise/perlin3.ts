@@ -10,6 +10,7 @@ const perlin3: NodeDefinition = {
   keywords: ['perlin', 'gradient noise', 'improved noise', 'solid noise', 'random', 'clouds', '3d'],
   reference: 'K. Perlin, "Improving Noise", SIGGRAPH 2002, and its reference code ImprovedNoise.java',
   shader: 'noise/perlin3',
+  previewRange: [-1, 1],
   inputs: {
     p: {
       default: [0, 0, 0],

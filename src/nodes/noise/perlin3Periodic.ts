@@ -11,6 +11,7 @@ const perlin3Periodic: NodeDefinition = {
   reference:
     'K. Perlin, "Improving Noise", SIGGRAPH 2002, with the lattice wrapped modulo the period (RenderMan pnoise)',
   shader: 'noise/perlin3_periodic',
+  previewRange: [-1, 1],
   inputs: {
     p: {
       default: [0, 0, 0],

@@ -10,6 +10,7 @@ const perlin4: NodeDefinition = {
   keywords: ['perlin', 'gradient noise', 'improved noise', '4d', 'animated', 'time', 'evolving'],
   reference: 'S. Gustavson, noise1234 (2003-2005), 4D extension of K. Perlin, "Improving Noise", SIGGRAPH 2002',
   shader: 'noise/perlin4',
+  previewRange: [-1, 1],
   inputs: {
     p: {
       default: [0, 0, 0],

@@ -11,6 +11,7 @@ const simplex2: NodeDefinition = {
   reference:
     'S. Gustavson, SimplexNoise.java (2012) and "Simplex noise demystified" (2005), after K. Perlin, "Noise hardware" (2001)',
   shader: 'noise/simplex2',
+  previewRange: [-1, 1],
   inputs: {
     p: {
       default: [0, 0],

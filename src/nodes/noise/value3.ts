@@ -10,6 +10,7 @@ const value3: NodeDefinition = {
   keywords: ['value noise', 'lattice noise', 'vnoise', 'random', 'blocky', 'smooth', '3d'],
   reference: 'D. Peachey, lattice value noise, in Ebert et al., Texturing and Modeling: A Procedural Approach',
   shader: 'noise/value3',
+  previewRange: [-1, 1],
   inputs: {
     p: {
       default: [0, 0, 0],

@@ -28,6 +28,14 @@ import { targetAffected } from './targetAffected';
 import { usesTime } from './usesTime';
 import { defaultPreviewCompiler } from './defaultPreviewCompiler';
 import { markOnce } from './markOnce';
+import {
+  NO_DISPLAY,
+  NODE_SLICE,
+  previewDisplay,
+  rangeFragment,
+  sameRange,
+  type PreviewDisplay,
+} from './previewDisplay';
 
 /** Identifies one preview: a node's output port at a group path (a NodeKey for its first output). */
 export type PreviewKey = string;
@@ -52,6 +60,8 @@ export interface PreviewImage {
   readonly stale: boolean;
   /** Errors of the last failed compile (the image stays the last good one). */
   readonly diagnostics: readonly Diagnostic[];
+  /** The range the picture maps to black..white (previewDisplay.ts), which the editor marks; null: values as they are. */
+  readonly range: readonly [number, number] | null;
 }
 
 /** One preview the canvas shows this frame; `size` in device pixels. */
@@ -112,6 +122,8 @@ interface Compiled {
   readonly stale: Set<UniformBinding>;
   readonly time: boolean;
   readonly channels: number;
+  /** The range the fragment source maps from while tg_previewRange.z is 1 (rangeFragment); null: not wrapped. */
+  readonly range: readonly [number, number] | null;
 }
 
 interface Entry {
@@ -137,6 +149,7 @@ interface Entry {
   issued: number;
   shown: number;
   readout: { version: number; px: number; py: number; value: number[] | null } | null;
+  display: PreviewDisplay;
 }
 
 const CHANNELS: Readonly<Record<string, number>> = { float: 1, int: 1, bool: 1, vec2: 2, vec3: 3, vec4: 4 };
@@ -230,6 +243,18 @@ export class PreviewService {
     const change = documentChange(this.doc, doc);
     this.doc = doc;
     for (const entry of this.entries.values()) {
+      const display = previewDisplay(doc, entry.path, entry.node);
+      if (!display) {
+        // gone (deleted, or another document opened): hidden until a request shows it again,
+        // so it is not compiled against a document without it and reports no error
+        entry.visible = false;
+        entry.needsCompile = true;
+        continue;
+      }
+      const was = entry.display;
+      entry.display = display;
+      if (!sameRange(display.range, was.range) || display.output !== was.output) entry.needsCompile = true;
+      else if (display.raw !== was.raw) entry.needsRender = true;
       if (!entry.current && !entry.good) entry.needsCompile = true;
       else if (targetAffected(doc, change, entry)) entry.needsCompile = true;
       else if (change.params && this.markStaleUniforms(entry, change)) {
@@ -305,6 +330,7 @@ export class PreviewService {
         entry.current !== entry.good ||
         entry.issued !== entry.shown,
       diagnostics: entry.diagnostics,
+      range: entry.good?.range && !entry.display.raw && entry.mode !== 'plot' ? entry.good.range : null,
     };
   }
 
@@ -328,7 +354,7 @@ export class PreviewService {
     const format: TargetFormat = float ? 'rgba32f' : 'rgba8';
     const target = this.target(1, 1, format);
     const mode = entry.mode === 'sphere' ? 'sphere' : 'slice';
-    this.drawState(state, target, mode, size, [px, row, 1, 1], false);
+    this.drawState(entry, state, target, mode, size, [px, row, 1, 1], false, false);
     const pixel = this.device.readPixels(target);
     const scale = float ? 1 : 1 / 255;
     const value =
@@ -401,6 +427,7 @@ export class PreviewService {
       issued: 0,
       shown: 0,
       readout: null,
+      display: (this.doc && previewDisplay(this.doc, request.path, request.node)) ?? NO_DISPLAY,
     };
   }
 
@@ -585,9 +612,11 @@ export class PreviewService {
 
   /** Points the entry at a compiled result: the same program when the sources are unchanged. */
   private useResult(entry: Entry, result: CompileResult): void {
-    const view = this.view(entry.mode === 'sphere' ? 'sphere' : 'slice');
+    const view = this.view(entry, entry.mode === 'sphere' ? 'sphere' : 'slice');
     const vertexSource = viewVertexShader(view);
-    const fragmentSource = entry.mode === 'sphere' ? litFragment(result.source) : result.source;
+    const range = entry.display.range;
+    const source = range ? rangeFragment(result.source) : result.source;
+    const fragmentSource = entry.mode === 'sphere' ? litFragment(source) : source;
     const current = entry.current;
     if (current && current.vertexSource === vertexSource && current.fragmentSource === fragmentSource) {
       current.result = result;
@@ -606,6 +635,7 @@ export class PreviewService {
       stale: new Set(),
       time: usesTime(result.source),
       channels: CHANNELS[result.outputType ?? 'vec4'] ?? 4,
+      range,
     };
     if (current && current !== entry.good) this.cache.release(current.program);
     entry.current = compiled;
@@ -665,7 +695,7 @@ export class PreviewService {
       const float = this.device.floatTargets !== false;
       const target = this.target(size, 1, float ? 'rgba32f' : 'rgba8');
       // The plot is the slice's middle row: value against texture x.
-      this.drawState(state, target, 'slice', size, [0, Math.floor(size / 2), size, 1], false);
+      this.drawState(entry, state, target, 'slice', size, [0, Math.floor(size / 2), size, 1], false, false);
       const read = this.device.readPixels(target);
       const values = read instanceof Float32Array ? read : Float32Array.from(read, (x) => x / 255);
       pixels = plotPixels(values, state.channels, size, size);
@@ -673,12 +703,12 @@ export class PreviewService {
       // Draw into the scratch drawing buffer and snapshot it on the GPU: no read-back, so
       // this frame never waits for the GPU (or for the page's compositing queued before us).
       this.device.ensureCanvasSize(this.maxSize, this.maxSize);
-      this.drawState(state, null, entry.mode, size, [0, 0, size, size], true);
+      this.drawState(entry, state, null, entry.mode, size, [0, 0, size, size], true, !entry.display.raw);
       this.showSnapshot(entry, this.device.snapshot([0, 0, size, size]), size);
       return;
     } else {
       const target = this.target(size, size, 'rgba8');
-      this.drawState(state, target, entry.mode, size, [0, 0, size, size], true);
+      this.drawState(entry, state, target, entry.mode, size, [0, 0, size, size], true, !entry.display.raw);
       pixels = flipRows(this.device.readPixels(target) as Uint8Array, size, size);
     }
     if (!entry.surface) entry.surface = this.makeSurface();
@@ -724,16 +754,21 @@ export class PreviewService {
     );
   }
 
+  /** `mapRange`: the picture mapped from the output's range (false: its values, for plots and readouts). */
   private drawState(
+    entry: Entry,
     state: Compiled,
     target: TargetHandle | null,
     mode: 'slice' | 'sphere',
     size: number,
     tile: PixelRect,
     lit: boolean,
+    mapRange: boolean,
   ): void {
-    const view = this.view(mode);
+    const view = this.view(entry, mode);
     const uniforms: Record<string, UniformInput> = { ...state.uniforms, ...viewUniforms(view, size, size, tile) };
+    if (state.range)
+      uniforms.tg_previewRange = { type: 'vec3', value: [state.range[0], state.range[1], mapRange ? 1 : 0] };
     if (mode === 'sphere') {
       uniforms.tg_lighting = { type: 'float', value: lit ? 1 : 0 };
       uniforms.tg_lightDirection = { type: 'vec3', value: headlight() };
@@ -750,10 +785,10 @@ export class PreviewService {
     });
   }
 
-  private view(mode: 'slice' | 'sphere'): SurfaceView {
-    return mode === 'sphere'
-      ? { shape: 'sphere', camera: DEFAULT_CAMERA, time: this.time }
-      : { shape: 'plane', time: this.time };
+  private view(entry: Entry, mode: 'slice' | 'sphere'): SurfaceView {
+    if (mode === 'sphere') return { shape: 'sphere', camera: DEFAULT_CAMERA, time: this.time };
+    if (entry.display.output) return { shape: 'plane', time: this.time };
+    return { shape: 'plane', time: this.time, sliceRect: NODE_SLICE.rect, sliceDepth: NODE_SLICE.depth };
   }
 
   private mesh(shape: Shape): MeshHandle {
