@@ -114,11 +114,12 @@ test('hovering a node preview shows the value of the graph at that point', async
       // a position is labelled x/y/z, not as a colour, and shows no colour swatch
       expect(await page.locator('.tg-readout').textContent()).toMatch(/^x -?[\d.]+\s+y -?[\d.]+\s+z -?[\d.]+$/);
       await expect(page.locator('.tg-readout-swatch')).toBeHidden();
-      // Position (x, y of the slice, z = 0) -> translate by (0, 0, 0.4) -> scale by 2, at the pixel's centre
+      // Position (x, y of the node slice, z = 0.3) -> translate by (0, 0, 0.4) -> scale by 2, at the pixel's centre
       const { u, v } = await pointerOnPreview(page, 'scale');
       const cx = (Math.floor(u * size) + 0.5) / size;
       const cy = 1 - (Math.floor(v * size) + 0.5) / size;
-      const expected = [2 * cx, 2 * cy, 0.8];
+      // a node preview shows [-1.5, 2.5]^2 at z = 0.3 (render/preview/previewDisplay.ts)
+      const expected = [2 * (-1.5 + 4 * cx), 2 * (-1.5 + 4 * cy), 2 * (0.3 + 0.4)];
       expect(shown.length, `${name} ${fx},${fy}`).toBe(3);
       for (let i = 0; i < 3; i++)
         expect(
@@ -128,7 +129,9 @@ test('hovering a node preview shows the value of the graph at that point', async
       if (name === 'close' && fx === 0.25) await page.screenshot({ path: test.info().outputPath('readout-scale.png') });
     }
   }
-  // turbulence of that point, against the CPU reference (Perlin's improved noise)
+  // turbulence of that point, against the CPU reference (Perlin's improved noise), unfiltered:
+  // the node preview's 4-unit slice is minified enough for the filter to average some octaves
+  await page.evaluate(() => (window as any).__texgraph.editor.setParam('turbulence', 'filtered', false));
   await look(page, 'turbulence', 1.1);
   const size = await page.evaluate(() => (window as any).__texgraph.app.previews.get('|turbulence').width as number);
   for (const [fx, fy] of [
@@ -142,7 +145,8 @@ test('hovering a node preview shows the value of the graph at that point', async
     const { u, v } = await pointerOnPreview(page, 'turbulence');
     const cx = (Math.floor(u * size) + 0.5) / size;
     const cy = 1 - (Math.floor(v * size) + 0.5) / size;
-    const p = [Math.fround(cx) * 2, Math.fround(cy) * 2, 0.8];
+    const slice = (t: number) => Math.fround(-1.5 + 4 * Math.fround(t));
+    const p = [slice(cx) * 2, slice(cy) * 2, Math.fround(Math.fround(0.3) + Math.fround(0.4)) * 2];
     const expected = turbulence((q) => improvedNoise(q[0], q[1], q[2]), p, 0, 0.6, {
       octaves: 3,
       lacunarity: 2.5,
