@@ -18,7 +18,6 @@ import { headlight } from '../headlight';
 import { shapeMesh, type Shape } from '../shapes/shapeMesh';
 import { viewUniforms, viewVertexShader, type PixelRect, type SurfaceView } from '../surfaceView';
 import { uniformInputs } from '../uniformInputs';
-import { graphAtPath } from '../../graph/pathGraph';
 import { documentChange, type DocumentChange } from './documentChange';
 import { litFragment } from './litFragment';
 import { plotPixels } from './plotPixels';
@@ -31,6 +30,14 @@ import { targetAffected } from './targetAffected';
 import { usesTime } from './usesTime';
 import { defaultPreviewCompiler } from './defaultPreviewCompiler';
 import { markOnce } from './markOnce';
+import {
+  NO_DISPLAY,
+  NODE_SLICE,
+  previewDisplay,
+  rangeFragment,
+  sameRange,
+  type PreviewDisplay,
+} from './previewDisplay';
 
 /** Identifies one preview: a node's output port at a group path (a NodeKey for its first output). */
 export type PreviewKey = string;
@@ -55,6 +62,8 @@ export interface PreviewImage {
   readonly stale: boolean;
   /** Errors of the last failed compile (the image stays the last good one). */
   readonly diagnostics: readonly Diagnostic[];
+  /** The range the picture maps to black..white (previewDisplay.ts), which the editor marks; null: values as they are. */
+  readonly range: readonly [number, number] | null;
 }
 
 /** One preview the canvas shows this frame; `size` in device pixels. */
@@ -115,6 +124,8 @@ interface Compiled {
   readonly stale: Set<UniformBinding>;
   readonly time: boolean;
   readonly channels: number;
+  /** The range the fragment source maps from while tg_previewRange.z is 1 (rangeFragment); null: not wrapped. */
+  readonly range: readonly [number, number] | null;
 }
 
 interface Entry {
@@ -140,6 +151,7 @@ interface Entry {
   issued: number;
   shown: number;
   readout: { version: number; px: number; py: number; value: number[] | null } | null;
+  display: PreviewDisplay;
 }
 
 const CHANNELS: Readonly<Record<string, number>> = { float: 1, int: 1, bool: 1, vec2: 2, vec3: 3, vec4: 4 };
@@ -233,12 +245,17 @@ export class PreviewService {
     const change = documentChange(this.doc, doc);
     this.doc = doc;
     for (const entry of this.entries.values()) {
-      // a node deleted, or moved into a group (Ctrl+G), has no preview here any more: its
-      // entry would compile to "not a node of the graph" and count as an error
-      if (!graphAtPath(doc, entry.path)?.nodes.some((n) => n.id === entry.node)) {
+      const display = previewDisplay(doc, entry.path, entry.node);
+      if (!display) {
+        // a node deleted, moved into a group (Ctrl+G), or of another document: its entry
+        // would compile to "not a node of the graph" and count as an error
         this.drop(entry);
         continue;
       }
+      const was = entry.display;
+      entry.display = display;
+      if (!sameRange(display.range, was.range) || display.output !== was.output) entry.needsCompile = true;
+      else if (display.raw !== was.raw) entry.needsRender = true;
       if (!entry.slot.current && !entry.slot.good) entry.needsCompile = true;
       else if (targetAffected(doc, change, entry)) entry.needsCompile = true;
       else if (change.params && this.markStaleUniforms(entry, change)) {
@@ -314,6 +331,7 @@ export class PreviewService {
         entry.slot.current !== entry.slot.good ||
         entry.issued !== entry.shown,
       diagnostics: entry.diagnostics,
+      range: entry.slot.good?.range && !entry.display.raw && entry.mode !== 'plot' ? entry.slot.good.range : null,
     };
   }
 
@@ -337,7 +355,7 @@ export class PreviewService {
     const format: TargetFormat = float ? 'rgba32f' : 'rgba8';
     const target = this.target(1, 1, format);
     const mode = entry.mode === 'sphere' ? 'sphere' : 'slice';
-    this.drawState(state, target, mode, size, [px, row, 1, 1], false);
+    this.drawState(entry, state, target, mode, size, [px, row, 1, 1], false, false);
     const pixel = this.device.readPixels(target);
     const scale = float ? 1 : 1 / 255;
     const value =
@@ -409,6 +427,7 @@ export class PreviewService {
       issued: 0,
       shown: 0,
       readout: null,
+      display: (this.doc && previewDisplay(this.doc, request.path, request.node)) ?? NO_DISPLAY,
     };
   }
 
@@ -589,9 +608,11 @@ export class PreviewService {
 
   /** Points the entry at a compiled result: the same program when the sources are unchanged. */
   private useResult(entry: Entry, result: CompileResult): void {
-    const view = this.view(entry.mode === 'sphere' ? 'sphere' : 'slice');
+    const view = this.view(entry, entry.mode === 'sphere' ? 'sphere' : 'slice');
     const vertexSource = viewVertexShader(view);
-    const fragmentSource = entry.mode === 'sphere' ? litFragment(result.source) : result.source;
+    const range = entry.display.range;
+    const source = range ? rangeFragment(result.source) : result.source;
+    const fragmentSource = entry.mode === 'sphere' ? litFragment(source) : source;
     const current = entry.slot.current;
     if (current && current.vertexSource === vertexSource && current.fragmentSource === fragmentSource) {
       current.result = result;
@@ -610,6 +631,7 @@ export class PreviewService {
       stale: new Set(),
       time: usesTime(result.source),
       channels: CHANNELS[result.outputType ?? 'vec4'] ?? 4,
+      range,
     };
     entry.slot.adopt(compiled);
     if (compiled.program.state !== 'pending') this.settle(entry);
@@ -667,7 +689,7 @@ export class PreviewService {
       const float = this.device.floatTargets !== false;
       const target = this.target(size, 1, float ? 'rgba32f' : 'rgba8');
       // The plot is the slice's middle row: value against texture x.
-      this.drawState(state, target, 'slice', size, [0, Math.floor(size / 2), size, 1], false);
+      this.drawState(entry, state, target, 'slice', size, [0, Math.floor(size / 2), size, 1], false, false);
       const read = this.device.readPixels(target);
       const values = read instanceof Float32Array ? read : Float32Array.from(read, (x) => x / 255);
       pixels = plotPixels(values, state.channels, size, size);
@@ -675,12 +697,12 @@ export class PreviewService {
       // Draw into the scratch drawing buffer and snapshot it on the GPU: no read-back, so
       // this frame never waits for the GPU (or for the page's compositing queued before us).
       this.device.ensureCanvasSize(this.maxSize, this.maxSize);
-      this.drawState(state, null, entry.mode, size, [0, 0, size, size], true);
+      this.drawState(entry, state, null, entry.mode, size, [0, 0, size, size], true, !entry.display.raw);
       this.showSnapshot(entry, this.device.snapshot([0, 0, size, size]), size);
       return;
     } else {
       const target = this.target(size, size, 'rgba8');
-      this.drawState(state, target, entry.mode, size, [0, 0, size, size], true);
+      this.drawState(entry, state, target, entry.mode, size, [0, 0, size, size], true, !entry.display.raw);
       pixels = flipRows(this.device.readPixels(target) as Uint8Array, size, size);
     }
     if (!entry.surface) entry.surface = this.makeSurface();
@@ -726,16 +748,21 @@ export class PreviewService {
     );
   }
 
+  /** `mapRange`: the picture mapped from the output's range (false: its values, for plots and readouts). */
   private drawState(
+    entry: Entry,
     state: Compiled,
     target: TargetHandle | null,
     mode: 'slice' | 'sphere',
     size: number,
     tile: PixelRect,
     lit: boolean,
+    mapRange: boolean,
   ): void {
-    const view = this.view(mode);
+    const view = this.view(entry, mode);
     const uniforms: Record<string, UniformInput> = { ...state.uniforms, ...viewUniforms(view, size, size, tile) };
+    if (state.range)
+      uniforms.tg_previewRange = { type: 'vec3', value: [state.range[0], state.range[1], mapRange ? 1 : 0] };
     if (mode === 'sphere') {
       uniforms.tg_lighting = { type: 'float', value: lit ? 1 : 0 };
       uniforms.tg_lightDirection = { type: 'vec3', value: headlight(DEFAULT_CAMERA) };
@@ -752,10 +779,10 @@ export class PreviewService {
     });
   }
 
-  private view(mode: 'slice' | 'sphere'): SurfaceView {
-    return mode === 'sphere'
-      ? { shape: 'sphere', camera: DEFAULT_CAMERA, time: this.time }
-      : { shape: 'plane', time: this.time };
+  private view(entry: Entry, mode: 'slice' | 'sphere'): SurfaceView {
+    if (mode === 'sphere') return { shape: 'sphere', camera: DEFAULT_CAMERA, time: this.time };
+    if (entry.display.output) return { shape: 'plane', time: this.time };
+    return { shape: 'plane', time: this.time, sliceRect: NODE_SLICE.rect, sliceDepth: NODE_SLICE.depth };
   }
 
   private mesh(shape: Shape): MeshHandle {
