@@ -23,6 +23,7 @@ module.exports = {
     layer('app', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'export']),
     layer('embed', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'app', 'export']),
     layer('node', ['graph', 'nodes', 'compiler', 'render', 'export']),
+    layer('three', ['export']),
     layer('cli', ['graph', 'nodes', 'compiler', 'render', 'node', 'export']),
     {
       name: 'os-only-in-node',

@@ -1,6 +1,6 @@
 /**
- * The public API is what api/texgraph.api.md and api/texgraph-node.api.md say: declarations
- * of src/index.ts and src/node.ts are emitted to a temporary folder and API Extractor
+ * The public API is what api/texgraph.api.md, api/texgraph-node.api.md and
+ * api/texgraph-three.api.md say: declarations of src/index.ts, src/node.ts and src/three.ts are emitted to a temporary folder and API Extractor
  * compares them with the checked-in reports (as `npm run api:check` does in CI). A
  * change to the API fails here until `npm run build:types` rewrites the reports and they
  * are committed, so the change shows in review.
@@ -27,6 +27,7 @@ describe('API reports', () => {
   it.each([
     ['texgraph', 'index.d.ts'],
     ['texgraph-node', 'node.d.ts'],
+    ['texgraph-three', 'three.d.ts'],
   ])('api/%s.api.md matches the declarations of the public entry point', (name, entry) => {
     const configPath = join(ROOT, 'api', `${name}.api-extractor.json`);
     const configObject = ExtractorConfig.loadFile(configPath);

@@ -1,6 +1,7 @@
 /**
  * The files of a fresh project that uses the packed texgraph: a Node script, a
- * TypeScript file for the published types, and a Vite page for the browser API.
+ * TypeScript file for the published types, and a Vite page for the browser API. The
+ * project installs three (texgraph's optional peer) to use `texgraph/three`.
  */
 
 /** Files by path, for a project whose node_modules will hold the installed tarball. */
@@ -16,6 +17,9 @@ import { parseGraph, compile, render, sample, closeSharedDevice } from 'texgraph
 // The browser API imports in Node too (server-side rendering, build scripts): glslFunction
 // runs the GLSL parser, whose package Node must resolve without a deprecation warning.
 import { glslFunction, parseGraph as parseInBrowserApi } from 'texgraph';
+// The three.js helper: a material from textures, with each map's colour space.
+import { Texture } from 'three';
+import { textureSetFiles, textureSetMaterial } from 'texgraph/three';
 
 const parsed = parseGraph(readFileSync('marble.json', 'utf8'));
 if (!parsed.ok) throw new Error(parsed.diagnostics.map((d) => d.message).join('; '));
@@ -24,7 +28,21 @@ const image = await render(parsed.doc, { width: 32, height: 32 });
 const values = await sample(parsed.doc, [[0, 0, 0], [0.5, 0.25, 0.1], [-3, 2, 7]]);
 const glsl = glslFunction(parseInBrowserApi(readFileSync('marble.json', 'utf8')).doc, { name: 'marble' });
 closeSharedDevice();
+const unreal = textureSetFiles('unreal', 'rusted-metal');
+const material = textureSetMaterial(
+  { baseColor: new Texture(), orm: new Texture(), normal: new Texture() },
+  { directX: unreal.directX },
+);
 process.stdout.write(JSON.stringify({
+  three: {
+    files: unreal.files,
+    type: material.type,
+    map: material.map.colorSpace,
+    normal: material.normalMap.colorSpace,
+    roughness: material.roughnessMap.colorSpace,
+    sameOrm: material.roughnessMap === material.metalnessMap && material.aoMap === material.metalnessMap,
+    normalScale: material.normalScale.toArray(),
+  },
   glslFunction: glsl.ok && glsl.fn.source.includes('vec4 texgraph_marble(vec3 p)'),
   ok: compiled.source.startsWith('#version 300 es'),
   errors: compiled.diagnostics.filter((d) => d.severity === 'error').length,
@@ -55,6 +73,14 @@ process.stdout.write(JSON.stringify({
     )}\n`,
     'src/uses.ts': `import { compile, createRenderer, glslFunction, parseGraph, type GraphDocument, type Renderer } from 'texgraph';
 import { render, sample, type Image } from 'texgraph/node';
+import { loadTextureSet, textureSetFiles, textureSetMaterial, type TextureSetTextures } from 'texgraph/three';
+import type { MeshStandardMaterial } from 'three';
+
+export async function three(textures: TextureSetTextures): Promise<MeshStandardMaterial[]> {
+  const file: string | undefined = textureSetFiles('gltf', 'marble').files.baseColor;
+  const loaded = await loadTextureSet('/sets/', file ? 'marble' : 'none', { preset: 'godot4', tileable: true });
+  return [textureSetMaterial(textures, { directX: true }), loaded];
+}
 
 export function browser(canvas: HTMLCanvasElement, json: string): Renderer | null {
   const parsed = parseGraph(json);

@@ -10,9 +10,11 @@
  * project the test then uses:
  *   - the Node API (`texgraph/node`): parse, compile, render and sample, compared with
  *     this checkout's own render and sample (same Mesa, so the same bytes), and the
- *     browser API's glslFunction in Node, with nothing printed on stderr;
+ *     browser API's glslFunction in Node, and the three.js helper (`texgraph/three`, with
+ *     three installed beside it as its optional peer) building a material, with nothing
+ *     printed on stderr;
  *   - the `texgraph` bin: a PNG render, with nothing printed on stderr;
- *   - the published types: a TypeScript file importing both entry points type-checks;
+ *   - the published types: a TypeScript file importing the three entry points type-checks;
  *   - the browser API (`texgraph`) from node_modules through Vite in Chromium: the
  *     renderer's canvas equals the Mesa render (4/255, 0.5%), and the editor mounts.
  */
@@ -87,7 +89,22 @@ beforeAll(async () => {
   }
   // Prefer the cache, never require it: after `npm ci` on an empty cache, the cache holds
   // the lockfile's tarballs but not the package documents an install of the tarball asks for.
-  await npm(['install', '--prefer-offline', '--no-audit', '--no-fund', '--no-save', tarball], app);
+  // three (and its types) at the versions this checkout uses: texgraph/three's optional peer.
+  const peer = (name: string) =>
+    `${name}@${(JSON.parse(readFileSync(join(ROOT, 'node_modules', name, 'package.json'), 'utf8')) as { version: string }).version}`;
+  await npm(
+    [
+      'install',
+      '--prefer-offline',
+      '--no-audit',
+      '--no-fund',
+      '--no-save',
+      tarball,
+      peer('three'),
+      peer('@types/three'),
+    ],
+    app,
+  );
 }, 240_000);
 
 afterAll(() => {
@@ -106,6 +123,8 @@ describe('npm pack', () => {
       'dist/node/texgraph.js',
       'dist/texgraph.d.ts',
       'dist/texgraph-node.d.ts',
+      'dist/lib/three.js',
+      'dist/texgraph-three.d.ts',
       'binding.gyp',
       'native/texgraph.cc',
       'docs/texgraph-1.schema.json',
@@ -135,8 +154,24 @@ describe('npm pack', () => {
       height: number;
       data: string;
       values: number[][];
+      three: Record<string, unknown>;
     };
     expect(r.ok).toBe(true);
+    // The unreal preset's names; sRGB colour, linear data; one ORM texture; DirectX green flipped.
+    expect(r.three).toEqual({
+      files: {
+        baseColor: 'T_RustedMetal_BC.png',
+        orm: 'T_RustedMetal_ORM.png',
+        normal: 'T_RustedMetal_N.png',
+        emission: 'T_RustedMetal_E.png',
+      },
+      type: 'MeshStandardMaterial',
+      map: 'srgb',
+      normal: '',
+      roughness: '',
+      sameOrm: true,
+      normalScale: [1, -1],
+    });
     expect(r.glslFunction).toBe(true);
     expect(r.errors).toBe(0);
     expect(r.uniforms).toBeGreaterThan(5);
@@ -165,7 +200,7 @@ describe('npm pack', () => {
   }, 60_000);
 
   // two tsc runs over the published declarations: a minute on a quiet machine, several on a loaded one
-  it('the published types check in a TypeScript project using both entry points', async () => {
+  it('the published types check in a TypeScript project using the three entry points', async () => {
     const tsc = join(ROOT, 'node_modules/typescript/bin/tsc');
     const result = await run(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: app }).catch(
       (e: { stdout: string }) => ({ stdout: e.stdout, failed: true }),
