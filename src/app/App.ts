@@ -30,6 +30,7 @@ import { pickTextFile } from './pickFile';
 import { showPreviewState } from './previewBar';
 import { MenuBar, type MenuItem } from './MenuBar';
 import { renderPng } from './renderPng';
+import { exportSetDialog } from './exportSetDialog';
 import { decodeShareHash, encodeShareHash } from './shareLink';
 import { MyNodes } from './MyNodes';
 import { APP_COMMANDS, type AppCommandTarget } from './appCommands';
@@ -446,6 +447,16 @@ export class App implements AppCommandTarget {
     this.status(`Exported a ${w}×${h} PNG`, 'info');
   }
 
+  exportTextureSetDialog(): Promise<void> {
+    return exportSetDialog({
+      root: this.root,
+      device: this.device,
+      doc: this.editor.doc,
+      codeHeld: this.trust.holding && codeNodesOf(this.editor.doc).length > 0,
+      status: (message, kind) => this.status(message, kind),
+    });
+  }
+
   private async share(): Promise<void> {
     const hash = await encodeShareHash(this.docWithView());
     const url = `${location.origin}${location.pathname}${hash}`;
@@ -514,6 +525,7 @@ export class App implements AppCommandTarget {
           app('save'),
           { label: '-' },
           app('export-png'),
+          app('export-texture-set'),
           { label: 'Export GLSL', action: () => this.exportGlsl() },
           { label: 'Copy share link', action: () => void this.share() },
           { label: '-' },

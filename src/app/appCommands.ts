@@ -10,6 +10,7 @@ export interface AppCommandTarget {
   openFileDialog(): void;
   saveFile(): void;
   exportPngDialog(): Promise<void>;
+  exportTextureSetDialog(): Promise<void>;
   toggleHelp(): void;
   hideHelp(): void;
   readonly helpOpen: boolean;
@@ -26,6 +27,13 @@ export const APP_COMMANDS: readonly Command<AppCommandTarget>[] = [
     keys: ['Ctrl+Shift+E'],
     section: 'File',
     run: (a) => void a.exportPngDialog(),
+  }),
+  app({
+    id: 'export-texture-set',
+    label: 'Export texture set…',
+    keys: [],
+    section: 'File',
+    run: (a) => void a.exportTextureSetDialog(),
   }),
   app({ id: 'help', label: 'Keyboard shortcuts', keys: ['?'], section: 'File', run: (a) => a.toggleHelp() }),
   app({

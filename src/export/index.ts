@@ -1,4 +1,4 @@
-/** Texture-set export, pure: maps and packing, presets and file names, the Blender script, GLB and MaterialX documents. */
+/** Texture-set export on any device: maps and packing, presets and file names, map PNGs, float renders, the set's files, the Blender script, GLB and MaterialX documents. */
 export {
   MAPS,
   mapSpec,
@@ -14,3 +14,6 @@ export { PRESETS, PRESET_NAMES, setName, fileName, type Preset, type PresetFile,
 export { blenderScript } from './blenderScript';
 export { materialGlb, type GlbMaps, type GlbOptions } from './glb';
 export { materialxDocument } from './materialx';
+export { encodeMapPng, crc32, pngChunk, type MapImage } from './mapPng';
+export { renderFloats, type FloatDevice, type FloatOptions, type MaterialProgram } from './renderFloats';
+export { textureSet, MAX_SET_SIZE, type SetFile, type SetRenderer, type TextureSetOptions } from './textureSet';

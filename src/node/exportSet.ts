@@ -1,23 +1,11 @@
 /**
- * Texture-set export through the Mesa device: each map of a preset rendered on the 2D slice
- * as floats (its material channels only), encoded by the pure export module (packing, bit
- * depth, colour space) and written as PNG; plus a MaterialX document, the preset's extras
- * (the Blender script) and optionally a GLB.
+ * Texture-set export through the Mesa device: the export module's set (src/export/textureSet.ts:
+ * packing, file names, MaterialX, Blender script, GLB) with each map rendered headless as
+ * floats (its material channels only) and PNGs deflated by Node's zlib.
  */
 import type { GraphDocument } from '../graph/types';
-import {
-  blenderScript,
-  encodeMap,
-  fileName,
-  mapChannels,
-  mapMain,
-  mapSpec,
-  materialGlb,
-  materialxDocument,
-  PRESETS,
-  type MapId,
-  type PresetName,
-} from '../export/index';
+import { mapChannels, mapMain, mapSpec, type MapId, type PresetName } from '../export/index';
+import { textureSet } from '../export/textureSet';
 import type { SurfaceView } from '../render/surfaceView';
 import { encodeMapPng } from './encodeMapPng';
 import { materialProgram, renderFloats } from './renderMaterial';
@@ -45,7 +33,6 @@ export interface ExportedFile {
 }
 
 const VIEW: SurfaceView = { shape: 'plane', time: 0 };
-const MAX_SIZE = 8192;
 
 /** The raw floats of one map (RGBA per pixel, rows top to bottom). */
 export function renderMap(doc: GraphDocument, map: MapId, size: number, tileable = false): Float32Array {
@@ -55,66 +42,14 @@ export function renderMap(doc: GraphDocument, map: MapId, size: number, tileable
 
 /** The files of `options.preset` for `doc`, in the preset's order (then the MaterialX document, the Blender script and the GLB). */
 export async function exportSet(doc: GraphDocument, options: ExportOptions): Promise<ExportedFile[]> {
-  const { size } = options;
-  if (!Number.isInteger(size) || size < 1 || size > MAX_SIZE)
-    throw new TexgraphError(`the export size must be a whole number from 1 to ${MAX_SIZE}, got ${size}`);
-  const preset = PRESETS[options.preset];
-  // Each map rendered once: the GLB reuses the preset's maps where they are the same.
-  const encoded = new Map<MapId, { readonly samples: Uint8Array | Uint16Array; readonly png: Buffer }>();
-  const map = (id: MapId) => {
-    let hit = encoded.get(id);
-    if (!hit) {
-      const spec = mapSpec(id);
-      const samples = encodeMap(spec, renderMap(doc, id, size, options.tileable), size, size);
-      const png = encodeMapPng(
-        {
-          width: size,
-          height: size,
-          channels: spec.components.length as 1 | 3 | 4,
-          samples,
-          srgb: spec.colorSpace === 'srgb',
-        },
-        options.level,
-      );
-      encoded.set(id, (hit = { samples, png }));
-    }
-    return hit;
-  };
-  const files: ExportedFile[] = preset.files.map((f) => ({
-    file: fileName(f.file, options.name),
-    bytes: map(f.map).png,
-    map: f.map,
-  }));
-  files.push({ file: `${options.name}.mtlx`, bytes: Buffer.from(materialxDocument(options.name, preset.files)) });
-  if (preset.blenderScript)
-    files.push({
-      file: `${options.name}_material.py`,
-      bytes: Buffer.from(blenderScript(options.name, preset.files, bumpStrength(doc))),
+  let files;
+  try {
+    files = await textureSet(doc, options, {
+      renderMap: (spec, size, tileable) => renderMap(doc, spec.id, size, tileable),
+      encodePng: (image) => encodeMapPng(image, options.level),
     });
-  if (options.glb) {
-    const base = map('baseColor');
-    const emission = map('emission');
-    const glb = await materialGlb(
-      {
-        baseColor: base.png,
-        orm: map('orm').png,
-        normal: map('normalOpenGL').png,
-        ...(emission.samples.some((v) => v > 0) ? { emission: emission.png } : {}),
-      },
-      {
-        name: options.name,
-        tileable: options.tileable,
-        translucent: base.samples.some((v, i) => i % 4 === 3 && v < 255),
-      },
-    );
-    files.push({ file: `${options.name}.glb`, bytes: Buffer.from(glb) });
+  } catch (e) {
+    throw e instanceof RangeError ? new TexgraphError(e.message) : e;
   }
-  return files;
-}
-
-/** The Output node's bump strength when it is a stored number (the relief a displacement should show), else the default. */
-function bumpStrength(doc: GraphDocument): number {
-  const out = doc.nodes.find((n) => n.type === 'output/surface');
-  const v = out?.params.bump_strength;
-  return typeof v === 'number' && Number.isFinite(v) ? v : 0.1;
+  return files.map((f) => ({ ...f, bytes: Buffer.from(f.bytes.buffer, f.bytes.byteOffset, f.bytes.length) }));
 }
