@@ -1,10 +1,12 @@
 // Texture-set export against one colour render of the same material graph, 2048x2048, in
-// the same run: the four maps of a set (base colour, ORM, normal, height), each rendered as
-// floats through the Mesa device and packed into its samples, against render() of the
-// colour (PNG compression excluded from both). Target: the set <= 3x the colour render.
-// The normal map evaluates the height 6 times (central differences), so graphs whose
-// height is most of their cost pay most. Each figure is the best of the runs.
-import { encodeMap, mapSpec, type MapId } from '../src/export/index';
+// the same run: the four maps of a set (godot4's base colour, ORM, normal, height), built as
+// `texgraph export` builds them (textureSet: each map's pass rendered as floats through the
+// Mesa device and packed into its samples; the height from the normal's pass), against
+// render() of the colour (PNG compression excluded from both). Target: the set <= 3x the
+// colour render. The normal's pass evaluates the height 5 times on the plane (the centre
+// and central differences along x and y), so graphs whose height is most of their cost pay
+// most. Each figure is the best of the runs.
+import { textureSet, type MapId } from '../src/export/index';
 import { renderMap } from '../src/node/exportSet';
 import { render } from '../src/node/render';
 import { closeSharedDevice } from '../src/node/sharedDevice';
@@ -49,7 +51,11 @@ const bench: Bench = {
       await render(doc, { width: SIZE, height: SIZE });
       colour.push(performance.now() - start);
       start = performance.now();
-      for (const id of MAPS) encodeMap(mapSpec(id), renderMap(doc, id, SIZE), SIZE, SIZE);
+      await textureSet(
+        doc,
+        { preset: 'godot4', size: SIZE, name: 'bench', maps: MAPS },
+        { renderMap: (spec, size) => renderMap(doc, spec.id, size), encodePng: () => new Uint8Array(0) },
+      );
       set.push(performance.now() - start);
     }
     closeSharedDevice();

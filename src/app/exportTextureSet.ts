@@ -28,7 +28,7 @@ export async function exportTextureSet(
   try {
     return await textureSet(doc, options, {
       async renderMap(spec, size, tileable) {
-        const material = compileMaterial(doc, { channels: mapChannels(spec) });
+        const material = compileMaterial(doc, { channels: mapChannels(spec), planar: true });
         const error = material.diagnostics.find((d) => d.severity === 'error');
         if (!material.source || error)
           throw new Error(

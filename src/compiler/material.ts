@@ -73,6 +73,11 @@ export const MATERIAL_PORTS: readonly string[] = [
 export interface MaterialOptions {
   /** The channels tg_material() computes; all when absent. */
   readonly channels?: readonly MaterialChannel[];
+  /**
+   * The program draws the plane (normal +Z everywhere): the gradient's z component, which
+   * the tangential projection removes there, is not evaluated (two heights a pixel fewer).
+   */
+  readonly planar?: boolean;
 }
 
 /** The fields of TgMaterial; colours are sRGB-encoded as the 2D view shows them, the rest linear. */
@@ -187,8 +192,11 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
       set('tg_p = p0 - vec3(e, 0.0, 0.0); float hx0 = tg_height();');
       set('tg_p = p0 + vec3(0.0, e, 0.0); float hy1 = tg_height();');
       set('tg_p = p0 - vec3(0.0, e, 0.0); float hy0 = tg_height();');
-      set('tg_p = p0 + vec3(0.0, 0.0, e); float hz1 = tg_height();');
-      set('tg_p = p0 - vec3(0.0, 0.0, e); float hz0 = tg_height();');
+      if (options.planar) set('float hz1 = 0.0, hz0 = 0.0;');
+      else {
+        set('tg_p = p0 + vec3(0.0, 0.0, e); float hz1 = tg_height();');
+        set('tg_p = p0 - vec3(0.0, 0.0, e); float hz0 = tg_height();');
+      }
       set('tg_p = p0;');
       set('vec3 g = vec3(hx1 - hx0, hy1 - hy0, hz1 - hz0) / (2.0 * e);');
       set(`sg += ${expr('bump_strength')} * (g - dot(g, n) * n);`);

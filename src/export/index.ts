@@ -5,6 +5,7 @@ export {
   mapChannels,
   mapMain,
   encodeMap,
+  HEIGHT_IN_NORMAL,
   type Component,
   type ColorSpace,
   type MapId,
@@ -14,6 +15,6 @@ export { PRESETS, PRESET_NAMES, setName, fileName, type Preset, type PresetFile,
 export { blenderScript } from './blenderScript';
 export { materialGlb, type GlbMaps, type GlbOptions } from './glb';
 export { materialxDocument } from './materialx';
-export { encodeMapPng, crc32, pngChunk, type MapImage } from './mapPng';
+export { encodeMapPng, crc32, pngChunk, pngFile, type MapImage } from './mapPng';
 export { renderFloats, type FloatDevice, type FloatOptions, type MaterialProgram } from './renderFloats';
 export { textureSet, MAX_SET_SIZE, type SetFile, type SetRenderer, type TextureSetOptions } from './textureSet';

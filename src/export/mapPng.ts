@@ -37,6 +37,18 @@ export function pngChunk(type: string, data: Uint8Array): Uint8Array {
   return out;
 }
 
+/** A PNG file of `chunks` (IHDR first, IEND last), after the signature. */
+export function pngFile(chunks: readonly Uint8Array[]): Uint8Array {
+  const out = new Uint8Array(chunks.reduce((n, c) => n + c.length, SIGNATURE.length));
+  out.set(SIGNATURE);
+  let at = SIGNATURE.length;
+  for (const c of chunks) {
+    out.set(c, at);
+    at += c.length;
+  }
+  return out;
+}
+
 /** A map image: `samples` rows top to bottom, `channels` samples per pixel. */
 export interface MapImage {
   readonly width: number;
@@ -81,14 +93,8 @@ export function encodeMapPng(image: MapImage, deflate: (raw: Uint8Array) => Uint
     raw[start] = 1;
     for (let i = stride; i > bpp; i--) raw[start + i] = (raw[start + i] - raw[start + i - bpp]) & 255;
   }
-  const parts = [SIGNATURE, pngChunk('IHDR', ihdr)];
+  const parts = [pngChunk('IHDR', ihdr)];
   if (image.srgb) parts.push(pngChunk('sRGB', Uint8Array.of(0)));
   parts.push(pngChunk('IDAT', deflate(raw)), pngChunk('IEND', new Uint8Array(0)));
-  const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
-  let at = 0;
-  for (const p of parts) {
-    out.set(p, at);
-    at += p.length;
-  }
-  return out;
+  return pngFile(parts);
 }

@@ -99,37 +99,114 @@ const COMPONENTS: Readonly<
 export function mapChannels(map: MapSpec): MaterialChannel[] {
   const set = new Set<MaterialChannel>(map.components.map((c) => COMPONENTS[c].channel));
   if (map.components.includes('alpha')) set.add('baseColor');
+  if (map.normal) set.add('height'); // carried in w: see mapMain
   return [...set];
 }
 
 /**
  * A main() writing the map's raw component values (normals in [-1, 1]) to tg_fragColor,
- * for a float target; encodeMap turns them into the file's samples.
+ * for a float target; encodeMap turns them into the file's samples. A normal map's pass
+ * also writes the height in w (HEIGHT_IN_NORMAL): the bump evaluates the height around
+ * the point anyway, so a set takes its height map from that pass instead of one of its own.
  */
 export function mapMain(map: MapSpec): string {
-  const values = [0, 1, 2, 3].map((i) => (i < map.components.length ? COMPONENTS[map.components[i]].glsl : '1.0'));
+  const values = [0, 1, 2, 3].map((i) =>
+    i < map.components.length
+      ? COMPONENTS[map.components[i]].glsl
+      : map.normal && i === HEIGHT_IN_NORMAL
+        ? 'm.height'
+        : '1.0',
+  );
   return `void main() {\n    TgMaterial m = tg_material();\n    tg_fragColor = vec4(${values.join(', ')});\n}\n`;
 }
 
-/** Raw RGBA floats of a map (as mapMain writes them, rows top to bottom) -> its samples: 8 or 16 bits, components per pixel. */
-export function encodeMap(map: MapSpec, floats: Float32Array, width: number, height: number): Uint8Array | Uint16Array {
+/** The channel of a normal map's float render that holds the height. */
+export const HEIGHT_IN_NORMAL = 3;
+
+/**
+ * Raw RGBA floats of a map (as mapMain writes them, rows top to bottom) -> its samples: 8 or
+ * 16 bits, components per pixel. `channel` is the float channel of the first component (the
+ * height read from a normal map's pass is at HEIGHT_IN_NORMAL).
+ */
+export function encodeMap(
+  map: MapSpec,
+  floats: Float32Array,
+  width: number,
+  height: number,
+  channel = 0,
+): Uint8Array | Uint16Array {
   const n = map.components.length;
   const max = map.bitDepth === 16 ? 65535 : 255;
-  const out = map.bitDepth === 16 ? new Uint16Array(width * height * n) : new Uint8Array(width * height * n);
-  const specs = map.components.map((c) => COMPONENTS[c]);
-  for (let p = 0; p < width * height; p++) {
-    let scale = 1;
-    if (map.normal) {
-      // A tileable cross-fade averages unit vectors; the map stores unit normals.
-      const l = Math.hypot(floats[p * 4], floats[p * 4 + 1], floats[p * 4 + 2]);
-      scale = l > 0 ? 1 / l : 1;
-    }
+  const pixels = width * height;
+  const out = map.bitDepth === 16 ? new Uint16Array(pixels * n) : new Uint8Array(pixels * n);
+  const scale = (c: Component) => {
+    const spec = COMPONENTS[c];
+    return [(spec.signed ? (spec.flip ? -0.5 : 0.5) : 1) * max, (spec.signed ? 0.5 : 0) * max];
+  };
+  // A normal: the unit vector's components (a tileable cross-fade averages unit vectors).
+  if (map.normal) unitNormals(floats, out, n, pixels, map.components.map(scale).flat(), max);
+  else
     for (let k = 0; k < n; k++) {
-      const spec = specs[k];
-      let v = floats[p * 4 + k];
-      if (spec.signed) v = (spec.flip ? -v : v) * scale * 0.5 + 0.5;
-      out[p * n + k] = Math.round(Math.min(1, Math.max(0, Number.isFinite(v) ? v : 0)) * max);
+      // v -> v * a + b in [0, max], clamped (NaN and infinities to 0) and rounded.
+      const [a, b] = scale(map.components[k]);
+      if (out instanceof Uint8Array) scaled8(floats, out, channel + k, k, n, pixels, a, b);
+      else scaled16(floats, out, channel + k, k, n, pixels, a, b);
     }
-  }
   return out;
+}
+
+// The loops of encodeMap, one per output type so each stays monomorphic (a map is 4M samples a component at 2048²).
+function scaled8(
+  f: Float32Array,
+  out: Uint8Array,
+  i: number,
+  o: number,
+  n: number,
+  pixels: number,
+  a: number,
+  b: number,
+) {
+  for (let p = 0; p < pixels; p++, i += 4, o += n) {
+    const v = f[i] * a + b;
+    out[o] = v - v === 0 && v > 0 ? (v < 255 ? Math.round(v) : 255) : 0;
+  }
+}
+
+function scaled16(
+  f: Float32Array,
+  out: Uint16Array,
+  i: number,
+  o: number,
+  n: number,
+  pixels: number,
+  a: number,
+  b: number,
+) {
+  for (let p = 0; p < pixels; p++, i += 4, o += n) {
+    const v = f[i] * a + b;
+    out[o] = v - v === 0 && v > 0 ? (v < 65535 ? Math.round(v) : 65535) : 0;
+  }
+}
+
+/** A normal map's samples: x, y, z of each pixel's unit vector, scaled by ab = [a0, b0, a1, b1, a2, b2]. */
+function unitNormals(
+  f: Float32Array,
+  out: Uint8Array | Uint16Array,
+  n: number,
+  pixels: number,
+  ab: readonly number[],
+  max: number,
+) {
+  const [a0, b0, a1, b1, a2, b2] = ab;
+  const clamp = (v: number) => (v - v === 0 && v > 0 ? (v < max ? Math.round(v) : max) : 0);
+  for (let p = 0, q = 0, o = 0; p < pixels; p++, q += 4, o += n) {
+    const x = f[q],
+      y = f[q + 1],
+      z = f[q + 2];
+    const l = Math.sqrt(x * x + y * y + z * z);
+    const s = l > 0 ? 1 / l : 1;
+    out[o] = clamp(x * s * a0 + b0);
+    out[o + 1] = clamp(y * s * a1 + b1);
+    out[o + 2] = clamp(z * s * a2 + b2);
+  }
 }

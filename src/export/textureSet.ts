@@ -8,7 +8,7 @@
 import type { GraphDocument } from '../graph/types';
 import { blenderScript } from './blenderScript';
 import { materialGlb } from './glb';
-import { encodeMap, mapSpec, type MapId, type MapSpec } from './maps';
+import { encodeMap, HEIGHT_IN_NORMAL, mapSpec, type MapId, type MapSpec } from './maps';
 import type { MapImage } from './mapPng';
 import { materialxDocument } from './materialx';
 import { fileName, PRESETS, type PresetName } from './presets';
@@ -56,14 +56,27 @@ export async function textureSet(
   if (!preset)
     throw new RangeError(`no export preset "${options.preset}"; use one of ${Object.keys(PRESETS).join(', ')}`);
   const chosen = preset.files.filter((f) => !options.maps || options.maps.includes(f.map));
-  // Each map rendered once: the GLB reuses the preset's maps where they are the same.
+  // Each map rendered once: the GLB reuses the preset's maps where they are the same, and the
+  // height comes from a normal map's pass (HEIGHT_IN_NORMAL) when the set has one.
+  const normalId = [...chosen.map((f) => f.map), ...(options.glb ? (['normalOpenGL'] as const) : [])].find(
+    (id) => mapSpec(id).normal,
+  );
+  const renders = new Map<MapId, Promise<Float32Array>>();
+  const render = (id: MapId) => {
+    let hit = renders.get(id);
+    if (!hit)
+      renders.set(id, (hit = Promise.resolve(renderer.renderMap(mapSpec(id), size, options.tileable ?? false))));
+    return hit;
+  };
   const encoded = new Map<MapId, Promise<{ readonly samples: Uint8Array | Uint16Array; readonly png: Uint8Array }>>();
   const map = (id: MapId) => {
     let hit = encoded.get(id);
     if (!hit) {
       hit = (async () => {
         const spec = mapSpec(id);
-        const samples = encodeMap(spec, await renderer.renderMap(spec, size, options.tileable ?? false), size, size);
+        const fromNormal = id === 'height' && normalId !== undefined;
+        const floats = await render(fromNormal ? normalId : id);
+        const samples = encodeMap(spec, floats, size, size, fromNormal ? HEIGHT_IN_NORMAL : 0);
         const channels = spec.components.length as 1 | 3 | 4;
         const png = await renderer.encodePng({
           width: size,

@@ -24,7 +24,7 @@ export function materialProgram(
   channels: readonly MaterialChannel[],
   main: string,
 ): MaterialProgram {
-  const material = compileMaterial(doc, { channels });
+  const material = compileMaterial(doc, { channels, planar: view.shape === 'plane' });
   if (!material.source)
     throw new TexgraphError(
       describeDiagnostics(material.diagnostics) || 'the graph did not compile',
