@@ -56,7 +56,7 @@ async function fbmStrips(device: EglDevice): Promise<{ data: Uint8Array; rows: n
   const job = {
     program: linked.program,
     uniforms: uniformInputs(result.uniforms),
-    view: { shape: 'plane' as const },
+    view: { shape: 'slice' as const },
     width: SIZE,
     height: SIZE,
   };
@@ -93,7 +93,7 @@ const bench: Bench = {
     const large: { ms: number; bytes: number }[] = [];
     const old: { ms: number; bytes: number }[] = [];
     for (let i = 0; i < RUNS; i++) {
-      endToEnd.push((await texgraphRun(device, { shape: 'plane' }))[0]);
+      endToEnd.push((await texgraphRun(device, { shape: 'slice' }))[0]);
       small.push(cliRender(graph, join(dir, 'small.png'), 16).ms);
       large.push(cliRender(graph, join(dir, 'large.png'), SIZE));
       old.push(cliRender(graph, join(dir, 'old.png'), SIZE, ['--level', '6']));

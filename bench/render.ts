@@ -41,7 +41,7 @@ function byteSum(data: Uint8Array): number {
 }
 
 /** The vertex stage `texgraph render` uses for the plane. */
-export const VERTEX = viewVertexShader({ shape: 'plane' }, undefined, { fixedDepth: true });
+export const VERTEX = viewVertexShader({ shape: 'slice' }, undefined, { fixedDepth: true });
 
 /** One texgraph end-to-end render with a fresh program, then a warm frame: [end-to-end ms, warm ms, checksum]. */
 export function texgraphRun(device: EglDevice, view: SurfaceView, vertex = VERTEX): Promise<[number, number, number]> {
@@ -124,7 +124,7 @@ const bench: Bench = {
     const vertex = join(dir, 'plane.vert');
     writeFileSync(vertex, VERTEX);
     const device = new EglDevice();
-    const view: SurfaceView = { shape: 'plane' };
+    const view: SurfaceView = { shape: 'slice' };
     const tg: [number, number, number][] = [];
     const ceiling: [number, number, number][] = [];
     const uniformDepth: [number, number, number][] = [];

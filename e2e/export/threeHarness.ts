@@ -9,10 +9,10 @@ import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { compileMaterial } from '../../src/compiler/material';
 import type { GraphDocument } from '../../src/graph/types';
 import { materialShadingMain, materialViewUniforms } from '../../src/render/materialShading';
-import { planeMesh } from '../../src/render/shapes/planeMesh';
+import { sliceMesh } from '../../src/render/shapes/sliceMesh';
 import { viewUniforms } from '../../src/render/surfaceView';
 import { uniformInputs } from '../../src/render/uniformInputs';
-import { planeVertexShader } from '../../src/render/vertexShaders';
+import { sliceVertexShader } from '../../src/render/vertexShaders';
 import { WebGL2Device } from '../../src/render/webgl2/WebGL2Device';
 
 /** How three.js shows the loaded plane. */
@@ -94,7 +94,7 @@ const harness = {
     try {
       const material = compileMaterial(doc);
       if (!material.source) throw new Error(material.diagnostics.map((d) => d.message).join('; '));
-      const made = device.createProgram(planeVertexShader(), material.source + materialShadingMain());
+      const made = device.createProgram(sliceVertexShader(), material.source + materialShadingMain());
       if (!made.ok) throw new Error(made.error.log);
       const target = device.createTarget(size, size, 'rgba8');
       const shading = materialViewUniforms(channel, false);
@@ -104,11 +104,11 @@ const harness = {
       }
       device.draw({
         program: made.program,
-        mesh: device.createMesh(planeMesh()),
+        mesh: device.createMesh(sliceMesh()),
         target,
         uniforms: {
           ...uniformInputs(material.uniforms),
-          ...viewUniforms({ shape: 'plane', time: 0 }, size, size),
+          ...viewUniforms({ shape: 'slice', time: 0 }, size, size),
           ...shading,
         },
         clear: [0, 0, 0, 1],

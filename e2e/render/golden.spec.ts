@@ -119,7 +119,7 @@ test('matches the Chromium goldens, and the Mesa goldens within cross-renderer t
     }
     const mesa = await readPng(join(DIR, `${c.name}.${MESA}.png`));
     if (mesa && mesa.width === width && mesa.height === height) {
-      const solid = (c.options.shape ?? 'plane') !== 'plane';
+      const solid = (c.options.shape ?? 'slice') !== 'slice';
       const vs = comparePixels(actual, new Uint8Array(mesa.data), width, height, solid ? CROSS_SOLID : CROSS);
       if (solid && vs.failedPixels > vs.totalPixels * CROSS.maxFailFraction)
         solidNotes.push(`${c.name} ${((100 * vs.failedPixels) / vs.totalPixels).toFixed(1)}%`);

@@ -31,7 +31,7 @@ export type CaseImage =
 
 export function renderCase(device: WebGL2Device, doc: GraphDocument, options: CaseOptions): CaseImage {
   const target = options.target ?? { kind: 'output' as const };
-  const shape = options.shape ?? 'plane';
+  const shape = options.shape ?? 'slice';
   const view: SurfaceView = {
     shape,
     time: options.time ?? 0,
@@ -47,7 +47,7 @@ export function renderCase(device: WebGL2Device, doc: GraphDocument, options: Ca
   const { width, height } = options;
   const mesh = device.createMesh(shapeMesh(shape));
   const rt = device.createTarget(width, height, 'rgba8');
-  const solid = shape !== 'plane';
+  const solid = shape !== 'slice';
   device.draw({
     program: linked.program,
     mesh,

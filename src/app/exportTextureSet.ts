@@ -11,10 +11,10 @@ import type { TextureSetOptions } from '../export/textureSet';
 import type { GraphDocument } from '../graph/types';
 import type { SurfaceView } from '../render/surfaceView';
 import { uniformInputs } from '../render/uniformInputs';
-import { planeVertexShader } from '../render/vertexShaders';
+import { sliceVertexShader } from '../render/vertexShaders';
 import type { WebGL2Device } from '../render/webgl2/WebGL2Device';
 
-const VIEW: SurfaceView = { shape: 'plane', time: 0 };
+const VIEW: SurfaceView = { shape: 'slice', time: 0 };
 
 /** The set's files, or an error message saying why not. */
 export async function exportTextureSet(
@@ -34,7 +34,7 @@ export async function exportTextureSet(
           throw new Error(
             `the graph does not compile: ${error?.message ?? 'no output'}; fix the errors shown on the nodes first`,
           );
-        const made = device.createProgram(planeVertexShader(), material.source + mapMain(spec));
+        const made = device.createProgram(sliceVertexShader(), material.source + mapMain(spec));
         if (!made.ok) throw new Error(`the GPU refused the ${spec.id} map's shader: ${made.error.log.split('\n')[0]}`);
         try {
           const program = { program: made.program, uniforms: uniformInputs(material.uniforms) };

@@ -9,10 +9,10 @@ import { encodePng } from './encodePng';
 import type { GraphDocument } from '../graph/types';
 import type { Device, TargetHandle } from '../render/Device';
 import { squareTexelSlice } from '../render/preview/squareTexelSlice';
-import { planeMesh } from '../render/shapes/planeMesh';
+import { sliceMesh } from '../render/shapes/sliceMesh';
 import { viewUniforms } from '../render/surfaceView';
 import { uniformInputs } from '../render/uniformInputs';
-import { planeVertexShader } from '../render/vertexShaders';
+import { sliceVertexShader } from '../render/vertexShaders';
 
 /** What part of the texture an export shows. */
 export interface PngView {
@@ -41,9 +41,9 @@ export async function renderPixels(
   const max = device.info.maxRenderbufferSize;
   if (width > max || height > max)
     return `${width}x${height} is larger than this GPU allows (${max}x${max}); choose a smaller size`;
-  const made = device.createProgram(planeVertexShader(), result.source);
+  const made = device.createProgram(sliceVertexShader(), result.source);
   if (!made.ok) return `the GPU refused the shader: ${made.error.log.split('\n')[0]}`;
-  const mesh = device.createMesh(planeMesh());
+  const mesh = device.createMesh(sliceMesh());
   let target: TargetHandle | null = null;
   try {
     target = device.createTarget(width, height, 'rgba8');
@@ -54,7 +54,7 @@ export async function renderPixels(
       for (let x = 0; x < width; x += side) {
         const tile: [number, number, number, number] = [x, y, Math.min(side, width - x), Math.min(side, height - y)];
         const tileUniforms = viewUniforms(
-          { shape: 'plane', sliceRect: rect, time: view.time ?? 0 },
+          { shape: 'slice', sliceRect: rect, time: view.time ?? 0 },
           width,
           height,
           tile,

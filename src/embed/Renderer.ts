@@ -18,7 +18,7 @@ import { parseGraph } from '../compiler/parseGraph';
 import type { CompileResult, CompileTarget } from '../compiler/types';
 import type { Diagnostic } from '../graph/diagnostic';
 import type { GraphDocument, ParamValue } from '../graph/types';
-import type { Shape } from '../render/shapes/shapeMesh';
+import { shapeProblem, type Shape } from '../render/shapes/shapeMesh';
 import { viewSources, viewUniforms, type SurfaceView } from '../render/surfaceView';
 import { uniformInputs } from '../render/uniformInputs';
 import { GuestContext, type GuestProgram } from '../render/webgl2/GuestContext';
@@ -36,8 +36,8 @@ export interface RendererOptions {
   readonly target?: CompileTarget;
   /** Attributes for the context when a canvas is given (ignored when it already has one). */
   readonly contextAttributes?: WebGLContextAttributes;
-  /** 'plane' (the 2D slice, default) or a solid ('sphere', 'cube', 'cylinder'): see Renderer.setShape. */
-  readonly shape?: 'plane' | 'sphere' | 'cube' | 'cylinder';
+  /** 'slice' (the 2D slice, default) or a solid ('sphere', 'cube', 'cylinder'): see Renderer.setShape. */
+  readonly shape?: 'slice' | 'sphere' | 'cube' | 'cylinder';
 }
 
 /** What part of the texture a draw shows. */
@@ -115,7 +115,9 @@ export class Renderer {
       this.ownsContext = true;
     }
     this.guest = new GuestContext(this.gl);
-    this.shape = options.shape ?? 'plane';
+    const problem = options.shape === undefined ? null : shapeProblem(options.shape);
+    if (problem) throw new TypeError(problem);
+    this.shape = options.shape ?? 'slice';
     this.gl.canvas.addEventListener('webglcontextlost', this.onLost as EventListener);
     if (options.graph !== undefined) this.setGraph(options.graph, options.target ? { target: options.target } : {});
   }
@@ -143,12 +145,15 @@ export class Renderer {
   }
 
   /**
-   * Shows the graph on `shape` from now on: 'plane' (the 2D slice) or a solid under the
+   * Shows the graph on `shape` from now on: 'slice' (the 2D slice) or a solid under the
    * orbit camera, displaced by the graph's displacement and lit like the editor's main
    * preview. Compiles the solid's program once; on errors the previous shape stays.
    */
-  setShape(shape: 'plane' | 'sphere' | 'cube' | 'cylinder'): LoadResult {
+  setShape(shape: 'slice' | 'sphere' | 'cube' | 'cylinder'): LoadResult {
     this.live();
+    const problem = shapeProblem(shape);
+    if (problem)
+      return this.report({ ok: false, diagnostics: [{ severity: 'error', code: 'shape', message: problem }] });
     if (!this.loaded) {
       this.shape = shape;
       return this.report({ ok: true, diagnostics: [] });
@@ -168,7 +173,7 @@ export class Renderer {
     if (failed(compiled)) return { ok: false, diagnostics };
     // Solids are displaced by the graph output's displacement (the compiler's vertex stage).
     const vertexCompiled =
-      shape !== 'plane' && target.kind === 'output'
+      shape !== 'slice' && target.kind === 'output'
         ? compile(doc, { target, stage: 'vertex', vertexMain: false })
         : null;
     if (vertexCompiled && failed(vertexCompiled))
@@ -317,9 +322,9 @@ export class Renderer {
   /** What a width x height image of the loaded graph draws: the view's and the parameters' uniforms. */
   private drawParams(loaded: Loaded, program: GuestProgram, width: number, height: number, options: SliceOptions) {
     const view: SurfaceView =
-      loaded.shape === 'plane'
+      loaded.shape === 'slice'
         ? {
-            shape: 'plane',
+            shape: 'slice',
             time: this.time,
             ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}),
             ...(options.sliceDepth !== undefined ? { sliceDepth: options.sliceDepth } : {}),
@@ -334,7 +339,7 @@ export class Renderer {
       program,
       shape: loaded.shape,
       uniforms,
-      ...(loaded.shape === 'plane' ? {} : { clear: options.background ?? ([0, 0, 0, 0] as const) }),
+      ...(loaded.shape === 'slice' ? {} : { clear: options.background ?? ([0, 0, 0, 0] as const) }),
     };
   }
 

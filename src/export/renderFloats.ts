@@ -43,9 +43,9 @@ export function renderFloats(
   height: number,
   options: FloatOptions = {},
 ): Float32Array {
-  if (options.tileable && view.shape !== 'plane')
+  if (options.tileable && view.shape !== 'slice')
     throw new Error(`tileable needs the plane (got ${view.shape}): only the 2D slice can repeat`);
-  const solid = view.shape !== 'plane';
+  const solid = view.shape !== 'slice';
   const edge = options.tile ?? 1024;
   const tileW = Math.min(width, edge, device.info.maxRenderbufferSize);
   const tileH = Math.min(height, edge, device.info.maxRenderbufferSize);

@@ -45,7 +45,7 @@ export function compileView(
     fragment = compileOrThrow(doc, target, 'fragment');
     sources = { vertexSource: sampleVertexShader(), fragmentSource: fragment.source };
   } else {
-    // Batch renders bake the slice depth in (a faster program; see planeVertexShader).
+    // Batch renders bake the slice depth in (a faster program; see sliceVertexShader).
     const program = viewProgram(doc, view, target, { fixedDepth: true });
     if ('failed' in program)
       throw new TexgraphError(

@@ -32,7 +32,7 @@ export interface ExportedFile {
   readonly map?: MapId;
 }
 
-const VIEW: SurfaceView = { shape: 'plane', time: 0 };
+const VIEW: SurfaceView = { shape: 'slice', time: 0 };
 
 /** The raw floats of one map (RGBA per pixel, rows top to bottom). */
 export function renderMap(doc: GraphDocument, map: MapId, size: number, tileable = false): Float32Array {

@@ -65,7 +65,7 @@ export async function graphCases(dir: string, prefix = ''): Promise<GoldenCase[]
     const doc = parsed.ok ? parsed.doc : null;
     const name = prefix + safe(basename(file, '.json'));
     const size = { width: GRAPH_CASE_SIZE, height: GRAPH_CASE_SIZE, time: 0 };
-    cases.push({ name, origin: path, doc, problems: parsed.diagnostics, options: { ...size, shape: 'plane' } });
+    cases.push({ name, origin: path, doc, problems: parsed.diagnostics, options: { ...size, shape: 'slice' } });
     cases.push({
       name: `${name}-sphere`,
       origin: path,
@@ -113,7 +113,7 @@ export function libraryCases(): GoldenCase[] {
         width: NODE_CASE_SIZE,
         height: NODE_CASE_SIZE,
         time: 0,
-        shape: 'plane' as const,
+        shape: 'slice' as const,
         target: { kind: 'node' as const, node: 'node' },
       },
     }));

@@ -6,9 +6,9 @@ import type { Writable } from 'node:stream';
 import type { CompileTarget } from '../compiler/types';
 import type { GraphDocument } from '../graph/types';
 import type { OrbitCamera } from '../render/OrbitCamera';
-import type { Shape } from '../render/shapes/shapeMesh';
+import { shapeProblem, type Shape } from '../render/shapes/shapeMesh';
 
-export { SHAPES, type Shape } from '../render/shapes/shapeMesh';
+export { SHAPES, shapeProblem, type Shape } from '../render/shapes/shapeMesh';
 import type { SurfaceView } from '../render/surfaceView';
 import { compileView } from './compileView';
 import { PngWriter } from './PngWriter';
@@ -20,7 +20,7 @@ import { TexgraphError } from './TexgraphError';
 export interface RenderOptions {
   readonly width: number;
   readonly height: number;
-  /** 'plane' (the 2D slice, default) or a solid under the orbit camera. */
+  /** 'slice' (the 2D slice, default) or a solid under the orbit camera. */
   readonly shape?: Shape;
   /** tg_time in seconds; 0 when absent. */
   readonly time?: number;
@@ -57,9 +57,11 @@ function job(doc: GraphDocument, options: RenderOptions): StripJob {
     if (!Number.isInteger(v) || v < 1 || v > MAX_SIZE)
       throw new TexgraphError(`${name} must be a whole number from 1 to ${MAX_SIZE}, got ${v}`);
   }
-  const shape = options.shape ?? 'plane';
-  if (options.tileable && shape !== 'plane')
-    throw new TexgraphError(`--tileable needs --shape plane (got ${shape}): only the 2D slice can repeat`);
+  const problem = options.shape === undefined ? null : shapeProblem(options.shape);
+  if (problem) throw new TexgraphError(problem);
+  const shape = options.shape ?? 'slice';
+  if (options.tileable && shape !== 'slice')
+    throw new TexgraphError(`--tileable needs --shape slice (got ${shape}): only the 2D slice can repeat`);
   const view: SurfaceView = {
     shape,
     time: options.time ?? 0,

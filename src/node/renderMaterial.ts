@@ -11,7 +11,7 @@ import type { GraphDocument } from '../graph/types';
 import { renderFloats as renderOn, type FloatOptions, type MaterialProgram } from '../export/renderFloats';
 import type { SurfaceView } from '../render/surfaceView';
 import { uniformInputs } from '../render/uniformInputs';
-import { planeVertexShader, shapeVertexShader } from '../render/vertexShaders';
+import { sliceVertexShader, shapeVertexShader } from '../render/vertexShaders';
 import { sharedDevice, sharedProgram } from './sharedDevice';
 import { describeDiagnostics, TexgraphError } from './TexgraphError';
 
@@ -24,13 +24,13 @@ export function materialProgram(
   channels: readonly MaterialChannel[],
   main: string,
 ): MaterialProgram {
-  const material = compileMaterial(doc, { channels, planar: view.shape === 'plane' });
+  const material = compileMaterial(doc, { channels, planar: view.shape === 'slice' });
   if (!material.source)
     throw new TexgraphError(
       describeDiagnostics(material.diagnostics) || 'the graph did not compile',
       material.diagnostics,
     );
-  const vertex = view.shape === 'plane' ? planeVertexShader(view.sliceDepth ?? 0) : shapeVertexShader();
+  const vertex = view.shape === 'slice' ? sliceVertexShader(view.sliceDepth ?? 0) : shapeVertexShader();
   const linked = sharedProgram(vertex, `${material.source}${main}`);
   if (!linked.ok) {
     // Driver errors in the graph's lines name their node (main is appended after them).
@@ -64,7 +64,7 @@ export function renderFloats(
   height: number,
   options: FloatOptions = {},
 ): Float32Array {
-  if (options.tileable && view.shape !== 'plane')
+  if (options.tileable && view.shape !== 'slice')
     throw new TexgraphError(`tileable needs the plane (got ${view.shape}): only the 2D slice can repeat`);
   return renderOn(sharedDevice(), material, view, width, height, options);
 }

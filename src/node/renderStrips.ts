@@ -84,15 +84,15 @@ export async function renderStrips(
   options: StripOptions = {},
 ): Promise<void> {
   const { width, height } = job;
-  if (job.tileable && job.view.shape !== 'plane')
-    throw new Error(`--tileable needs --shape plane (got ${job.view.shape}): only the 2D slice can repeat.`);
+  if (job.tileable && job.view.shape !== 'slice')
+    throw new Error(`--tileable needs --shape slice (got ${job.view.shape}): only the 2D slice can repeat.`);
   const maxTile = Math.min(device.info.maxRenderbufferSize, options.tileSize ?? (job.tileable ? 1024 : 2048));
   const tileW = Math.min(width, maxTile);
   const maxStrip = options.maxStripBytes ?? 32 * 1024 * 1024;
   const tileH = Math.max(1, Math.min(height, maxTile, Math.floor(maxStrip / (width * 4))));
   const mesh = meshFor(device, job.view.shape);
   // Only solids need a depth buffer; the plane skips its memory and clears.
-  const target = targetFor(device, tileW, tileH, job.tileable ? 'rgba32f' : 'rgba8', job.view.shape !== 'plane');
+  const target = targetFor(device, tileW, tileH, job.tileable ? 'rgba32f' : 'rgba8', job.view.shape !== 'slice');
   const strip = new Uint8Array(width * tileH * 4);
   const floats = job.tileable ? [0, 1, 2, 3].map(() => new Float32Array(tileW * tileH * 4)) : [];
   let done = 0;
@@ -123,7 +123,7 @@ function drawTile(
   tile: readonly [number, number, number, number],
   view: SurfaceView,
 ): void {
-  const solid = view.shape !== 'plane';
+  const solid = view.shape !== 'slice';
   device.draw({
     program: job.program,
     mesh,

@@ -4,7 +4,7 @@ import type { Shape } from './shapes/shapeMesh';
 import { viewProjection, type OrbitCamera } from './OrbitCamera';
 import { framedCamera } from './framedCamera';
 import { litSolidSources, litSolidUniforms } from './litSolid';
-import { planeVertexShader, shapeVertexShader } from './vertexShaders';
+import { sliceVertexShader, shapeVertexShader } from './vertexShaders';
 
 /** A view of a texture: the 2D slice or a solid under the orbit camera. */
 export interface SurfaceView {
@@ -30,20 +30,20 @@ export function tileTransform(width: number, height: number, tile: PixelRect): [
 
 /**
  * The vertex shader for a view; `displacement` is the compiler's `tg_displacement()` GLSL
- * (solids only). `fixedDepth` bakes the plane's slice depth into the source (see
- * planeVertexShader): right for one-off renders, wrong for a depth slider.
+ * (solids only). `fixedDepth` bakes the slice's depth into the source (see
+ * sliceVertexShader): right for one-off renders, wrong for a depth slider.
  */
 export function viewVertexShader(
   view: SurfaceView,
   displacement?: string,
   options: { readonly fixedDepth?: boolean } = {},
 ): string {
-  if (view.shape !== 'plane') return shapeVertexShader(displacement);
-  return planeVertexShader(options.fixedDepth ? (view.sliceDepth ?? 0) : undefined);
+  if (view.shape !== 'slice') return shapeVertexShader(displacement);
+  return sliceVertexShader(options.fixedDepth ? (view.sliceDepth ?? 0) : undefined);
 }
 
 /**
- * Both program sources for showing `fragmentSource` in `view`: the plane's slice as it
+ * Both program sources for showing `fragmentSource` in `view`: the slice as it
  * is, a solid displaced by `vertexChunk` (the compiler's vertex stage without main) and
  * lit like the main preview (litSolid). Pair with viewUniforms.
  */
@@ -53,7 +53,7 @@ export function viewSources(
   vertexChunk?: string,
   options: { readonly fixedDepth?: boolean } = {},
 ): { readonly vertexSource: string; readonly fragmentSource: string } {
-  if (view.shape !== 'plane') return litSolidSources(fragmentSource, vertexChunk);
+  if (view.shape !== 'slice') return litSolidSources(fragmentSource, vertexChunk);
   return { vertexSource: viewVertexShader(view, undefined, options), fragmentSource };
 }
 
@@ -68,7 +68,7 @@ export function viewUniforms(
     tg_time: { type: 'float', value: view.time ?? 0 },
     tg_tile: { type: 'vec4', value: tileTransform(width, height, tile) },
   };
-  if (view.shape === 'plane') {
+  if (view.shape === 'slice') {
     uniforms.tg_sliceRect = { type: 'vec4', value: view.sliceRect ?? [0, 0, 1, 1] };
     uniforms.tg_sliceDepth = { type: 'float', value: view.sliceDepth ?? 0 };
   } else {

@@ -1,7 +1,7 @@
 /**
  * The vertex stages paired with every compiled fragment shader. They write the
  * fragment interface (tg_position, tg_normal, tg_uv; see compiler/types.ts):
- *   plane  - the 2D slice: a quad over the viewport, tg_position = the slice rectangle
+ *   slice  - the 2D slice: a quad over the viewport, tg_position = the slice rectangle
  *            at depth tg_sliceDepth, so image x/y are texture x/y;
  *   shape  - a solid (sphere, cube, cylinder) seen by the orbit camera, tg_position = the
  *            object-space vertex position, optionally displaced along the normal;
@@ -30,7 +30,7 @@ out vec2 tg_uv;
  * the noise (about a quarter faster on llvmpipe for 3D noise), at the price of one
  * program per depth. Batch renders use it; interactive slicing keeps the uniform.
  */
-export function planeVertexShader(fixedDepth?: number): string {
+export function sliceVertexShader(fixedDepth?: number): string {
   const depth = fixedDepth === undefined ? 'tg_sliceDepth' : glslFloat(fixedDepth);
   return `${HEADER}uniform vec4 tg_tile;
 uniform vec4 tg_sliceRect;

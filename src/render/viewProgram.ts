@@ -32,7 +32,7 @@ export function viewProgram(
   target: CompileTarget,
   options: { readonly fixedDepth?: boolean } = {},
 ): ViewProgram | { readonly failed: CompileResult } {
-  const displaced = view.shape !== 'plane' && target.kind === 'output';
+  const displaced = view.shape !== 'slice' && target.kind === 'output';
   // A solid showing a material (roughness, normal, bump... connected or set) is PBR-shaded.
   const shaded = displaced && usesMaterialInputs(doc);
   const fragment = shaded ? compileMaterial(doc) : compile(doc, { target });

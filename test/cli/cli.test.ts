@@ -113,8 +113,13 @@ describe('texgraph (spawned)', { timeout: 120_000 }, () => {
     expect(big.stderr).toContain('--size must be WIDTHxHEIGHT');
     const tile = spawnCli(['render', good, '-o', join(dir, 't.png'), '--shape', 'sphere', '--tileable']);
     expect(tile.code).toBe(2);
-    expect(tile.stderr).toContain('--tileable needs --shape plane');
+    expect(tile.stderr).toContain('--tileable needs --shape slice');
     expect(existsSync(join(dir, 't.png'))).toBe(false);
+    // "plane" was the slice's old name: the editor's Plane is a 3D plane, so it is refused in words
+    const plane = spawnCli(['render', good, '-o', join(dir, 'p.png'), '--shape', 'plane']);
+    expect(plane.code).toBe(2);
+    expect(plane.stderr).toContain('the shape "plane" is now called "slice"');
+    expect(spawnCli(['render', good, '-o', join(dir, 'p.png'), '--shape', 'slice', '--size', '4']).code).toBe(0);
   });
 
   it('renders several graphs into a folder (a batch export), going on past one that fails', () => {

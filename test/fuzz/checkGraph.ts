@@ -70,14 +70,14 @@ export async function validateChecked(shaders: readonly CompiledShader[]): Promi
   });
 }
 
-/** Renders 8x8 on the plane or a sphere; throws on failure. */
-export async function renderChecked(doc: GraphDocument, shape: 'plane' | 'sphere'): Promise<void> {
+/** Renders 8x8 on the slice or a sphere; throws on failure. */
+export async function renderChecked(doc: GraphDocument, shape: 'slice' | 'sphere'): Promise<void> {
   const img = await render(doc, { width: 8, height: 8, shape });
   if (img.data.length !== 8 * 8 * 4) throw new Error(`render gave ${img.data.length} bytes for 8x8`);
 }
 
 /** Everything, for one document (fixtures, and shrinking a failure found in a batch). */
-export async function checkDocument(doc: GraphDocument, shape: 'plane' | 'sphere' = 'plane'): Promise<void> {
+export async function checkDocument(doc: GraphDocument, shape: 'slice' | 'sphere' = 'slice'): Promise<void> {
   await validateChecked(compileChecked(doc));
   await renderChecked(doc, shape);
 }

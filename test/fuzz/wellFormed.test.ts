@@ -70,7 +70,7 @@ function compilePlan(plan: GraphPlan): { built: BuiltGraph; shaders: CompiledSha
 }
 
 /** The shape case `index` renders on. */
-const shapeOf = (index: number) => (index % 2 ? 'sphere' : 'plane');
+const shapeOf = (index: number) => (index % 2 ? 'sphere' : 'slice');
 
 /** Shrinks the failing case `index` of the run with the full check, saves it and returns the failure text. */
 async function shrinkAndSave(seed: number, index: number, stage: 'glslangValidator' | 'render'): Promise<string> {

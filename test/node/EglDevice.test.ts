@@ -1,9 +1,9 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { EglDevice } from '../../src/node/EglDevice';
 import { loadAddon } from '../../src/node/addon';
-import { planeMesh } from '../../src/render/shapes/planeMesh';
+import { sliceMesh } from '../../src/render/shapes/sliceMesh';
 import { pointsMesh } from '../../src/render/shapes/pointsMesh';
-import { planeVertexShader, sampleVertexShader } from '../../src/render/vertexShaders';
+import { sliceVertexShader, sampleVertexShader } from '../../src/render/vertexShaders';
 import { viewUniforms } from '../../src/render/surfaceView';
 import type { UniformInput } from '../../src/render/Device';
 
@@ -20,7 +20,7 @@ out vec4 tg_fragColor;
 const device = new EglDevice();
 afterAll(() => device.dispose());
 
-function program(fragmentBody: string, vertex = planeVertexShader()) {
+function program(fragmentBody: string, vertex = sliceVertexShader()) {
   const result = device.createProgram(vertex, FRAG_HEADER + fragmentBody);
   if (!result.ok) throw new Error(`${result.error.stage}: ${result.error.log}`);
   return result.program;
@@ -37,7 +37,7 @@ describe('EglDevice', () => {
   it('returns compile and link failures as values with the info log, counting what was issued', () => {
     const before = device.stats;
     const frag = device.createProgram(
-      planeVertexShader(),
+      sliceVertexShader(),
       FRAG_HEADER + 'void main() { tg_fragColor = undefined_thing; }',
     );
     expect(frag.ok).toBe(false);
@@ -66,9 +66,9 @@ describe('EglDevice', () => {
 
   it('reads back a gl_FragCoord gradient pixel-exactly, rows bottom-to-top', () => {
     const target = device.createTarget(64, 32, 'rgba8');
-    const mesh = device.createMesh(planeMesh());
+    const mesh = device.createMesh(sliceMesh());
     const p = program('void main() { tg_fragColor = vec4(floor(gl_FragCoord.xy) / 255.0, 0.5, 1.0); }');
-    device.draw({ program: p, mesh, target, uniforms: viewUniforms({ shape: 'plane' }, 64, 32), clear: [0, 0, 0, 0] });
+    device.draw({ program: p, mesh, target, uniforms: viewUniforms({ shape: 'slice' }, 64, 32), clear: [0, 0, 0, 0] });
     const px = device.readPixels(target) as Uint8Array;
     expect(px).toBeInstanceOf(Uint8Array);
     for (let y = 0; y < 32; y++) {

@@ -50,7 +50,7 @@ describe('bump normals from the height gradient', () => {
     const k = 20;
     const s = 1;
     const doc = heightGraph(`float f(vec3 p) { return ${A} * sin(${k}.0 * p.x) * cos(${k}.0 * p.y); }`, s);
-    const { normal, position } = renderNormals(doc, 'plane', 128);
+    const { normal, position } = renderNormals(doc, 'slice', 128);
     let worst = 0;
     let tilt = 0;
     for (let i = 0; i < 128 * 128; i++) {
@@ -71,7 +71,7 @@ describe('bump normals from the height gradient', () => {
       `float f(vec3 p) { vec2 d = p.xy - vec2(0.5); return sqrt(max(${R} * ${R} - dot(d, d), 0.0)); }`,
       1,
     );
-    const { normal, position } = renderNormals(doc, 'plane', 128);
+    const { normal, position } = renderNormals(doc, 'slice', 128);
     let worst = 0;
     let inside = 0;
     for (let i = 0; i < 128 * 128; i++) {

@@ -31,7 +31,7 @@ describe('material shading', () => {
   it('shows in its base-colour view the same pixels as the colour render of the plane', async () => {
     const doc = material({ roughness: 0.4 });
     const colour = await render(doc, { width: 64, height: 64 });
-    const view = { shape: 'plane' as const, time: 0 };
+    const view = { shape: 'slice' as const, time: 0 };
     const program = materialProgram(doc, view, ['baseColor', 'opacity'], materialShadingMain());
     const floats = renderFloats(
       { program: program.program, uniforms: { ...program.uniforms, ...materialViewUniforms('baseColor', false) } },

@@ -8,7 +8,7 @@ import { uvGraph } from './graphs';
 afterAll(() => closeSharedDevice());
 
 describe('render', () => {
-  it('draws the plane with u to the right and v up, rows top to bottom', async () => {
+  it('draws the slice with u to the right and v up, rows top to bottom', async () => {
     const W = 40;
     const H = 24;
     const img = await render(uvGraph, { width: W, height: H });
@@ -47,7 +47,7 @@ describe('render', () => {
   it('refuses impossible sizes and tileable solids with a message', async () => {
     await expect(render(uvGraph, { width: 0, height: 4 })).rejects.toThrow(/width must be a whole number/);
     await expect(render(uvGraph, { width: 4, height: 4, shape: 'sphere', tileable: true })).rejects.toThrow(
-      /--shape plane/,
+      /--shape slice/,
     );
   });
 });

@@ -54,9 +54,9 @@ function maxDiff(a: Uint8Array, b: Uint8Array): number {
 }
 
 describe('renderStrips', () => {
-  it('gives the same plane pixels tiled and in one piece, top strip first', async () => {
-    const whole = await render({ shape: 'plane' }, 100, 70);
-    const tiled = await render({ shape: 'plane' }, 100, 70, {}, 32, 100 * 4 * 20);
+  it('gives the same slice pixels tiled and in one piece, top strip first', async () => {
+    const whole = await render({ shape: 'slice' }, 100, 70);
+    const tiled = await render({ shape: 'slice' }, 100, 70, {}, 32, 100 * 4 * 20);
     expect(whole.strips).toEqual([70]);
     expect(tiled.strips).toEqual([20, 20, 20, 10]);
     expect(maxDiff(whole.out, tiled.out)).toBeLessThanOrEqual(1);
@@ -81,8 +81,8 @@ describe('renderStrips', () => {
 
   it('makes a seamless tile with --tileable and keeps the unblended quarter as rendered', async () => {
     const W = 64;
-    const plain = await render({ shape: 'plane' }, W, W);
-    const tile = await render({ shape: 'plane' }, W, W, { tileable: true }, 16);
+    const plain = await render({ shape: 'slice' }, W, W);
+    const tile = await render({ shape: 'slice' }, W, W, { tileable: true }, 16);
     const at = (img: Uint8Array, x: number, y: number, c: number) => img[(((y + W) % W) * W + ((x + W) % W)) * 4 + c];
     // The bottom-left quarter of the image (u, v < 0.5: image rows W/2.., columns ..W/2) lies outside both blend bands.
     for (let y = W / 2; y < W; y++)
@@ -112,6 +112,6 @@ describe('renderStrips', () => {
     for (let i = 0; i < W; i++)
       plainSeam = Math.max(plainSeam, Math.abs(at(plain.out, W - 1, i, 0) - at(plain.out, 0, i, 0)));
     expect(plainSeam).toBeGreaterThan(inner + 20);
-    await expect(render({ shape: 'sphere' }, 8, 8, { tileable: true })).rejects.toThrow(/--shape plane/);
+    await expect(render({ shape: 'sphere' }, 8, 8, { tileable: true })).rejects.toThrow(/--shape slice/);
   });
 });

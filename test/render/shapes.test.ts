@@ -123,8 +123,8 @@ describe('shape meshes', () => {
     },
   );
 
-  it('the plane covers uv [0, 1]^2 with two triangles and position = (u, v, 0)', () => {
-    const plane = shapeMesh('plane');
+  it('the slice covers uv [0, 1]^2 with two triangles and position = (u, v, 0)', () => {
+    const plane = shapeMesh('slice');
     expect(plane.positions.length).toBe(18);
     for (let i = 0; i < 6; i++) expect(vec(plane.positions, i)).toEqual([plane.uvs[i * 2], plane.uvs[i * 2 + 1], 0]);
     let area = 0;

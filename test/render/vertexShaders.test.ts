@@ -1,6 +1,6 @@
 import { execFileSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
-import { planeVertexShader, sampleVertexShader, shapeVertexShader } from '../../src/render/vertexShaders';
+import { sliceVertexShader, sampleVertexShader, shapeVertexShader } from '../../src/render/vertexShaders';
 
 /** glslangValidator's verdict on a vertex shader ('' when valid). */
 function validate(source: string): string {
@@ -14,7 +14,7 @@ function validate(source: string): string {
 
 describe('vertex shaders', () => {
   it('are valid GLSL ES 3.00', () => {
-    expect(validate(planeVertexShader())).toBe('');
+    expect(validate(sliceVertexShader())).toBe('');
     expect(validate(sampleVertexShader())).toBe('');
     expect(validate(shapeVertexShader())).toBe('');
     expect(
@@ -47,13 +47,13 @@ describe('vertex shaders', () => {
       [0.1, String(Math.fround(0.1))],
       [1e-8, String(Math.fround(1e-8))],
     ] as const) {
-      const source = planeVertexShader(depth);
+      const source = sliceVertexShader(depth);
       expect(source).toContain(`vec3(tg_sliceRect.xy + a_uv * tg_sliceRect.zw, ${literal})`);
       expect(source).not.toContain('tg_sliceDepth');
       expect(validate(source)).toBe('');
       expect(Math.fround(Number(literal))).toBe(Math.fround(depth));
     }
-    expect(() => planeVertexShader(Number.NaN)).toThrow(/finite/);
+    expect(() => sliceVertexShader(Number.NaN)).toThrow(/finite/);
   });
 
   it('reject nothing silently: a broken chunk fails validation', () => {

@@ -3,7 +3,7 @@ import { basename, join } from 'node:path';
 import { openAtomicOutput } from '../../node/atomicOutput';
 import { makeFolder } from '../../node/makeFolder';
 import { DEFAULT_PNG_LEVEL } from '../../node/PngWriter';
-import { renderToPng, SHAPES, type RenderOptions, type Shape } from '../../node/render';
+import { renderToPng, shapeProblem, SHAPES, type RenderOptions, type Shape } from '../../node/render';
 import { isWriteError, writeErrorMessage } from '../../node/writeErrors';
 import { choice, num, parse, size, str } from '../args';
 import type { Command } from '../command';
@@ -37,13 +37,13 @@ Options:
                          when it ends in /); a PNG is written only when its render
                          succeeds
   --size WxH             image size, up to ${MAX}x${MAX} (default 1024x1024; N means NxN)
-  --shape SHAPE          plane (default: the 2D slice, texture x/y = image x/y over [0, 1]),
+  --shape SHAPE          slice (default: the 2D slice, texture x/y = image x/y over [0, 1]),
                          sphere, cube or cylinder (solids under a three-quarter camera
                          that frames the whole shape, displaced by the graph's
                          displacement and lit by a headlight, as in the editor)
   --time T               seconds, the value of Time nodes (default 0)
   --target NODE[:PORT]   render one node's output instead of the graph output
-  --tileable             make the image repeat seamlessly (plane only): the slice is
+  --tileable             make the image repeat seamlessly (slice only): the slice is
                          cross-faded with its copies shifted by one period over the last
                          half of each axis. Graphs built on the tileable (periodic) noise
                          bases tile exactly without it when the slice spans whole periods.
@@ -171,10 +171,11 @@ export const renderCommand: Command = {
     const output = str(args, 'output');
     if (!output) throw usageError('render needs -o OUT.png (or -o DIR for several graphs)', 'render');
     const [width, height] = size(str(args, 'size') ?? '1024x1024', MAX, 'render');
-    const shape = choice<Shape>(args, 'shape', SHAPES, 'plane', 'render');
+    if (str(args, 'shape') === 'plane') throw usageError(`--shape: ${shapeProblem('plane')}`, 'render');
+    const shape = choice<Shape>(args, 'shape', SHAPES, 'slice', 'render');
     const tileable = args.values.tileable === true;
-    if (tileable && shape !== 'plane')
-      throw usageError(`--tileable needs --shape plane (got ${shape}): only the 2D slice can repeat`, 'render');
+    if (tileable && shape !== 'slice')
+      throw usageError(`--tileable needs --shape slice (got ${shape}): only the 2D slice can repeat`, 'render');
     const level = num(args, 'level', DEFAULT_PNG_LEVEL, 'render');
     if (!Number.isInteger(level) || level < 0 || level > 9)
       throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'render');

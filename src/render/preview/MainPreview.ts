@@ -20,7 +20,7 @@ import { materialShadingMain, materialViewUniforms, type MaterialView } from '..
 import { shapeMesh, type Shape } from '../shapes/shapeMesh';
 import { viewUniforms, type SurfaceView } from '../surfaceView';
 import { uniformInputs } from '../uniformInputs';
-import { planeVertexShader } from '../vertexShaders';
+import { sliceVertexShader } from '../vertexShaders';
 import { defaultPreviewCompiler } from './defaultPreviewCompiler';
 import { displacedVertexShader } from './displacedVertexShader';
 import { documentChange } from './documentChange';
@@ -419,7 +419,7 @@ export class MainPreview {
       vertex = this.compiler.compile(doc, { target: { kind: 'output' }, stage: 'vertex', vertexMain: false });
       if (vertex.source === '' || vertex.diagnostics.some((d) => d.severity === 'error')) vertex = null;
     }
-    const vertexSource = solid ? displacedVertexShader(vertex?.source ?? NO_DISPLACEMENT) : planeVertexShader();
+    const vertexSource = solid ? displacedVertexShader(vertex?.source ?? NO_DISPLACEMENT) : sliceVertexShader();
     const fragmentSource = material
       ? fragment.source + materialShadingMain()
       : solid
@@ -592,13 +592,13 @@ export class MainPreview {
   private view(w: number, h: number): SurfaceView {
     if (this.shapeValue !== '2d')
       return { shape: shapeOf(this.shapeValue), camera: this.cameraValue, time: this.timeValue };
-    return { shape: 'plane', sliceRect: squareTexelSlice(this.sliceValue, w, h), time: this.timeValue };
+    return { shape: 'slice', sliceRect: squareTexelSlice(this.sliceValue, w, h), time: this.timeValue };
   }
 
   private mesh(shape: MainShape): MeshHandle {
     let mesh = this.meshes.get(shape);
     if (!mesh) {
-      mesh = this.device.createMesh(shape === 'plane' ? gridPlaneMesh() : shapeMesh(shape === '2d' ? 'plane' : shape));
+      mesh = this.device.createMesh(shape === 'plane' ? gridPlaneMesh() : shapeMesh(shape === '2d' ? 'slice' : shape));
       this.meshes.set(shape, mesh);
     }
     return mesh;
@@ -626,7 +626,7 @@ export class MainPreview {
 }
 
 function shapeOf(shape: Exclude<MainShape, '2d'>): Shape {
-  // The 3D plane uses the solid path (camera, displacement); 'plane' for surfaceView means the 2D slice.
+  // The 3D plane is drawn as a solid (camera, displacement) with its own grid mesh.
   return shape === 'plane' ? 'sphere' : shape;
 }
 

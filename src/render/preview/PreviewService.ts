@@ -781,8 +781,8 @@ export class PreviewService {
 
   private view(entry: Entry, mode: 'slice' | 'sphere'): SurfaceView {
     if (mode === 'sphere') return { shape: 'sphere', camera: DEFAULT_CAMERA, time: this.time };
-    if (entry.display.output) return { shape: 'plane', time: this.time };
-    return { shape: 'plane', time: this.time, sliceRect: NODE_SLICE.rect, sliceDepth: NODE_SLICE.depth };
+    if (entry.display.output) return { shape: 'slice', time: this.time };
+    return { shape: 'slice', time: this.time, sliceRect: NODE_SLICE.rect, sliceDepth: NODE_SLICE.depth };
   }
 
   private mesh(shape: Shape): MeshHandle {
