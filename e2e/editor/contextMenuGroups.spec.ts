@@ -55,6 +55,9 @@ test('context menu: group, enter, leave, save to My nodes and ungroup, each only
 
   // a single plain node at the root: it can be grouped; nothing to ungroup, enter or save
   expect(enabled(await openMenu(page, [], 'stripes'))).toEqual({
+    copy: true,
+    duplicate: true,
+    delete: true,
     group: true,
     ungroup: false,
     'enter-group': false,
@@ -103,6 +106,9 @@ test('context menu: group, enter, leave, save to My nodes and ungroup, each only
 
   // on the group node: ungroup, enter and save apply
   expect(enabled(await openMenu(page, [], group))).toEqual({
+    copy: true,
+    duplicate: true,
+    delete: true,
     group: true,
     ungroup: true,
     'enter-group': true,

@@ -3,7 +3,7 @@
  * would meet it: the state after the interaction is what they expected.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { settle } from './app';
+import { nodePart, settle } from './app';
 
 test.use({ viewport: { width: 1280, height: 800 }, screenshot: 'only-on-failure' });
 
@@ -69,4 +69,54 @@ test('Tab right after Ctrl+G enters the new group: from its name field, and with
   await page.keyboard.press('Tab');
   await animationDone(page);
   expect(await viewPath(page)).toEqual([]);
+});
+
+test('right-click on empty canvas offers add node, paste, select all and frame all; a node menu has copy, duplicate and delete', async ({
+  page,
+}) => {
+  await openExample(page, 'marble.json');
+  const canvas = await page.locator('.tg-graph-canvas').boundingBox();
+  // far below the marble's row of nodes: empty canvas
+  const empty = { x: canvas!.x + 30, y: canvas!.y + canvas!.height - 30 };
+  const menu = page.locator('.tg-canvas-menu');
+  const commands = () =>
+    menu
+      .locator('[data-command]')
+      .evaluateAll((els) =>
+        els.map((e) => [(e as HTMLElement).dataset.command, e.querySelector('.label')!.textContent]),
+      );
+  await page.mouse.click(empty.x, empty.y, { button: 'right' });
+  await expect(menu).toBeVisible();
+  expect(await commands()).toEqual([
+    ['add-node', 'Add node…'],
+    ['paste', 'Paste'],
+    ['select-all', 'Select all'],
+    ['frame-all', 'Frame all'],
+  ]);
+  await menu.locator('[data-command=select-all]').click();
+  await expect(menu).toBeHidden();
+  expect(await page.evaluate(() => (window as any).__texgraph.editor.selection.size)).toBe(10);
+  await page.mouse.click(empty.x, empty.y, { button: 'right' });
+  await menu.locator('[data-command=add-node]').click();
+  await expect(page.locator('.tg-palette')).toBeVisible();
+  await page.keyboard.press('Escape');
+
+  // a node's menu: Delete removes it (undo brings it back), Duplicate adds a copy
+  const nodes = () => page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.length as number);
+  await page.mouse.click(empty.x, empty.y); // selects nothing: the menu acts on the node clicked
+  expect(await page.evaluate(() => (window as any).__texgraph.editor.selection.size)).toBe(0);
+  const header = await nodePart(page, 'ramp', 'preview');
+  const nodeMenu = page.locator('.tg-node-menu[data-node=ramp]');
+  await page.mouse.click(header.x, header.y, { button: 'right' });
+  await nodeMenu.locator('[data-command=delete]').click();
+  await expect.poll(nodes).toBe(9);
+  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.nodes.some((n: any) => n.id === 'ramp'))).toBe(
+    false,
+  );
+  await page.keyboard.press('Control+Z');
+  await expect.poll(nodes).toBe(10);
+  await page.mouse.click(header.x, header.y, { button: 'right' });
+  await expect(nodeMenu.locator('[data-command=copy] .shortcut')).toHaveText(/^Ctrl.C$/);
+  await nodeMenu.locator('[data-command=duplicate]').click();
+  await expect.poll(nodes).toBe(11);
 });

@@ -31,7 +31,7 @@ export const APP_COMMANDS: readonly Command<AppCommandTarget>[] = [
   app({
     id: 'export-texture-set',
     label: 'Export texture set…',
-    keys: [],
+    keys: ['Ctrl+Alt+E'],
     section: 'File',
     run: (a) => void a.exportTextureSetDialog(),
   }),

@@ -1,8 +1,9 @@
 /**
- * The context menu of a node (right-click): its preview mode (2D slice, sphere, plot, off),
- * edit as code, rename, frame, and the group commands (group, ungroup, enter or leave,
- * save to My nodes), each greyed out where it does not apply. Styled like the menu bar's dropdowns; closes on a choice,
- * Escape or a press elsewhere.
+ * The context menus (right-click). A node's: its preview mode (2D slice, sphere, plot, off),
+ * edit as code, rename, frame, copy, duplicate, delete, and the group commands (group,
+ * ungroup, enter or leave, save to My nodes), each greyed out where it does not apply. The
+ * empty canvas's: add node, paste, select all, frame all. Styled like the menu bar's
+ * dropdowns; closes on a choice, Escape or a press elsewhere.
  */
 import type { NodeInstance } from '../graph/types';
 import { commandById, keyLabel } from './commands/command';
@@ -36,6 +37,8 @@ export interface NodeMenuActions {
   convertToCode?: () => void;
   rename(): void;
   frame(): void;
+  /** Copy, duplicate, delete: the registry's commands. */
+  readonly edit: readonly MenuCommand[];
   /** The group commands, in menu order. */
   readonly group: readonly MenuCommand[];
 }
@@ -74,15 +77,35 @@ export class NodeMenu {
     if (actions.convertToCode) list.appendChild(this.item('Edit as code', actions.convertToCode));
     list.appendChild(this.item('Rename', actions.rename, {}, keyLabel(commandById(EDITOR_COMMANDS, 'rename'))));
     list.appendChild(this.item('Frame', actions.frame, {}, keyLabel(commandById(EDITOR_COMMANDS, 'frame-selected'))));
-    if (actions.group.length) {
-      list.appendChild(Object.assign(document.createElement('div'), { className: 'tg-dropdown-sep' }));
-      for (const c of actions.group) {
-        const entry = this.item(c.label, c.run ?? (() => undefined), { command: c.id }, c.shortcut);
-        entry.disabled = c.run === null;
-        if (c.title) entry.title = c.title;
-        list.appendChild(entry);
-      }
-    }
+    this.commands(list, actions.edit);
+    this.commands(list, actions.group);
+    this.open(list, clientX, clientY);
+  }
+
+  /** Opens the empty canvas's menu at a page point: `commands` in order. */
+  showCanvas(clientX: number, clientY: number, commands: readonly MenuCommand[]): void {
+    this.close();
+    const list = document.createElement('div');
+    list.className = 'tg-dropdown tg-node-menu tg-canvas-menu';
+    for (const c of commands) list.appendChild(this.command(c));
+    this.open(list, clientX, clientY);
+  }
+
+  /** A separator, then one entry per command. */
+  private commands(list: HTMLElement, commands: readonly MenuCommand[]): void {
+    if (commands.length === 0) return;
+    list.appendChild(Object.assign(document.createElement('div'), { className: 'tg-dropdown-sep' }));
+    for (const c of commands) list.appendChild(this.command(c));
+  }
+
+  private command(c: MenuCommand): HTMLButtonElement {
+    const entry = this.item(c.label, c.run ?? (() => undefined), { command: c.id }, c.shortcut);
+    entry.disabled = c.run === null;
+    if (c.title) entry.title = c.title;
+    return entry;
+  }
+
+  private open(list: HTMLDivElement, clientX: number, clientY: number): void {
     document.body.appendChild(list);
     // keep it inside the window
     const r = list.getBoundingClientRect();

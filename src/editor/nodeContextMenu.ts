@@ -1,8 +1,11 @@
-/** The context menu of a node (right-click): what Editor.openNodeMenu shows, and which group commands apply. */
+/**
+ * The context menus (right-click): a node's (what Editor.openNodeMenu shows, and which
+ * group commands apply) and the empty canvas's, their entries the registry's commands.
+ */
 import type { NodeInstance } from '../graph/types';
 import { codeConversionProblem } from './codeConversion';
 import { commandById, keyLabel } from './commands/command';
-import { EDITOR_COMMANDS } from './commands/editorCommands';
+import { EDITOR_COMMANDS, type Editor as CommandTarget } from './commands/editorCommands';
 import type { Point } from './geometry';
 import type { MenuCommand, NodeMenu } from './NodeMenu';
 import type { GroupCommands } from './scopes/GroupCommands';
@@ -30,15 +33,27 @@ export interface NodeMenuHost {
   frameSelection(): void;
 }
 
-/** Opens `menu` for the node under a page point, at any depth; false over empty canvas. */
-export function openNodeMenu(editor: NodeMenuHost, menu: NodeMenu, clientX: number, clientY: number): boolean {
+/** Opens `menu` for the node under a page point, at any depth, or the canvas's menu over empty canvas. */
+export function openNodeMenu(
+  editor: NodeMenuHost & CommandTarget,
+  menu: NodeMenu,
+  clientX: number,
+  clientY: number,
+): boolean {
   const r = editor.canvas.element.getBoundingClientRect();
   // the node under the pointer at any depth (inside groups too)
   const at = editor.hitAtScreen({ x: clientX - r.left, y: clientY - r.top });
   const path = at.path;
   const id = 'node' in at.hit ? at.hit.node : null;
   const node = id === null ? undefined : editor.graphAt(path).nodes.find((n) => n.id === id);
-  if (!node) return false;
+  if (!node) {
+    menu.showCanvas(
+      clientX,
+      clientY,
+      ['add-node', 'paste', 'select-all', 'frame-all'].map((id) => registryEntry(editor, id)),
+    );
+    return false;
+  }
   // a node of the selection keeps the selection (to group it); another node becomes the selection
   if (editor.selection.has(node.id) && samePath(path, editor.selectionPath))
     editor.setSelection(editor.selection, node.id, path);
@@ -48,9 +63,17 @@ export function openNodeMenu(editor: NodeMenuHost, menu: NodeMenu, clientX: numb
     ...(codeConversionProblem(node) === null ? { convertToCode: () => editor.edits.convertToCode(node.id, path) } : {}),
     rename: () => editor.renameNode(node.id, path),
     frame: () => editor.frameSelection(),
+    edit: ['copy', 'duplicate', 'delete'].map((id) => registryEntry(editor, id)),
     group: groupMenuCommands(editor, node, { x: clientX - r.left, y: clientY - r.top }),
   });
   return true;
+}
+
+/** A menu entry that runs the registry's command `id`: its label and keys, greyed out where it does not apply. */
+function registryEntry(editor: CommandTarget, id: string): MenuCommand {
+  const command = commandById(EDITOR_COMMANDS, id);
+  const enabled = command.enabled?.(editor) ?? true;
+  return { id, label: command.label, shortcut: keyLabel(command), run: enabled ? () => command.run(editor) : null };
 }
 
 /** The context menu's group entries: the commands the keys run, each only where it applies. */

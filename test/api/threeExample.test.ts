@@ -43,6 +43,19 @@ function region(png: PNG, x0: number, x1: number): Region {
   return { coloured, mean: sum.map((s) => s / Math.max(1, coloured)) };
 }
 
+/** Pixels of columns x0..x1 coloured like flames: bright, red over green by half, red over twice the blue. */
+function flamePixels(png: PNG, x0: number, x1: number): number {
+  let n = 0;
+  for (let y = 0; y < png.height; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * png.width + x) * 4;
+      const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+      if (r > 80 && r > 2 * b && r > 1.5 * g) n++;
+    }
+  }
+  return n;
+}
+
 /** What the example's last drawn frame showed (main.js sets it after each render). */
 interface Drawn {
   readonly frames: number;
@@ -98,10 +111,10 @@ describe('examples/three', () => {
     const marble = region(before, 200, 400);
     expect(fire.coloured).toBeGreaterThan(3000);
     expect(marble.coloured).toBeGreaterThan(3000);
-    // Fire is red-orange (by hue: lit and shadowed sides differ in brightness, not in the
-    // ratio of red to blue); marble is pale.
-    expect(fire.mean[0]).toBeGreaterThan(2 * fire.mean[2]);
-    expect(fire.mean[0]).toBeGreaterThan(fire.mean[1] * 1.5);
+    // Fire shows red-orange flames on the knot (by hue: lit and shadowed sides differ in
+    // brightness, not in the ratio of red to blue; the flames' black sky is most of it);
+    // marble is pale.
+    expect(flamePixels(before, 0, 200)).toBeGreaterThan(600);
     expect(marble.mean[2]).toBeGreaterThan(100);
     await page.locator('#strength').fill('2');
     await frameWith(page, 2);
