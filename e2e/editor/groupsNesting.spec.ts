@@ -102,7 +102,9 @@ test('a group in a group: Tab in and out, the breadcrumb, code two levels down',
   await animationDone(page);
   expect((await view(page)).path).toEqual([]);
   await page.screenshot({ path: `${SHOTS}/nest-4-back-at-root.png` });
-  // and Tab over nothing at the root says what Tab does
+  // and Tab over nothing at the root, nothing selected, says what Tab does (with a group
+  // selected, Tab enters it: see firstMinutes.spec.ts)
+  await page.evaluate(() => (window as any).__texgraph.editor.setSelection([]));
   await tabAt(page, { x: 40, y: 860 });
   await expect(page.locator('.tg-status-text')).toContainText('Tab enters a group');
 });

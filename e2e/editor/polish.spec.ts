@@ -131,7 +131,7 @@ test('hovering a node preview shows the value of the graph at that point', async
   }
   // turbulence of that point, against the CPU reference (Perlin's improved noise), unfiltered:
   // the node preview's 4-unit slice is minified enough for the filter to average some octaves
-  await page.evaluate(() => (window as any).__texgraph.editor.setParam('turbulence', 'filtered', false));
+  await page.evaluate(() => (window as any).__texgraph.editor.edits.setParam('turbulence', 'filtered', false));
   await look(page, 'turbulence', 1.1);
   const size = await page.evaluate(() => (window as any).__texgraph.app.previews.get('|turbulence').width as number);
   for (const [fx, fy] of [
