@@ -157,3 +157,14 @@ export async function fileChooser(page: Page, open: () => Promise<unknown>): Pro
   await open();
   return chooser;
 }
+
+/** Opens the app, then the example `file` of public/examples, settled. */
+export async function openExample(page: Page, file: string): Promise<void> {
+  await page.goto('/');
+  await settle(page);
+  await page.evaluate(async (file) => {
+    const tg = (window as any).__texgraph;
+    await tg.app.openText(await (await fetch(`/examples/${file}`)).text(), file);
+  }, file);
+  await settle(page);
+}

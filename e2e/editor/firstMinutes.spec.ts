@@ -3,19 +3,9 @@
  * would meet it: the state after the interaction is what they expected.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { nodePart, settle } from './app';
+import { nodePart, openExample, settle } from './app';
 
 test.use({ viewport: { width: 1280, height: 800 }, screenshot: 'only-on-failure' });
-
-async function openExample(page: Page, file: string): Promise<void> {
-  await page.goto('/');
-  await settle(page);
-  await page.evaluate(async (file) => {
-    const tg = (window as any).__texgraph;
-    await tg.app.openText(await (await fetch(`/examples/${file}`)).text(), file);
-  }, file);
-  await settle(page);
-}
 
 const viewPath = (page: Page) => page.evaluate(() => [...(window as any).__texgraph.editor.camera.path] as string[]);
 

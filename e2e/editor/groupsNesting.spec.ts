@@ -6,7 +6,7 @@
  * exported to a file and imported into a fresh browser profile.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { drag, mainPixels, openShareLink, settle, stats } from './app';
+import { drag, mainPixels, openExample, openShareLink, settle, stats } from './app';
 import { maxDifference, menu, partAt, view } from './groupsHelpers';
 
 test.use({
@@ -16,16 +16,6 @@ test.use({
 });
 
 const SHOTS = 'test-results/groups';
-
-async function openExample(page: Page, file: string): Promise<void> {
-  await page.goto('/');
-  await settle(page);
-  await page.evaluate(async (file) => {
-    const tg = (window as any).__texgraph;
-    await tg.app.openText(await (await fetch(`/examples/${file}`)).text(), file);
-  }, file);
-  await settle(page);
-}
 
 async function animationDone(page: Page): Promise<void> {
   await page.waitForFunction(() => !(window as any).__texgraph.editor.view.animating);
