@@ -15,7 +15,7 @@ import { timeRuns, type Bench, type Figure } from './bench';
 const LIBRARY = [
   'math/add',
   'math/multiply',
-  'math/sine',
+  'math/sin',
   'noise/perlin3',
   'noise/simplex3',
   'fractal/fbm',

@@ -1,8 +1,8 @@
 /**
  * Library function texts ready to emit: settings bound (identifiers substituted as whole
  * tokens, the function renamed `<fn>_<option>`), genType made concrete, and the other
- * shaders/ functions the text calls (its function calls naming basenames of shaders/
- * files). Prepared texts are cached: the library does not change at run time.
+ * shaders/ functions the text calls (its function calls naming the functions shaders/
+ * files define). Prepared texts are cached: the library does not change at run time.
  *
  * A library function called by other code (another library function or a code node)
  * rather than by a node instance gets its node definition's default options under its
@@ -14,6 +14,7 @@ import { libraryNodes } from '../nodes/library';
 import { shaderSources } from '../nodes/shaderSources.generated';
 import type { NodeDefinition } from '../nodes/types';
 import { parseFunctions } from '../nodes/signature';
+import { shaderFunctionName, shaderPathsByFunction } from '../nodes/shaderFunction';
 
 /** A library function specialised for one settings choice and one concrete genType. */
 export interface LibraryFunction {
@@ -43,18 +44,9 @@ export interface SettingProblem {
   readonly message: string;
 }
 
-let basenames: Map<string, string> | null = null;
-
-/** shaders/ path by function name (the file's basename). */
+/** shaders/ path by the name of the function it defines. */
 export function libraryFunctionPaths(): ReadonlyMap<string, string> {
-  if (!basenames) {
-    basenames = new Map();
-    for (const path of Object.keys(shaderSources).sort()) {
-      const name = path.slice(path.lastIndexOf('/') + 1);
-      if (!basenames.has(name)) basenames.set(name, path);
-    }
-  }
-  return basenames;
+  return shaderPathsByFunction();
 }
 
 /** Whether a shaders/ file is generic (uses genType). */
@@ -159,7 +151,7 @@ export function libraryFunction(path: string, choice: SettingsChoice, genType: s
 }
 
 function prepare(path: string, choice: SettingsChoice, genType: string | null, key: string): LibraryFunction {
-  const fn = path.slice(path.lastIndexOf('/') + 1);
+  const fn = shaderFunctionName(path);
   const name = choice.suffix ? `${fn}_${choice.suffix}` : fn;
   const replacements: Record<string, string> = { ...choice.bind };
   if (name !== fn) replacements[fn] = name;

@@ -4,6 +4,7 @@
  */
 import type { ParamValue, PortType } from '../graph/types';
 import type { InputSpec, NodeDefinition } from './types';
+import { shaderFunctionName } from './shaderFunction';
 import { shaderSources } from './shaderSources.generated';
 import { parseFunctions, type Signature, type SignatureParam } from './signature';
 
@@ -36,9 +37,9 @@ export interface NodePorts {
 const PORT_TYPES: readonly string[] = ['float', 'vec2', 'vec3', 'vec4', 'int', 'bool', 'genType'];
 const RAMP_SUFFIXES = ['_colors', '_positions', '_count', '_mode'] as const;
 
-/** The name of a definition's function: the basename of its shader path. */
+/** The name of the GLSL function a definition's node calls. */
 export function functionName(def: NodeDefinition): string {
-  return def.shader.slice(def.shader.lastIndexOf('/') + 1);
+  return shaderFunctionName(def.shader);
 }
 
 const cache = new Map<string, NodePorts>();

@@ -57,9 +57,10 @@ export interface SettingSpec {
 }
 
 /**
- * A library node definition. `shader` is a path under shaders/ without the extension;
- * the file defines a function named like the file's basename ("noise/perlin3" defines
- * `perlin3`). The token `genType` in that function's signature and body stands for
+ * A library node definition. `shader` is a path under shaders/ without the extension,
+ * the node type itself (`math/floor` is shaders/math/floor.glsl); the file defines one
+ * function, usually named like the file, but `round_down` there since `floor` is a GLSL
+ * built-in (shaderFunction.ts maps files and function names). The token `genType` in that function's signature and body stands for
  * float/vec2/vec3/vec4, resolved per instance to the widest connected genType input
  * (float when none is connected); the compiler emits one overload per type used.
  *

@@ -1,5 +1,6 @@
 // Library functions evaluated by the GPU (Mesa llvmpipe, highp = 32-bit float) against
 // independent JavaScript references.
+import { shaderPathsByFunction } from '../../src/nodes/shaderFunction';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { evaluate, type Sample } from './libraryGpuEval';
@@ -115,7 +116,7 @@ describe('library GLSL values', () => {
     ] as const) {
       it(`interpolates ${name}ly between unsorted stops and holds the ends`, () => {
         const out = evaluate(
-          ['color/color_ramp'],
+          ['color/ramp'],
           'tg_fragColor = color_ramp(tg_position.x, u_colors, u_positions, u_count, u_mode);',
           ts.map((t) => ({ a: [t] })),
           {
@@ -136,7 +137,7 @@ describe('library GLSL values', () => {
     it('gives the single colour for one stop and transparent black for none', () => {
       const run = (count: number) =>
         evaluate(
-          ['color/color_ramp'],
+          ['color/ramp'],
           'tg_fragColor = color_ramp(tg_position.x, u_colors, u_positions, u_count, 0);',
           [{ a: [0] }, { a: [0.9] }],
           {
@@ -292,7 +293,7 @@ describe('library GLSL values', () => {
       )
       .join('\n');
     const out = evaluate(
-      fns.map((f) => `math/${f}`),
+      fns.map((f) => shaderPathsByFunction().get(f) ?? `math/${f}`),
       `float r = -999.0;\n${main}\n// the vec3 overload must agree component-wise
       vec3 v = vec3(0.0);
       ${fns.map((f, k) => `if (int(tg_normal.x) == ${k}) v = ${f}(vec3(tg_position.x)${unary.has(f) ? '' : ', vec3(tg_position.y)'});`).join('\n')}
@@ -329,7 +330,7 @@ describe('library GLSL values', () => {
       [0.5, 0.5, 0.5],
     ];
     const s = evaluate(
-      ['math/smooth_step'],
+      ['math/smoothstep'],
       'tg_fragColor = vec4(smooth_step(tg_position.x, tg_position.y, tg_position.z));',
       cases.map((c) => ({ a: c })),
     );
@@ -379,7 +380,7 @@ describe('library GLSL values', () => {
           // about the line through center = (0.5, -1, 2): center + R (p - center)
           const center = [0.5, -1, 2];
           const out = evaluate(
-            ['coord/rotate_axis_angle'],
+            ['coord/rotate'],
             'tg_fragColor = vec4(rotate_axis_angle(tg_position, tg_normal, tg_uv.x, vec3(0.5, -1.0, 2.0)), 0.0);',
             [{ a: p, b: axis, c: angles.slice(0, 1) }],
           );
@@ -424,7 +425,7 @@ describe('library GLSL values', () => {
     const b = [0.6, 0.3, 0.9];
     const factor = 0.75;
     const out = evaluate(
-      ['color/mix_colors'],
+      ['color/mix'],
       'tg_fragColor = mix_colors(vec4(tg_position, 1.0), vec4(tg_normal, 0.2), 0.75, int(tg_uv.x));',
       blend.map((_, mode) => ({ a, b, c: [mode] })),
     );

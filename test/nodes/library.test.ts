@@ -5,6 +5,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { categories, libraryNodes } from '../../src/nodes/library';
 import { definitionPorts, functionName, type InputPort } from '../../src/nodes/ports';
 import { parseFunctions } from '../../src/nodes/signature';
+import { shaderFunctionName } from '../../src/nodes/shaderFunction';
 import type { NodeDefinition } from '../../src/nodes/types';
 import type { ParamValue, RampValue } from '../../src/graph/types';
 import { GLSL_BUILTIN_FUNCTIONS, GLSL_KEYWORDS } from './libraryGlslNames';
@@ -16,6 +17,10 @@ const tree = readShaderTree();
 // output returns its colour input unchanged. Remove an entry once its header says it.
 const HEADER_WITHOUT_RANGE: ReadonlySet<string> = new Set(['output/surface']);
 const basename = (path: string): string => path.slice(path.lastIndexOf('/') + 1);
+// A node's file is named after its node type (checked in shaderFunction.test.ts), a helper's
+// after its function: what each file must define.
+const nodeShaders: ReadonlySet<string> = new Set(libraryNodes.map((d) => d.shader));
+const fnOf = (path: string): string => (nodeShaders.has(path) ? shaderFunctionName(path) : basename(path));
 const isNumberArray = (v: ParamValue, n: number): boolean =>
   Array.isArray(v) && v.length === n && v.every((x) => typeof x === 'number' && Number.isFinite(x));
 
@@ -183,7 +188,7 @@ const INTERFACE_NAMES: ReadonlySet<string> = new Set([
 ]);
 
 describe('shaders/ tree', () => {
-  it('defines one function per file, named like the file, unique across the tree', () => {
+  it('defines one function per file (a helper file named like it), unique across the tree', () => {
     const problems: string[] = [];
     const owner = new Map<string, string>();
     for (const [path, text] of tree) {
@@ -193,8 +198,8 @@ describe('shaders/ tree', () => {
         continue;
       }
       const names = parsed.functions.map((f) => f.name);
-      if (names.length !== 1 || names[0] !== basename(path))
-        problems.push(`shaders/${path}.glsl defines [${names.join(', ')}], should define only ${basename(path)}`);
+      if (names.length !== 1 || names[0] !== fnOf(path))
+        problems.push(`shaders/${path}.glsl defines [${names.join(', ')}], should define only ${fnOf(path)}`);
       for (const n of names) {
         const other = owner.get(n);
         if (other) problems.push(`function ${n} is defined in shaders/${other}.glsl and shaders/${path}.glsl`);
@@ -206,7 +211,7 @@ describe('shaders/ tree', () => {
 
   it('uses no GLSL built-in, keyword or reserved name for a function', () => {
     const bad = [...tree.keys()]
-      .map(basename)
+      .map(fnOf)
       .filter(
         (n) => GLSL_BUILTIN_FUNCTIONS.has(n) || GLSL_KEYWORDS.has(n) || /^gl_|__/.test(n) || INTERFACE_NAMES.has(n),
       );
@@ -217,14 +222,14 @@ describe('shaders/ tree', () => {
     // A helper is a function no node runs and no setting binds: callees such as the hash.
     // Bare names like pcg3d could clash with a function in the code that links the output.
     const named = new Set([
-      ...libraryNodes.map((d) => basename(d.shader)),
+      ...libraryNodes.map((d) => shaderFunctionName(d.shader)),
       ...libraryNodes.flatMap((d) =>
         (d.settings ?? []).flatMap((s) => s.options.flatMap((o) => Object.values(o.bind))),
       ),
     ]);
-    const wrong = [...tree.keys()].map(basename).filter((n) => named.has(n) === n.startsWith('tg_'));
+    const wrong = [...tree.keys()].map(fnOf).filter((n) => named.has(n) === n.startsWith('tg_'));
     expect(wrong).toEqual([]);
-    expect([...tree.keys()].map(basename)).toContain('tg_pcg3d');
+    expect([...tree.keys()].map(fnOf)).toContain('tg_pcg3d');
   });
 
   it('the name lists hold what they must (the checks above can fail)', () => {
@@ -240,7 +245,7 @@ describe('glslangValidator', () => {
   // Each definition's function with its callees; helper files are checked as callees.
   // Settings options whose callee has not landed yet are left out.
   const units: [string, string][] = [];
-  const names = new Set([...tree.keys()].map(basename));
+  const names = new Set([...tree.keys()].map(fnOf));
   for (const def of libraryNodes) {
     if (!tree.has(def.shader)) continue; // reported by 'has a shader file'
     const choices = (def.settings ?? []).flatMap((s) =>

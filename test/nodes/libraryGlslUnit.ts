@@ -3,6 +3,8 @@
 // function it calls (found by name, as the compiler resolves them), genType expanded to
 // all four types, settings bound (a function that others call gets its node's default
 // options, as in the compiler).
+import { shaderFunctionName } from '../../src/nodes/shaderFunction';
+import { shaderSources } from '../../src/nodes/shaderSources.generated';
 import { spawnSync } from 'node:child_process';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative, sep } from 'node:path';
@@ -98,13 +100,15 @@ export function libraryUnit(
   frame: UnitFrame = {},
 ): string {
   const byName = new Map<string, string>();
-  for (const p of tree.keys()) byName.set(p.slice(p.lastIndexOf('/') + 1), p);
+  // The library's files by the function each defines; a test's own files are named after theirs.
+  const fnOf = (p: string) => (p in shaderSources ? shaderFunctionName(p) : p.slice(p.lastIndexOf('/') + 1));
+  for (const p of tree.keys()) byName.set(fnOf(p), p);
   const emitted = new Set<string>();
   const parts: string[] = [];
   const visit = (p: string, binding: Readonly<Record<string, string>>, stack: readonly string[]): void => {
     if (emitted.has(p) || stack.includes(p)) return;
     const text = substitute(tree.get(p) ?? '', binding);
-    const own = p.slice(p.lastIndexOf('/') + 1);
+    const own = fnOf(p);
     for (const word of new Set(stripComments(text).match(/\b[A-Za-z_]\w*\b/g) ?? [])) {
       const dep = byName.get(word);
       if (dep !== undefined && word !== own) visit(dep, DEFAULT_BINDS.get(dep) ?? {}, [...stack, p]);

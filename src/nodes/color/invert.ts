@@ -7,7 +7,7 @@ const invert: NodeDefinition = {
   category: 'color',
   description: 'Inverts the colour channels (1 - rgb) by a factor; alpha is kept.',
   keywords: ['invert', 'negative', 'complement', 'inverse'],
-  shader: 'color/invert_color',
+  shader: 'color/invert',
   inputs: {
     color: { default: [0, 0, 0, 1], widget: 'color' },
     factor: { default: 1, widget: 'slider', min: 0, max: 1 },

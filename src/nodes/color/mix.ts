@@ -9,7 +9,7 @@ const mix: NodeDefinition = {
     'Blends colour b over colour a by a factor with a blend mode: mix, multiply, screen, overlay, add, subtract, difference, darken or lighten.',
   keywords: ['mix colors', 'blend', 'blend mode', 'multiply', 'screen', 'overlay', 'add', 'composite', 'layer'],
   reference: 'W3C Compositing and Blending Level 1 (blend mode formulas)',
-  shader: 'color/mix_colors',
+  shader: 'color/mix',
   inputs: {
     a: { default: [0, 0, 0, 1], widget: 'color' },
     b: { default: [1, 1, 1, 1], widget: 'color' },

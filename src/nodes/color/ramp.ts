@@ -8,7 +8,7 @@ const ramp: NodeDefinition = {
   description:
     'Maps a value to a colour through up to 16 stops, interpolated linearly, constantly or smoothly (a transfer function).',
   keywords: ['color ramp', 'gradient', 'transfer function', 'lookup', 'palette', 'map', 'lut', 'colorize'],
-  shader: 'color/color_ramp',
+  shader: 'color/ramp',
   inputs: {
     t: { default: 0.5, widget: 'slider', softMin: 0, softMax: 1 },
     ramp: {

@@ -9,7 +9,7 @@ const rotate: NodeDefinition = {
     "Rotates the coordinates about an axis through a center by an angle in degrees (right-hand rule; Rodrigues' formula).",
   keywords: ['rotation', 'axis angle', 'turn', 'spin', 'orient', 'mapping'],
   reference: "Rodrigues' rotation formula",
-  shader: 'coord/rotate_axis_angle',
+  shader: 'coord/rotate',
   inputs: {
     p: {
       default: [0, 0, 0],

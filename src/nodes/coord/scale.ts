@@ -8,7 +8,7 @@ const scale: NodeDefinition = {
   description:
     'Scales the coordinates about a center per axis and uniformly; larger factors repeat the pattern more often.',
   keywords: ['size', 'zoom', 'stretch', 'frequency', 'mapping', 'resize'],
-  shader: 'coord/scale_coords',
+  shader: 'coord/scale',
   inputs: {
     p: {
       default: [0, 0, 0],

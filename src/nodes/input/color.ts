@@ -7,7 +7,7 @@ const color: NodeDefinition = {
   category: 'input',
   description: 'A constant linear RGBA colour set with a colour picker.',
   keywords: ['constant', 'rgb', 'rgba', 'color', 'swatch', 'picker', 'parameter'],
-  shader: 'input/constant_color',
+  shader: 'input/color',
   inputs: {
     color: { default: [0.8, 0.8, 0.8, 1], widget: 'color', min: 0, max: 1, paramOnly: true },
   },

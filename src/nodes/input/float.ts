@@ -7,7 +7,7 @@ const float: NodeDefinition = {
   category: 'input',
   description: 'A constant number set on the node.',
   keywords: ['constant', 'value', 'scalar', 'float', 'parameter', 'slider'],
-  shader: 'input/constant_float',
+  shader: 'input/float',
   inputs: {
     value: { default: 0.5, widget: 'number', softMin: 0, softMax: 1, paramOnly: true },
   },

@@ -7,6 +7,6 @@ const normal: NodeDefinition = {
   category: 'input',
   description: 'The unit surface normal at the shaded point; each component in [-1, 1].',
   keywords: ['surface', 'orientation', 'n', 'facing'],
-  shader: 'input/surface_normal',
+  shader: 'input/normal',
 };
 export default normal;

@@ -8,6 +8,6 @@ const position: NodeDefinition = {
   description:
     'The texture-space position of the shaded point (solid textures are functions of it), and its x, y and z.',
   keywords: ['coordinates', 'point', 'p', 'xyz', 'object', 'generated', 'location'],
-  shader: 'input/texture_position',
+  shader: 'input/position',
 };
 export default position;

@@ -7,6 +7,6 @@ const time: NodeDefinition = {
   category: 'input',
   description: 'The animation time in seconds: a parameter of the render, so every frame is reproducible.',
   keywords: ['animation', 'seconds', 'frame', 'clock', 't'],
-  shader: 'input/animation_time',
+  shader: 'input/time',
 };
 export default time;

@@ -7,6 +7,6 @@ const uv: NodeDefinition = {
   category: 'input',
   description: 'The surface parameterisation of the shaded point, u and v in [0, 1].',
   keywords: ['texture coordinates', 'texcoord', 'st', 'surface', 'parameterisation', 'parametrization'],
-  shader: 'input/texture_uv',
+  shader: 'input/uv',
 };
 export default uv;

@@ -7,7 +7,7 @@ const vector: NodeDefinition = {
   category: 'input',
   description: 'A constant 3-component vector set on the node.',
   keywords: ['constant', 'vec3', 'xyz', 'direction', 'offset', 'parameter'],
-  shader: 'input/constant_vector',
+  shader: 'input/vector',
   inputs: {
     value: { default: [0, 0, 0], widget: 'vector', paramOnly: true },
   },

@@ -7,7 +7,7 @@ const abs: NodeDefinition = {
   category: 'math',
   description: 'The absolute value |x|, component-wise (folds negative values up; turbulence uses it).',
   keywords: ['abs', 'magnitude', 'fold', 'positive'],
-  shader: 'math/absolute',
+  shader: 'math/abs',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
   },

@@ -7,7 +7,7 @@ const acos: NodeDefinition = {
   category: 'math',
   description: 'The inverse cosine in radians, in [0, pi]; x is clamped to [-1, 1] first.',
   keywords: ['acos', 'inverse cosine', 'trigonometry'],
-  shader: 'math/arccosine',
+  shader: 'math/acos',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
   },

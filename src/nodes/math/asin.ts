@@ -7,7 +7,7 @@ const asin: NodeDefinition = {
   category: 'math',
   description: 'The inverse sine in radians, in [-pi/2, pi/2]; x is clamped to [-1, 1] first.',
   keywords: ['asin', 'inverse sine', 'trigonometry'],
-  shader: 'math/arcsine',
+  shader: 'math/asin',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
   },

@@ -7,7 +7,7 @@ const atan2: NodeDefinition = {
   category: 'math',
   description: 'The angle of the point (x, y) in radians, in [-pi, pi]; (0, 0) gives 0.',
   keywords: ['atan', 'atan2', 'angle', 'polar', 'inverse tangent', 'trigonometry'],
-  shader: 'math/arctangent2',
+  shader: 'math/atan2',
   inputs: {
     y: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
     x: { default: 1, widget: 'slider', softMin: -1, softMax: 1 },

@@ -7,7 +7,7 @@ const ceil: NodeDefinition = {
   category: 'math',
   description: 'Rounds x up to an integer, component-wise.',
   keywords: ['ceil', 'round up', 'integer'],
-  shader: 'math/round_up',
+  shader: 'math/ceil',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -2, softMax: 2 },
   },

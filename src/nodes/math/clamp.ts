@@ -7,7 +7,7 @@ const clamp: NodeDefinition = {
   category: 'math',
   description: 'Limits x to [low, high], component-wise.',
   keywords: ['limit', 'saturate', 'range', 'bound'],
-  shader: 'math/clamp_between',
+  shader: 'math/clamp',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
     low: { default: 0, widget: 'slider', softMin: 0, softMax: 1 },

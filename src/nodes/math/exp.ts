@@ -7,7 +7,7 @@ const exp: NodeDefinition = {
   category: 'math',
   description: 'e to the power x, component-wise.',
   keywords: ['exp', 'e^x', 'growth'],
-  shader: 'math/exponential',
+  shader: 'math/exp',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
   },

@@ -7,7 +7,7 @@ const floor: NodeDefinition = {
   category: 'math',
   description: 'Rounds x down to an integer, component-wise (makes steps and cells).',
   keywords: ['round down', 'integer', 'quantise', 'quantize', 'steps'],
-  shader: 'math/round_down',
+  shader: 'math/floor',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -2, softMax: 2 },
   },

@@ -7,7 +7,7 @@ const inversesqrt: NodeDefinition = {
   category: 'math',
   description: '1 / sqrt(x), component-wise; x <= 0 gives 0.',
   keywords: ['inversesqrt', 'rsqrt', 'reciprocal square root'],
-  shader: 'math/inverse_square_root',
+  shader: 'math/inversesqrt',
   inputs: {
     x: { default: 1, widget: 'slider', softMin: 0, softMax: 4 },
   },

@@ -7,7 +7,7 @@ const log: NodeDefinition = {
   category: 'math',
   description: 'The natural logarithm of x, component-wise; x <= 0 gives 0.',
   keywords: ['log', 'ln', 'natural logarithm'],
-  shader: 'math/logarithm',
+  shader: 'math/log',
   inputs: {
     x: { default: 1, widget: 'slider', softMin: 0, softMax: 10 },
   },

@@ -7,7 +7,7 @@ const max: NodeDefinition = {
   category: 'math',
   description: 'The larger of a and b, component-wise.',
   keywords: ['max', 'larger', 'highest', 'lighten'],
-  shader: 'math/maximum',
+  shader: 'math/max',
   inputs: {
     a: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
     b: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },

@@ -7,7 +7,7 @@ const min: NodeDefinition = {
   category: 'math',
   description: 'The smaller of a and b, component-wise.',
   keywords: ['min', 'smaller', 'lowest', 'darken'],
-  shader: 'math/minimum',
+  shader: 'math/min',
   inputs: {
     a: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
     b: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },

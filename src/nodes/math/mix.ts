@@ -7,7 +7,7 @@ const mix: NodeDefinition = {
   category: 'math',
   description: 'Linear interpolation from a (t = 0) to b (t = 1), component-wise.',
   keywords: ['lerp', 'interpolate', 'blend', 'linear interpolation', 'mix'],
-  shader: 'math/lerp',
+  shader: 'math/mix',
   inputs: {
     a: { default: 0, widget: 'slider', softMin: 0, softMax: 1 },
     b: { default: 1, widget: 'slider', softMin: 0, softMax: 1 },

@@ -7,7 +7,7 @@ const sign: NodeDefinition = {
   category: 'math',
   description: 'The sign of x: -1, 0 or 1, component-wise.',
   keywords: ['signum', 'polarity'],
-  shader: 'math/signum',
+  shader: 'math/sign',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
   },

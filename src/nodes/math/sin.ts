@@ -7,7 +7,7 @@ const sin: NodeDefinition = {
   category: 'math',
   description: 'The sine of x (radians), component-wise; in [-1, 1].',
   keywords: ['sin', 'trigonometry', 'wave', 'periodic'],
-  shader: 'math/sine',
+  shader: 'math/sin',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -3.14159, softMax: 3.14159 },
   },

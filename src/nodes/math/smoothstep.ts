@@ -7,7 +7,7 @@ const smoothstep: NodeDefinition = {
   category: 'math',
   description: 'A smooth Hermite step from 0 at edge0 to 1 at edge1, component-wise; edge0 > edge1 falls from 1 to 0.',
   keywords: ['smooth step', 'ease', 'hermite', 'soft threshold', 'fade'],
-  shader: 'math/smooth_step',
+  shader: 'math/smoothstep',
   inputs: {
     edge0: { default: 0, widget: 'slider', softMin: 0, softMax: 1 },
     edge1: { default: 1, widget: 'slider', softMin: 0, softMax: 1 },

@@ -7,7 +7,7 @@ const sqrt: NodeDefinition = {
   category: 'math',
   description: 'The square root of x, component-wise; x < 0 gives 0.',
   keywords: ['sqrt', 'root'],
-  shader: 'math/square_root',
+  shader: 'math/sqrt',
   inputs: {
     x: { default: 1, widget: 'slider', softMin: 0, softMax: 4 },
   },

@@ -7,7 +7,7 @@ const step: NodeDefinition = {
   category: 'math',
   description: '0 where x < edge and 1 where x >= edge, component-wise: a hard threshold.',
   keywords: ['threshold', 'heaviside', 'cutoff', 'mask', 'binary'],
-  shader: 'math/threshold',
+  shader: 'math/step',
   inputs: {
     edge: { default: 0.5, widget: 'slider', softMin: 0, softMax: 1 },
     x: { default: 0, widget: 'slider', softMin: 0, softMax: 1 },

@@ -7,7 +7,7 @@ const tan: NodeDefinition = {
   category: 'math',
   description: 'The tangent of x (radians), component-wise.',
   keywords: ['tan', 'trigonometry'],
-  shader: 'math/tangent',
+  shader: 'math/tan',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -1.5, softMax: 1.5 },
   },

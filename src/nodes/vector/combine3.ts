@@ -7,7 +7,7 @@ const combine3: NodeDefinition = {
   category: 'vector',
   description: 'Builds a 3-vector from x, y and z.',
   keywords: ['join', 'compose', 'xyz', 'vec3', 'construct'],
-  shader: 'vector/combine_vec3',
+  shader: 'vector/combine3',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
     y: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },

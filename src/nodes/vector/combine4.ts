@@ -7,7 +7,7 @@ const combine4: NodeDefinition = {
   category: 'vector',
   description: 'Builds a 4-vector (a colour: r, g, b, a) from x, y, z and w.',
   keywords: ['join', 'compose', 'xyzw', 'rgba', 'vec4', 'channels', 'construct'],
-  shader: 'vector/combine_vec4',
+  shader: 'vector/combine4',
   inputs: {
     x: { default: 0, widget: 'slider', softMin: 0, softMax: 1 },
     y: { default: 0, widget: 'slider', softMin: 0, softMax: 1 },

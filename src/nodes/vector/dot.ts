@@ -8,7 +8,7 @@ const dot: NodeDefinition = {
   description:
     'The dot product of a and b: the cosine of the angle between unit vectors, a projection, a facing ratio.',
   keywords: ['dot', 'scalar product', 'projection', 'cosine', 'facing'],
-  shader: 'vector/dot_product',
+  shader: 'vector/dot',
   inputs: {
     a: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
     b: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },

@@ -7,7 +7,7 @@ const length: NodeDefinition = {
   category: 'vector',
   description: 'The Euclidean length of a vector, in [0, inf).',
   keywords: ['magnitude', 'norm', 'size', 'radius'],
-  shader: 'vector/magnitude',
+  shader: 'vector/length',
   inputs: {
     v: { default: 0, widget: 'slider', softMin: -1, softMax: 1 },
   },

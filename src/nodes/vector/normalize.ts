@@ -7,7 +7,7 @@ const normalize: NodeDefinition = {
   category: 'vector',
   description: 'The direction of v with length 1; the zero vector stays zero.',
   keywords: ['normalize', 'normalise', 'unit vector', 'direction'],
-  shader: 'vector/unit_vector',
+  shader: 'vector/normalize',
   inputs: {
     v: { default: 1, widget: 'slider', softMin: -1, softMax: 1 },
   },

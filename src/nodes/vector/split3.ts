@@ -7,7 +7,7 @@ const split3: NodeDefinition = {
   category: 'vector',
   description: 'Splits a 3-vector into its x, y and z components.',
   keywords: ['separate', 'components', 'xyz', 'swizzle', 'decompose'],
-  shader: 'vector/split_vec3',
+  shader: 'vector/split3',
   inputs: {
     v: { default: [0, 0, 0], widget: 'vector' },
   },

@@ -7,7 +7,7 @@ const split4: NodeDefinition = {
   category: 'vector',
   description: 'Splits a 4-vector (a colour: r, g, b, a) into its x, y, z and w components.',
   keywords: ['separate', 'components', 'xyzw', 'rgba', 'channels', 'alpha', 'decompose'],
-  shader: 'vector/split_vec4',
+  shader: 'vector/split4',
   inputs: {
     v: { default: [0, 0, 0, 1], widget: 'vector' },
   },
