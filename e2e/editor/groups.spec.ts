@@ -132,7 +132,7 @@ test('build the marble, group its turbulence, edit inside, save to My nodes, reu
   expect(maxDifference(ungrouped, groupedPixels), 'grouping changes no pixel').toBe(0);
   await page.screenshot({ path: `${SHOTS}/e2e-2-grouped.png` });
 
-  // 3. zoom into the group with the wheel, over the multiply inside, until its widgets can be dragged
+  // 3. zoom into the group with the wheel, over the multiply inside, until its widgets are drawn (their labels readable) and can be dragged
   const inside = [g];
   await wheelUntil(
     page,
@@ -140,7 +140,7 @@ test('build the marble, group its turbulence, edit inside, save to My nodes, reu
     -120,
     async () => {
       const v = await view(page);
-      return v.path.length === 1 && v.zoom > 0.75;
+      return v.path.length === 1 && v.zoom > 0.95;
     },
   );
   await settle(page);

@@ -6,7 +6,7 @@
 import type { Edge } from '../graph/types';
 import { contains, type Point } from './geometry';
 import { socketOf, type NodeLayout, type PortLayout, type WidgetLayout } from './layout';
-import { detailAlpha } from './semanticZoom';
+import { detailAlpha, widgetAlpha } from './semanticZoom';
 import { implicitName } from './widgetValues';
 import { distanceToWire } from './wires';
 
@@ -52,7 +52,11 @@ export function hitTest(
     if (!l || !contains(l.rect, p)) continue;
     const id = l.node.id;
     if (detailAlpha(zoom) > 0.5) {
-      const widget = l.widgets.find((w) => w.kind !== 'label' && !implicitName(w.spec) && contains(w.rect, p));
+      // a widget takes the pointer once it can be seen (and read)
+      const widget =
+        widgetAlpha(zoom) > 0.3
+          ? l.widgets.find((w) => w.kind !== 'label' && !implicitName(w.spec) && contains(w.rect, p))
+          : undefined;
       if (widget) return { kind: 'widget', node: id, widget };
       if (l.code?.button && zoom * l.code.button.h >= 10 && contains(l.code.button, p))
         return { kind: 'convert', node: id };

@@ -6,8 +6,10 @@
  */
 import { smoothstep } from './geometry';
 
-/** Below this screen size (px) text is not drawn at all: it could not be read (text fades in above it). */
+/** Below this screen size (px) text is not drawn at all: it could not be read (text fades in above it, quickly: faint grey text at 9 px reads as a smudge). */
 export const MIN_TEXT_PX = 8;
+/** The font size of widget text (world units): a widget is drawn only as far out as its label can be read. */
+export const WIDGET_FONT = 9.5;
 /** Code is drawn as text from this screen size (px); below it the code box shows a placeholder. */
 export const CODE_TEXT_PX = 9;
 /** Code becomes editable in place (CodeMirror) once its font is at least this big on screen (its canvas text has faded in fully). */
@@ -18,14 +20,16 @@ export function detailAlpha(zoom: number): number {
   return smoothstep(0.34, 0.52, zoom);
 }
 
-/** Opacity of the far-away card label (drawn at a constant screen size above the card); cross-fades with the header title. */
-export function cardLabelAlpha(zoom: number): number {
-  return 1 - titleAlpha(zoom);
-}
+/**
+ * From this zoom a card's title is drawn in its header, when it fits there; below it, or when
+ * it does not fit, it is drawn above the card at a constant screen size (wrapped, not cut).
+ * A switch, not a cross-fade: a card shows one title at every zoom, never two half-faded.
+ */
+export const HEADER_TITLE_ZOOM = 0.5;
 
-/** Opacity of the title inside the header: shown while the header is tall enough on screen to hold readable text. */
-export function titleAlpha(zoom: number): number {
-  return smoothstep(0.4, 0.48, zoom);
+/** Whether a card's title goes in its header (else above the card). */
+export function titleInHeader(zoom: number, fitsHeader: boolean): boolean {
+  return zoom >= HEADER_TITLE_ZOOM && fitsHeader;
 }
 
 /** Opacity of code text, from its font size on screen. */
@@ -41,5 +45,13 @@ export function codeEditable(fontWorld: number, zoom: number): boolean {
 
 /** Opacity of text with a world font size, fading out as it nears unreadable sizes. */
 export function textAlpha(fontWorld: number, zoom: number): number {
-  return smoothstep(MIN_TEXT_PX, MIN_TEXT_PX + 1.5, fontWorld * zoom);
+  return smoothstep(MIN_TEXT_PX, MIN_TEXT_PX + 0.6, fontWorld * zoom);
+}
+
+/**
+ * Opacity of parameter widgets: with the details, and no further out than their labels are
+ * readable (a bar with no name or value says nothing). Hit-testing follows it.
+ */
+export function widgetAlpha(zoom: number): number {
+  return detailAlpha(zoom) * textAlpha(WIDGET_FONT, zoom);
 }

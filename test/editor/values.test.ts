@@ -10,7 +10,7 @@ import {
   srgbToLinear,
 } from '../../src/editor/widgets/colorSpace';
 import { evalRamp } from '../../src/editor/widgets/RampEditor';
-import { cardLabelAlpha, codeTextAlpha, detailAlpha, titleAlpha } from '../../src/editor/semanticZoom';
+import { codeTextAlpha, detailAlpha, HEADER_TITLE_ZOOM, titleInHeader } from '../../src/editor/semanticZoom';
 import { codeNode, NOISE_CODE, TINT_CODE } from './harness';
 
 describe('typed entry', () => {
@@ -92,16 +92,21 @@ describe('clipboard', () => {
 
 describe('semantic zoom', () => {
   it('is continuous: no level jumps between nearby zooms', () => {
-    for (const f of [detailAlpha, titleAlpha, cardLabelAlpha, (z: number) => codeTextAlpha(3.4, z)]) {
+    for (const f of [detailAlpha, (z: number) => codeTextAlpha(3.4, z)]) {
       for (let z = 0.08; z < 16; z *= 1.01) expect(Math.abs(f(z * 1.01) - f(z))).toBeLessThan(0.12);
     }
   });
   it('shows cards far away, details close up and code text only when readable', () => {
     expect(detailAlpha(0.2)).toBe(0);
-    expect(cardLabelAlpha(0.2)).toBe(1);
+    expect(titleInHeader(0.2, true)).toBe(false); // above the card
     expect(detailAlpha(1)).toBe(1);
-    expect(titleAlpha(1)).toBe(1);
+    expect(titleInHeader(1, true)).toBe(true);
+    expect(titleInHeader(1, false)).toBe(false); // a title the header would cut stays above the card, whole
     expect(codeTextAlpha(3.4, 1)).toBe(0); // 3.4 px on screen: unreadable, drawn as silhouettes
     expect(codeTextAlpha(3.4, 3)).toBe(1);
+  });
+  it('puts a title in one place at each zoom: the header from HEADER_TITLE_ZOOM, above the card below it', () => {
+    expect(titleInHeader(HEADER_TITLE_ZOOM * 0.99, true)).toBe(false);
+    expect(titleInHeader(HEADER_TITLE_ZOOM, true)).toBe(true);
   });
 });

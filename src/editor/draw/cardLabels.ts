@@ -8,6 +8,8 @@ import type { NodeLayout } from '../layout';
 
 /** The label's font size on screen (px). */
 export const CARD_LABEL_PX = 11;
+/** A label too wide for its room wraps onto at most this many lines before it is cut. */
+export const CARD_LABEL_LINES = 2;
 /** Screen px kept free between two labels side by side. */
 const GAP_PX = 8;
 /** Even alone, a label is at most this many card widths wide. */

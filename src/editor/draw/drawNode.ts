@@ -5,7 +5,7 @@
  */
 import type { Diagnostic } from '../../graph/diagnostic';
 import type { NodeLayout, PortLayout } from '../layout';
-import { cardLabelAlpha, detailAlpha, textAlpha, titleAlpha } from '../semanticZoom';
+import { detailAlpha, textAlpha, titleInHeader, widgetAlpha } from '../semanticZoom';
 import { COLORS, FONT_SANS, SOCKET_COLORS } from '../theme';
 import { fitText, roundRect, shade } from './canvasUtil';
 import { drawCode } from './drawCode';
@@ -14,7 +14,8 @@ import { atlasFor } from './ThumbnailAtlas';
 import { drawWidget, setWidgetTextZoom } from './drawWidgets';
 import { drawPlaceholder } from './drawPlaceholder';
 import { rangeMark } from '../../render/preview/previewDisplay';
-import { CARD_LABEL_PX, MAX_CARD_WIDTHS } from './cardLabels';
+import { CARD_LABEL_LINES, CARD_LABEL_PX, MAX_CARD_WIDTHS } from './cardLabels';
+import { wrapText } from './wrapText';
 
 /** A node preview image as the canvas draws it (PreviewService's PreviewImage fits). */
 export interface PreviewPicture {
@@ -92,16 +93,16 @@ export function drawNode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
   g.addColorStop(1, shade(l.color, -0.12));
   ctx.fillStyle = detail > 0.99 ? g : l.color;
   ctx.fill();
-  // the title keeps a readable screen size (at least 10 px) while the header can hold it
-  const titleA = titleAlpha(zoom);
-  if (titleA > 0.01) {
-    ctx.globalAlpha = titleA;
-    ctx.font = `600 ${Math.max(TITLE_FONT, 10 / zoom)}px ${FONT_SANS}`;
+  // the title keeps a readable screen size (at least 10 px); when the header cannot hold it
+  // whole, it stays above the card (drawCardLabel) as when far away
+  ctx.font = `600 ${Math.max(TITLE_FONT, 10 / zoom)}px ${FONT_SANS}`;
+  const room = w - 20 - (hasError ? 16 : 0);
+  const inHeader = titleInHeader(zoom, fitText(ctx, l.title, room) === l.title);
+  if (inHeader) {
     ctx.textBaseline = 'middle';
     ctx.textAlign = 'left';
     ctx.fillStyle = '#fff';
-    ctx.fillText(fitText(ctx, l.title, w - 20 - (hasError ? 16 : 0)), x + 9, y + l.header.h / 2 + 0.5);
-    ctx.globalAlpha = 1;
+    ctx.fillText(l.title, x + 9, y + l.header.h / 2 + 0.5);
   }
   if (hasError) drawErrorMark(ctx, x + w - 14, y + l.header.h / 2, zoom);
   if (l.placeholder) drawPlaceholder(ctx, l, zoom, detail);
@@ -110,7 +111,12 @@ export function drawNode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
     ctx.globalAlpha = detail;
     const labelA = textAlpha(LABEL_FONT, zoom);
     setWidgetTextZoom(zoom);
-    for (const wd of l.widgets) drawWidget(ctx, wd, zoom, s.hotWidget === wd.param);
+    const widgetsA = widgetAlpha(zoom);
+    if (widgetsA > 0.01) {
+      ctx.globalAlpha = widgetsA;
+      for (const wd of l.widgets) drawWidget(ctx, wd, zoom, s.hotWidget === wd.param);
+      ctx.globalAlpha = detail;
+    }
     if (labelA > 0.01) {
       ctx.globalAlpha = detail * labelA;
       ctx.font = `${LABEL_FONT}px ${FONT_SANS}`;
@@ -158,7 +164,7 @@ export function drawNode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
     ctx.stroke();
   }
   if (hasError) drawErrorBadge(ctx, l, s.errors, zoom);
-  drawCardLabel(ctx, l, zoom, s.labelWidth);
+  if (!inHeader) drawCardLabel(ctx, l, zoom, s.labelWidth);
 }
 
 function drawPreview(
@@ -305,16 +311,19 @@ function drawCardLabel(
   zoom: number,
   maxWidth = l.rect.w * MAX_CARD_WIDTHS,
 ): void {
-  const a = cardLabelAlpha(zoom);
   const cardPx = l.rect.w * zoom;
-  if (a < 0.02 || cardPx < 36) return;
+  if (cardPx < 36) return;
   ctx.save();
-  ctx.globalAlpha = a * Math.min(1, (cardPx - 36) / 20);
+  ctx.globalAlpha = Math.min(1, (cardPx - 36) / 20);
   ctx.font = cardLabelFont(zoom);
   ctx.textAlign = 'center';
   ctx.textBaseline = 'bottom';
-  const label = fitText(ctx, l.title, maxWidth);
+  // two lines rather than a cut title: "Rotate about / axis", not "Rotate abo…"
+  const lines = wrapText(l.title, maxWidth, CARD_LABEL_LINES, (t) => ctx.measureText(t).width);
+  const lineH = (CARD_LABEL_PX + 2) / zoom;
   ctx.fillStyle = COLORS.text;
-  ctx.fillText(label, l.rect.x + l.rect.w / 2, l.rect.y - 4 / zoom);
+  lines.forEach((line, i) =>
+    ctx.fillText(line, l.rect.x + l.rect.w / 2, l.rect.y - 4 / zoom - (lines.length - 1 - i) * lineH),
+  );
   ctx.restore();
 }

@@ -12,7 +12,7 @@ import { GROUP_TYPE } from '../../graph/types';
 import type { Camera } from '../camera';
 import { inflate, intersects, smoothstep, type Rect } from '../geometry';
 import type { NodeLayout } from '../layout';
-import { cardLabelAlpha, detailAlpha, textAlpha } from '../semanticZoom';
+import { detailAlpha, textAlpha } from '../semanticZoom';
 import type { ToolOverlay } from '../tools/Tool';
 import { COLORS, FONT_SANS } from '../theme';
 import type { Scene, ScreenTransform } from '../scopes/Scene';
@@ -164,7 +164,7 @@ function drawGraphAt(
   const above =
     wires > 0.01 ? drawWires(ctx, layouts, g.edges, z, g.selection, g.hiddenEdge, wires, near ?? undefined) : [];
   // from every node of the graph, not those in view: a tile of the pan layer shortens a label as the next one does
-  const labels = cardLabelAlpha(z) >= 0.02 ? labelWidths(ctx, layouts, z) : null;
+  const labels = labelWidths(ctx, layouts, z);
   for (const id of g.order) {
     const l = layouts.get(id);
     if (!l || !intersects(l.rect, cull)) continue;
@@ -179,7 +179,7 @@ function drawGraphAt(
       errors: f.errors(path, id),
       codeMounted: f.codeMounted(path, id),
       hotWidget: g.hot?.node === id ? g.hot.widget : null,
-      labelWidth: labels?.get(l),
+      labelWidth: labels.get(l),
     });
     if (l.inner) drawFrame(ctx, f, path, l, t, clip, shown);
   }

@@ -4,9 +4,9 @@ import { ROW_H, type WidgetLayout } from '../layout';
 import { COLORS, FONT_SANS } from '../theme';
 import { componentOf, formatNumber, implicitName, isInteger, sliderRange } from '../widgetValues';
 import { fitText, linearToCss, roundRect } from './canvasUtil';
-import { textAlpha } from '../semanticZoom';
+import { textAlpha, WIDGET_FONT } from '../semanticZoom';
 
-const FONT = 9.5;
+const FONT = WIDGET_FONT;
 /** The smallest widget text (a vector field's axis letters), world units. */
 const WIDGET_MIN_FONT = FONT - 1.5;
 const AXES = ['X', 'Y', 'Z', 'W'];
