@@ -3,12 +3,7 @@
  * card's label shows whole above a narrow card instead of as "Rotate abo…"; only what does
  * not fit in the last line is cut (with an ellipsis). `measure` is the text's drawn width.
  */
-export function wrapText(
-  text: string,
-  maxWidth: number,
-  maxLines: number,
-  measure: (s: string) => number,
-): string[] {
+export function wrapText(text: string, maxWidth: number, maxLines: number, measure: (s: string) => number): string[] {
   const words = text.split(/\s+/).filter(Boolean);
   const lines: string[] = [];
   let i = 0;
