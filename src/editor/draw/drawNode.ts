@@ -41,6 +41,8 @@ export interface NodeDrawState {
   readonly hotWidget: string | null;
   /** The most world units the far-away label may take (cardLabels.ts); MAX_CARD_WIDTHS card widths without it. */
   readonly labelWidth?: number;
+  /** What genType stands for on this node (shownGenTypes.ts), for its port type labels. */
+  readonly genType?: string | null;
 }
 
 const RADIUS = 6;
@@ -131,7 +133,7 @@ export function drawNode(ctx: CanvasRenderingContext2D, l: NodeLayout, zoom: num
           ctx.fillStyle = COLORS.textFaint;
           const nameW = ctx.measureText(p.name).width;
           ctx.font = `${LABEL_FONT - 2}px ${FONT_SANS}`;
-          ctx.fillText(p.type, x + w - 16 - nameW, p.socket.y + 0.5);
+          ctx.fillText(p.type === 'genType' ? (s.genType ?? p.type) : p.type, x + w - 16 - nameW, p.socket.y + 0.5);
           ctx.font = `${LABEL_FONT}px ${FONT_SANS}`;
           ctx.globalAlpha = detail * labelA;
         }

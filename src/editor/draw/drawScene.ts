@@ -21,6 +21,7 @@ import { fitText, parseHex, roundRect } from './canvasUtil';
 import { drawGrid } from './drawGrid';
 import { cardLabelFont, drawNode, type PreviewPicture } from './drawNode';
 import { cardLabelWidths } from './cardLabels';
+import { shownGenType } from '../shownGenTypes';
 import { drawOverlay } from './drawOverlay';
 import { drawWireLabels, drawWires } from './drawWires';
 
@@ -180,6 +181,7 @@ function drawGraphAt(
       codeMounted: f.codeMounted(path, id),
       hotWidget: g.hot?.node === id ? g.hot.widget : null,
       labelWidth: labels.get(l),
+      genType: shownGenType(id, layouts, g.edges),
     });
     if (l.inner) drawFrame(ctx, f, path, l, t, clip, shown);
   }
