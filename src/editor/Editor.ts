@@ -144,6 +144,7 @@ export class Editor {
       editWidget: (node, widget, screen, component = 0) =>
         this.popups.editWidget(node, widget, this.toolPath, screen, component),
       hover: (hit, screen) => this.hover.update(hit, screen),
+      notify: (message, kind) => this.notify(message, kind),
     });
     this.tools = this.input.tools;
     this.code = new CodeOverlay(this.element, {

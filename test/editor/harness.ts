@@ -1,4 +1,5 @@
 /** A browser-free editor harness for tool tests: a small document, its layout and a recording EditorActions. */
+import { connectProblem } from '../../src/editor/connectProblem';
 import type { GraphDocument, NodeInstance, ParamValue, PortRef } from '../../src/graph/types';
 import type { Camera } from '../../src/editor/camera';
 import { screenToWorld } from '../../src/editor/camera';
@@ -6,7 +7,6 @@ import type { Point } from '../../src/editor/geometry';
 import { hitTest } from '../../src/editor/hitTest';
 import { layoutGraph, type NodeLayout } from '../../src/editor/layout';
 import type { EditorActions, ToolContext, ToolPointer } from '../../src/editor/tools/Tool';
-import { portCompatible } from '../../src/graph/portCompatible';
 
 export const NOISE_CODE = 'float wave(vec3 p, float scale) {\n  return sin(p.x * scale);\n}';
 export const TINT_CODE = 'vec3 tint(float x, vec3 color) {\n  return color * x;\n}';
@@ -34,6 +34,7 @@ export class Harness implements ToolContext {
   calls: Call[] = [];
   palette: unknown[] = [];
   edits: unknown[] = [];
+  notices: [string, string][] = [];
   private laid: Map<string, NodeLayout>;
   private gestureStart: GraphDocument | null = null;
 
@@ -92,6 +93,7 @@ export class Harness implements ToolContext {
     openPalette: (...args: unknown[]) => void this.palette.push(args),
     editWidget: (...args: unknown[]) => void this.edits.push(args),
     hover: () => {},
+    notify: (message: string, kind: string) => void this.notices.push([message, kind]),
   };
 
   camera(): Camera {
@@ -122,11 +124,9 @@ export class Harness implements ToolContext {
     return this.doc.edges.filter((e) => e.to.node === node && e.to.port === port);
   }
   connectProblem(from: PortRef, to: PortRef): string | null {
-    if (from.node === to.node) return 'same node';
-    const a = this.laid.get(from.node)?.outputs.find((p) => p.name === from.port);
-    const b = this.laid.get(to.node)?.inputs.find((p) => p.name === to.port);
-    return a && b && portCompatible(a.type, b.type) ? null : 'types';
+    return connectProblem(this.laid, this.doc.edges, from, to);
   }
+
   redraw(): void {}
 
   /** A pointer event at a screen point. */

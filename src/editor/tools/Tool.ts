@@ -53,6 +53,8 @@ export interface EditorUi {
   editWidget(node: string, widget: WidgetLayout, screen: Point, component?: number): void;
   /** Shows the value under the cursor of a node's preview (null hides it). */
   hover(hit: Hit, screen: Point): void;
+  /** A status-bar message: why a gesture did nothing, say. */
+  notify(message: string, kind: 'info' | 'error'): void;
 }
 
 /** What a tool can read and do. */

@@ -67,7 +67,12 @@ export class WireTool implements Tool {
     if (!this.moved) return;
     const a = this.ctx.actions;
     if (this.target) {
-      if (this.problem() !== null) return;
+      const problem = this.problem();
+      if (problem !== null) {
+        // the red dashed wire said no while dragging; after the drop, say why
+        this.ctx.ui.notify(`Not connected: ${problem}`, 'error');
+        return;
+      }
       const [from, to] = this.anchor.reverse ? [this.target.ref, this.anchor.ref] : [this.anchor.ref, this.target.ref];
       if (
         this.detached &&

@@ -128,7 +128,7 @@ describe('tool state machines', () => {
     expect(h.calls).toEqual([['begin'], ['connect', { node: 'a', port: 'out' }, { node: 'c', port: 'x' }], ['end']]);
   });
 
-  it('an incompatible drop is shown invalid and connects nothing', () => {
+  it('an incompatible drop is shown invalid, connects nothing and says why', () => {
     const { h, tm } = setup(false);
     const out = worldToScreen(h.cam, h.layouts().get('a')!.outputs[0].socket);
     // a's own input: same node
@@ -138,6 +138,7 @@ describe('tool state machines', () => {
     expect(tm.overlay()).toMatchObject({ kind: 'wire', valid: false });
     tm.up(h.at(own));
     expect(h.calls).toEqual([]);
+    expect(h.notices).toEqual([['Not connected: a node cannot feed itself', 'error']]);
   });
 
   it('dropping a new wire in empty space opens the palette filtered by the wire', () => {
