@@ -109,4 +109,25 @@ test('right-click on empty canvas offers add node, paste, select all and frame a
   await expect(nodeMenu.locator('[data-command=copy] .shortcut')).toHaveText(/^Ctrl.C$/);
   await nodeMenu.locator('[data-command=duplicate]').click();
   await expect.poll(nodes).toBe(11);
+
+  // Shift+D (Blender): the copy follows the pointer, no button held, until a click places it
+  const at = { x: empty.x + 200, y: empty.y - 120 };
+  await page.mouse.move(at.x, at.y);
+  await page.keyboard.press('Shift+D');
+  await expect.poll(nodes).toBe(12);
+  const copy = await page.evaluate(() => {
+    const ed = (window as any).__texgraph.editor;
+    const id = [...ed.selection][0] as string;
+    return { id, pos: ed.doc.nodes.find((n: any) => n.id === id).position as number[], zoom: ed.camera.zoom as number };
+  });
+  await page.mouse.move(at.x + 60, at.y + 30, { steps: 4 });
+  await page.mouse.click(at.x + 60, at.y + 30);
+  const placed = () =>
+    page.evaluate((id) => (window as any).__texgraph.editor.doc.nodes.find((n: any) => n.id === id).position, copy.id);
+  const moved = await placed();
+  expect(Math.abs(moved[0] - copy.pos[0] - 60 / copy.zoom)).toBeLessThan(1.5);
+  expect(Math.abs(moved[1] - copy.pos[1] - 30 / copy.zoom)).toBeLessThan(1.5);
+  // placed: moving on does not move it
+  await page.mouse.move(at.x + 160, at.y + 80, { steps: 2 });
+  expect(await placed()).toEqual(moved);
 });

@@ -363,6 +363,11 @@ export class Editor {
     this.palette.setExtraEntries(entries);
   }
 
+  /** Moves the selected nodes with the pointer until a click places them (Escape puts them back); only while the pointer is on the canvas. */
+  grab(): void {
+    if (this.canvas.pointerInside) this.input.grab(this.canvas.pointer);
+  }
+
   /** A status-bar message (group commands report through it). */
   notify(message: string, kind: 'info' | 'error'): void {
     this.options.status?.(message, kind);

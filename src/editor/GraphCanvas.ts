@@ -29,6 +29,7 @@ export class GraphCanvas {
   private dpr = 1;
   private frameRequested = false;
   private lastPointer: Point = { x: 0, y: 0 };
+  private inside = false;
   private readonly touches = new Map<number, Point>();
   private pinch: { dist: number; mid: Point } | null = null;
   private readonly wheel = new WheelClassifier();
@@ -59,6 +60,11 @@ export class GraphCanvas {
   /** The pointer's last position on the canvas (CSS px). */
   get pointer(): Point {
     return this.lastPointer;
+  }
+
+  /** Whether the pointer is over the canvas now (not on a menu or a panel). */
+  get pointerInside(): boolean {
+    return this.inside;
   }
 
   private resize(): void {
@@ -95,6 +101,7 @@ export class GraphCanvas {
     const r = this.element.getBoundingClientRect();
     const screen = { x: e.clientX - r.left, y: e.clientY - r.top };
     this.lastPointer = screen;
+    this.inside = true;
     return {
       screen,
       world: screenToWorld(this.host.camera(), screen),
@@ -148,7 +155,10 @@ export class GraphCanvas {
       this.pinch = null;
       this.host.pointerCancel();
     });
-    el.addEventListener('pointerleave', () => this.host.pointerLeave());
+    el.addEventListener('pointerleave', () => {
+      this.inside = false;
+      this.host.pointerLeave();
+    });
     el.addEventListener('contextmenu', (e) => e.preventDefault());
     el.addEventListener('wheel', (e) => this.onWheel(e), { passive: false });
   }

@@ -42,7 +42,25 @@ export class ToolInput {
   }
 
   down(p: ToolPointer): void {
-    this.tools.down(this.local(p, true));
+    // a press that ends a grab stays in the grab's graph
+    this.tools.down(this.local(p, !this.tools.active));
+  }
+
+  /** Starts moving the selection with the pointer at `screen` (ToolManager.grab). */
+  grab(screen: Point): void {
+    if (this.tools.active) return;
+    const p: ToolPointer = {
+      screen,
+      world: screen,
+      button: 0,
+      shift: false,
+      ctrl: false,
+      alt: false,
+      time: performance.now(),
+    };
+    // in the selection's graph, not the one under the pointer
+    this.hit = { ...this.host.hitAtScreen(screen), path: this.host.selected.path };
+    this.tools.grab(this.local(p, false));
   }
 
   move(p: ToolPointer): void {

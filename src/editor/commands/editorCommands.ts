@@ -19,6 +19,8 @@ export interface Editor {
     tab(screen: Point): void;
   };
   readonly clipboard: { duplicate(): void; copy(): Promise<void>; paste(): Promise<void> };
+  /** Moves the selection with the pointer until a click, when the pointer is on the canvas. */
+  grab(): void;
   readonly edits: { deleteSelection(): void };
   readonly view: { frameAll(): void; zoomBy(factor: number): void };
   undo(): void;
@@ -63,7 +65,18 @@ export const EDITOR_COMMANDS: readonly Command<Editor>[] = [
     label: 'Duplicate',
     keys: ['Shift+D'],
     section: 'Add and edit',
-    run: (e) => e.clipboard.duplicate(),
+    // Blender's Shift+D: the copy follows the pointer until a click places it
+    run: (e) => {
+      e.clipboard.duplicate();
+      e.grab();
+    },
+  }),
+  editor({
+    id: 'grab',
+    label: 'Move',
+    keys: ['G'],
+    section: 'Add and edit',
+    run: (e) => e.grab(),
   }),
   editor({ id: 'copy', label: 'Copy', keys: ['Ctrl+C'], section: 'Add and edit', run: (e) => void e.clipboard.copy() }),
   editor({

@@ -1,7 +1,7 @@
 /**
  * Moving the selected nodes. The whole drag is one undo step: the history is marked when
- * the pointer first travels and squashed on release; Escape bails back to the start.
- * Ctrl snaps to a 10-unit grid.
+ * the pointer first travels (at once for a grab) and squashed on release; Escape bails back
+ * to the start. Ctrl snaps to a 10-unit grid.
  */
 import { DRAG_THRESHOLD_PX, type Tool, type ToolContext, type ToolOverlay, type ToolPointer } from './Tool';
 
@@ -17,11 +17,17 @@ export class DragNodesTool implements Tool {
     private readonly start: ToolPointer,
     /** Called on release when the pointer never travelled (a click on the node). */
     private readonly onClick?: () => void,
+    /** A grab (no button held): the nodes follow the pointer from the first move, however small. */
+    grab = false,
   ) {
     const layouts = ctx.layouts();
     for (const id of ctx.selection()) {
       const l = layouts.get(id);
       if (l) this.startPositions.set(id, l.node.position);
+    }
+    if (grab && this.startPositions.size > 0) {
+      this.dragging = true;
+      this.ctx.actions.beginGesture();
     }
   }
 

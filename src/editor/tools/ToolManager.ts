@@ -25,6 +25,8 @@ export interface ToolManagerHooks {
 
 export class ToolManager {
   private tool: Tool | null = null;
+  /** The tool is a grab: it runs with no button held, and a press ends it. */
+  private grabbing = false;
   private lastClick: { time: number; x: number; y: number; kind: string; node: string | null } | null = null;
   /** True while the space bar is held: any left drag pans (Blender, Photoshop). */
   spaceHeld = false;
@@ -39,7 +41,23 @@ export class ToolManager {
     return this.tool;
   }
 
+  /**
+   * Moves the selected nodes with the pointer, no button held (Blender's G, and Shift+D
+   * after the copy): a click places them, Escape puts them back. One undo step.
+   */
+  grab(p: ToolPointer): void {
+    if (this.tool || this.ctx.selection().size === 0) return;
+    this.tool = new DragNodesTool(this.ctx, p, undefined, true);
+    this.grabbing = true;
+  }
+
   down(p: ToolPointer): void {
+    if (this.grabbing) {
+      // the press that places a grab: its release then finds no tool
+      this.grabbing = false;
+      this.up(p);
+      return;
+    }
     if (this.tool) return;
     const hit = this.ctx.hit(p.world);
     const double = this.isDoubleClick(p, hit.kind, 'node' in hit ? hit.node : null);
@@ -102,6 +120,7 @@ export class ToolManager {
   }
 
   up(p: ToolPointer): void {
+    if (this.grabbing) return; // a release left over from the key press's click: the grab goes on
     const t = this.tool;
     this.tool = null;
     t?.up(p);
@@ -112,6 +131,7 @@ export class ToolManager {
   cancel(): void {
     const t = this.tool;
     this.tool = null;
+    this.grabbing = false;
     t?.cancel();
     this.ctx.redraw();
   }

@@ -48,6 +48,41 @@ describe('tool state machines', () => {
     expect(tm.active).toBeNull();
   });
 
+  it('a grab moves the selection with the pointer, no button held, and the next click places it as one step', () => {
+    const { h, tm, screenOf } = setup();
+    h.sel = new Set(['a', 'b']);
+    const s = screenOf(600, 600); // anywhere: a grab follows the pointer from where it is
+    tm.grab(h.at(s));
+    tm.move(h.at({ x: s.x + 2, y: s.y })); // below a drag's threshold, and still followed
+    expect(h.doc.nodes.find((n) => n.id === 'a')!.position).toEqual([2, 0]);
+    tm.move(h.at({ x: s.x + 30, y: s.y - 20 }));
+    tm.down(h.at({ x: s.x + 30, y: s.y - 20 })); // over empty space: places, does not pan or deselect
+    tm.up(h.at({ x: s.x + 30, y: s.y - 20 }));
+    expect(h.doc.nodes.find((n) => n.id === 'a')!.position).toEqual([30, -20]);
+    expect(h.doc.nodes.find((n) => n.id === 'b')!.position).toEqual([430, 20]);
+    expect(h.calls.filter((c) => c[0] === 'begin' || c[0] === 'end')).toEqual([['begin'], ['end']]);
+    expect([...h.sel].sort()).toEqual(['a', 'b']);
+    expect(tm.active).toBeNull();
+  });
+
+  it('Escape during a grab puts the nodes back', () => {
+    const { h, tm, screenOf } = setup();
+    h.sel = new Set(['c']);
+    const s = screenOf(0, 0);
+    tm.grab(h.at(s));
+    tm.move(h.at({ x: s.x + 50, y: s.y + 50 }));
+    tm.cancel();
+    expect(h.doc.nodes.find((n) => n.id === 'c')!.position).toEqual([400, 500]);
+    expect(tm.active).toBeNull();
+  });
+
+  it('a grab with nothing selected does nothing', () => {
+    const { h, tm, screenOf } = setup();
+    tm.grab(h.at(screenOf(0, 0)));
+    expect(tm.active).toBeNull();
+    expect(h.calls).toEqual([]);
+  });
+
   it('dragging one of several selected nodes moves them all; a click selects only it', () => {
     const { h, tm, screenOf } = setup();
     h.sel = new Set(['a', 'b']);
