@@ -7,13 +7,14 @@
  * (NodeEdits, ClipboardCommands, scopes/GroupCommands). It changes the document only by
  * dispatching transactions.
  */
+import { steerTowardCode } from './codeSteer';
 import type { Diagnostic } from '../graph/diagnostic';
 import type { Edge, GraphDocument, NodeInstance, PortRef, Scope } from '../graph/types';
 import { ROOT } from '../graph/scopeGraph';
 import type { DocumentSession, SessionChange } from '../session/DocumentSession';
 import type { EditorStore } from '../session/EditorStore';
 import type { NodeDiagnostics } from '../session/NodeDiagnostics';
-import { cameraFromView, viewOf, type Camera } from './camera';
+import { cameraFromView, viewOf, zoomAt, type Camera } from './camera';
 import type { ClipboardData } from './clipboard';
 import { ClipboardCommands } from './ClipboardCommands';
 import { CodeOverlay } from './CodeOverlay';
@@ -122,6 +123,11 @@ export class Editor {
       {
         camera: () => this.camera,
         setCamera: (c) => this.setCamera(c),
+        wheelZoom: (c, at, factor, pinch) => {
+          const next = zoomAt(c, at, factor);
+          // a pinch keeps the graph under the fingers; a wheel notch in reveals the code
+          return pinch || factor <= 1 ? next : steerTowardCode(next, this.hitAtScreen(at), this.scene);
+        },
         pointerDown: (p) => {
           this.keys.notePan();
           this.input.down(p);

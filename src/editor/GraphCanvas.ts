@@ -13,6 +13,8 @@ import { WheelClassifier } from './wheelGesture';
 export interface GraphCanvasHost {
   camera(): Camera;
   setCamera(c: Camera): void;
+  /** The camera after a zoom by `factor` around `at` (zoomAt unless the owner steers it); `pinch`: a trackpad pinch. */
+  wheelZoom?(c: Camera, at: Point, factor: number, pinch: boolean): Camera;
   pointerDown(p: ToolPointer): void;
   pointerMove(p: ToolPointer): void;
   pointerUp(p: ToolPointer): void;
@@ -179,7 +181,11 @@ export class GraphCanvas {
       ...(e.isTrusted && legacy !== undefined ? { wheelDeltaY: legacy } : {}),
     });
     const c = this.host.camera();
-    this.host.setCamera(g.kind === 'pan' ? panBy(c, g.dx, g.dy) : zoomAt(c, at, g.factor));
+    this.host.setCamera(
+      g.kind === 'pan'
+        ? panBy(c, g.dx, g.dy)
+        : (this.host.wheelZoom?.(c, at, g.factor, e.ctrlKey) ?? zoomAt(c, at, g.factor)),
+    );
   }
 
   private pinchState(): { dist: number; mid: Point } {
