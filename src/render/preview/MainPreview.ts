@@ -9,12 +9,13 @@
  * runs (play/pause) when the shaders read tg_time. A parameter edit updates uniforms only;
  * on a GLSL error the last good picture stays and `lastError` says why. It draws through
  * the Device interface: into its own device's canvas, through a shared device's scratch
- * canvas, or into a target read back into a 2D canvas.
+ * canvas, or into a target read back into a 2D canvas. A user's mesh (setUserMesh) is one
+ * more shape, 'mesh', framed like the others and textured at its texture-space position.
  */
 import type { GraphDocument } from '../../graph/types';
 import type { CompileResult, Diagnostic } from '../../compiler/types';
 import { usesMaterialInputs } from '../../compiler/material';
-import type { DeviceStats, MeshHandle, TargetHandle, UniformInput } from '../Device';
+import type { DeviceStats, MeshData, MeshHandle, TargetHandle, UniformInput } from '../Device';
 import { DEFAULT_CAMERA, type OrbitCamera } from '../OrbitCamera';
 import { materialShadingMain, materialViewUniforms, type MaterialView } from '../materialShading';
 import { shapeMesh, type Shape } from '../shapes/shapeMesh';
@@ -38,7 +39,22 @@ import { markOnce } from './markOnce';
 import { GpuPacer } from './GpuPacer';
 
 /** What the main preview shows the texture on. */
-export type MainShape = 'plane' | 'sphere' | 'cube' | 'cylinder' | '2d';
+export type MainShape = 'plane' | 'sphere' | 'cube' | 'cylinder' | 'mesh' | '2d';
+
+/** A user's mesh as the main preview draws it (app/previewMesh.ts makes one from a SurfaceMesh). */
+export interface PreviewMesh {
+  readonly name: string;
+  /** Object-space geometry, as the file has it. */
+  readonly data: MeshData;
+  /** Column-major mat4 from object space to model space: the box centred, its largest half-extent 1. */
+  readonly model: Float32Array;
+  /** Column-major mat4 from object space to the texture's position (the texture transform). */
+  readonly textureSpace: Float32Array;
+  /** The largest distance of a vertex from the origin in model space (for framing). */
+  readonly radius: number;
+  /** Whether the graph's displacement moves the vertices (a mesh dense enough to show it). */
+  readonly displaced: boolean;
+}
 
 /** What the main preview draws with: any Device; a WebGL2Device adds the canvas paths. */
 export interface MainPreviewDevice extends PreviewDevice {
@@ -99,7 +115,7 @@ export class MainPreview {
   private target: TargetHandle | null = null;
   private doc: GraphDocument | null = null;
   private shapeValue: MainShape = 'sphere';
-  private cameraValue: OrbitCamera = { ...DEFAULT_CAMERA, distance: framingDistance('sphere', DEFAULT_CAMERA.fovY) };
+  private cameraValue: OrbitCamera = { ...DEFAULT_CAMERA, distance: framingDistance(1, DEFAULT_CAMERA.fovY) };
   private sliceValue: [number, number, number, number] = [0, 0, 1, 1];
   private displacementScale = 1;
   private timeValue = 0;
@@ -131,6 +147,7 @@ export class MainPreview {
   private needsRefine = false;
   /** The canvas's layout size, for when it has no CSS size to read. */
   private layoutSize: [number, number] | null = null;
+  private userMesh: PreviewMesh | null = null;
 
   /**
    * `device` either draws into `canvas` itself (a WebGL2Device made on it: the preview owns
@@ -191,6 +208,39 @@ export class MainPreview {
     return this.shapeValue;
   }
 
+  /** The user's mesh, when one is set. */
+  get meshShape(): PreviewMesh | null {
+    return this.userMesh;
+  }
+
+  /**
+   * Sets (or with null removes) the user's mesh, the 'mesh' shape. Without one, a preview on
+   * 'mesh' goes back to the sphere.
+   */
+  setUserMesh(mesh: PreviewMesh | null): void {
+    const old = this.userMesh;
+    const handle = this.meshes.get('mesh');
+    if (handle) this.device.deleteMesh(handle);
+    this.meshes.delete('mesh');
+    this.userMesh = mesh;
+    if (!mesh) {
+      if (this.shapeValue === 'mesh') this.setShape('sphere');
+      return;
+    }
+    if (this.shapeValue === 'mesh') {
+      if (old?.displaced !== mesh.displaced) this.needsCompile = true;
+      this.cameraValue = { ...this.cameraValue, distance: this.framing('mesh', this.cameraValue.fovY) };
+      this.invalidate();
+    }
+  }
+
+  /** Moves the texture over the user's mesh (a uniform: nothing compiles). */
+  setTextureSpace(matrix: Float32Array): void {
+    if (!this.userMesh) return;
+    this.userMesh = { ...this.userMesh, textureSpace: matrix };
+    if (this.shapeValue === 'mesh') this.invalidate();
+  }
+
   /** What the picture shows: 'shaded' (lit) or one material channel alone. */
   get channel(): MaterialView {
     return this.channelValue;
@@ -232,11 +282,12 @@ export class MainPreview {
   /** Switches the shape; the camera keeps its angles and moves to frame the new shape whole. */
   setShape(shape: MainShape): void {
     if (shape === this.shapeValue) return;
-    const solid = (s: MainShape) => s !== '2d';
-    if (solid(shape) !== solid(this.shapeValue)) this.needsCompile = true;
+    if (shape === 'mesh' && !this.userMesh) return;
+    // the 2D view, the shapes and a mesh each have their own vertex stage
+    const stageOf = (s: MainShape) => (s === '2d' ? '2d' : s === 'mesh' ? 'mesh' : 'solid');
+    if (stageOf(shape) !== stageOf(this.shapeValue)) this.needsCompile = true;
     this.shapeValue = shape;
-    if (shape !== '2d')
-      this.cameraValue = { ...this.cameraValue, distance: framingDistance(shape, this.cameraValue.fovY) };
+    if (shape !== '2d') this.cameraValue = { ...this.cameraValue, distance: this.framing(shape, this.cameraValue.fovY) };
     this.invalidate();
   }
 
@@ -256,7 +307,7 @@ export class MainPreview {
   /** Back to the first view: the default camera framing the shape, or the whole texture in 2D. */
   resetView(): void {
     if (this.shapeValue === '2d') this.setSlice([0, 0, 1, 1]);
-    else this.setCamera({ ...DEFAULT_CAMERA, distance: framingDistance(this.shapeValue, DEFAULT_CAMERA.fovY) });
+    else this.setCamera({ ...DEFAULT_CAMERA, distance: this.framing(this.shapeValue, DEFAULT_CAMERA.fovY) });
   }
 
   setCamera(camera: OrbitCamera): void {
@@ -419,7 +470,12 @@ export class MainPreview {
       vertex = this.compiler.compile(doc, { target: { kind: 'output' }, stage: 'vertex', vertexMain: false });
       if (vertex.source === '' || vertex.diagnostics.some((d) => d.severity === 'error')) vertex = null;
     }
-    const vertexSource = solid ? displacedVertexShader(vertex?.source ?? NO_DISPLACEMENT) : sliceVertexShader();
+    const onMesh = this.shapeValue === 'mesh' && this.userMesh !== null;
+    // a sparse mesh would tear and jag where displaced: it is drawn as it is
+    if (onMesh && !this.userMesh!.displaced) vertex = null;
+    const vertexSource = solid
+      ? displacedVertexShader(vertex?.source ?? NO_DISPLACEMENT, { mesh: onMesh })
+      : sliceVertexShader();
     const fragmentSource = material
       ? fragment.source + materialShadingMain()
       : solid
@@ -517,6 +573,11 @@ export class MainPreview {
     const uniforms: Record<string, UniformInput> = { ...stage.uniforms, ...viewUniforms(view, w, h) };
     if (stage.solid) Object.assign(uniforms, litSolidUniforms(this.cameraValue, this.displacementScale));
     if (stage.material) Object.assign(uniforms, materialViewUniforms(this.channelValue, stage.solid));
+    const user = this.shapeValue === 'mesh' ? this.userMesh : null;
+    if (user) {
+      uniforms.tg_model = { type: 'mat4', value: user.model };
+      uniforms.tg_textureSpace = { type: 'mat4', value: user.textureSpace };
+    }
     const params = {
       program: stage.program.program!,
       mesh: this.mesh(stage.solid ? this.shapeValue : '2d'),
@@ -598,7 +659,13 @@ export class MainPreview {
   private mesh(shape: MainShape): MeshHandle {
     let mesh = this.meshes.get(shape);
     if (!mesh) {
-      mesh = this.device.createMesh(shape === 'plane' ? gridPlaneMesh() : shapeMesh(shape === '2d' ? 'slice' : shape));
+      const data: MeshData =
+        shape === 'mesh' && this.userMesh
+          ? this.userMesh.data
+          : shape === 'plane'
+            ? gridPlaneMesh()
+            : shapeMesh(shape === '2d' || shape === 'mesh' ? 'slice' : shape);
+      mesh = this.device.createMesh(data);
       this.meshes.set(shape, mesh);
     }
     return mesh;
@@ -618,6 +685,12 @@ export class MainPreview {
     this.invalidate();
   }
 
+  /** The camera distance that frames `shape` whole (a mesh: its bounding sphere, seen from three-quarters like the cube). */
+  private framing(shape: Exclude<MainShape, '2d'>, fovY: number): number {
+    const radius = shape === 'mesh' ? (this.userMesh?.radius ?? 1) * 0.85 : SHAPE_RADIUS[shape];
+    return framingDistance(radius, fovY);
+  }
+
   private resolveIdle(): void {
     const waiters = this.idleWaiters;
     this.idleWaiters = [];
@@ -626,12 +699,12 @@ export class MainPreview {
 }
 
 function shapeOf(shape: Exclude<MainShape, '2d'>): Shape {
-  // The 3D plane is drawn as a solid (camera, displacement) with its own grid mesh.
-  return shape === 'plane' ? 'sphere' : shape;
+  // The 3D plane and a user's mesh are drawn as solids (camera, displacement) with their own meshes.
+  return shape === 'plane' || shape === 'mesh' ? 'sphere' : shape;
 }
 
 /** Roughly the radius each shape shows from a three-quarter view (the cube's corners reach sqrt 3, but never all at once). */
-const SHAPE_RADIUS: Readonly<Record<Exclude<MainShape, '2d'>, number>> = {
+const SHAPE_RADIUS: Readonly<Record<Exclude<MainShape, '2d' | 'mesh'>, number>> = {
   sphere: 1,
   cylinder: 1.3,
   cube: 1.45,
@@ -639,6 +712,6 @@ const SHAPE_RADIUS: Readonly<Record<Exclude<MainShape, '2d'>, number>> = {
 };
 
 /** The camera distance at which a shape fills about 80% of the view's height, leaving room for displacement. */
-function framingDistance(shape: Exclude<MainShape, '2d'>, fovY: number): number {
-  return (1.25 * SHAPE_RADIUS[shape]) / Math.sin(fovY / 2);
+function framingDistance(radius: number, fovY: number): number {
+  return (1.25 * radius) / Math.sin(fovY / 2);
 }
