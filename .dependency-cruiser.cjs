@@ -1,7 +1,8 @@
 /**
  * The import rules of docs/architecture.md ("The layers"), checked by test/architecture/imports.test.ts:
  * graph <- nodes <- compiler <- render <- session <- editor <- app; cli and node/ never use
- * editor/app; only src/node, src/cli and src/node.ts use Node built-ins.
+ * editor/app; mesh (a user's mesh as data) uses only graph and is used from render up;
+ * only src/node, src/cli and src/node.ts use Node built-ins.
  */
 const layer = (name, allowed) => ({
   name: `${name}-imports`,
@@ -14,17 +15,18 @@ const layer = (name, allowed) => ({
 module.exports = {
   forbidden: [
     layer('graph', []),
+    layer('mesh', ['graph']),
     layer('nodes', ['graph']),
     layer('compiler', ['graph', 'nodes']),
-    layer('render', ['graph', 'nodes', 'compiler']),
-    layer('export', ['graph', 'nodes', 'compiler', 'render']),
-    layer('session', ['graph', 'nodes', 'compiler', 'render']),
-    layer('editor', ['graph', 'nodes', 'compiler', 'render', 'session']),
-    layer('app', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'export']),
-    layer('embed', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'app', 'export']),
-    layer('node', ['graph', 'nodes', 'compiler', 'render', 'export']),
+    layer('render', ['graph', 'nodes', 'compiler', 'mesh']),
+    layer('export', ['graph', 'nodes', 'compiler', 'render', 'mesh']),
+    layer('session', ['graph', 'nodes', 'compiler', 'render', 'mesh']),
+    layer('editor', ['graph', 'nodes', 'compiler', 'render', 'session', 'mesh']),
+    layer('app', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'export', 'mesh']),
+    layer('embed', ['graph', 'nodes', 'compiler', 'render', 'session', 'editor', 'app', 'export', 'mesh']),
+    layer('node', ['graph', 'nodes', 'compiler', 'render', 'export', 'mesh']),
     layer('three', ['export']),
-    layer('cli', ['graph', 'nodes', 'compiler', 'render', 'node', 'export']),
+    layer('cli', ['graph', 'nodes', 'compiler', 'render', 'node', 'export', 'mesh']),
     {
       name: 'os-only-in-node',
       comment: 'only src/node, src/cli and src/node.ts touch the OS (Node built-ins)',

@@ -14,7 +14,7 @@ import {
   renameInterfacePort,
   replaceGroup,
 } from './interfaceOperations';
-import { renameDocument, setView } from './documentProperties';
+import { renameDocument, setMesh, setView } from './documentProperties';
 import { failed, type OperationResult } from './operationResult';
 
 export type { OperationResult } from './operationResult';
@@ -84,6 +84,8 @@ function dispatch(doc: GraphDocument, op: Operation, context: OperationContext):
       return setView(doc, op.view);
     case 'rename':
       return renameDocument(doc, op.name);
+    case 'setMesh':
+      return setMesh(doc, op.mesh);
     default:
       return failed('unknown-operation', `unknown operation ${describe(op)}`);
   }

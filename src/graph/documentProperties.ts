@@ -1,7 +1,7 @@
-/** Document-wide properties: the saved view and the name. */
+/** Document-wide properties: the saved view, the name and the mesh. */
 import * as v from 'valibot';
-import type { GraphDocument, ViewState } from './types';
-import { ViewSchema } from './schema';
+import type { DocumentMesh, GraphDocument, ViewState } from './types';
+import { DocumentMeshSchema, ViewSchema } from './schema';
 import { applied, failed, type OperationResult } from './operationResult';
 
 /** Sets (or clears) the saved editor view. */
@@ -18,4 +18,18 @@ export function renameDocument(doc: GraphDocument, name: string | undefined): Op
     return failed('invalid-value', 'cannot rename the document: the name must be a string');
   const { name: old, ...rest } = doc;
   return applied(name === undefined ? rest : { ...rest, name }, [{ kind: 'rename', name: old }]);
+}
+
+/** Sets (or clears) the document's mesh reference and its texture transform. */
+export function setMesh(doc: GraphDocument, mesh: DocumentMesh | undefined): OperationResult {
+  if (mesh !== undefined) {
+    const checked = v.safeParse(DocumentMeshSchema, mesh);
+    if (!checked.success)
+      return failed(
+        'invalid-value',
+        `cannot set the mesh: ${checked.issues.map((i) => `${v.getDotPath(i) ?? 'mesh'}: ${i.message}`).join('; ')}`,
+      );
+  }
+  const { mesh: old, ...rest } = doc;
+  return applied(mesh === undefined ? rest : { ...rest, mesh }, [{ kind: 'setMesh', mesh: old }]);
 }

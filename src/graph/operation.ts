@@ -3,7 +3,16 @@
  * (the root graph or a group definition); applying one gives the new document and the
  * operations that undo it (see applyOperation.ts).
  */
-import type { Edge, GroupDefinition, InterfacePort, NodeInstance, ParamValue, Scope, ViewState } from './types';
+import type {
+  DocumentMesh,
+  Edge,
+  GroupDefinition,
+  InterfacePort,
+  NodeInstance,
+  ParamValue,
+  Scope,
+  ViewState,
+} from './types';
 import type { PortResolver } from './portResolver';
 
 /** Node preview modes. */
@@ -101,6 +110,8 @@ export type Operation =
       readonly index: number;
     }
   | { readonly kind: 'setView'; readonly view?: ViewState }
+  /** Sets (or clears, when absent) the document's mesh and its texture transform. */
+  | { readonly kind: 'setMesh'; readonly mesh?: DocumentMesh }
   | { readonly kind: 'rename'; readonly name?: string };
 
 /** Why an operation could not be applied. */

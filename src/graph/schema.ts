@@ -18,6 +18,8 @@ import type {
   PortType,
   RampValue,
   ViewState,
+  DocumentMesh,
+  TextureTransform,
 } from './types';
 import { FORMAT } from './types';
 import { describeValue } from './describeValue';
@@ -45,6 +47,7 @@ const KEY_HINTS: Readonly<Record<string, string>> = {
   pos: 'a number in [0, 1]',
   color: 'a colour',
   zoom: 'a positive number',
+  hash: 'the SHA-256 of the mesh file, 64 hex digits',
 };
 
 type Message = (issue: v.BaseIssue<unknown>) => string;
@@ -183,6 +186,27 @@ function buildSchemas(strict: boolean) {
     },
     'a view { "x", "y", "zoom" }',
   );
+  const vec3 = (what: string) =>
+    v.strictTuple([finiteNumber(), finiteNumber(), finiteNumber()], expected(`${what} [x, y, z]`));
+  const textureTransform: v.GenericSchema<unknown, TextureTransform> = object(
+    {
+      offset: v.optional(vec3('an offset'), () => [0, 0, 0] as const),
+      scale: v.optional(v.pipe(finiteNumber(), v.gtValue(0, expected('a positive scale'))), 1),
+      rotation: v.optional(vec3('a rotation in degrees'), () => [0, 0, 0] as const),
+    },
+    'a texture transform { "offset", "scale", "rotation" }',
+  );
+  const mesh: v.GenericSchema<unknown, DocumentMesh> = object(
+    {
+      name: v.pipe(v.string(expected('a file name string')), v.minLength(1, expected('a file name'))),
+      hash: v.pipe(
+        v.string(expected('the SHA-256 of the mesh file, 64 hex digits')),
+        v.regex(/^[0-9a-f]{64}$/, expected('the SHA-256 of the mesh file, 64 lowercase hex digits')),
+      ),
+      transform: v.optional(textureTransform),
+    },
+    'a mesh { "name", "hash" }',
+  );
   const document: v.GenericSchema<unknown, GraphDocument> = object(
     {
       format: v.literal(FORMAT, expected(`"${FORMAT}"`)),
@@ -191,10 +215,11 @@ function buildSchemas(strict: boolean) {
       edges,
       groups: v.optional(v.record(v.string(), group, expected('an object of group definitions by id')), () => ({})),
       view: v.optional(view),
+      mesh: v.optional(mesh),
     },
     'a texgraph document object',
   );
-  return { document, node, edge, group, paramValue, ramp, view };
+  return { document, node, edge, group, paramValue, ramp, view, mesh, textureTransform };
 }
 
 const lenient = buildSchemas(false);
@@ -216,3 +241,7 @@ export const ParamValueSchema = lenient.paramValue;
 export const RampValueSchema = lenient.ramp;
 /** The saved editor view. */
 export const ViewSchema = lenient.view;
+/** The document's mesh reference. */
+export const DocumentMeshSchema = lenient.mesh;
+/** A texture transform on a mesh. */
+export const TextureTransformSchema = lenient.textureTransform;

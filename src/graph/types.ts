@@ -118,6 +118,33 @@ export interface ViewState {
 }
 
 /**
+ * How a solid texture sits on a user's mesh, after the mesh is normalised to its bounding
+ * box (centre at the origin, largest half-extent 1): p = R(rotation) * (scale * p) + offset.
+ */
+export interface TextureTransform {
+  /** Added last, in texture units. */
+  readonly offset: readonly [number, number, number];
+  /** Multiplies the normalised position: 2 shows the pattern twice as often. Positive. */
+  readonly scale: number;
+  /** Euler angles in degrees, about x, then y, then z. */
+  readonly rotation: readonly [number, number, number];
+}
+
+/**
+ * The user's mesh a document is previewed and baked on. A reference only: the file's bytes
+ * never go into the document (nor a share link); the editor keeps them in IndexedDB under
+ * `hash`, and the CLI takes the file with --mesh.
+ */
+export interface DocumentMesh {
+  /** The file's name, e.g. "statue.glb", to show and to ask for when the bytes are missing. */
+  readonly name: string;
+  /** SHA-256 of the file's bytes, 64 lowercase hex digits (src/mesh hashMeshFiles). */
+  readonly hash: string;
+  /** The texture's placement on the mesh; the bounding-box normalisation alone when absent. */
+  readonly transform?: TextureTransform;
+}
+
+/**
  * A texgraph document. The graph output is the root graph's node of type
  * "output/surface" (inputs `color`: vec4 and `displacement`: float).
  */
@@ -129,6 +156,8 @@ export interface GraphDocument {
   /** Group definitions by id; groups nest by referring to each other. */
   readonly groups: Readonly<Record<string, GroupDefinition>>;
   readonly view?: ViewState;
+  /** The user's mesh the document is shown on; the built-in shapes when absent. */
+  readonly mesh?: DocumentMesh;
 }
 
 /** Where a graph lives in a document: the root graph, or a group definition's inner graph. */

@@ -49,11 +49,16 @@ export interface ProgramError {
 export type ProgramResult =
   { readonly ok: true; readonly program: ProgramHandle } | { readonly ok: false; readonly error: ProgramError };
 
-/** Triangle (or point) geometry. Attributes: a_position (vec3), a_normal (vec3), a_uv (vec2). */
+/**
+ * Triangle (or point) geometry. Attributes: a_position (vec3), a_normal (vec3), a_uv (vec2)
+ * and, when `tangents` is given, a_tangent (vec4: xyz and the bitangent's sign).
+ */
 export interface MeshData {
   readonly positions: Float32Array;
   readonly normals: Float32Array;
   readonly uvs: Float32Array;
+  /** xyzw per vertex, bound to a_tangent; absent: a shader reading a_tangent gets (0, 0, 0, 1). */
+  readonly tangents?: Float32Array;
   /** Triangle indices; absent for non-indexed draws. */
   readonly indices?: Uint32Array;
   readonly mode?: 'triangles' | 'points';

@@ -91,3 +91,15 @@ void main() {
 }
 `;
 }
+
+/**
+ * A user's mesh (src/mesh) seen through tg_viewProjection, like shapeVertexShader, but
+ * tg_position is the texture-space point tg_textureSpace * a_position (textureSpaceMatrix)
+ * and the vertex is drawn at tg_model * a_position (meshFrame: the bounding box to the
+ * built-in shapes' unit size). `displacement` as in shapeVertexShader; pass it only for a
+ * mesh dense enough to displace (render/meshDisplacement.ts).
+ */
+export function meshVertexShader(displacement?: string): string {
+  void displacement;
+  throw new Error('not yet');
+}

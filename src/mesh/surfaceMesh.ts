@@ -1,0 +1,33 @@
+/**
+ * A user's mesh as texgraph draws and bakes it: one indexed triangle list in object
+ * space, every glTF primitive (or OBJ group) merged and node transforms applied. Pure data:
+ * no DOM, no GL, no Node built-ins, so the editor, the bake and the CLI share it.
+ */
+
+/** An axis-aligned box in object space. */
+export interface MeshBounds {
+  readonly min: readonly [number, number, number];
+  readonly max: readonly [number, number, number];
+}
+
+export interface SurfaceMesh {
+  /** The file's name (the .glb, .gltf or .obj), for messages and exports. */
+  readonly name: string;
+  /** Object-space xyz per vertex, node transforms applied, all primitives merged. */
+  readonly positions: Float32Array;
+  /** Unit xyz per vertex: the file's, or computed (area-weighted) when it has none. */
+  readonly normals: Float32Array;
+  /** TEXCOORD_0 per vertex (uv), glTF convention: v = 0 at the image's top; null when the file has none. */
+  readonly uvs: Float32Array | null;
+  /** xyzw per vertex from the file (w = bitangent sign); null when the file has none. */
+  readonly tangents: Float32Array | null;
+  /** Triangles: three vertex indices each. */
+  readonly indices: Uint32Array;
+  /** The box around every position. */
+  readonly bounds: MeshBounds;
+}
+
+/** The number of triangles in a mesh. */
+export function triangleCount(mesh: Pick<SurfaceMesh, 'indices'>): number {
+  return mesh.indices.length / 3;
+}
