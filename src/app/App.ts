@@ -26,7 +26,8 @@ import { showDialog } from './Dialog';
 import { download, fileBase } from './download';
 import { fetchExample, listExamples, type ExampleEntry } from './examples';
 import { HelpOverlay } from './HelpOverlay';
-import { pickTextFile } from './pickFile';
+import { pickFiles, pickTextFile } from './pickFile';
+import { MESH_ACCEPT, MESH_FILE, UserMesh } from './UserMesh';
 import { showPreviewState } from './previewBar';
 import { MenuBar, type MenuItem } from './MenuBar';
 import { renderPng } from './renderPng';
@@ -69,6 +70,8 @@ export class App implements AppCommandTarget {
   readonly recovery: AutosaveRecovery;
   /** Groups saved as reusable nodes (the palette's My nodes). */
   readonly myNodes = new MyNodes();
+  /** The user's mesh: opened, cached, and restored with the document. */
+  readonly meshes: UserMesh;
   private readonly inspector: Inspector;
   private readonly help: HelpOverlay;
   private readonly statusText: HTMLElement;
@@ -146,6 +149,13 @@ export class App implements AppCommandTarget {
     this.editor.setSavedEntries(() => this.myNodes.all.map(savedEntry));
     this.myNodes.onChange(() => this.inspector.update());
     this.help = new HelpOverlay(root);
+    this.meshes = new UserMesh({
+      root,
+      session: this.session,
+      notices: this.notices,
+      status: (m, k) => this.status(m, k),
+      openMeshDialog: () => this.openMeshDialog(),
+    });
     this.buildMenus();
     // time to the first preview on screen, from navigation start (a performance target: < 2 s)
     this.main?.onChange(() => {
@@ -402,6 +412,11 @@ export class App implements AppCommandTarget {
     pickTextFile('.json,.texgraph,application/json', (text, name) => void this.openText(text, name));
   }
 
+  /** File → Open mesh…: a .glb, .obj, or a .gltf chosen with its files. */
+  openMeshDialog(): void {
+    pickFiles(MESH_ACCEPT, (files) => void this.meshes.open(files));
+  }
+
   saveFile(): void {
     download(`${fileBase(this.editor.doc.name)}.texgraph.json`, JSON.stringify(this.docWithView(), null, 2));
     this.status('Saved the graph file', 'info');
@@ -522,6 +537,7 @@ export class App implements AppCommandTarget {
         items: (): MenuItem[] => [
           { label: 'New', action: () => this.newDocument() },
           app('open'),
+          app('open-mesh'),
           app('save'),
           { label: '-' },
           app('export-png'),
@@ -603,7 +619,10 @@ export class App implements AppCommandTarget {
     this.root.addEventListener('drop', (e) => {
       e.preventDefault();
       this.root.classList.remove('tg-dropping');
-      const file = e.dataTransfer?.files[0];
+      const files = [...(e.dataTransfer?.files ?? [])];
+      // a mesh (a .gltf comes with its .bin and images) is opened as one, never read as a document
+      if (files.some((f) => MESH_FILE.test(f.name))) return void this.meshes.open(files);
+      const file = files[0];
       if (file) void file.text().then((t) => this.openText(t, file.name));
     });
   }

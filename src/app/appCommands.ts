@@ -1,5 +1,5 @@
 /**
- * The page's commands (files, export, help), with their default keys. App.ts runs them
+ * The page's commands (files, meshes, export, help), with their default keys. App.ts runs them
  * from the keyboard and lists them in its menus; the help overlay lists them with the
  * graph editor's (editor/commands/editorCommands.ts).
  */
@@ -8,6 +8,7 @@ import type { Command } from '../editor/commands/command';
 /** What the page's commands act on (App implements it). */
 export interface AppCommandTarget {
   openFileDialog(): void;
+  openMeshDialog(): void;
   saveFile(): void;
   exportPngDialog(): Promise<void>;
   exportTextureSetDialog(): Promise<void>;
@@ -20,6 +21,14 @@ const app = (c: Omit<Command<AppCommandTarget>, 'scope'>): Command<AppCommandTar
 
 export const APP_COMMANDS: readonly Command<AppCommandTarget>[] = [
   app({ id: 'open', label: 'Open…', keys: ['Ctrl+O'], section: 'File', run: (a) => a.openFileDialog() }),
+  app({
+    id: 'open-mesh',
+    label: 'Open mesh…',
+    keys: ['Ctrl+Alt+O'],
+    section: 'File',
+    also: 'drop a .glb, .obj, or .gltf with its files on the window',
+    run: (a) => a.openMeshDialog(),
+  }),
   app({ id: 'save', label: 'Save', keys: ['Ctrl+S'], section: 'File', run: (a) => a.saveFile() }),
   app({
     id: 'export-png',

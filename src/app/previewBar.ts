@@ -8,6 +8,8 @@ export const PREVIEW_SHAPES: readonly (readonly [MainShape, string])[] = [
   ['cube', 'Cube'],
   ['cylinder', 'Cylinder'],
   ['plane', 'Plane'],
+  // shown only while a mesh is loaded (showMeshShape), named after it
+  ['mesh', 'Mesh'],
   ['2d', '2D'],
 ];
 
@@ -41,9 +43,10 @@ export function buildPreviewBar(
     b.className = `tg-seg${shape === initial ? ' active' : ''}`;
     b.textContent = label;
     b.dataset.shape = shape;
+    if (shape === 'mesh') b.hidden = true;
     b.addEventListener('click', () => {
       main?.setShape(shape);
-      holder.querySelectorAll('.tg-seg').forEach((x) => x.classList.toggle('active', x === b));
+      showActiveShape(root, main?.shape ?? shape);
     });
     holder.appendChild(b);
   }
@@ -80,4 +83,20 @@ export function showPreviewState(root: ParentNode, main: MainPreview | null): vo
   const play = root.querySelector<HTMLButtonElement>('.tg-play')!;
   play.disabled = !main?.animated;
   play.textContent = main?.isPlaying ? '❚❚' : '▶';
+}
+
+/** Marks `shape`'s button as the active one (after the app switched shape itself). */
+export function showActiveShape(root: ParentNode, shape: MainShape): void {
+  root
+    .querySelectorAll<HTMLElement>('.tg-shapes .tg-seg')
+    .forEach((x) => x.classList.toggle('active', x.dataset.shape === shape));
+}
+
+/** Shows the Mesh button, labelled with the mesh's name, while one is loaded; hides it with null. */
+export function showMeshShape(root: ParentNode, name: string | null): void {
+  const b = root.querySelector<HTMLButtonElement>('.tg-shapes [data-shape="mesh"]');
+  if (!b) return;
+  b.hidden = name === null;
+  b.textContent = name === null ? 'Mesh' : name.replace(/\.(glb|gltf|obj)$/i, '');
+  b.title = name === null ? '' : `Your mesh, ${name}`;
 }

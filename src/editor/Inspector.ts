@@ -23,6 +23,7 @@ import {
   withComponent,
 } from './widgetValues';
 import { groupSection, promoteButton } from './GroupInspector';
+import { meshSection } from './MeshInspector';
 import type { SavedNodesHost } from './scopes/savedNode';
 import { button, el, heading, input, row } from './inspectorDom';
 import { graphAtPath, pathTitles, ROOT_PATH, samePath, type ScopePath } from './scopes/scopePath';
@@ -92,6 +93,8 @@ export class Inspector {
     this.element.replaceChildren();
     if (!node) {
       this.element.innerHTML = `<div class="tg-insp-empty"><p>Select a node to see its parameters.</p><p class="dim">Shift A or Space adds a node; zoom in on a node to read its GLSL.</p></div>`;
+      const mesh = this.editor.doc.mesh;
+      if (mesh) this.element.appendChild(meshSection(this.editor, mesh));
       return;
     }
     const path = this.path;

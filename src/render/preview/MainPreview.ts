@@ -287,7 +287,8 @@ export class MainPreview {
     const stageOf = (s: MainShape) => (s === '2d' ? '2d' : s === 'mesh' ? 'mesh' : 'solid');
     if (stageOf(shape) !== stageOf(this.shapeValue)) this.needsCompile = true;
     this.shapeValue = shape;
-    if (shape !== '2d') this.cameraValue = { ...this.cameraValue, distance: this.framing(shape, this.cameraValue.fovY) };
+    if (shape !== '2d')
+      this.cameraValue = { ...this.cameraValue, distance: this.framing(shape, this.cameraValue.fovY) };
     this.invalidate();
   }
 
