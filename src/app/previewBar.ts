@@ -1,9 +1,9 @@
 /** The main preview's header controls (shape buttons, channel view, play/pause), shared by the app and createEditor. */
 import type { MaterialView } from '../render/materialShading';
-import type { MainPreview, MainShape } from '../render/preview/MainPreview';
+import type { MainPreview, MainShape, ShownShape } from '../render/preview/MainPreview';
 
 /** The shapes the main preview offers, in button order, with their labels. */
-export const PREVIEW_SHAPES: readonly (readonly [MainShape, string])[] = [
+export const PREVIEW_SHAPES: readonly (readonly [ShownShape, string])[] = [
   ['sphere', 'Sphere'],
   ['cube', 'Cube'],
   ['cylinder', 'Cylinder'],
@@ -86,7 +86,7 @@ export function showPreviewState(root: ParentNode, main: MainPreview | null): vo
 }
 
 /** Marks `shape`'s button as the active one (after the app switched shape itself). */
-export function showActiveShape(root: ParentNode, shape: MainShape): void {
+export function showActiveShape(root: ParentNode, shape: ShownShape): void {
   root
     .querySelectorAll<HTMLElement>('.tg-shapes .tg-seg')
     .forEach((x) => x.classList.toggle('active', x.dataset.shape === shape));

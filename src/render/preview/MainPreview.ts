@@ -39,7 +39,10 @@ import { markOnce } from './markOnce';
 import { GpuPacer } from './GpuPacer';
 
 /** What the main preview shows the texture on. */
-export type MainShape = 'plane' | 'sphere' | 'cube' | 'cylinder' | 'mesh' | '2d';
+export type MainShape = 'plane' | 'sphere' | 'cube' | 'cylinder' | '2d';
+
+/** What the preview shows: a built-in shape, or the user's mesh (set by setUserMesh, never a starting choice). */
+export type ShownShape = MainShape | 'mesh';
 
 /** A user's mesh as the main preview draws it (app/previewMesh.ts makes one from a SurfaceMesh). */
 export interface PreviewMesh {
@@ -114,7 +117,7 @@ export class MainPreview {
   private readonly cleanups: (() => void)[] = [];
   private target: TargetHandle | null = null;
   private doc: GraphDocument | null = null;
-  private shapeValue: MainShape = 'sphere';
+  private shapeValue: ShownShape = 'sphere';
   private cameraValue: OrbitCamera = { ...DEFAULT_CAMERA, distance: framingDistance(1, DEFAULT_CAMERA.fovY) };
   private sliceValue: [number, number, number, number] = [0, 0, 1, 1];
   private displacementScale = 1;
@@ -204,7 +207,7 @@ export class MainPreview {
     return this.sliceValue;
   }
 
-  get shape(): MainShape {
+  get shape(): ShownShape {
     return this.shapeValue;
   }
 
@@ -280,11 +283,11 @@ export class MainPreview {
   }
 
   /** Switches the shape; the camera keeps its angles and moves to frame the new shape whole. */
-  setShape(shape: MainShape): void {
+  setShape(shape: ShownShape): void {
     if (shape === this.shapeValue) return;
     if (shape === 'mesh' && !this.userMesh) return;
     // the 2D view, the shapes and a mesh each have their own vertex stage
-    const stageOf = (s: MainShape) => (s === '2d' ? '2d' : s === 'mesh' ? 'mesh' : 'solid');
+    const stageOf = (s: ShownShape) => (s === '2d' ? '2d' : s === 'mesh' ? 'mesh' : 'solid');
     if (stageOf(shape) !== stageOf(this.shapeValue)) this.needsCompile = true;
     this.shapeValue = shape;
     if (shape !== '2d')
@@ -657,7 +660,7 @@ export class MainPreview {
     return { shape: 'slice', sliceRect: squareTexelSlice(this.sliceValue, w, h), time: this.timeValue };
   }
 
-  private mesh(shape: MainShape): MeshHandle {
+  private mesh(shape: ShownShape): MeshHandle {
     let mesh = this.meshes.get(shape);
     if (!mesh) {
       const data: MeshData =
@@ -687,7 +690,7 @@ export class MainPreview {
   }
 
   /** The camera distance that frames `shape` whole (a mesh: its bounding sphere, seen from three-quarters like the cube). */
-  private framing(shape: Exclude<MainShape, '2d'>, fovY: number): number {
+  private framing(shape: Exclude<ShownShape, '2d'>, fovY: number): number {
     const radius = shape === 'mesh' ? (this.userMesh?.radius ?? 1) * 0.85 : SHAPE_RADIUS[shape];
     return framingDistance(radius, fovY);
   }
@@ -699,13 +702,13 @@ export class MainPreview {
   }
 }
 
-function shapeOf(shape: Exclude<MainShape, '2d'>): Shape {
+function shapeOf(shape: Exclude<ShownShape, '2d'>): Shape {
   // The 3D plane and a user's mesh are drawn as solids (camera, displacement) with their own meshes.
   return shape === 'plane' || shape === 'mesh' ? 'sphere' : shape;
 }
 
 /** Roughly the radius each shape shows from a three-quarter view (the cube's corners reach sqrt 3, but never all at once). */
-const SHAPE_RADIUS: Readonly<Record<Exclude<MainShape, '2d' | 'mesh'>, number>> = {
+const SHAPE_RADIUS: Readonly<Record<Exclude<ShownShape, '2d' | 'mesh'>, number>> = {
   sphere: 1,
   cylinder: 1.3,
   cube: 1.45,

@@ -1,0 +1,180 @@
+/**
+ * A mesh dropped on the editor: the main preview shows it (its pixels are not the
+ * sphere's), the inspector moves the texture on it with uniforms only, a reload brings it
+ * back from IndexedDB, and a broken file says why and keeps the graph and the mesh shown.
+ */
+import { expect, test, type Page } from '@playwright/test';
+import { docJson, mainPixels, settle, stats } from './app';
+
+test.use({ viewport: { width: 1280, height: 800 } });
+
+/** A GLB of a flat box (2 x 0.5 x 2: a slab, nothing like the sphere), one flat-shaded quad per side, with uvs. */
+function slabGlb(): number[] {
+  const positions: number[] = [];
+  const normals: number[] = [];
+  const uvs: number[] = [];
+  const indices: number[] = [];
+  const half = [1, 0.25, 1];
+  for (let axis = 0; axis < 3; axis++)
+    for (const sign of [1, -1]) {
+      const u = (axis + 1) % 3;
+      const v = (axis + 2) % 3;
+      const base = positions.length / 3;
+      for (const [a, b] of [
+        [-1, -1],
+        [1, -1],
+        [1, 1],
+        [-1, 1],
+      ]) {
+        const p = [0, 0, 0];
+        p[axis] = sign * half[axis];
+        p[u] = a * half[u];
+        p[v] = b * half[v];
+        const n = [0, 0, 0];
+        n[axis] = sign;
+        positions.push(...p);
+        normals.push(...n);
+        uvs.push((a + 1) / 2, (b + 1) / 2);
+      }
+      // counter-clockwise seen from outside
+      indices.push(...(sign > 0 ? [0, 1, 2, 0, 2, 3] : [0, 2, 1, 0, 3, 2]).map((i) => base + i));
+    }
+  const bin = Buffer.concat([
+    Buffer.from(new Float32Array(positions).buffer),
+    Buffer.from(new Float32Array(normals).buffer),
+    Buffer.from(new Float32Array(uvs).buffer),
+    Buffer.from(new Uint32Array(indices).buffer),
+  ]);
+  const count = positions.length / 3;
+  const json = {
+    asset: { version: '2.0' },
+    scene: 0,
+    scenes: [{ nodes: [0] }],
+    nodes: [{ mesh: 0 }],
+    meshes: [{ primitives: [{ attributes: { POSITION: 0, NORMAL: 1, TEXCOORD_0: 2 }, indices: 3 }] }],
+    accessors: [
+      { bufferView: 0, componentType: 5126, count, type: 'VEC3', min: [-1, -0.25, -1], max: [1, 0.25, 1] },
+      { bufferView: 1, componentType: 5126, count, type: 'VEC3' },
+      { bufferView: 2, componentType: 5126, count, type: 'VEC2' },
+      { bufferView: 3, componentType: 5125, count: indices.length, type: 'SCALAR' },
+    ],
+    bufferViews: [
+      { buffer: 0, byteOffset: 0, byteLength: count * 12 },
+      { buffer: 0, byteOffset: count * 12, byteLength: count * 12 },
+      { buffer: 0, byteOffset: count * 24, byteLength: count * 8 },
+      { buffer: 0, byteOffset: count * 32, byteLength: indices.length * 4 },
+    ],
+    buffers: [{ byteLength: bin.length }],
+  };
+  let text = Buffer.from(JSON.stringify(json));
+  text = Buffer.concat([text, Buffer.alloc((4 - (text.length % 4)) % 4, 0x20)]);
+  const header = Buffer.alloc(12);
+  header.writeUInt32LE(0x46546c67, 0);
+  header.writeUInt32LE(2, 4);
+  header.writeUInt32LE(12 + 8 + text.length + 8 + bin.length, 8);
+  const chunk = (type: number, body: Buffer) => {
+    const h = Buffer.alloc(8);
+    h.writeUInt32LE(body.length, 0);
+    h.writeUInt32LE(type, 4);
+    return Buffer.concat([h, body]);
+  };
+  return [...Buffer.concat([header, chunk(0x4e4f534a, text), chunk(0x004e4942, bin)])];
+}
+
+/** Drops files on the editor window as a user's drag from the desktop does. */
+async function drop(page: Page, files: { name: string; bytes: number[] }[]): Promise<void> {
+  await page.evaluate((files) => {
+    const dt = new DataTransfer();
+    for (const f of files) dt.items.add(new File([new Uint8Array(f.bytes)], f.name));
+    const root = document.querySelector('.tg-app')!;
+    root.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    root.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, files);
+}
+
+/** Waits until the app has read the document's mesh and every preview is drawn. */
+async function settleMesh(page: Page): Promise<void> {
+  await settle(page);
+  await page.evaluate(() => (window as any).__texgraph.app.meshes.whenSettled());
+  await settle(page);
+}
+
+/** The share of pixels whose colour differs by more than 24/255 in a channel. */
+function differing(a: { data: number[] }, b: { data: number[] }): number {
+  let n = 0;
+  for (let i = 0; i < a.data.length; i += 4)
+    if ([0, 1, 2].some((c) => Math.abs(a.data[i + c] - b.data[i + c]) > 24)) n++;
+  return n / (a.data.length / 4);
+}
+
+/** The share of pixels that are not the preview's background (0.12, 0.12, 0.14 linear, as bytes). */
+function covered(p: { data: number[] }): number {
+  let n = 0;
+  const bg = [31, 31, 36];
+  for (let i = 0; i < p.data.length; i += 4) if ([0, 1, 2].some((c) => Math.abs(p.data[i + c] - bg[c]) > 6)) n++;
+  return n / (p.data.length / 4);
+}
+
+test('a dropped GLB shows in the preview, moves its texture by uniforms, comes back after a reload, and a broken file keeps it', async ({
+  page,
+}, info) => {
+  await page.goto('/');
+  await settle(page);
+  const sphere = await mainPixels(page);
+  const graph = await docJson(page);
+
+  await drop(page, [{ name: 'slab.glb', bytes: slabGlb() }]);
+  await expect.poll(() => page.evaluate(() => (window as any).__texgraph.app.main.shape)).toBe('mesh');
+  await settleMesh(page);
+  const slab = await mainPixels(page);
+  // the slab covers another part of the picture than the sphere did, and is drawn (not background)
+  expect(differing(sphere, slab)).toBeGreaterThan(0.1);
+  expect(covered(slab)).toBeGreaterThan(0.05);
+  expect(covered(sphere) - covered(slab)).toBeGreaterThan(0.05);
+  await expect(page.locator('.tg-shapes [data-shape="mesh"]')).toHaveText('slab');
+  expect(await docJson(page)).toBe(graph);
+  const ref = await page.evaluate(() => (window as any).__texgraph.editor.doc.mesh);
+  expect(ref.name).toBe('slab.glb');
+  expect(ref.hash).toMatch(/^[0-9a-f]{64}$/);
+  // the bytes stay out of the document (and so out of autosave text and share links)
+  expect(JSON.stringify(await page.evaluate(() => (window as any).__texgraph.editor.doc)).length).toBeLessThan(
+    graph.length + 400,
+  );
+
+  // the inspector (nothing selected) moves the texture: one undo step, no compile, no link
+  await page.evaluate(() => (window as any).__texgraph.editor.setSelection([], null));
+  const before = await stats(page);
+  const scale = page.locator('.tg-insp-mesh input[aria-label="Scale"]');
+  await scale.fill('3');
+  await scale.press('Enter');
+  await settleMesh(page);
+  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.mesh.transform.scale)).toBe(3);
+  const scaled = await mainPixels(page);
+  expect(differing(slab, scaled)).toBeGreaterThan(0.02);
+  expect(await stats(page)).toMatchObject({
+    shaderCompiles: before.shaderCompiles,
+    programLinks: before.programLinks,
+  });
+  await page.screenshot({ path: info.outputPath('mesh-loaded-1280x800.png') });
+  await page.evaluate(() => (window as any).__texgraph.editor.undo());
+  await settleMesh(page);
+  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.mesh.transform)).toBeUndefined();
+  expect(differing(slab, await mainPixels(page))).toBeLessThan(0.01);
+
+  // a reload finds the mesh in IndexedDB
+  await page.evaluate(() => (window as any).__texgraph.app.autosave.flush());
+  await page.reload();
+  await settleMesh(page);
+  expect(await page.evaluate(() => (window as any).__texgraph.app.main.shape)).toBe('mesh');
+  expect(differing(slab, await mainPixels(page))).toBeLessThan(0.01);
+
+  // a broken file: a message, and the graph and the mesh stay
+  await drop(page, [{ name: 'broken.glb', bytes: [...Buffer.from('glTF this is not a mesh')] }]);
+  const dialog = page.locator('.tg-dialog');
+  await expect(dialog).toContainText('broken.glb could not be opened as a mesh');
+  await page.screenshot({ path: info.outputPath('broken-mesh-1280x800.png') });
+  await dialog.locator('button', { hasText: 'Close' }).click();
+  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.mesh.hash)).toBe(ref.hash);
+  expect(await page.evaluate(() => (window as any).__texgraph.app.main.shape)).toBe('mesh');
+  expect(await docJson(page)).toBe(graph);
+});
