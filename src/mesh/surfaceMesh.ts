@@ -17,11 +17,15 @@ export interface SurfaceMesh {
   readonly positions: Float32Array;
   /** Unit xyz per vertex: the file's, or computed (area-weighted) when it has none. */
   readonly normals: Float32Array;
-  /** TEXCOORD_0 per vertex (uv), glTF convention: v = 0 at the image's top; null when the file has none. */
+  /**
+   * TEXCOORD_0 per vertex (uv), glTF convention: v = 0 at the image's top (an OBJ's vt
+   * are flipped to it); null when the file has none. A primitive without them among
+   * others with them gets (0, 0) and a warning.
+   */
   readonly uvs: Float32Array | null;
-  /** xyzw per vertex from the file (w = bitangent sign); null when the file has none. */
+  /** xyzw per vertex from the file (w = bitangent sign); null unless every primitive has them. */
   readonly tangents: Float32Array | null;
-  /** Triangles: three vertex indices each. */
+  /** Triangles: three vertex indices each, counter-clockwise seen from outside. */
   readonly indices: Uint32Array;
   /** The box around every position. */
   readonly bounds: MeshBounds;
@@ -30,4 +34,17 @@ export interface SurfaceMesh {
 /** The number of triangles in a mesh. */
 export function triangleCount(mesh: Pick<SurfaceMesh, 'indices'>): number {
   return mesh.indices.length / 3;
+}
+
+/** The box around xyz positions (all finite; see readMesh). */
+export function boundsOf(positions: Float32Array): MeshBounds {
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; i += 3)
+    for (let c = 0; c < 3; c++) {
+      const value = positions[i + c];
+      if (value < min[c]) min[c] = value;
+      if (value > max[c]) max[c] = value;
+    }
+  return { min, max };
 }

@@ -1,0 +1,6 @@
+/** One file the user gave (dropped, opened, or named on the command line). */
+export interface MeshFile {
+  /** The file's name with its extension; a .gltf's buffers are found by it. */
+  readonly name: string;
+  readonly bytes: Uint8Array;
+}
