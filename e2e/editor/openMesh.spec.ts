@@ -1,12 +1,35 @@
 /**
  * A mesh dropped on the editor: the main preview shows it (its pixels are not the
- * sphere's), the inspector moves the texture on it with uniforms only, a reload brings it
- * back from IndexedDB, and a broken file says why and keeps the graph and the mesh shown.
+ * sphere's), a parameter edit and the inspector's texture scale are uniforms (one undo step
+ * each), a reload brings it back from IndexedDB, a broken file says why and keeps the graph
+ * and the mesh shown, and a channel view draws on it.
  */
+import { deflateRawSync } from 'node:zlib';
 import { expect, test, type Page } from '@playwright/test';
 import { docJson, mainPixels, settle, stats } from './app';
 
 test.use({ viewport: { width: 1280, height: 800 } });
+
+/** A share link's hash for a small graph (noise on the position: few node previews to wait for). */
+function smallGraphHash(): string {
+  const doc = {
+    format: 'texgraph/1',
+    name: 'Noise',
+    nodes: [
+      { id: 'position', type: 'input/position', position: [0, 0], params: {} },
+      { id: 'scale', type: 'coord/scale', position: [220, 0], params: { uniform_factor: 4 } },
+      { id: 'noise', type: 'noise/perlin3', position: [440, 0], params: {} },
+      { id: 'output', type: 'output/surface', position: [660, 0], params: {} },
+    ],
+    edges: [
+      { id: 'e1', from: { node: 'position', port: 'out' }, to: { node: 'scale', port: 'p' } },
+      { id: 'e2', from: { node: 'scale', port: 'out' }, to: { node: 'noise', port: 'p' } },
+      { id: 'e3', from: { node: 'noise', port: 'out' }, to: { node: 'output', port: 'color' } },
+    ],
+    groups: {},
+  };
+  return `#g=${deflateRawSync(Buffer.from(JSON.stringify(doc))).toString('base64url')}`;
+}
 
 /** A GLB of a flat box (2 x 0.5 x 2: a slab, nothing like the sphere), one flat-shaded quad per side, with uvs. */
 function slabGlb(): number[] {
@@ -115,11 +138,13 @@ function covered(p: { data: number[] }): number {
   return n / (p.data.length / 4);
 }
 
-test('a dropped GLB shows in the preview, moves its texture by uniforms, comes back after a reload, and a broken file keeps it', async ({
+test('a dropped GLB shows in the preview, edits on it are uniforms, a reload brings it back, a broken file keeps it, channels draw on it', async ({
   page,
 }, info) => {
-  await page.goto('/');
+  await page.goto(`/${smallGraphHash()}`);
   await settle(page);
+  // the link's graph is the autosaved one now: reloads open it without the link
+  await page.evaluate(() => history.replaceState(null, '', '/'));
   const sphere = await mainPixels(page);
   const graph = await docJson(page);
 
@@ -141,9 +166,10 @@ test('a dropped GLB shows in the preview, moves its texture by uniforms, comes b
     graph.length + 400,
   );
 
-  // the inspector (nothing selected) moves the texture: one undo step, no compile, no link
+  // a parameter edit on the mesh, and the inspector's texture scale (nothing selected): uniforms, one undo step each
   await page.evaluate(() => (window as any).__texgraph.editor.setSelection([], null));
   const before = await stats(page);
+  await page.evaluate(() => (window as any).__texgraph.editor.edits.setParam('scale', 'uniform_factor', 5));
   const scale = page.locator('.tg-insp-mesh input[aria-label="Scale"]');
   await scale.fill('3');
   await scale.press('Enter');
@@ -157,8 +183,10 @@ test('a dropped GLB shows in the preview, moves its texture by uniforms, comes b
   });
   await page.screenshot({ path: info.outputPath('mesh-loaded-1280x800.png') });
   await page.evaluate(() => (window as any).__texgraph.editor.undo());
-  await settleMesh(page);
   expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.mesh.transform)).toBeUndefined();
+  await page.evaluate(() => (window as any).__texgraph.editor.undo());
+  await settleMesh(page);
+  expect(await docJson(page)).toBe(graph);
   expect(differing(slab, await mainPixels(page))).toBeLessThan(0.01);
 
   // a reload finds the mesh in IndexedDB
@@ -177,4 +205,10 @@ test('a dropped GLB shows in the preview, moves its texture by uniforms, comes b
   expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.mesh.hash)).toBe(ref.hash);
   expect(await page.evaluate(() => (window as any).__texgraph.app.main.shape)).toBe('mesh');
   expect(await docJson(page)).toBe(graph);
+
+  // the channel views draw on the mesh
+  await page.locator('.tg-channel').selectOption('normal');
+  await settleMesh(page);
+  expect(await page.evaluate(() => (window as any).__texgraph.app.main.lastError)).toEqual([]);
+  expect(differing(slab, await mainPixels(page))).toBeGreaterThan(0.05);
 });

@@ -112,7 +112,7 @@ export class UserMesh {
     why.className = 'tg-mesh-error';
     why.textContent = reason;
     body.append(intro, why);
-    this.host.status(`${what} did not open: ${reason}`, 'error');
+    this.host.status(reason, 'error');
     await showDialog(this.host.root, 'This mesh did not open', body);
   }
 

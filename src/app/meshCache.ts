@@ -1,8 +1,8 @@
 /**
  * The user's meshes, kept in IndexedDB by hash: a document names its mesh by the SHA-256 of
- * its files (graph/types.ts, `mesh`), never holds the bytes, so autosave text and share links
- * stay small; a reload finds the files here and reads them again. A database of its own, so
- * the autosave's schema never changes for it.
+ * its files (graph/types.ts `mesh`, hashMeshFiles in mesh/readMesh.ts), never holds the
+ * bytes, so autosave text and share links stay small; a reload finds the files here and
+ * reads them again. A database of its own, so the autosave's schema never changes for it.
  */
 import { openDatabase, requestResult, transactionDone } from './idb';
 
@@ -23,31 +23,6 @@ export interface CachedMesh {
   readonly files: readonly CachedMeshFile[];
   /** When it was last stored (ms since the epoch). */
   readonly savedAt: number;
-}
-
-/**
- * The SHA-256 hex of a mesh's files: one file's bytes as they are; several files in name
- * order, each as its name, a zero byte, its length and its bytes, so the same set of files
- * dropped in any order gives the same hash.
- */
-export async function meshFilesHash(files: readonly CachedMeshFile[]): Promise<string> {
-  let data: Uint8Array;
-  if (files.length === 1) data = files[0].bytes;
-  else {
-    const sorted = [...files].sort((a, b) => (a.name < b.name ? -1 : a.name > b.name ? 1 : 0));
-    const encoder = new TextEncoder();
-    const parts: Uint8Array[] = [];
-    for (const f of sorted) {
-      const size = new Uint8Array(8);
-      new DataView(size.buffer).setBigUint64(0, BigInt(f.bytes.length));
-      parts.push(encoder.encode(f.name), new Uint8Array([0]), size, f.bytes);
-    }
-    data = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
-    let at = 0;
-    for (const p of parts) data.set(p, (at += p.length) - p.length);
-  }
-  const digest = await crypto.subtle.digest('SHA-256', data as BufferSource);
-  return [...new Uint8Array(digest)].map((b) => b.toString(16).padStart(2, '0')).join('');
 }
 
 /** The meshes of one browser profile. */

@@ -1,35 +1,17 @@
 // The mesh cache against an in-memory IndexedDB (fake-indexeddb): a stored mesh's files come
-// back byte for byte in a new page; an unknown hash is null; the hash is SHA-256 of one
-// file's bytes and does not depend on the order several files were dropped in.
+// back byte for byte in a new page; an unknown hash is null; a refused write rejects and
+// keeps what was stored.
 import 'fake-indexeddb/auto';
 import { IDBFactory } from 'fake-indexeddb';
 import { beforeEach, describe, expect, it } from 'vitest';
-import { MeshCache, meshFilesHash } from '../../src/app/meshCache';
+import { MeshCache } from '../../src/app/meshCache';
+import { hashMeshFiles as meshFilesHash } from '../../src/mesh/readMesh';
 
 beforeEach(() => {
   globalThis.indexedDB = new IDBFactory();
 });
 
 const bytes = (text: string) => new TextEncoder().encode(text);
-
-describe('meshFilesHash', () => {
-  it('is the SHA-256 hex of a single file', async () => {
-    // FIPS 180-2's first example: SHA-256("abc")
-    expect(await meshFilesHash([{ name: 'a.glb', bytes: bytes('abc') }])).toBe(
-      'ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad',
-    );
-  });
-
-  it('gives several files the same hash in any order, and another when one file changes', async () => {
-    const gltf = { name: 'm.gltf', bytes: bytes('{"asset":{}}') };
-    const bin = { name: 'm.bin', bytes: new Uint8Array([1, 2, 3, 4]) };
-    const a = await meshFilesHash([gltf, bin]);
-    expect(await meshFilesHash([bin, gltf])).toBe(a);
-    expect(await meshFilesHash([gltf, { ...bin, bytes: new Uint8Array([1, 2, 3, 5]) }])).not.toBe(a);
-    // names count: the same bytes under other names are another mesh
-    expect(await meshFilesHash([gltf, { ...bin, name: 'other.bin' }])).not.toBe(a);
-  });
-});
 
 describe('MeshCache', () => {
   it('returns the stored files byte for byte from a new page', async () => {

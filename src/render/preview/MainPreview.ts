@@ -691,7 +691,7 @@ export class MainPreview {
 
   /** The camera distance that frames `shape` whole (a mesh: its bounding sphere, seen from three-quarters like the cube). */
   private framing(shape: Exclude<ShownShape, '2d'>, fovY: number): number {
-    const radius = shape === 'mesh' ? (this.userMesh?.radius ?? 1) * 0.85 : SHAPE_RADIUS[shape];
+    const radius = shape === 'mesh' ? (this.userMesh?.radius ?? 1) * 0.95 : SHAPE_RADIUS[shape];
     return framingDistance(radius, fovY);
   }
 

@@ -7,6 +7,11 @@ import type { SurfaceMesh } from '../../mesh/surfaceMesh';
 import type { MeshData } from '../Device';
 
 export function surfaceMeshData(mesh: SurfaceMesh): MeshData {
-  void mesh;
-  throw new Error('not yet');
+  return {
+    positions: mesh.positions,
+    normals: mesh.normals,
+    uvs: mesh.uvs ?? new Float32Array((mesh.positions.length / 3) * 2),
+    ...(mesh.tangents ? { tangents: mesh.tangents } : {}),
+    indices: mesh.indices,
+  };
 }
