@@ -2,7 +2,8 @@
  * A mesh dropped on the editor: the main preview shows it (its pixels are not the
  * sphere's), a parameter edit and the inspector's texture scale are uniforms (one undo step
  * each), a reload brings it back from IndexedDB, a broken file says why and keeps the graph
- * and the mesh shown, and a channel view draws on it.
+ * and the mesh shown, a channel view draws on it, and a document naming a mesh this browser
+ * lacks opens on the sphere with a notice.
  */
 import { deflateRawSync } from 'node:zlib';
 import { expect, test, type Page } from '@playwright/test';
@@ -138,7 +139,7 @@ function covered(p: { data: number[] }): number {
   return n / (p.data.length / 4);
 }
 
-test('a dropped GLB shows in the preview, edits on it are uniforms, a reload brings it back, a broken file keeps it, channels draw on it', async ({
+test('a dropped GLB shows in the preview, edits on it are uniforms, a reload brings it back, a broken file keeps it, channels draw on it, a missing one is the sphere', async ({
   page,
 }, info) => {
   await page.goto(`/${smallGraphHash()}`);
@@ -211,4 +212,18 @@ test('a dropped GLB shows in the preview, edits on it are uniforms, a reload bri
   await settleMesh(page);
   expect(await page.evaluate(() => (window as any).__texgraph.app.main.lastError)).toEqual([]);
   expect(differing(slab, await mainPixels(page))).toBeGreaterThan(0.05);
+
+  // a document naming a mesh this browser does not have: a notice, the sphere, the reference kept
+  await page.locator('.tg-channel').selectOption('shaded');
+  const missing = JSON.stringify({
+    ...(await page.evaluate(() => (window as any).__texgraph.editor.doc)),
+    mesh: { name: 'elsewhere.glb', hash: 'cd'.repeat(32) },
+  });
+  await page.evaluate((text) => (window as any).__texgraph.app.openText(text, 'a file', 'trusted'), missing);
+  await settleMesh(page);
+  await expect(page.locator('.tg-notice[data-notice="mesh-missing"]')).toContainText('elsewhere.glb');
+  expect(await page.evaluate(() => (window as any).__texgraph.app.main.shape)).toBe('sphere');
+  expect(await page.evaluate(() => (window as any).__texgraph.editor.doc.mesh.name)).toBe('elsewhere.glb');
+  await expect(page.locator('.tg-shapes [data-shape="mesh"]')).toBeHidden();
+  expect(differing(sphere, await mainPixels(page))).toBeLessThan(0.01);
 });
