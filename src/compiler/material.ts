@@ -78,6 +78,13 @@ export interface MaterialOptions {
    * the tangential projection removes there, is not evaluated (two heights a pixel fewer).
    */
   readonly planar?: boolean;
+  /**
+   * The vertex stage passes the mesh's tangents as `in vec4 tg_tangent` (xyz along +u, w the
+   * bitangent's sign, b = w n x t pointing up the image as glTF reads a normal map): the
+   * tangent frame is theirs instead of the screen-derivative one, so a normal map baked into
+   * the mesh's UVs reads back in any engine as it was drawn.
+   */
+  readonly tangents?: boolean;
 }
 
 /** The fields of TgMaterial; colours are sRGB-encoded as the 2D view shows them, the rest linear. */
@@ -96,7 +103,7 @@ const MATERIAL_STRUCT = [
 ];
 
 /** The material program's interface: the fragment interface with tg_position redirected to tg_p. */
-const MATERIAL_HEADER = [
+const MATERIAL_INTERFACE = [
   ...FRAGMENT_INTERFACE,
   '// The shaded point; graph functions read tg_p instead, the point tg_material() evaluates at.',
   'vec3 tg_shadedPosition() { return tg_position; }',
@@ -104,6 +111,10 @@ const MATERIAL_HEADER = [
   '#define tg_position tg_p',
   ...PIXEL_DERIVATIVES,
   ...MATERIAL_STRUCT,
+];
+
+const MATERIAL_HEADER = [
+  ...MATERIAL_INTERFACE,
   '// An orthonormal frame (t along +u, b along +v, n) from screen derivatives of the position and',
   '// uv (Schüler, "Normal Mapping Without Precomputed Tangents", 2013); b = n x t unless uv is mirrored.',
   'mat3 tg_tangentFrame(vec3 n) {',
@@ -117,6 +128,19 @@ const MATERIAL_HEADER = [
   '    t = normalize(t);',
   '    vec3 bo = cross(n, t);',
   '    return mat3(t, dot(bo, b) < 0.0 ? -bo : bo, n);',
+  '}',
+];
+
+/** The header of a program drawn with the mesh's tangents (MaterialOptions.tangents). */
+const TANGENT_HEADER = [
+  ...MATERIAL_INTERFACE,
+  'in vec4 tg_tangent;',
+  '// The frame of the mesh tangent, Gram-Schmidt against n; b = w n x t as glTF defines it.',
+  'mat3 tg_tangentFrame(vec3 n) {',
+  '    vec3 t = tg_tangent.xyz - n * dot(n, tg_tangent.xyz);',
+  '    if (dot(t, t) < 1e-24) t = cross(abs(n.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0), n);',
+  '    t = normalize(t);',
+  '    return mat3(t, (tg_tangent.w < 0.0 ? -1.0 : 1.0) * cross(n, t), n);',
   '}',
 ];
 
@@ -210,7 +234,7 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
   set('return m;');
   entry.push('}');
   if (c.diagnostics.some((d) => d.severity === 'error')) return failed(c);
-  const { source: text, nodeLines } = assemble(c, MATERIAL_HEADER, { lines: entry, ranges }, []);
+  const { source: text, nodeLines } = assemble(c, options.tangents ? TANGENT_HEADER : MATERIAL_HEADER, { lines: entry, ranges }, []);
   return { source: text, uniforms: c.uniforms, nodeLines, diagnostics: c.diagnostics };
 }
 
