@@ -5,8 +5,6 @@
  * UVs (v up the image) so that b = w n x t points up the image, as glTF reads a normal map.
  * MikkTSpace takes unwelded triangles; its corners are welded back per vertex and tangent.
  */
-import type { MeshData } from '../render/Device';
-import { shapeMesh, type Shape } from '../render/shapes/shapeMesh';
 import type { MeshBounds, SurfaceMesh } from '../mesh/index';
 import { requireUvs } from './uvChecks';
 
@@ -128,28 +126,4 @@ function fixTangents(tangents: Float32Array, normals: Float32Array): void {
     const l = Math.hypot(t[0], t[1], t[2]) || 1;
     for (let k = 0; k < 3; k++) tangents[i + k] = t[k] / l;
   }
-}
-
-/** A built-in shape as a SurfaceMesh: its UVs in glTF's convention (v = 0 at the image's top). */
-export function shapeSurface(shape: Exclude<Shape, 'slice'>): SurfaceMesh {
-  const data: MeshData = shapeMesh(shape);
-  if (!data.indices) throw new Error(`the ${shape} mesh has no indices`);
-  const uvs = data.uvs.slice();
-  for (let i = 1; i < uvs.length; i += 2) uvs[i] = 1 - uvs[i];
-  const min: [number, number, number] = [Infinity, Infinity, Infinity];
-  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < data.positions.length; i += 3)
-    for (let k = 0; k < 3; k++) {
-      min[k] = Math.min(min[k], data.positions[i + k]);
-      max[k] = Math.max(max[k], data.positions[i + k]);
-    }
-  return {
-    name: shape,
-    positions: data.positions,
-    normals: data.normals,
-    uvs,
-    tangents: null,
-    indices: data.indices,
-    bounds: { min, max },
-  };
 }

@@ -8,7 +8,7 @@
  */
 import { compileMaterial } from '../compiler/material';
 import type { CompileResult } from '../compiler/types';
-import { mapChannels, mapMain, type MapSpec } from '../export/maps';
+import { mapChannels, type MapSpec } from '../export/maps';
 import type { GraphDocument } from '../graph/types';
 
 /**
@@ -49,8 +49,7 @@ void main() {
 }
 `;
 
-/** The material compiled for one map, drawn with the mesh tangents, and its fragment source with the map's main(). */
-export function bakeMaterial(doc: GraphDocument, map: MapSpec): { compiled: CompileResult; fragmentSource: string | null } {
-  const compiled = compileMaterial(doc, { channels: mapChannels(map), tangents: true });
-  return { compiled, fragmentSource: compiled.source ? `${compiled.source}${mapMain(map)}` : null };
+/** The material of one map compiled for the bake (drawn with the mesh tangents); link it with BAKE_VERTEX_SHADER and mapMain(map). */
+export function bakeMaterial(doc: GraphDocument, map: MapSpec): CompileResult {
+  return compileMaterial(doc, { channels: mapChannels(map), tangents: true });
 }

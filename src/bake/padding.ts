@@ -64,3 +64,21 @@ export function applyPadding(image: Float32Array, sources: Int32Array, channels 
     for (let c = 0; c < channels; c++) image[d + c] = image[o + c];
   }
 }
+
+/**
+ * Gives the texels padding left empty (source -1) the mean of the covered texels, per
+ * channel: the smallest mipmaps average towards it anyway, and an opaque material's alpha
+ * stays 1 there (an empty texel of alpha 0 would make the whole map translucent).
+ */
+export function fillBackground(image: Float32Array, sources: Int32Array, channels = 4): void {
+  const sum = new Float64Array(channels);
+  let count = 0;
+  for (let i = 0; i < sources.length; i++)
+    if (sources[i] === i) {
+      count++;
+      for (let c = 0; c < channels; c++) sum[c] += image[i * channels + c];
+    }
+  if (!count) return;
+  for (let i = 0; i < sources.length; i++)
+    if (sources[i] < 0) for (let c = 0; c < channels; c++) image[i * channels + c] = sum[c] / count;
+}

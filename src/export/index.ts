@@ -13,7 +13,7 @@ export {
 } from './maps';
 export { PRESETS, PRESET_NAMES, setName, fileName, type Preset, type PresetFile, type PresetName } from './presets';
 export { blenderScript } from './blenderScript';
-export { materialGlb, type GlbMaps, type GlbOptions } from './glb';
+export { materialGlb, type GlbMaps, type GlbMesh, type GlbOptions } from './glb';
 export { materialxDocument } from './materialx';
 export { encodeMapPng, crc32, pngChunk, pngFile, type MapImage } from './mapPng';
 export { renderFloats, type FloatDevice, type FloatOptions, type MaterialProgram } from './renderFloats';

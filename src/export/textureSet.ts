@@ -7,7 +7,7 @@
  */
 import type { GraphDocument } from '../graph/types';
 import { blenderScript } from './blenderScript';
-import { materialGlb } from './glb';
+import { materialGlb, type GlbMesh } from './glb';
 import { encodeMap, HEIGHT_IN_NORMAL, mapSpec, type MapId, type MapSpec } from './maps';
 import type { MapImage } from './mapPng';
 import { materialxDocument } from './materialx';
@@ -23,6 +23,8 @@ export interface TextureSetOptions {
   readonly tileable?: boolean;
   /** Also write `{name}.glb`: the glTF material on a plane, its maps embedded. */
   readonly glb?: boolean;
+  /** The GLB's mesh instead of the plane (a bake's, with the UVs its maps were baked into). */
+  readonly glbMesh?: GlbMesh;
   /** Only these maps of the preset (all when absent); the GLB still gets the maps it needs. */
   readonly maps?: readonly MapId[];
 }
@@ -113,6 +115,7 @@ export async function textureSet(
       },
       {
         name: options.name,
+        mesh: options.glbMesh,
         tileable: options.tileable,
         translucent: base.samples.some((v, i) => i % 4 === 3 && v < 255),
       },

@@ -6,6 +6,7 @@
  */
 import { compileMaterial, type MaterialChannel } from '../compiler/material';
 import { mapGlslLog } from '../compiler/mapGlslLog';
+import type { CompileResult } from '../compiler/types';
 import type { Diagnostic } from '../graph/diagnostic';
 import type { GraphDocument } from '../graph/types';
 import { renderFloats as renderOn, type FloatOptions, type MaterialProgram } from '../export/renderFloats';
@@ -25,12 +26,17 @@ export function materialProgram(
   main: string,
 ): MaterialProgram {
   const material = compileMaterial(doc, { channels, planar: view.shape === 'slice' });
+  const vertex = view.shape === 'slice' ? sliceVertexShader(view.sliceDepth ?? 0) : shapeVertexShader();
+  return linkMaterial(material, vertex, main);
+}
+
+/** Links a compiled material (compileMaterial) with `vertex` and `main` on the shared device; a TexgraphError naming the nodes when either fails. */
+export function linkMaterial(material: CompileResult, vertex: string, main: string): MaterialProgram {
   if (!material.source)
     throw new TexgraphError(
       describeDiagnostics(material.diagnostics) || 'the graph did not compile',
       material.diagnostics,
     );
-  const vertex = view.shape === 'slice' ? sliceVertexShader(view.sliceDepth ?? 0) : shapeVertexShader();
   const linked = sharedProgram(vertex, `${material.source}${main}`);
   if (!linked.ok) {
     // Driver errors in the graph's lines name their node (main is appended after them).

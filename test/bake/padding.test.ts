@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { applyPadding, defaultPadding, paddingSources } from '../../src/bake/padding';
+import { applyPadding, defaultPadding, fillBackground, paddingSources } from '../../src/bake/padding';
 
 /** A width x height coverage mask from rows of '#' (covered) and '.' (empty). */
 function mask(rows: string[]): { covered: Uint8Array; width: number; height: number } {
@@ -57,5 +57,21 @@ describe('defaultPadding', () => {
     expect(defaultPadding(1024)).toBe(8);
     expect(defaultPadding(4096)).toBe(32);
     expect(defaultPadding(16)).toBe(1);
+  });
+});
+
+describe('fillBackground', () => {
+  it('gives the texels beyond the padding the mean of the covered texels and leaves the others', () => {
+    const { covered, width, height } = mask(['#..#', '....']);
+    const image = new Float32Array(width * height * 2);
+    image.set([1, 0.5], 0);
+    image.set([3, 1.5], 3 * 2);
+    image.set([7, 7], 1 * 2); // padded: keeps its value
+    const sources = paddingSources(covered, width, height, 0);
+    sources[1] = 0;
+    fillBackground(image, sources, 2);
+    expect([...image.subarray(2 * 2, 3 * 2)]).toEqual([2, 1]);
+    expect([...image.subarray(4 * 2)]).toEqual([2, 1, 2, 1, 2, 1, 2, 1]);
+    expect([...image.subarray(0, 2 * 2)]).toEqual([1, 0.5, 7, 7]);
   });
 });
