@@ -53,7 +53,8 @@ function cubeAtlas(): MeshData {
   const mesh = cubeMesh();
   const uvs = mesh.uvs.slice();
   const perFace = mesh.positions.length / 3 / 6;
-  for (let f = 0; f < 6; f++) place(uvs, f * perFace, (f + 1) * perFace, (f % 3) / 3, 1 - (Math.floor(f / 3) + 1) / 3, 1 / 3, 1 / 3);
+  for (let f = 0; f < 6; f++)
+    place(uvs, f * perFace, (f + 1) * perFace, (f % 3) / 3, 1 - (Math.floor(f / 3) + 1) / 3, 1 / 3, 1 / 3);
   return { ...mesh, uvs };
 }
 

@@ -52,13 +52,10 @@ export function overlapShare(uvs: Float32Array, indices: Uint32Array, size: numb
       by = uvs[indices[t + 1] * 2 + 1] * size;
     const cx = uvs[indices[t + 2] * 2] * size,
       cy = uvs[indices[t + 2] * 2 + 1] * size;
-    let area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    const area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
     if (!(Math.abs(area) > 0)) continue;
-    if (area < 0) {
-      // One winding for every triangle, so a shared edge runs opposite ways in its two triangles.
-      [ax, ay, bx, by] = [bx, by, ax, ay];
-      area = -area;
-    }
+    // One winding for every triangle, so a shared edge runs opposite ways in its two triangles.
+    if (area < 0) [ax, ay, bx, by] = [bx, by, ax, ay];
     const x0 = Math.max(0, Math.floor(Math.min(ax, bx, cx)));
     const x1 = Math.min(size - 1, Math.ceil(Math.max(ax, bx, cx)));
     const y0 = Math.max(0, Math.floor(Math.min(ay, by, cy)));

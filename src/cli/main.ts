@@ -4,6 +4,7 @@
  */
 import { closeSharedDevice } from '../node/sharedDevice';
 import type { Command } from './command';
+import { bakeCommand } from './commands/bake';
 import { compileCommand } from './commands/compile';
 import { goldenCommand } from './commands/golden';
 import { exportCommand } from './commands/export';
@@ -20,6 +21,7 @@ const commands: readonly Command[] = [
   compileCommand,
   renderCommand,
   exportCommand,
+  bakeCommand,
   sampleCommand,
   goldenCommand,
 ];

@@ -234,7 +234,12 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
   set('return m;');
   entry.push('}');
   if (c.diagnostics.some((d) => d.severity === 'error')) return failed(c);
-  const { source: text, nodeLines } = assemble(c, options.tangents ? TANGENT_HEADER : MATERIAL_HEADER, { lines: entry, ranges }, []);
+  const { source: text, nodeLines } = assemble(
+    c,
+    options.tangents ? TANGENT_HEADER : MATERIAL_HEADER,
+    { lines: entry, ranges },
+    [],
+  );
   return { source: text, uniforms: c.uniforms, nodeLines, diagnostics: c.diagnostics };
 }
 

@@ -9,7 +9,7 @@ import { bakeMesh, type BakeMesh } from '../bake/bakeMesh';
 import { shapeSurface } from '../bake/bakeShapes';
 import { bakeRenderer } from '../bake/bakeRenderer';
 import { BakeError, uvWarnings } from '../bake/uvChecks';
-import { mapMain, type PresetName } from '../export/index';
+import { mapMain, mapSpec, type MapId, type PresetName } from '../export/index';
 import { textureSet } from '../export/textureSet';
 import type { GraphDocument } from '../graph/types';
 import { MAX_MESH_TRIANGLES, textureSpaceMatrix, triangleCount, type SurfaceMesh } from '../mesh/index';
@@ -47,36 +47,7 @@ export interface BakeResult {
 
 /** Bakes `doc`'s material onto `target`; a TexgraphError for a graph that does not compile or a mesh that cannot be baked. */
 export async function bake(doc: GraphDocument, target: BakeTarget, options: BakeOptions): Promise<BakeResult> {
-  const surface = 'mesh' in target ? target.mesh : shapeSurface(target.shape);
-  if (triangleCount(surface) > MAX_MESH_TRIANGLES)
-    throw new TexgraphError(
-      `${surface.name} has ${triangleCount(surface).toLocaleString('en')} triangles; a bake takes at most ` +
-        `${MAX_MESH_TRIANGLES.toLocaleString('en')}: decimate it first (Blender: the Decimate modifier)`,
-    );
-  let mesh: BakeMesh;
-  let warnings: string[];
-  try {
-    mesh = bakeMesh(surface, generateTangents);
-    warnings = uvWarnings(surface, options.size);
-  } catch (e) {
-    throw e instanceof BakeError ? new TexgraphError(e.message) : e;
-  }
-  // The built-in shapes are drawn in object space, as the preview shows them.
-  const textureSpace = 'mesh' in target ? textureSpaceMatrix(surface.bounds) : IDENTITY;
-  const device = sharedDevice();
-  const renderer = bakeRenderer({
-    device,
-    mesh,
-    textureSpace,
-    link: (map) => linkMaterial(bakeMaterial(doc, map), BAKE_VERTEX_SHADER, mapMain(map)),
-    linkCoverage: () => {
-      const linked = sharedProgram(BAKE_VERTEX_SHADER, COVERAGE_FRAGMENT_SHADER);
-      if (!linked.ok) throw new Error(`the bake's coverage program failed: ${linked.error.log}`);
-      return linked.program;
-    },
-    encodePng: (image) => encodeMapPng(image, options.level),
-    padding: options.padding,
-  });
+  const { mesh, warnings, renderer } = prepare(doc, target, options);
   let files;
   try {
     files = await textureSet(
@@ -101,6 +72,57 @@ export async function bake(doc: GraphDocument, target: BakeTarget, options: Bake
     files: kept.map((f) => ({ ...f, bytes: Buffer.from(f.bytes.buffer, f.bytes.byteOffset, f.bytes.length) })),
     warnings,
   };
+}
+
+/** The raw floats of one baked map (RGBA per texel as mapMain writes them, padded, rows top to bottom, the top at glTF's v = 0). */
+export function bakeMap(
+  doc: GraphDocument,
+  target: BakeTarget,
+  map: MapId,
+  options: Pick<BakeOptions, 'size' | 'padding'>,
+): Float32Array {
+  const { renderer } = prepare(doc, target, { ...options, name: 'map' });
+  try {
+    return renderer.renderMap(mapSpec(map), options.size, false) as Float32Array;
+  } finally {
+    renderer.dispose();
+  }
+}
+
+/** The mesh with its tangents, the UV warnings and the renderer of a bake. */
+function prepare(doc: GraphDocument, target: BakeTarget, options: BakeOptions) {
+  const surface = 'mesh' in target ? target.mesh : shapeSurface(target.shape);
+  if (triangleCount(surface) > MAX_MESH_TRIANGLES)
+    throw new TexgraphError(
+      `${surface.name} has ${triangleCount(surface).toLocaleString('en')} triangles; a bake takes at most ` +
+        `${MAX_MESH_TRIANGLES.toLocaleString('en')}: decimate it first (Blender: the Decimate modifier)`,
+    );
+  let mesh: BakeMesh;
+  let warnings: string[];
+  try {
+    mesh = bakeMesh(surface, generateTangents);
+    warnings = uvWarnings(surface, options.size);
+  } catch (e) {
+    throw e instanceof BakeError ? new TexgraphError(e.message) : e;
+  }
+  // A mesh in the document's texture space (its transform, when it has one); the built-in
+  // shapes in object space, as the preview shows them.
+  const textureSpace = 'mesh' in target ? textureSpaceMatrix(surface.bounds, doc.mesh?.transform) : IDENTITY;
+  const device = sharedDevice();
+  const renderer = bakeRenderer({
+    device,
+    mesh,
+    textureSpace,
+    link: (map) => linkMaterial(bakeMaterial(doc, map), BAKE_VERTEX_SHADER, mapMain(map)),
+    linkCoverage: () => {
+      const linked = sharedProgram(BAKE_VERTEX_SHADER, COVERAGE_FRAGMENT_SHADER);
+      if (!linked.ok) throw new Error(`the bake's coverage program failed: ${linked.error.log}`);
+      return linked.program;
+    },
+    encodePng: (image) => encodeMapPng(image, options.level),
+    padding: options.padding,
+  });
+  return { mesh, warnings, renderer };
 }
 
 const IDENTITY = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];

@@ -4,7 +4,12 @@ import { applyPadding, defaultPadding, fillBackground, paddingSources } from '..
 /** A width x height coverage mask from rows of '#' (covered) and '.' (empty). */
 function mask(rows: string[]): { covered: Uint8Array; width: number; height: number } {
   const width = rows[0].length;
-  const covered = new Uint8Array(rows.join('').split('').map((c) => (c === '#' ? 1 : 0)));
+  const covered = new Uint8Array(
+    rows
+      .join('')
+      .split('')
+      .map((c) => (c === '#' ? 1 : 0)),
+  );
   return { covered, width, height: rows.length };
 }
 
