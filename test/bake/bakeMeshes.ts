@@ -50,9 +50,13 @@ export function islandSphere(segments = 8, rings = 6): SurfaceMesh {
   };
 }
 
-/** Looks up the object-space point at a glTF uv (u, v), with its smallest barycentric coordinate; null outside every triangle. */
+/**
+ * Looks up the object-space point at a glTF uv (u, v), with its smallest barycentric
+ * coordinate; null outside every triangle (grown by `slack` in barycentric units).
+ */
 export function surfaceLocator(
   mesh: Pick<SurfaceMesh, 'positions' | 'uvs' | 'indices'>,
+  slack = 0,
 ): (u: number, v: number) => { point: [number, number, number]; inset: number } | null {
   const uvs = mesh.uvs!;
   const { indices, positions } = mesh;
@@ -82,7 +86,7 @@ export function surfaceLocator(
       const wb = ((u - ax) * (cy - ay) - (v - ay) * (cx - ax)) / area;
       const wc = ((bx - ax) * (v - ay) - (by - ay) * (u - ax)) / area;
       const wa = 1 - wb - wc;
-      if (wa < 0 || wb < 0 || wc < 0) continue;
+      if (wa < -slack || wb < -slack || wc < -slack) continue;
       const point = [0, 1, 2].map(
         (k) => wa * positions[a * 3 + k] + wb * positions[b * 3 + k] + wc * positions[c * 3 + k],
       );
