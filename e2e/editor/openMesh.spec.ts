@@ -1,12 +1,16 @@
 /**
  * A mesh dropped on the editor: the main preview shows it (its pixels are not the
  * sphere's), a parameter edit and the inspector's texture scale are uniforms (one undo step
- * each), a reload brings it back from IndexedDB, a broken file says why and keeps the graph
+ * each), a reload brings it back from IndexedDB, Export texture set… bakes onto it (a GLB the
+ * Khronos validator passes), a broken file says why and keeps the graph
  * and the mesh shown, a channel view draws on it, and a document naming a mesh this browser
  * lacks opens on the sphere with a notice.
  */
+import { readFileSync } from 'node:fs';
 import { deflateRawSync } from 'node:zlib';
 import { expect, test, type Page } from '@playwright/test';
+// @ts-expect-error gltf-validator ships no type declarations
+import { validateBytes } from 'gltf-validator';
 import { docJson, mainPixels, settle, stats } from './app';
 
 test.use({ viewport: { width: 1280, height: 800 } });
@@ -139,7 +143,7 @@ function covered(p: { data: number[] }): number {
   return n / (p.data.length / 4);
 }
 
-test('a dropped GLB shows in the preview, edits on it are uniforms, a reload brings it back, a broken file keeps it, channels draw on it, a missing one is the sphere', async ({
+test('a dropped GLB shows in the preview, edits on it are uniforms, a reload brings it back, a bake downloads a valid GLB, a broken file keeps it, channels draw on it, a missing one is the sphere', async ({
   page,
 }, info) => {
   await page.goto(`/${smallGraphHash()}`);
@@ -196,6 +200,28 @@ test('a dropped GLB shows in the preview, edits on it are uniforms, a reload bri
   await settleMesh(page);
   expect(await page.evaluate(() => (window as any).__texgraph.app.main.shape)).toBe('mesh');
   expect(differing(slab, await mainPixels(page))).toBeLessThan(0.01);
+
+  // Export texture set… bakes onto the mesh: one GLB of its 24 vertices with the maps embedded
+  await page.locator('[data-menu=File]').dispatchEvent('pointerdown');
+  await page.locator('.tg-dropdown-item', { hasText: 'Export texture set…' }).click();
+  const exportDialog = page.locator('.tg-dialog');
+  await exportDialog.locator('[name=size]').selectOption('256');
+  await exportDialog.locator('[name=bake]').check();
+  await page.screenshot({ path: info.outputPath('bake-dialog-1280x800.png') });
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 120_000 }),
+    exportDialog.locator('button', { hasText: 'Export' }).click(),
+  ]);
+  expect(download.suggestedFilename()).toBe('noise.glb');
+  const glb = readFileSync((await download.path())!);
+  expect(glb.toString('latin1', 0, 4)).toBe('glTF');
+  const gltf = JSON.parse(glb.toString('utf8', 20, 20 + glb.readUInt32LE(12)));
+  expect(gltf.accessors[gltf.meshes[0].primitives[0].attributes.POSITION].count).toBe(24);
+  expect(gltf.images.length).toBeGreaterThan(0);
+  expect(gltf.materials[0].pbrMetallicRoughness.baseColorTexture).toBeDefined();
+  const report = await validateBytes(new Uint8Array(glb), { writeTimestamp: false });
+  expect(report.issues.numErrors).toBe(0);
+  expect(report.issues.numWarnings).toBe(0);
 
   // a broken file: a message, and the graph and the mesh stay
   await drop(page, [{ name: 'broken.glb', bytes: [...Buffer.from('glTF this is not a mesh')] }]);

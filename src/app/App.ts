@@ -468,6 +468,7 @@ export class App implements AppCommandTarget {
       device: this.device,
       doc: this.editor.doc,
       codeHeld: this.trust.holding && codeNodesOf(this.editor.doc).length > 0,
+      mesh: this.meshes.current,
       status: (message, kind) => this.status(message, kind),
     });
   }
