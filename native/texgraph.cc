@@ -17,7 +17,7 @@
 
 namespace {
 
-constexpr GLuint kPosition = 0, kNormal = 1, kUv = 2;
+constexpr GLuint kPosition = 0, kNormal = 1, kUv = 2, kTangent = 3;
 
 struct Mesh {
   GLuint vao = 0;
@@ -293,6 +293,7 @@ class Context : public Napi::ObjectWrap<Context> {
     glBindAttribLocation(p, kPosition, "a_position");
     glBindAttribLocation(p, kNormal, "a_normal");
     glBindAttribLocation(p, kUv, "a_uv");
+    glBindAttribLocation(p, kTangent, "a_tangent");
     glLinkProgram(p);
     glDeleteShader(v);
     glDeleteShader(f);
@@ -374,7 +375,8 @@ class Context : public Napi::ObjectWrap<Context> {
     return env.Undefined();
   }
 
-  // createMesh(positions, normals, uvs, indices | null): a vertex array id.
+  // createMesh(positions, normals, uvs, indices | null, tangents | null): a vertex array id.
+  // Without tangents a_tangent reads the generic attribute, (0, 0, 0, 1) unless set.
   Napi::Value CreateMesh(const Napi::CallbackInfo& info) {
     Napi::Env env = info.Env();
     auto pos = Array<float>(info, 0, "positions", napi_float32_array);
@@ -391,6 +393,12 @@ class Context : public Napi::ObjectWrap<Context> {
       for (size_t i = 0; i < idx.ElementLength(); i++) {
         if (idx[i] >= n) throw Napi::RangeError::New(env, "texgraph: mesh index out of range");
       }
+    }
+    bool tangents = info.Length() > 4 && !info[4].IsNull() && !info[4].IsUndefined();
+    Napi::TypedArrayOf<float> tan;
+    if (tangents) {
+      tan = Array<float>(info, 4, "tangents", napi_float32_array);
+      if (tan.ElementLength() != n * 4) throw Napi::RangeError::New(env, "texgraph: mesh arrays disagree (need 4 tangent floats per vertex)");
     }
     Current(env);
     Mesh mesh;
@@ -410,6 +418,7 @@ class Context : public Napi::ObjectWrap<Context> {
     attrib(kPosition, pos.Data(), pos.ElementLength(), 3);
     attrib(kNormal, nrm.Data(), nrm.ElementLength(), 3);
     attrib(kUv, uv.Data(), uv.ElementLength(), 2);
+    if (tangents) attrib(kTangent, tan.Data(), tan.ElementLength(), 4);
     if (indexed) {
       GLuint b = 0;
       glGenBuffers(1, &b);

@@ -28,7 +28,20 @@ export type {
   RampStop,
   RampValue,
   Scope,
+  DocumentMesh,
+  TextureTransform,
   ViewState,
 } from './graph/types';
+export {
+  DEFAULT_TEXTURE_TRANSFORM,
+  MAX_MESH_TRIANGLES,
+  MESH_EXTENSIONS,
+  MeshError,
+  hashMeshFiles,
+  meshFrame,
+  readMesh,
+  textureSpaceMatrix,
+} from './mesh';
+export type { MeshBounds, MeshFile, ReadMeshResult, SurfaceMesh } from './mesh';
 export { libraryNodes } from './nodes/library';
 export type { InputSpec, NodeCategory, NodeDefinition, SettingSpec, Widget } from './nodes/types';

@@ -11,6 +11,8 @@ export * from './core';
 export { render, renderToPng, SHAPES, type Image, type RenderOptions, type Shape } from './node/render';
 export { sampleGraph, sampleGraph as sample, type SampleOptions, type SampleValue } from './node/sample';
 export { DEFAULT_CAMERA, type OrbitCamera } from './render/OrbitCamera';
+export { readMeshFile } from './node/readMeshFile';
+export { MIN_DISPLACEMENT_DENSITY, meshDensity } from './render/meshDisplacement';
 export type { DeviceInfo } from './render/Device';
 export { closeSharedDevice } from './node/sharedDevice';
 export { TexgraphError } from './node/TexgraphError';

@@ -102,7 +102,7 @@ export class EglDevice implements Device {
 
   createMesh(mesh: MeshData): MeshHandle {
     this.alive();
-    const id = this.gl.createMesh(mesh.positions, mesh.normals, mesh.uvs, mesh.indices ?? null);
+    const id = this.gl.createMesh(mesh.positions, mesh.normals, mesh.uvs, mesh.indices ?? null, mesh.tangents ?? null);
     const indexed = mesh.indices !== undefined;
     const count = indexed ? mesh.indices!.length : mesh.positions.length / 3;
     this.meshes.set(id, { count, indexed, points: mesh.mode === 'points' });

@@ -32,7 +32,14 @@ export interface NativeContext {
   useProgram(program: number): void;
   /** kind: 0..3 vec1..vec4 (float), 4 int, 5 mat3, 6 mat4; `count` array elements. */
   uniform(location: number, kind: number, values: Float32Array | Int32Array, count: number): void;
-  createMesh(positions: Float32Array, normals: Float32Array, uvs: Float32Array, indices: Uint32Array | null): number;
+  /** `tangents`: xyzw per vertex for a_tangent, or null. */
+  createMesh(
+    positions: Float32Array,
+    normals: Float32Array,
+    uvs: Float32Array,
+    indices: Uint32Array | null,
+    tangents?: Float32Array | null,
+  ): number;
   deleteMesh(mesh: number): void;
   /** mode 0 triangles, 1 points. */
   drawMesh(mesh: number, mode: number, count: number, indexed: boolean): void;

@@ -4,7 +4,9 @@
  */
 import type { Writable } from 'node:stream';
 import type { CompileTarget } from '../compiler/types';
-import type { GraphDocument } from '../graph/types';
+import type { GraphDocument, TextureTransform } from '../graph/types';
+import type { SurfaceMesh } from '../mesh/surfaceMesh';
+import { displacesMesh } from '../render/meshDisplacement';
 import type { OrbitCamera } from '../render/OrbitCamera';
 import { shapeProblem, type Shape } from '../render/shapes/shapeMesh';
 
@@ -22,6 +24,13 @@ export interface RenderOptions {
   readonly height: number;
   /** 'slice' (the 2D slice, default) or a solid under the orbit camera. */
   readonly shape?: Shape;
+  /**
+   * A user's mesh (readMesh, readMeshFile) drawn instead of a shape: framed, lit as the
+   * solids, displaced when dense enough (MIN_DISPLACEMENT_DENSITY). Not with shape 'slice'.
+   */
+  readonly mesh?: SurfaceMesh;
+  /** Where the texture sits on `mesh`; the document's mesh.transform when absent. */
+  readonly meshTransform?: TextureTransform;
   /** tg_time in seconds; 0 when absent. */
   readonly time?: number;
   /** The graph output (default) or one node's port. */
@@ -59,11 +68,21 @@ function job(doc: GraphDocument, options: RenderOptions): StripJob {
   }
   const problem = options.shape === undefined ? null : shapeProblem(options.shape);
   if (problem) throw new TexgraphError(problem);
-  const shape = options.shape ?? 'slice';
+  if (options.mesh && options.shape !== undefined)
+    throw new TexgraphError(
+      `a mesh is drawn instead of a shape: give mesh or shape, not both (got shape ${options.shape})`,
+    );
+  if (options.mesh && options.tileable)
+    throw new TexgraphError('a mesh cannot be tileable: only the 2D slice can repeat');
+  const shape = options.mesh ? 'sphere' : (options.shape ?? 'slice');
   if (options.tileable && shape !== 'slice')
     throw new TexgraphError(`--tileable needs --shape slice (got ${shape}): only the 2D slice can repeat`);
+  const transform = options.meshTransform ?? doc.mesh?.transform;
   const view: SurfaceView = {
     shape,
+    ...(options.mesh
+      ? { mesh: { mesh: options.mesh, displace: displacesMesh(options.mesh), ...(transform ? { transform } : {}) } }
+      : {}),
     time: options.time ?? 0,
     ...(options.camera ? { camera: options.camera } : {}),
     ...(options.sliceRect ? { sliceRect: options.sliceRect } : {}),

@@ -6,6 +6,7 @@
  */
 import type { MeshHandle, ProgramHandle, TargetFormat, TargetHandle, UniformInput } from '../render/Device';
 import { shapeMesh, type Shape } from '../render/shapes/shapeMesh';
+import { surfaceMeshData } from '../render/shapes/surfaceMeshData';
 import { viewUniforms, type SurfaceView } from '../render/surfaceView';
 import type { EglDevice } from './EglDevice';
 
@@ -90,7 +91,24 @@ export async function renderStrips(
   const tileW = Math.min(width, maxTile);
   const maxStrip = options.maxStripBytes ?? 32 * 1024 * 1024;
   const tileH = Math.max(1, Math.min(height, maxTile, Math.floor(maxStrip / (width * 4))));
-  const mesh = meshFor(device, job.view.shape);
+  // A user's mesh is uploaded for this render only: it can be large, and the next render may not use it.
+  const own = job.view.mesh ? device.createMesh(surfaceMeshData(job.view.mesh.mesh)) : null;
+  try {
+    await drawStrips(device, job, own ?? meshFor(device, job.view.shape), sink, { tileW, tileH }, options);
+  } finally {
+    if (own) device.deleteMesh(own);
+  }
+}
+
+async function drawStrips(
+  device: EglDevice,
+  job: StripJob,
+  mesh: MeshHandle,
+  sink: StripSink,
+  { tileW, tileH }: { readonly tileW: number; readonly tileH: number },
+  options: StripOptions,
+): Promise<void> {
+  const { width, height } = job;
   // Only solids need a depth buffer; the plane skips its memory and clears.
   const target = targetFor(device, tileW, tileH, job.tileable ? 'rgba32f' : 'rgba8', job.view.shape !== 'slice');
   const strip = new Uint8Array(width * tileH * 4);

@@ -15,13 +15,18 @@ import { litFragment } from './preview/litFragment';
 export const NO_DISPLACEMENT =
   '#version 300 es\nprecision highp float;\nprecision highp int;\nfloat tg_displacement() { return 0.0; }\n';
 
-/** The program sources of a lit solid; `vertexChunk` is the compiler's vertex stage without main (compile with stage 'vertex', vertexMain false). */
+/**
+ * The program sources of a lit solid; `vertexChunk` is the compiler's vertex stage without
+ * main (compile with stage 'vertex', vertexMain false). `mesh`: a user's mesh (tg_model and
+ * tg_textureSpace uniforms; see displacedVertexShader).
+ */
 export function litSolidSources(
   fragmentSource: string,
   vertexChunk?: string,
+  options: { readonly mesh?: boolean } = {},
 ): { readonly vertexSource: string; readonly fragmentSource: string } {
   return {
-    vertexSource: displacedVertexShader(vertexChunk ?? NO_DISPLACEMENT),
+    vertexSource: displacedVertexShader(vertexChunk ?? NO_DISPLACEMENT, options),
     fragmentSource: litFragment(fragmentSource, { shadingNormal: true }),
   };
 }

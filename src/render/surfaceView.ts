@@ -1,14 +1,29 @@
-/** What a render shows (shape, camera, slice, time) and the vertex-stage uniforms that say so. */
+/** What a render shows (shape or mesh, camera, slice, time) and the vertex-stage uniforms that say so. */
+import type { TextureTransform } from '../graph/types';
+import type { SurfaceMesh } from '../mesh/surfaceMesh';
+import { meshFrame, textureSpaceMatrix } from '../mesh/textureSpace';
 import type { UniformInput } from './Device';
 import type { Shape } from './shapes/shapeMesh';
 import { viewProjection, type OrbitCamera } from './OrbitCamera';
-import { framedCamera } from './framedCamera';
+import { framedCamera, framedMeshCamera } from './framedCamera';
 import { litSolidSources, litSolidUniforms } from './litSolid';
-import { sliceVertexShader, shapeVertexShader } from './vertexShaders';
+import { meshVertexShader, sliceVertexShader, shapeVertexShader } from './vertexShaders';
 
-/** A view of a texture: the 2D slice or a solid under the orbit camera. */
+/** A user's mesh in a view, and how the texture sits on it. */
+export interface ViewMesh {
+  readonly mesh: SurfaceMesh;
+  /** The document's mesh.transform; the bounding-box normalisation alone when absent. */
+  readonly transform?: TextureTransform;
+  /** Whether the graph's displacement moves its vertices (meshDisplacement.ts displacesMesh); false when absent. */
+  readonly displace?: boolean;
+}
+
+/** A view of a texture: the 2D slice, a solid or a user's mesh under the orbit camera. */
 export interface SurfaceView {
+  /** With `mesh`, a solid shape ('sphere' by convention): the mesh is drawn instead. */
   readonly shape: Shape;
+  /** A user's mesh drawn instead of the shape (lit and framed as the solids); never with shape 'slice'. */
+  readonly mesh?: ViewMesh;
   /** Seconds, passed as tg_time. */
   readonly time?: number;
   /** Solids only; when absent, DEFAULT_CAMERA's angles at the distance that frames the shape whole (framedCamera). */
@@ -38,6 +53,7 @@ export function viewVertexShader(
   displacement?: string,
   options: { readonly fixedDepth?: boolean } = {},
 ): string {
+  if (view.mesh) return meshVertexShader(view.mesh.displace ? displacement : undefined);
   if (view.shape !== 'slice') return shapeVertexShader(displacement);
   return sliceVertexShader(options.fixedDepth ? (view.sliceDepth ?? 0) : undefined);
 }
@@ -53,6 +69,7 @@ export function viewSources(
   vertexChunk?: string,
   options: { readonly fixedDepth?: boolean } = {},
 ): { readonly vertexSource: string; readonly fragmentSource: string } {
+  if (view.mesh) return litSolidSources(fragmentSource, view.mesh.displace ? vertexChunk : undefined, { mesh: true });
   if (view.shape !== 'slice') return litSolidSources(fragmentSource, vertexChunk);
   return { vertexSource: viewVertexShader(view, undefined, options), fragmentSource };
 }
@@ -68,7 +85,14 @@ export function viewUniforms(
     tg_time: { type: 'float', value: view.time ?? 0 },
     tg_tile: { type: 'vec4', value: tileTransform(width, height, tile) },
   };
-  if (view.shape === 'slice') {
+  if (view.mesh) {
+    const { mesh, transform } = view.mesh;
+    const camera = view.camera ?? framedMeshCamera(mesh, width / height);
+    uniforms.tg_viewProjection = { type: 'mat4', value: viewProjection(camera, width / height) };
+    uniforms.tg_model = { type: 'mat4', value: meshFrame(mesh.bounds) };
+    uniforms.tg_textureSpace = { type: 'mat4', value: textureSpaceMatrix(mesh.bounds, transform) };
+    Object.assign(uniforms, litSolidUniforms(camera));
+  } else if (view.shape === 'slice') {
     uniforms.tg_sliceRect = { type: 'vec4', value: view.sliceRect ?? [0, 0, 1, 1] };
     uniforms.tg_sliceDepth = { type: 'float', value: view.sliceDepth ?? 0 };
   } else {

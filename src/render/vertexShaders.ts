@@ -71,10 +71,7 @@ void main() {
   gl_Position = vec4(clip.xy * tg_tile.xy + tg_tile.zw * clip.w, clip.zw);
 }
 `;
-  if (!displacement) return HEADER + main;
-  if (/^\s*#version/.test(displacement)) return `${displacement.trimEnd()}\n${ATTRIBUTES}${main}`;
-  const time = /uniform\s+(highp\s+)?float\s+tg_time\s*;/.test(displacement) ? '' : 'uniform float tg_time;\n';
-  return `${HEADER}${time}${displacement.trimEnd()}\n${main}`;
+  return withDisplacement(main, displacement);
 }
 
 /** Points: vertex i lands on pixel (i mod width, i / width) of a tg_sampleSize target; tg_position = the point. */
@@ -97,9 +94,30 @@ void main() {
  * tg_position is the texture-space point tg_textureSpace * a_position (textureSpaceMatrix)
  * and the vertex is drawn at tg_model * a_position (meshFrame: the bounding box to the
  * built-in shapes' unit size). `displacement` as in shapeVertexShader; pass it only for a
- * mesh dense enough to displace (render/meshDisplacement.ts).
+ * mesh dense enough to displace (render/meshDisplacement.ts). The displacement is in the
+ * framed space's units, as on the built-in shapes.
  */
 export function meshVertexShader(displacement?: string): string {
-  void displacement;
-  throw new Error('not yet');
+  const main = `uniform mat4 tg_viewProjection;
+uniform vec4 tg_tile;
+uniform mat4 tg_model;
+uniform mat4 tg_textureSpace;
+void main() {
+  tg_position = (tg_textureSpace * vec4(a_position, 1.0)).xyz;
+  tg_normal = normalize(a_normal);
+  tg_uv = a_uv;
+  vec3 p = (tg_model * vec4(a_position, 1.0)).xyz${displacement ? ' + tg_normal * tg_displacement()' : ''};
+  vec4 clip = tg_viewProjection * vec4(p, 1.0);
+  gl_Position = vec4(clip.xy * tg_tile.xy + tg_tile.zw * clip.w, clip.zw);
+}
+`;
+  return withDisplacement(main, displacement);
+}
+
+/** `main` after the header, or after the displacement chunk (the compiler's vertex stage or bare GLSL). */
+function withDisplacement(main: string, displacement?: string): string {
+  if (!displacement) return HEADER + main;
+  if (/^\s*#version/.test(displacement)) return `${displacement.trimEnd()}\n${ATTRIBUTES}${main}`;
+  const time = /uniform\s+(highp\s+)?float\s+tg_time\s*;/.test(displacement) ? '' : 'uniform float tg_time;\n';
+  return `${HEADER}${time}${displacement.trimEnd()}\n${main}`;
 }

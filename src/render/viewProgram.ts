@@ -33,17 +33,20 @@ export function viewProgram(
   options: { readonly fixedDepth?: boolean } = {},
 ): ViewProgram | { readonly failed: CompileResult } {
   const displaced = view.shape !== 'slice' && target.kind === 'output';
+  const mesh = view.mesh !== undefined;
   // A solid showing a material (roughness, normal, bump... connected or set) is PBR-shaded.
   const shaded = displaced && usesMaterialInputs(doc);
   const fragment = shaded ? compileMaterial(doc) : compile(doc, { target });
   if (failed(fragment)) return { failed: fragment };
-  const vertex = displaced ? compile(doc, { target, stage: 'vertex', vertexMain: false }) : undefined;
+  // A mesh too coarse to displace (meshDisplacement.ts) needs no vertex stage of the graph.
+  const moves = displaced && (!mesh || view.mesh.displace === true);
+  const vertex = moves ? compile(doc, { target, stage: 'vertex', vertexMain: false }) : undefined;
   if (vertex && failed(vertex)) return { failed: vertex };
   if (shaded) {
     return {
       fragment,
       vertex,
-      vertexSource: litSolidSources('', vertex?.source).vertexSource,
+      vertexSource: litSolidSources('', vertex?.source, { mesh }).vertexSource,
       fragmentSource: fragment.source + materialShadingMain(),
       shading: materialViewUniforms('shaded', true),
     };

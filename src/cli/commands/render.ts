@@ -3,6 +3,8 @@ import { basename, join } from 'node:path';
 import { openAtomicOutput } from '../../node/atomicOutput';
 import { makeFolder } from '../../node/makeFolder';
 import { DEFAULT_PNG_LEVEL } from '../../node/PngWriter';
+import { MeshError } from '../../mesh/meshError';
+import { readMeshFile } from '../../node/readMeshFile';
 import { renderToPng, shapeProblem, SHAPES, type RenderOptions, type Shape } from '../../node/render';
 import { isWriteError, writeErrorMessage } from '../../node/writeErrors';
 import { choice, num, parse, size, str } from '../args';
@@ -19,7 +21,7 @@ import { parseShard, shardOf, type Shard } from '../shard';
 
 const MAX = 16384;
 
-const help = `Usage: texgraph render GRAPH -o OUT.png [--size WxH] [--shape SHAPE] [--time T] [--target NODE[:PORT]] [--tileable]
+const help = `Usage: texgraph render GRAPH -o OUT.png [--size WxH] [--shape SHAPE | --mesh FILE] [--time T] [--target NODE[:PORT]] [--tileable]
        texgraph render GRAPH... -o DIR [--shard K/N] [options]
 
 Renders GRAPH headless (Mesa EGL) into an 8-bit RGBA PNG. Large images render in tiles
@@ -41,6 +43,11 @@ Options:
                          sphere, cube or cylinder (solids under a three-quarter camera
                          that frames the whole shape, displaced by the graph's
                          displacement and lit by a headlight, as in the editor)
+  --mesh FILE            your own mesh instead of a shape: a .glb, a .gltf (its buffers
+                         next to it) or an .obj, framed and lit as the solids, the
+                         texture at its position normalised to its bounding box and
+                         moved by the graph's mesh transform; displaced by the graph
+                         only when dense enough (see the README, "Your own mesh")
   --time T               seconds, the value of Time nodes (default 0)
   --target NODE[:PORT]   render one node's output instead of the graph output
   --tileable             make the image repeat seamlessly (slice only): the slice is
@@ -148,6 +155,18 @@ async function renderOne(
   }
 }
 
+/** Reads --mesh once for every graph; its problems are the input's (exit 1), its warnings go to stderr. */
+async function loadMesh(path: string, io: CliIo): Promise<RenderOptions['mesh']> {
+  try {
+    const { mesh, warnings } = await readMeshFile(path);
+    for (const w of warnings) await write(io.stderr, `${w}\n`);
+    return mesh;
+  } catch (e) {
+    if (e instanceof MeshError) throw new CliError(e.message, EXIT.input, true);
+    throw e;
+  }
+}
+
 /** `texgraph render`. */
 export const renderCommand: Command = {
   name: 'render',
@@ -158,6 +177,7 @@ export const renderCommand: Command = {
       output: { type: 'string', short: 'o' },
       size: { type: 'string' },
       shape: { type: 'string' },
+      mesh: { type: 'string' },
       time: { type: 'string' },
       target: { type: 'string' },
       tileable: { type: 'boolean' },
@@ -173,16 +193,22 @@ export const renderCommand: Command = {
     const [width, height] = size(str(args, 'size') ?? '1024x1024', MAX, 'render');
     if (str(args, 'shape') === 'plane') throw usageError(`--shape: ${shapeProblem('plane')}`, 'render');
     const shape = choice<Shape>(args, 'shape', SHAPES, 'slice', 'render');
+    const meshPath = str(args, 'mesh');
+    if (meshPath !== undefined && str(args, 'shape') !== undefined)
+      throw usageError(`--mesh is drawn instead of a shape: give --mesh or --shape, not both`, 'render');
     const tileable = args.values.tileable === true;
+    if (meshPath !== undefined && tileable)
+      throw usageError('--tileable needs --shape slice: a mesh cannot repeat', 'render');
     if (tileable && shape !== 'slice')
       throw usageError(`--tileable needs --shape slice (got ${shape}): only the 2D slice can repeat`, 'render');
     const level = num(args, 'level', DEFAULT_PNG_LEVEL, 'render');
     if (!Number.isInteger(level) || level < 0 || level > 9)
       throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'render');
+    const mesh = meshPath === undefined ? undefined : await loadMesh(meshPath, io);
     const options: RenderSettings = {
       width,
       height,
-      shape,
+      ...(mesh ? { mesh } : { shape }),
       tileable,
       level,
       time: num(args, 'time', 0, 'render'),

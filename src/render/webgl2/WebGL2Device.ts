@@ -25,7 +25,7 @@ import { clearViewport } from './clearViewport';
 import { uploadUniform } from './uploadUniform';
 
 /** Attribute slots, bound before linking so one VAO serves every program. */
-export const ATTRIBUTE_LOCATIONS = { a_position: 0, a_normal: 1, a_uv: 2 } as const;
+export const ATTRIBUTE_LOCATIONS = { a_position: 0, a_normal: 1, a_uv: 2, a_tangent: 3 } as const;
 
 /** KHR_parallel_shader_compile's query (the extension object exposes no constants we can rely on). */
 const COMPLETION_STATUS_KHR = 0x91b1;
@@ -514,6 +514,8 @@ export class WebGL2Device implements Device {
     attribute(ATTRIBUTE_LOCATIONS.a_position, record.data.positions, 3);
     attribute(ATTRIBUTE_LOCATIONS.a_normal, record.data.normals, 3);
     attribute(ATTRIBUTE_LOCATIONS.a_uv, record.data.uvs, 2);
+    // Without tangents a_tangent reads the generic attribute, (0, 0, 0, 1) unless set.
+    if (record.data.tangents) attribute(ATTRIBUTE_LOCATIONS.a_tangent, record.data.tangents, 4);
     if (record.data.indices) {
       const buffer = gl.createBuffer();
       if (buffer) {
