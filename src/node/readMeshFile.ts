@@ -1,30 +1,58 @@
-/** A user's mesh from disk: the file (and, for a .gltf, the buffers and images it names) read and parsed by src/mesh. */
+/**
+ * Reads a mesh file from disk for the Node API and the CLI: a .glb or .obj alone, a .gltf
+ * with the buffers it names (found relative to its folder, as the glTF spec resolves URIs).
+ * Failures are MeshErrors naming the file as given.
+ */
 import { readFile } from 'node:fs/promises';
-import { basename, dirname, join } from 'node:path';
-import { MeshError, readMesh, type MeshFile, type ReadMeshResult } from '../mesh/index';
+import { dirname, resolve } from 'node:path';
+import { MeshError, readMesh, type MeshFile, type ReadMeshResult } from '../mesh/readMesh';
 
-/** Reads the .glb, .gltf or .obj at `path`; a MeshError naming the file when it or a file it names cannot be read. */
+/** Reads and parses the mesh at `path`. */
 export async function readMeshFile(path: string): Promise<ReadMeshResult> {
-  const read = async (file: string, name: string): Promise<MeshFile> => {
-    try {
-      return { name, bytes: new Uint8Array(await readFile(file)) };
-    } catch (e) {
-      throw new MeshError(`cannot read ${file}: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}`, name);
-    }
-  };
-  const main = await read(path, basename(path));
+  const main: MeshFile = { name: path, bytes: await readOrThrow(path, path) };
   const files = [main];
-  if (/\.gltf$/i.test(path)) {
-    let json: { buffers?: { uri?: string }[]; images?: { uri?: string }[] };
-    try {
-      json = JSON.parse(new TextDecoder().decode(main.bytes)) as typeof json;
-    } catch (e) {
-      throw new MeshError(`${main.name} is not JSON: ${(e as Error).message}`, main.name);
-    }
-    const uris = [...(json.buffers ?? []), ...(json.images ?? [])]
-      .map((b) => b.uri)
-      .filter((uri): uri is string => typeof uri === 'string' && !uri.startsWith('data:'));
-    for (const uri of new Set(uris)) files.push(await read(join(dirname(path), decodeURIComponent(uri)), uri));
-  }
+  if (/\.gltf$/i.test(path))
+    for (const uri of externalUris(main.bytes)) files.push({ name: uri, bytes: await readOrThrow(path, uri) });
   return readMesh(files);
+}
+
+/** The decoded URIs of a .gltf's external buffers (none when it is not JSON: readMesh says so). */
+function externalUris(bytes: Uint8Array): string[] {
+  let json: { buffers?: { uri?: unknown }[] };
+  try {
+    json = JSON.parse(new TextDecoder().decode(bytes));
+  } catch {
+    return [];
+  }
+  const uris = (Array.isArray(json?.buffers) ? json.buffers : [])
+    .map((b) => b?.uri)
+    .filter((uri): uri is string => typeof uri === 'string' && !uri.startsWith('data:'));
+  return [...new Set(uris.map((uri) => safeDecode(uri)))];
+}
+
+async function readOrThrow(main: string, name: string): Promise<Uint8Array> {
+  const path = name === main ? main : resolve(dirname(main), name);
+  try {
+    return new Uint8Array(await readFile(path));
+  } catch (e) {
+    const code = (e as NodeJS.ErrnoException).code;
+    const reason =
+      code === 'ENOENT'
+        ? 'no such file'
+        : code === 'EISDIR'
+          ? 'is a directory'
+          : code === 'EACCES' || code === 'EPERM'
+            ? 'permission denied'
+            : (e as Error).message;
+    const what = name === main ? 'cannot read the mesh' : `cannot read its buffer "${name}"`;
+    throw new MeshError(`${main}: ${what}: ${reason}`, main);
+  }
+}
+
+function safeDecode(uri: string): string {
+  try {
+    return decodeURIComponent(uri);
+  } catch {
+    return uri;
+  }
 }

@@ -1,7 +1,7 @@
 /**
  * A user's mesh (src/mesh SurfaceMesh) as the device's MeshData: its positions, normals,
- * indices, tangents when the file has them, and uvs (zeros when it has none, since the
- * shaders always declare a_uv).
+ * indices and tangents when the file has them; uvs are zeros when it has none, since every
+ * shader declares a_uv.
  */
 import type { SurfaceMesh } from '../../mesh/surfaceMesh';
 import type { MeshData } from '../Device';
@@ -11,7 +11,7 @@ export function surfaceMeshData(mesh: SurfaceMesh): MeshData {
     positions: mesh.positions,
     normals: mesh.normals,
     uvs: mesh.uvs ?? new Float32Array((mesh.positions.length / 3) * 2),
-    ...(mesh.tangents ? { tangents: mesh.tangents } : {}),
     indices: mesh.indices,
+    ...(mesh.tangents ? { tangents: mesh.tangents } : {}),
   };
 }
