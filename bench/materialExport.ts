@@ -18,7 +18,7 @@ const RUNS = 3;
 const MAPS: readonly MapId[] = ['baseColor', 'orm', 'normalOpenGL', 'height'];
 
 /** Perlin noise scaled 8x into a ramp (colour), the same noise as height and roughness. */
-const doc: GraphDocument = {
+export const materialDoc: GraphDocument = {
   format: 'texgraph/1',
   nodes: [
     { id: 'pos', type: 'input/position', position: [0, 0], params: {} },
@@ -44,17 +44,17 @@ const bench: Bench = {
     const colour: number[] = [];
     const set: number[] = [];
     // Warm-up: programs linked once, as a second export of the same graph finds them.
-    await render(doc, { width: 64, height: 64 });
-    for (const id of MAPS) renderMap(doc, id, 64);
+    await render(materialDoc, { width: 64, height: 64 });
+    for (const id of MAPS) renderMap(materialDoc, id, 64);
     for (let run = 0; run < RUNS; run++) {
       let start = performance.now();
-      await render(doc, { width: SIZE, height: SIZE });
+      await render(materialDoc, { width: SIZE, height: SIZE });
       colour.push(performance.now() - start);
       start = performance.now();
       await textureSet(
-        doc,
+        materialDoc,
         { preset: 'godot4', size: SIZE, name: 'bench', maps: MAPS },
-        { renderMap: (spec, size) => renderMap(doc, spec.id, size), encodePng: () => new Uint8Array(0) },
+        { renderMap: (spec, size) => renderMap(materialDoc, spec.id, size), encodePng: () => new Uint8Array(0) },
       );
       set.push(performance.now() - start);
     }

@@ -9,6 +9,7 @@ const BENCHES: readonly (() => Promise<{ default: Bench }>)[] = [
   () => import('./render'),
   () => import('./pngExport'),
   () => import('./materialExport'),
+  () => import('./bake'),
   () => import('./fractalFilter'),
   () => import('./codeNodes'),
 ];

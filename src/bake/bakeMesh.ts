@@ -60,17 +60,19 @@ function weld(
 ): Pick<BakeMesh, 'positions' | 'normals' | 'uvs' | 'tangents' | 'indices'> {
   const { indices } = mesh;
   const vertexCount = mesh.positions.length / 3;
+  const corners = indices.length;
   const first = new Int32Array(vertexCount).fill(-1); // the first new vertex of each original one
-  const next: number[] = []; // further new vertices of the same original one, a linked list
-  const origin: number[] = [];
-  const tangents: number[] = [];
-  const out = new Uint32Array(indices.length);
+  const next = new Int32Array(corners); // further new vertices of the same original one, a linked list
+  const origin = new Uint32Array(corners);
+  const tangents = new Float32Array(corners * 4);
+  const out = new Uint32Array(corners);
+  let count = 0;
   const same = (w: number, c: number) =>
     tangents[w * 4] === cornerTangents[c * 4] &&
     tangents[w * 4 + 1] === cornerTangents[c * 4 + 1] &&
     tangents[w * 4 + 2] === cornerTangents[c * 4 + 2] &&
     tangents[w * 4 + 3] === cornerTangents[c * 4 + 3];
-  for (let c = 0; c < indices.length; c++) {
+  for (let c = 0; c < corners; c++) {
     const v = indices[c];
     let w = first[v];
     let last = -1;
@@ -79,16 +81,15 @@ function weld(
       w = next[w];
     }
     if (w === -1) {
-      w = origin.length;
-      origin.push(v);
-      next.push(-1);
-      for (let k = 0; k < 4; k++) tangents.push(cornerTangents[c * 4 + k]);
+      w = count++;
+      origin[w] = v;
+      next[w] = -1;
+      tangents.set(cornerTangents.subarray(c * 4, c * 4 + 4), w * 4);
       if (last === -1) first[v] = w;
       else next[last] = w;
     }
     out[c] = w;
   }
-  const count = origin.length;
   const positions = new Float32Array(count * 3);
   const n = new Float32Array(count * 3);
   const uv = new Float32Array(count * 2);
@@ -98,7 +99,7 @@ function weld(
     n.set(normals.subarray(v * 3, v * 3 + 3), w * 3);
     uv.set(uvs.subarray(v * 2, v * 2 + 2), w * 2);
   }
-  const t = unitRows(Float32Array.from(tangents), 4);
+  const t = unitRows(tangents.subarray(0, count * 4), 4);
   fixTangents(t, n);
   return { positions, normals: n, uvs: uv, tangents: t, indices: out };
 }

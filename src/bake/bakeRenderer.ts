@@ -10,7 +10,7 @@ import type { SetRenderer } from '../export/textureSet';
 import type { MeshHandle, ProgramHandle } from '../render/Device';
 import { bakeCoverage, bakeFloats, bakeGeometryUniforms, type BakeGeometry } from './bakeDraw';
 import type { BakeMesh } from './bakeMesh';
-import { applyPadding, defaultPadding, fillBackground, paddingSources } from './padding';
+import { applyPadding, defaultPadding, paddingPlan, paddingSources, type PaddingPlan } from './padding';
 
 export interface BakeRendererOptions {
   readonly device: FloatDevice;
@@ -37,13 +37,13 @@ export function bakeRenderer(options: BakeRendererOptions): SetRenderer & { disp
     handle ??= device.createMesh({ positions, normals, uvs, tangents, indices });
     return { mesh: handle, uniforms: bakeGeometryUniforms(options.textureSpace) };
   };
-  const sources = new Map<number, Int32Array>();
+  const plans = new Map<number, PaddingPlan>();
   const padding = (size: number) => {
-    let hit = sources.get(size);
+    let hit = plans.get(size);
     if (!hit) {
       const covered = bakeCoverage(device, options.linkCoverage(), geometry(), size);
-      hit = paddingSources(covered, size, size, options.padding ?? defaultPadding(size));
-      sources.set(size, hit);
+      hit = paddingPlan(paddingSources(covered, size, size, options.padding ?? defaultPadding(size)));
+      plans.set(size, hit);
     }
     return hit;
   };
@@ -51,9 +51,7 @@ export function bakeRenderer(options: BakeRendererOptions): SetRenderer & { disp
     renderMap(map, size, tileable) {
       if (tileable) throw new RangeError('a bake cannot be tileable: its maps follow the mesh, not a repeating plane');
       const floats = bakeFloats(device, options.link(map), geometry(), size, options.time ?? 0);
-      const sources = padding(size);
-      applyPadding(floats, sources);
-      fillBackground(floats, sources);
+      applyPadding(floats, padding(size));
       return floats;
     },
     encodePng: options.encodePng,

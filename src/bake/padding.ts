@@ -23,11 +23,20 @@ export function paddingSources(covered: Uint8Array, width: number, height: numbe
   const source = new Int32Array(n).fill(-1);
   const queue = new Int32Array(n);
   let tail = 0;
-  for (let i = 0; i < n; i++)
-    if (covered[i]) {
-      source[i] = i;
+  for (let i = 0; i < n; i++) if (covered[i]) source[i] = i;
+  // The search starts from the covered texels next to an empty one (4 neighbours): the
+  // others' neighbours are all covered, so seeding only the border visits the same texels.
+  for (let i = 0; i < n; i++) {
+    if (!covered[i]) continue;
+    const x = i % width;
+    if (
+      (x > 0 && !covered[i - 1]) ||
+      (x < width - 1 && !covered[i + 1]) ||
+      (i >= width && !covered[i - width]) ||
+      (i + width < n && !covered[i + width])
+    )
       queue[tail++] = i;
-    }
+  }
   // Ring by ring: the texels reached in ring r are queue[ringStart, ringEnd).
   let head = 0;
   for (let ring = 1; ring <= radius && head < tail; ring++) {
@@ -54,31 +63,61 @@ export function paddingSources(covered: Uint8Array, width: number, height: numbe
   return source;
 }
 
-/** Copies each padded texel's value from its source (paddingSources) in place; `channels` floats per texel. */
-export function applyPadding(image: Float32Array, sources: Int32Array, channels = 4): void {
+/** What padding does to every map of one atlas: the texels to copy and the ones left empty (from paddingSources). */
+export interface PaddingPlan {
+  /** Pairs [texel, source, texel, source, ...] of the padded texels. */
+  readonly copies: Int32Array;
+  /** Texels beyond the padding (filled with the mean by applyPadding). */
+  readonly empty: Int32Array;
+  /** Every `stride`-th covered texel, whose mean the empty texels get. */
+  readonly samples: Int32Array;
+}
+
+/** The plan of `sources` (paddingSources), computed once and applied to every map. */
+export function paddingPlan(sources: Int32Array): PaddingPlan {
+  let copied = 0,
+    empties = 0,
+    covered = 0;
   for (let i = 0; i < sources.length; i++) {
     const s = sources[i];
-    if (s === i || s < 0) continue;
-    const d = i * channels;
-    const o = s * channels;
-    for (let c = 0; c < channels; c++) image[d + c] = image[o + c];
+    if (s === i) covered++;
+    else if (s >= 0) copied++;
+    else empties++;
   }
+  // The empty texels' mean from at most about 64k covered texels: a background, not a measurement.
+  const stride = Math.max(1, Math.floor(covered / 65536));
+  const copies = new Int32Array(copied * 2);
+  const empty = new Int32Array(empties);
+  const samples = new Int32Array(Math.ceil(covered / stride));
+  for (let i = 0, c = 0, e = 0, k = 0, n = 0; i < sources.length; i++) {
+    const s = sources[i];
+    if (s === i) {
+      if (n++ % stride === 0) samples[k++] = i;
+    } else if (s >= 0) {
+      copies[c++] = i;
+      copies[c++] = s;
+    } else empty[e++] = i;
+  }
+  return { copies, empty, samples };
 }
 
 /**
- * Gives the texels padding left empty (source -1) the mean of the covered texels, per
- * channel: the smallest mipmaps average towards it anyway, and an opaque material's alpha
- * stays 1 there (an empty texel of alpha 0 would make the whole map translucent).
+ * Applies a plan in place (`channels` floats per texel): each padded texel gets its source's
+ * value; the texels beyond the padding get the mean of the covered texels: the smallest
+ * mipmaps average towards it anyway, and an opaque material's alpha stays 1 there (an empty
+ * texel of alpha 0 would make the whole map translucent).
  */
-export function fillBackground(image: Float32Array, sources: Int32Array, channels = 4): void {
-  const sum = new Float64Array(channels);
-  let count = 0;
-  for (let i = 0; i < sources.length; i++)
-    if (sources[i] === i) {
-      count++;
-      for (let c = 0; c < channels; c++) sum[c] += image[i * channels + c];
-    }
-  if (!count) return;
-  for (let i = 0; i < sources.length; i++)
-    if (sources[i] < 0) for (let c = 0; c < channels; c++) image[i * channels + c] = sum[c] / count;
+export function applyPadding(image: Float32Array, plan: PaddingPlan, channels = 4): void {
+  const { copies, empty, samples } = plan;
+  for (let k = 0; k < copies.length; k += 2) {
+    const d = copies[k] * channels;
+    const o = copies[k + 1] * channels;
+    for (let c = 0; c < channels; c++) image[d + c] = image[o + c];
+  }
+  if (!empty.length || !samples.length) return;
+  const mean = new Float64Array(channels);
+  for (let k = 0; k < samples.length; k++)
+    for (let c = 0; c < channels; c++) mean[c] += image[samples[k] * channels + c];
+  for (let c = 0; c < channels; c++) mean[c] /= samples.length;
+  for (let k = 0; k < empty.length; k++) for (let c = 0; c < channels; c++) image[empty[k] * channels + c] = mean[c];
 }

@@ -209,7 +209,18 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
     set("// The normal input as a surface gradient: n' ~ x t + y b + z n = z (n - sg).");
     set(`vec3 nt = ${expr('normal')};`);
     set('vec3 sg = -(nt.x * frame[0] + nt.y * frame[1]) / max(nt.z, 1e-3);');
-    if (bumped) {
+    if (bumped && options.tangents) {
+      // The tangential gradient straight from differences along t and b (orthonormal, both
+      // perpendicular to n): four heights instead of six, the same vector as projecting g.
+      set('vec3 p0 = tg_p;');
+      set(`float e = max(${BUMP_STEP} * tg_footprint(p0), ${BUMP_FLOOR});`);
+      set('tg_p = p0 + e * frame[0]; float ht1 = tg_height();');
+      set('tg_p = p0 - e * frame[0]; float ht0 = tg_height();');
+      set('tg_p = p0 + e * frame[1]; float hb1 = tg_height();');
+      set('tg_p = p0 - e * frame[1]; float hb0 = tg_height();');
+      set('tg_p = p0;');
+      set(`sg += ${expr('bump_strength')} * ((ht1 - ht0) * frame[0] + (hb1 - hb0) * frame[1]) / (2.0 * e);`);
+    } else if (bumped) {
       set('vec3 p0 = tg_p;');
       set(`float e = max(${BUMP_STEP} * tg_footprint(p0), ${BUMP_FLOOR});`);
       set('tg_p = p0 + vec3(e, 0.0, 0.0); float hx1 = tg_height();');

@@ -47,7 +47,7 @@ export interface BakeResult {
 
 /** Bakes `doc`'s material onto `target`; a TexgraphError for a graph that does not compile or a mesh that cannot be baked. */
 export async function bake(doc: GraphDocument, target: BakeTarget, options: BakeOptions): Promise<BakeResult> {
-  const { mesh, warnings, renderer } = prepare(doc, target, options);
+  const { mesh, warnings, renderer } = prepareBake(doc, target, options);
   let files;
   try {
     files = await textureSet(
@@ -81,7 +81,7 @@ export function bakeMap(
   map: MapId,
   options: Pick<BakeOptions, 'size' | 'padding'>,
 ): Float32Array {
-  const { renderer } = prepare(doc, target, { ...options, name: 'map' });
+  const { renderer } = prepareBake(doc, target, { ...options, name: 'map' });
   try {
     return renderer.renderMap(mapSpec(map), options.size, false) as Float32Array;
   } finally {
@@ -89,8 +89,8 @@ export function bakeMap(
   }
 }
 
-/** The mesh with its tangents, the UV warnings and the renderer of a bake. */
-function prepare(doc: GraphDocument, target: BakeTarget, options: BakeOptions) {
+/** The mesh with its tangents, the UV warnings and the texture set's renderer of a bake (dispose() it when done). */
+export function prepareBake(doc: GraphDocument, target: BakeTarget, options: BakeOptions) {
   const surface = 'mesh' in target ? target.mesh : shapeSurface(target.shape);
   if (triangleCount(surface) > MAX_MESH_TRIANGLES)
     throw new TexgraphError(

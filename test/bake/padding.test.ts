@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { applyPadding, defaultPadding, fillBackground, paddingSources } from '../../src/bake/padding';
+import { applyPadding, defaultPadding, paddingPlan, paddingSources } from '../../src/bake/padding';
 
 /** A width x height coverage mask from rows of '#' (covered) and '.' (empty). */
 function mask(rows: string[]): { covered: Uint8Array; width: number; height: number } {
@@ -42,17 +42,18 @@ describe('paddingSources', () => {
 });
 
 describe('applyPadding', () => {
-  it('copies every channel of the source texel into the padded texels and leaves the rest', () => {
+  it('copies every channel of the source texel into the padded texels', () => {
     const { covered, width, height } = mask(['#..', '...']);
     const image = new Float32Array(width * height * 4);
     image.set([0.25, 0.5, 0.75, 1], 0);
-    image.set([9, 9, 9, 9], 5 * 4);
     const sources = paddingSources(covered, width, height, 1);
-    applyPadding(image, sources);
+    applyPadding(image, paddingPlan(sources));
     expect([...image.subarray(4, 8)]).toEqual([0.25, 0.5, 0.75, 1]); // (1, 0)
     expect([...image.subarray(3 * 4, 4 * 4)]).toEqual([0.25, 0.5, 0.75, 1]); // (0, 1)
-    expect([...image.subarray(2 * 4, 3 * 4)]).toEqual([0, 0, 0, 0]); // (2, 0): two away
-    expect([...image.subarray(5 * 4)]).toEqual([9, 9, 9, 9]);
+    expect([...image.subarray(4 * 4, 5 * 4)]).toEqual([0.25, 0.5, 0.75, 1]); // (1, 1)
+    // Two away, beyond the padding: the mean of the covered texels (the one).
+    expect([...image.subarray(2 * 4, 3 * 4)]).toEqual([0.25, 0.5, 0.75, 1]);
+    expect([...image.subarray(5 * 4)]).toEqual([0.25, 0.5, 0.75, 1]);
   });
 });
 
@@ -65,18 +66,19 @@ describe('defaultPadding', () => {
   });
 });
 
-describe('fillBackground', () => {
-  it('gives the texels beyond the padding the mean of the covered texels and leaves the others', () => {
+describe('applyPadding beyond the padding', () => {
+  it('gives the texels beyond the padding the mean of the covered texels and leaves the padded ones their source', () => {
     const { covered, width, height } = mask(['#..#', '....']);
     const image = new Float32Array(width * height * 2);
     image.set([1, 0.5], 0);
     image.set([3, 1.5], 3 * 2);
-    image.set([7, 7], 1 * 2); // padded: keeps its value
-    const sources = paddingSources(covered, width, height, 0);
-    sources[1] = 0;
-    fillBackground(image, sources, 2);
-    expect([...image.subarray(2 * 2, 3 * 2)]).toEqual([2, 1]);
-    expect([...image.subarray(4 * 2)]).toEqual([2, 1, 2, 1, 2, 1, 2, 1]);
-    expect([...image.subarray(0, 2 * 2)]).toEqual([1, 0.5, 7, 7]);
+    applyPadding(image, paddingPlan(paddingSources(covered, width, height, 1)), 2);
+    // (1, 0) and (0, 1), (1, 1) from the left island; (2, 0), (2, 1), (3, 1) from the right.
+    expect([...image]).toEqual([1, 0.5, 1, 0.5, 3, 1.5, 3, 1.5, 1, 0.5, 1, 0.5, 3, 1.5, 3, 1.5]);
+    const far = mask(['#....']);
+    const row = new Float32Array(5 * 2);
+    row.set([4, 2], 0);
+    applyPadding(row, paddingPlan(paddingSources(far.covered, 5, 1, 1)), 2);
+    expect([...row]).toEqual([4, 2, 4, 2, 4, 2, 4, 2, 4, 2]);
   });
 });
