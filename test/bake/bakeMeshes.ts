@@ -50,6 +50,21 @@ export function islandSphere(segments = 8, rings = 6): SurfaceMesh {
   };
 }
 
+/** Where a uv lands: the surface point, the triangle's vertices and their barycentric weights (the smallest is `inset`). */
+export interface SurfaceHit {
+  readonly point: [number, number, number];
+  readonly inset: number;
+  readonly vertices: readonly [number, number, number];
+  readonly weights: readonly [number, number, number];
+}
+
+/** An attribute of `stride` floats a vertex interpolated at a hit. */
+export function interpolate(values: Float32Array, stride: number, hit: SurfaceHit): number[] {
+  return Array.from({ length: stride }, (_, k) =>
+    hit.vertices.reduce((sum, v, i) => sum + hit.weights[i] * values[v * stride + k], 0),
+  );
+}
+
 /**
  * Looks up the object-space point at a glTF uv (u, v), with its smallest barycentric
  * coordinate; null outside every triangle (grown by `slack` in barycentric units).
@@ -57,7 +72,7 @@ export function islandSphere(segments = 8, rings = 6): SurfaceMesh {
 export function surfaceLocator(
   mesh: Pick<SurfaceMesh, 'positions' | 'uvs' | 'indices'>,
   slack = 0,
-): (u: number, v: number) => { point: [number, number, number]; inset: number } | null {
+): (u: number, v: number) => SurfaceHit | null {
   const uvs = mesh.uvs!;
   const { indices, positions } = mesh;
   // Triangles bucketed by their uv bounding boxes on a GRID x GRID grid.
@@ -90,7 +105,12 @@ export function surfaceLocator(
       const point = [0, 1, 2].map(
         (k) => wa * positions[a * 3 + k] + wb * positions[b * 3 + k] + wc * positions[c * 3 + k],
       );
-      return { point: point as [number, number, number], inset: Math.min(wa, wb, wc) };
+      return {
+        point: point as [number, number, number],
+        inset: Math.min(wa, wb, wc),
+        vertices: [a, b, c],
+        weights: [wa, wb, wc],
+      };
     }
     return null;
   };

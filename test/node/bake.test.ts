@@ -12,7 +12,9 @@ import { bake, bakeMap, type BakeTarget } from '../../src/node/bake';
 import { sampleGraph } from '../../src/node/sample';
 import { closeSharedDevice } from '../../src/node/sharedDevice';
 import type { SurfaceMesh } from '../../src/mesh/index';
-import { islandSphere, surfaceLocator } from '../bake/bakeMeshes';
+import { interpolate, islandSphere, surfaceLocator } from '../bake/bakeMeshes';
+import { generateTangents } from 'mikktspace';
+import { bakeMesh } from '../../src/bake/bakeMesh';
 import { graph } from './graphs';
 
 afterAll(() => closeSharedDevice());
@@ -62,6 +64,59 @@ describe('bake', () => {
         for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(floats[t * 4 + c] - expected[k]));
       });
       expect(worst).toBeLessThan(0.01);
+    },
+  );
+
+  it.each(targets)(
+    'the normal baked onto %s, read in its tangent space as engines read it, is the analytic bump normal within 1 degree',
+    (_name, target, surface) => {
+      // h = A sin(3x) cos(2y) + C z, bumped with strength S: n' = normalize(n - S (g - (g.n) n)).
+      const [A, C, S] = [0.3, 0.2, 0.5];
+      const doc = graph(
+        [
+          ['pos', 'input/position'],
+          [
+            'h',
+            'code',
+            {},
+            { code: `float f(vec3 p) { return ${A} * sin(3.0 * p.x) * cos(2.0 * p.y) + ${C} * p.z; }` },
+          ],
+          ['out', 'output/surface', { bump_strength: S }],
+        ],
+        ['pos.out->h.p', 'h.out->out.height'],
+      );
+      const floats = bakeMap(doc, target, 'normalOpenGL', { size: SIZE });
+      // The mesh as the bake drew it: its MikkTSpace tangents (the GLB stores the same).
+      const mesh = bakeMesh(surface, generateTangents);
+      const locate = surfaceLocator(mesh);
+      const unit = (v: number[]) => v.map((c) => c / Math.hypot(...v));
+      const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      const cross = (a: number[], b: number[]) => [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+      ];
+      let worst = 0;
+      let count = 0;
+      for (let i = 0; i < SIZE * SIZE; i += 5) {
+        const hit = locate(((i % SIZE) + 0.5) / SIZE, (Math.floor(i / SIZE) + 0.5) / SIZE);
+        if (!hit || hit.inset < 0.01) continue;
+        const [x, y] = hit.point;
+        const n = unit(interpolate(mesh.normals, 3, hit));
+        const g = [3 * A * Math.cos(3 * x) * Math.cos(2 * y), -2 * A * Math.sin(3 * x) * Math.sin(2 * y), C];
+        const gn = dot(g, n);
+        const expected = unit(n.map((c, k) => c - S * (g[k] - gn * c)));
+        // An engine's decoding (glTF): t orthogonalised against n, b = w n x t.
+        const tangent = interpolate(mesh.tangents, 4, hit);
+        const t = unit(tangent.slice(0, 3).map((c, k) => c - n[k] * dot(tangent, n)));
+        const b = cross(n, t).map((c) => c * Math.sign(tangent[3]));
+        const [tx, ty, tz] = [floats[i * 4], floats[i * 4 + 1], floats[i * 4 + 2]];
+        const drawn = unit([0, 1, 2].map((k) => tx * t[k] + ty * b[k] + tz * n[k]));
+        worst = Math.max(worst, (Math.acos(Math.min(1, dot(drawn, expected))) * 180) / Math.PI);
+        count++;
+      }
+      expect(count).toBeGreaterThan(300);
+      expect(worst).toBeLessThan(1);
     },
   );
 
