@@ -5,6 +5,7 @@
  */
 import { meshFrame, textureSpaceMatrix, type TextureTransform } from '../../mesh/textureSpace';
 import type { SurfaceMesh } from '../../mesh/surfaceMesh';
+import { displacesMesh } from '../meshDisplacement';
 import { surfaceMeshData } from '../shapes/surfaceMeshData';
 import type { PreviewMesh } from './MainPreview';
 
@@ -17,7 +18,7 @@ export function previewMesh(mesh: SurfaceMesh, transform?: TextureTransform): Pr
     model,
     textureSpace: textureSpaceMatrix(mesh.bounds, transform),
     radius: framedRadius(mesh.positions, model),
-    displaced: denseEnough(mesh, model),
+    displaced: displacesMesh(mesh),
   };
 }
 
@@ -34,37 +35,4 @@ function framedRadius(positions: Float32Array, model: Float32Array): number {
     max = Math.max(max, mx * mx + my * my + mz * mz);
   }
   return Math.sqrt(max) || 1;
-}
-
-/**
- * The finest triangle size, in framed units (the sphere's radius is 1), at which
- * displacement is drawn: about the built-in sphere's (0.04) and the plane's grid. Coarser
- * meshes would show displacement as jagged facets, and torn where vertices are split.
- */
-const DISPLACE_TRIANGLE_SIZE = 0.1;
-
-/** Whether the mean triangle of `mesh`, framed, is small enough to displace: sqrt(area / triangles). */
-function denseEnough(mesh: SurfaceMesh, model: Float32Array): boolean {
-  const p = mesh.positions;
-  const ix = mesh.indices;
-  let area = 0;
-  for (let t = 0; t < ix.length; t += 3) {
-    const a = ix[t] * 3;
-    const b = ix[t + 1] * 3;
-    const c = ix[t + 2] * 3;
-    const ux = p[b] - p[a];
-    const uy = p[b + 1] - p[a + 1];
-    const uz = p[b + 2] - p[a + 2];
-    const vx = p[c] - p[a];
-    const vy = p[c + 1] - p[a + 1];
-    const vz = p[c + 2] - p[a + 2];
-    const cx = uy * vz - uz * vy;
-    const cy = uz * vx - ux * vz;
-    const cz = ux * vy - uy * vx;
-    area += 0.5 * Math.sqrt(cx * cx + cy * cy + cz * cz);
-  }
-  // the frame scales uniformly: areas by its scale squared
-  const k2 = model[0] * model[0] + model[1] * model[1] + model[2] * model[2];
-  const triangles = ix.length / 3;
-  return triangles > 0 && Math.sqrt((area * k2) / triangles) <= DISPLACE_TRIANGLE_SIZE;
 }
