@@ -91,8 +91,11 @@ export class UserMesh {
         message: `${mesh.name} is shown, but this browser did not keep a copy (${e instanceof Error ? e.message : String(e)}): after a reload, open it again.`,
       });
     }
-    this.show({ hash, mesh }, undefined);
-    const ref: DocumentMesh = { name: mesh.name, hash };
+    // the same mesh opened again keeps its texture placement; another starts from the bounding box
+    const old = this.host.session.doc.mesh;
+    const transform = old?.hash === hash ? old.transform : undefined;
+    this.show({ hash, mesh }, transform);
+    const ref: DocumentMesh = { name: mesh.name, hash, ...(transform ? { transform } : {}) };
     this.host.session.store.dispatch({ ops: [{ kind: 'setMesh', mesh: ref }], label: 'Open mesh' });
     const triangles = mesh.indices.length / 3;
     this.host.status(
