@@ -11,6 +11,7 @@ const BENCHES: readonly (() => Promise<{ default: Bench }>)[] = [
   () => import('./materialExport'),
   () => import('./fractalFilter'),
   () => import('./codeNodes'),
+  () => import('./meshes'),
 ];
 
 const args = process.argv.slice(2);

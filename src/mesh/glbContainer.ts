@@ -5,6 +5,7 @@
  * message saying which part is missing instead of a RangeError.
  */
 import { MeshError } from './meshError';
+import { decodeUtf8 } from './utf8';
 
 const GLB_MAGIC = 0x46546c67; // 'glTF'
 const JSON_CHUNK = 0x4e4f534a; // 'JSON'
@@ -45,7 +46,7 @@ export function readGlbContainer(file: string, bytes: Uint8Array): GlbChunks {
     if (offset === 12) {
       if (type !== JSON_CHUNK) throw broken('its first chunk is not the JSON chunk');
       try {
-        json = JSON.parse(new TextDecoder().decode(data));
+        json = JSON.parse(decodeUtf8(data));
       } catch (error) {
         throw broken(`its JSON chunk is not valid JSON (${(error as Error).message})`);
       }

@@ -9,6 +9,7 @@ import { isGlb, readGlbContainer } from './glbContainer';
 import { checkTriangleCount, MeshError } from './meshError';
 import type { MeshPart } from './meshParts';
 import type { MeshFile } from './meshFile';
+import { decodeUtf8 } from './utf8';
 
 /** Extensions that change how geometry is stored; texgraph reads none of them. */
 const COMPRESSION = ['KHR_draco_mesh_compression', 'EXT_meshopt_compression'];
@@ -77,7 +78,7 @@ function fromGlb(main: MeshFile): { json: Json; resources: Record<string, Uint8A
 function fromGltf(main: MeshFile, files: readonly MeshFile[]): { json: Json; resources: Record<string, Uint8Array> } {
   let json: unknown;
   try {
-    json = JSON.parse(new TextDecoder().decode(main.bytes));
+    json = JSON.parse(decodeUtf8(main.bytes));
   } catch (error) {
     throw new MeshError(`${main.name}: a broken glTF file: not valid JSON (${(error as Error).message})`, main.name);
   }

@@ -12,6 +12,7 @@ import { readGltfParts } from './readGltf';
 import { readObjParts } from './readObj';
 import type { MeshFile } from './meshFile';
 import type { SurfaceMesh } from './surfaceMesh';
+import { decodeUtf8, encodeUtf8 } from './utf8';
 
 export { MAX_MESH_TRIANGLES, MeshError } from './meshError';
 
@@ -70,7 +71,7 @@ function kindOf(file: MeshFile): 'glb' | 'gltf' | 'obj' | null {
   if (extension === 'gltf') return 'gltf';
   if (extension === 'obj') return 'obj';
   if (extension === 'bin' || file.bytes.length === 0) return null;
-  const head = new TextDecoder().decode(file.bytes.subarray(0, 256)).trimStart();
+  const head = decodeUtf8(file.bytes.subarray(0, 256)).trimStart();
   if (head.startsWith('{') && head.includes('"asset"')) return 'gltf';
   if (/^(#|v |o |g |mtllib )/.test(head)) return 'obj';
   return null;
@@ -87,7 +88,7 @@ export async function hashMeshFiles(files: readonly MeshFile[]): Promise<string>
   const hash = sha256.create();
   const sorted = [...files].sort((a, b) => (a.name < b.name ? -1 : a.name > b.name ? 1 : 0));
   for (const file of sorted) {
-    hash.update(new TextEncoder().encode(file.name));
+    hash.update(encodeUtf8(file.name));
     const header = new Uint8Array(9);
     new DataView(header.buffer).setBigUint64(1, BigInt(file.bytes.length), true);
     hash.update(header);

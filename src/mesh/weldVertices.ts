@@ -1,8 +1,8 @@
 /**
- * Turns a triangle soup (three vertices per triangle, as OBJ loaders return it) into
- * indexed vertices: vertices whose attributes are bit-for-bit equal become one. A hash table
- * over the float bits rather than a Map of strings, so 3 million triangles weld in
- * seconds and without a string per vertex.
+ * Turns per-corner vertices (an OBJ's face corners) into indexed vertices: corners whose
+ * attributes are bit-for-bit equal become one. A hash table over the 32-bit words rather
+ * than a Map of strings, so 3 million triangles weld in seconds and without a string per
+ * corner.
  */
 
 export interface WeldedVertices {
@@ -16,7 +16,10 @@ export interface WeldedVertices {
  * Welds `count` vertices whose attributes are `streams` (each a Float32Array with its size
  * per vertex): two vertices weld when every stream's values are equal.
  */
-export function weldVertices(count: number, streams: readonly { data: Float32Array; size: number }[]): WeldedVertices {
+export function weldVertices(
+  count: number,
+  streams: readonly { data: Float32Array | Uint32Array; size: number }[],
+): WeldedVertices {
   const words = streams.map((s) => ({
     bits: new Uint32Array(s.data.buffer, s.data.byteOffset, s.data.length),
     size: s.size,
@@ -53,11 +56,4 @@ export function weldVertices(count: number, streams: readonly { data: Float32Arr
     }
   }
   return { remap, first: firstOf.slice(0, welded) };
-}
-
-/** Gathers the welded vertices' values of one stream. */
-export function gather(data: Float32Array, size: number, first: Uint32Array): Float32Array {
-  const out = new Float32Array(first.length * size);
-  for (let v = 0; v < first.length; v++) for (let c = 0; c < size; c++) out[v * size + c] = data[first[v] * size + c];
-  return out;
 }

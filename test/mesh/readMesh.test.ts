@@ -282,6 +282,13 @@ f -3/2 -1/2 -2/3
     expect(mesh.bounds).toEqual({ min: [0, 0, 0], max: [2, 2, 0] });
   });
 
+  it('drops uvs when only some faces have them, rather than making some up', async () => {
+    const text = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 2 4 3\n';
+    const { mesh } = await readMesh([objFile('mixed.obj', text)]);
+    expect(mesh.indices.length).toBe(6);
+    expect(mesh.uvs).toBeNull();
+  });
+
   it('leaves out lines and other statements with a warning', async () => {
     const text = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\ncstype bspline\nf 1 2 3\nl 2 3\n';
     const { mesh, warnings } = await readMesh([objFile('lines.obj', text)]);
