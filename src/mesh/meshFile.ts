@@ -2,5 +2,6 @@
 export interface MeshFile {
   /** The file's name with its extension; a .gltf's buffers are found by it. */
   readonly name: string;
+  /** The file's contents. */
   readonly bytes: Uint8Array;
 }

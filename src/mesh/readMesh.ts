@@ -20,6 +20,7 @@ export type { MeshFile } from './meshFile';
 
 /** What readMesh returns: the mesh and what was left out of it (non-triangle primitives and the like). */
 export interface ReadMeshResult {
+  /** Every triangle primitive of the file, merged. */
   readonly mesh: SurfaceMesh;
   /** Human-readable notes, one per thing skipped; empty when nothing was. */
   readonly warnings: readonly string[];

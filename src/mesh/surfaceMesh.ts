@@ -6,10 +6,13 @@
 
 /** An axis-aligned box in object space. */
 export interface MeshBounds {
+  /** The smallest x, y and z. */
   readonly min: readonly [number, number, number];
+  /** The largest x, y and z. */
   readonly max: readonly [number, number, number];
 }
 
+/** A mesh ready to draw and bake: see the file comment; readMesh makes one. */
 export interface SurfaceMesh {
   /** The file's name (the .glb, .gltf or .obj), for messages and exports. */
   readonly name: string;

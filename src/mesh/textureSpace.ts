@@ -10,6 +10,7 @@ import type { MeshBounds } from './surfaceMesh';
 
 export type { TextureTransform };
 
+/** No offset, scale 1, no rotation: the bounding-box normalisation alone. */
 export const DEFAULT_TEXTURE_TRANSFORM: TextureTransform = {
   offset: [0, 0, 0],
   scale: 1,

@@ -85,6 +85,39 @@ describe('EglDevice', () => {
     device.deleteProgram(p);
   });
 
+  it('binds MeshData.tangents to a_tangent, and (0, 0, 0, 1) without them', () => {
+    const vertex = `#version 300 es
+in vec3 a_position;
+in vec2 a_uv;
+in vec4 a_tangent;
+out vec3 tg_position;
+out vec3 tg_normal;
+out vec2 tg_uv;
+out vec4 v_tangent;
+void main() {
+  v_tangent = a_tangent;
+  tg_position = a_position; tg_normal = vec3(0.0); tg_uv = vec2(0.0);
+  gl_Position = vec4(a_uv * 2.0 - 1.0, 0.0, 1.0);
+}
+`;
+    const p = program('in vec4 v_tangent;\nvoid main() { tg_fragColor = v_tangent; }', vertex);
+    const target = device.createTarget(4, 4, 'rgba8');
+    const plain = sliceMesh();
+    const tangents = new Float32Array((plain.positions.length / 3) * 4);
+    for (let i = 0; i < tangents.length; i += 4) tangents.set([0.2, 0.4, 0.6, 0.8], i);
+    for (const [mesh, expected] of [
+      [device.createMesh({ ...plain, tangents }), [51, 102, 153, 204]],
+      [device.createMesh(plain), [0, 0, 0, 255]],
+    ] as const) {
+      device.draw({ program: p, mesh, target, uniforms: {}, clear: [1, 1, 1, 1] });
+      expect(Array.from((device.readPixels(target) as Uint8Array).subarray(0, 4))).toEqual(expected);
+      device.deleteMesh(mesh);
+    }
+    expect(() => device.createMesh({ ...plain, tangents: new Float32Array(3) })).toThrow(/4 tangent floats per vertex/);
+    device.deleteTarget(target);
+    device.deleteProgram(p);
+  });
+
   it('keeps 32-bit floats exact through an RGBA32F target', () => {
     const values = [0, 1, -1, 0.1, Math.PI, -123456.789, 1e-7, 3.4e38, -2.5e-30, 0.3333333];
     const points = [];

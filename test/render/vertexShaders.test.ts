@@ -1,6 +1,13 @@
 import { execFileSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
-import { sliceVertexShader, sampleVertexShader, shapeVertexShader } from '../../src/render/vertexShaders';
+import { NO_DISPLACEMENT } from '../../src/render/litSolid';
+import { displacedVertexShader } from '../../src/render/preview/displacedVertexShader';
+import {
+  meshVertexShader,
+  sliceVertexShader,
+  sampleVertexShader,
+  shapeVertexShader,
+} from '../../src/render/vertexShaders';
 
 /** glslangValidator's verdict on a vertex shader ('' when valid). */
 function validate(source: string): string {
@@ -24,6 +31,22 @@ describe('vertex shaders', () => {
         ),
       ),
     ).toBe('');
+  });
+
+  it("a user mesh's shaders are valid and evaluate the texture at tg_textureSpace * a_position, drawn at tg_model", () => {
+    const chunk =
+      'uniform float u_amount;\nfloat tg_displacement() { return u_amount * sin(tg_position.x + tg_time); }';
+    for (const source of [
+      meshVertexShader(),
+      meshVertexShader(chunk),
+      displacedVertexShader(NO_DISPLACEMENT, { mesh: true }),
+      displacedVertexShader(`${NO_DISPLACEMENT}uniform float u_amount;\n`, { mesh: true }),
+    ]) {
+      expect(validate(source)).toBe('');
+      expect(source).toContain('tg_position = (tg_textureSpace * vec4(a_position');
+      expect(source).toMatch(/tg_viewProjection \* \(?(vec4\(p, 1\.0\)|tg_model \*)/);
+    }
+    expect(meshVertexShader()).not.toContain('tg_displacement');
   });
 
   it("accept the compiler's vertex stage without main(), or a bare chunk declaring tg_time itself", () => {
