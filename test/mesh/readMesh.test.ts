@@ -282,6 +282,15 @@ f -3/2 -1/2 -2/3
     expect(mesh.bounds).toEqual({ min: [0, 0, 0], max: [2, 2, 0] });
   });
 
+  it('refuses an OBJ past MAX_MESH_TRIANGLES before storing a vertex', async () => {
+    // One polygon of MAX + 3 corners is a fan of MAX + 1 triangles.
+    const text = `v 0 0 0\nv 1 0 0\nv 0 1 0\nf ${'1 2 3 '.repeat(MAX_MESH_TRIANGLES / 3 + 1)}\n`;
+    const error = await meshError([objFile('fan.obj', text)]);
+    expect(error.message).toBe(
+      `fan.obj: ${(MAX_MESH_TRIANGLES + 1).toLocaleString('en-US')} triangles is more than texgraph takes (${MAX_MESH_TRIANGLES.toLocaleString('en-US')}); decimate the mesh first`,
+    );
+  });
+
   it('drops uvs when only some faces have them, rather than making some up', async () => {
     const text = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 2 4 3\n';
     const { mesh } = await readMesh([objFile('mixed.obj', text)]);
