@@ -12,15 +12,7 @@ import { nodeDefinition } from '../src/nodes/library';
 import { definitionPorts } from '../src/nodes/ports';
 import { timeRuns, type Bench, type Figure } from './bench';
 
-const LIBRARY = [
-  'math/add',
-  'math/multiply',
-  'math/sin',
-  'noise/perlin3',
-  'noise/simplex3',
-  'fractal/fbm',
-  'math/abs',
-];
+const LIBRARY = ['math/add', 'math/multiply', 'math/sin', 'noise/perlin3', 'noise/simplex3', 'fractal/fbm', 'math/abs'];
 const DEPTH = 5;
 const TOTAL = 1000;
 const PER_DEFINITION = 40;
