@@ -7,7 +7,7 @@
 // and central differences along x and y), so graphs whose height is most of their cost pay
 // most. Each figure is the best of the runs.
 import { textureSet, type MapId } from '../src/export/index';
-import { renderMap } from '../src/node/exportSet';
+import { renderMap, renderMaps } from '../src/node/exportSet';
 import { render } from '../src/node/render';
 import { closeSharedDevice } from '../src/node/sharedDevice';
 import type { GraphDocument } from '../src/graph/types';
@@ -54,7 +54,7 @@ const bench: Bench = {
       await textureSet(
         doc,
         { preset: 'godot4', size: SIZE, name: 'bench', maps: MAPS },
-        { renderMap: (spec, size) => renderMap(doc, spec.id, size), encodePng: () => new Uint8Array(0) },
+        { renderMaps: (maps, size) => renderMaps(doc, maps, size), encodePng: () => new Uint8Array(0) },
       );
       set.push(performance.now() - start);
     }

@@ -10,6 +10,7 @@
 #include <EGL/eglext.h>
 #include <GLES3/gl3.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <string>
@@ -25,10 +26,13 @@ struct Mesh {
   size_t vertices = 0, indices = 0;
 };
 
+// A framebuffer with one or more colour attachments (multiple render targets: a shader
+// writes all of a texture set's values in one draw), each RGBA8 or RGBA32F.
 struct Target {
-  GLuint fbo = 0, color = 0, depth = 0;
+  GLuint fbo = 0, depth = 0;
+  std::vector<GLuint> colors;
+  std::vector<bool> isFloat;
   GLsizei width = 0, height = 0;
-  bool isFloat = false;
 };
 
 std::string EglErrorName(EGLint e) {
@@ -166,7 +170,7 @@ class Context : public Napi::ObjectWrap<Context> {
 
   static void FreeTarget(Target& t) {
     glDeleteFramebuffers(1, &t.fbo);
-    glDeleteRenderbuffers(1, &t.color);
+    if (!t.colors.empty()) glDeleteRenderbuffers(static_cast<GLsizei>(t.colors.size()), t.colors.data());
     if (t.depth != 0) glDeleteRenderbuffers(1, &t.depth);
   }
 
@@ -466,34 +470,59 @@ class Context : public Napi::ObjectWrap<Context> {
     return env.Undefined();
   }
 
-  // createTarget(width, height, format, depth): format 0 RGBA8, 1 RGBA32F.
+  // createTarget(width, height, formats, depth): formats a number or an array of them, one
+  // per colour attachment (0 RGBA8, 1 RGBA32F); attachment i is fragment output location i.
   Napi::Value CreateTarget(const Napi::CallbackInfo& info) {
     Napi::Env env = info.Env();
     Current(env);
-    GLint maxSize = 0;
+    GLint maxSize = 0, maxBuffers = 0, maxAttachments = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxBuffers);
+    glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &maxAttachments);
     GLint w = Int(info, 0, "width", 1, 2147483647.0);
     GLint h = Int(info, 1, "height", 1, 2147483647.0);
-    GLint format = Int(info, 2, "format", 0, 1);
+    std::vector<bool> formats;
+    if (info.Length() > 2 && info[2].IsArray()) {
+      Napi::Array list = info[2].As<Napi::Array>();
+      for (uint32_t i = 0; i < list.Length(); i++) {
+        Napi::Value v = list.Get(i);
+        if (!v.IsNumber() || (v.As<Napi::Number>().Int32Value() != 0 && v.As<Napi::Number>().Int32Value() != 1))
+          throw Napi::TypeError::New(env, "texgraph: createTarget formats must be 0 (RGBA8) or 1 (RGBA32F)");
+        formats.push_back(v.As<Napi::Number>().Int32Value() == 1);
+      }
+    } else {
+      formats.push_back(Int(info, 2, "format", 0, 1) == 1);
+    }
+    const GLint count = static_cast<GLint>(formats.size());
+    if (count < 1 || count > std::min(maxBuffers, maxAttachments)) {
+      throw Napi::RangeError::New(env, "texgraph: a target needs 1 to " + std::to_string(std::min(maxBuffers, maxAttachments)) +
+                                           " colour attachments (GL_MAX_DRAW_BUFFERS), got " + std::to_string(count));
+    }
     bool depth = info.Length() > 3 && info[3].ToBoolean().Value();
     if (w > maxSize || h > maxSize) {
       throw Napi::RangeError::New(env, "texgraph: target " + std::to_string(w) + "x" + std::to_string(h) +
                                            " exceeds GL_MAX_RENDERBUFFER_SIZE " + std::to_string(maxSize) +
                                            "; render in tiles");
     }
-    if (format == 1 && !colorBufferFloat_) {
-      throw Napi::Error::New(env, "texgraph: RGBA32F targets need GL_EXT_color_buffer_float, which this driver lacks");
-    }
+    for (bool f : formats)
+      if (f && !colorBufferFloat_)
+        throw Napi::Error::New(env, "texgraph: RGBA32F targets need GL_EXT_color_buffer_float, which this driver lacks");
     Target t;
     t.width = w;
     t.height = h;
-    t.isFloat = format == 1;
+    t.isFloat = formats;
+    t.colors.resize(count);
     glGenFramebuffers(1, &t.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
-    glGenRenderbuffers(1, &t.color);
-    glBindRenderbuffer(GL_RENDERBUFFER, t.color);
-    glRenderbufferStorage(GL_RENDERBUFFER, t.isFloat ? GL_RGBA32F : GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color);
+    glGenRenderbuffers(count, t.colors.data());
+    std::vector<GLenum> buffers;
+    for (GLint i = 0; i < count; i++) {
+      glBindRenderbuffer(GL_RENDERBUFFER, t.colors[i]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[i] ? GL_RGBA32F : GL_RGBA8, w, h);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_RENDERBUFFER, t.colors[i]);
+      buffers.push_back(GL_COLOR_ATTACHMENT0 + i);
+    }
+    glDrawBuffers(count, buffers.data());
     if (depth) {
       glGenRenderbuffers(1, &t.depth);
       glBindRenderbuffer(GL_RENDERBUFFER, t.depth);
@@ -508,8 +537,8 @@ class Context : public Napi::ObjectWrap<Context> {
       FreeTarget(t);
       while (glGetError() != GL_NO_ERROR) {
       }
-      throw Napi::Error::New(env, "texgraph: cannot create a " + std::to_string(w) + "x" + std::to_string(h) +
-                                      (t.isFloat ? " RGBA32F" : " RGBA8") + " framebuffer (out of memory?)");
+      throw Napi::Error::New(env, "texgraph: cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer of " +
+                                      std::to_string(count) + " attachment(s) (out of memory?)");
     }
     targets_[t.fbo] = t;
     return Napi::Number::New(env, t.fbo);
@@ -573,9 +602,10 @@ class Context : public Napi::ObjectWrap<Context> {
     return info.Env().Undefined();
   }
 
-  // readPixels(target, x, y, w, h, dest, rowLength): copies the rectangle into `dest`
-  // (Uint8Array for RGBA8, Float32Array for RGBA32F), `rowLength` pixels per row, so
-  // tiles can land side by side in one strip. Rows come bottom-to-top, as GL gives them.
+  // readPixels(target, x, y, w, h, dest, rowLength, attachment): copies the rectangle of colour
+  // attachment `attachment` (0 when absent) into `dest` (Uint8Array for RGBA8, Float32Array for
+  // RGBA32F), `rowLength` pixels per row, so tiles can land side by side in one strip. Rows
+  // come bottom-to-top, as GL gives them.
   Napi::Value ReadPixels(const Napi::CallbackInfo& info) {
     Napi::Env env = info.Env();
     Current(env);
@@ -583,9 +613,12 @@ class Context : public Napi::ObjectWrap<Context> {
     GLint x = Int(info, 1, "x", 0, t.width - 1), y = Int(info, 2, "y", 0, t.height - 1);
     GLint w = Int(info, 3, "width", 1, t.width - x), h = Int(info, 4, "height", 1, t.height - y);
     GLint rowLength = Int(info, 6, "rowLength", w, 1 << 30);
+    const GLint last = static_cast<GLint>(t.colors.size()) - 1;
+    const GLint attachment = info.Length() > 7 && !info[7].IsUndefined() ? Int(info, 7, "attachment", 0, last) : 0;
+    const bool isFloat = t.isFloat[attachment];
     const size_t need = (static_cast<size_t>(h - 1) * rowLength + w) * 4;
     void* data = nullptr;
-    if (t.isFloat) {
+    if (isFloat) {
       auto a = Array<float>(info, 5, "dest", napi_float32_array);
       if (a.ElementLength() < need) throw Napi::RangeError::New(env, "texgraph: readPixels destination is too small");
       data = a.Data();
@@ -595,9 +628,10 @@ class Context : public Napi::ObjectWrap<Context> {
       data = a.Data();
     }
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0 + attachment);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glPixelStorei(GL_PACK_ROW_LENGTH, rowLength == w ? 0 : rowLength);
-    glReadPixels(x, y, w, h, GL_RGBA, t.isFloat ? GL_FLOAT : GL_UNSIGNED_BYTE, data);
+    glReadPixels(x, y, w, h, GL_RGBA, isFloat ? GL_FLOAT : GL_UNSIGNED_BYTE, data);
     glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     CheckGl(env, "readPixels");
     return env.Undefined();

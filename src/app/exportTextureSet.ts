@@ -1,14 +1,15 @@
 /**
  * Texture-set export in the browser: the export module's set (src/export/textureSet.ts, the
- * same presets, packing and files as `texgraph export`) with each map rendered as floats on
- * the page's WebGL2 device, PNGs deflated by fflate, and the files in one .zip (stored: the
+ * same presets, packing and files as `texgraph export`) with all maps rendered in one draw per
+ * tile on the page's WebGL2 device (src/export/renderSet.ts), PNGs deflated by fflate, and the files in one .zip (stored: the
  * PNGs are compressed already).
  */
 import { zipSync, zlibSync, type Zippable } from 'fflate';
 import { compileMaterial } from '../compiler/material';
-import { encodeMapPng, mapChannels, mapMain, renderFloats, textureSet, type SetFile } from '../export/index';
+import { encodeMapPng, renderSetMaps, sliceGeometry, textureSet, type SetFile } from '../export/index';
 import type { TextureSetOptions } from '../export/textureSet';
 import type { GraphDocument } from '../graph/types';
+import type { ProgramHandle } from '../render/Device';
 import type { SurfaceView } from '../render/surfaceView';
 import { uniformInputs } from '../render/uniformInputs';
 import { sliceVertexShader } from '../render/vertexShaders';
@@ -27,21 +28,31 @@ export async function exportTextureSet(
     return `${options.size}x${options.size} is larger than this GPU allows (${device.info.maxRenderbufferSize}); choose a smaller size`;
   try {
     return await textureSet(doc, options, {
-      async renderMap(spec, size, tileable) {
-        const material = compileMaterial(doc, { channels: mapChannels(spec), planar: true });
-        const error = material.diagnostics.find((d) => d.severity === 'error');
-        if (!material.source || error)
-          throw new Error(
-            `the graph does not compile: ${error?.message ?? 'no output'}; fix the errors shown on the nodes first`,
-          );
-        const made = device.createProgram(sliceVertexShader(), material.source + mapMain(spec));
-        if (!made.ok) throw new Error(`the GPU refused the ${spec.id} map's shader: ${made.error.log.split('\n')[0]}`);
+      async renderMaps(maps, size, tileable) {
+        const made: ProgramHandle[] = [];
         try {
-          const program = { program: made.program, uniforms: uniformInputs(material.uniforms) };
-          return renderFloats(device, program, VIEW, size, size, { tileable });
+          return await renderSetMaps(
+            device,
+            (channels, main, bumpByCaller) => {
+              const material = compileMaterial(doc, { channels, planar: true, bumpByCaller });
+              const error = material.diagnostics.find((d) => d.severity === 'error');
+              if (!material.source || error)
+                throw new Error(
+                  `the graph does not compile: ${error?.message ?? 'no output'}; fix the errors shown on the nodes first`,
+                );
+              const linked = device.createProgram(sliceVertexShader(), material.source + main);
+              if (!linked.ok)
+                throw new Error(`the GPU refused the texture set's shader: ${linked.error.log.split('\n')[0]}`);
+              made.push(linked.program);
+              return { program: linked.program, uniforms: uniformInputs(material.uniforms) };
+            },
+            sliceGeometry(VIEW, size, size, tileable),
+            maps,
+            size,
+          );
         } finally {
-          device.deleteProgram(made.program);
-          // let the page paint between maps
+          for (const p of made) device.deleteProgram(p);
+          // let the page paint before the PNGs are encoded
           await new Promise((r) => setTimeout(r, 0));
         }
       },

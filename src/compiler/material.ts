@@ -9,7 +9,8 @@
  * their defaults and cost nothing.
  *
  * Exact bump normals: the nodes feeding `height` are emitted a second time as
- * `float tg_height()`, a function of the point tg_p. Every graph function reads the
+ * `float tg_height()`, a function of the point tg_p (only when the bump needs it: the height
+ * channel itself is computed with the others). Every graph function reads the
  * texture position through tg_position, which this header redirects (#define) to the
  * mutable tg_p, so tg_material() can evaluate the height at p0 +- e along each axis:
  * the 3D gradient g by central differences, e half the pixel footprint (floored). The
@@ -78,6 +79,12 @@ export interface MaterialOptions {
    * the tangential projection removes there, is not evaluated (two heights a pixel fewer).
    */
   readonly planar?: boolean;
+  /**
+   * The caller applies the bump (an export reading the height of neighbouring texels of a
+   * height image drawn once): tg_material() skips the offset heights, leaves the bump out of
+   * the normals and stores the strength in m.bumpStrength.
+   */
+  readonly bumpByCaller?: boolean;
 }
 
 /** The fields of TgMaterial; colours are sRGB-encoded as the 2D view shows them, the rest linear. */
@@ -92,12 +99,16 @@ const MATERIAL_STRUCT = [
   '    float occlusion;     // [0, 1]',
   '    vec3 emission;       // sRGB-encoded',
   '    float opacity;       // [0, 1]',
+  '    float bumpStrength;  // the bump strength input (bumpByCaller programs only; else 0)',
   '};',
 ];
 
 /** The material program's interface: the fragment interface with tg_position redirected to tg_p. */
 const MATERIAL_HEADER = [
-  ...FRAGMENT_INTERFACE,
+  // Location 0 declared: an export's main() may add outputs at 1, 2, ... (multiple render targets).
+  ...FRAGMENT_INTERFACE.map((line) =>
+    line === 'out vec4 tg_fragColor;' ? 'layout(location = 0) out vec4 tg_fragColor;' : line,
+  ),
   '// The shaded point; graph functions read tg_p instead, the point tg_material() evaluates at.',
   'vec3 tg_shadedPosition() { return tg_position; }',
   'vec3 tg_p;',
@@ -152,9 +163,10 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
     return order.filter((id) => set.has(id) && id !== output.id);
   };
 
-  const wantsHeight = channels.has('height') || channels.has('normal');
-  const bumped = channels.has('normal') && edgeOnPort(incoming, 'height') !== undefined;
-  if (wantsHeight) {
+  const bumped = channels.has('normal') && edgeOnPort(incoming, 'height') !== undefined && !options.bumpByCaller;
+  // tg_height() only for the bump's offset points; at the shaded point the height is computed
+  // with the other channels, so nodes they share (a noise feeding colour and height) run once.
+  if (bumped) {
     const lines = ['float tg_height() {'];
     const ranges: BlockRange[] = [];
     emitCalls(c, ctx, feeding(['height']), lines, ranges);
@@ -164,7 +176,9 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
 
   const entry = ['TgMaterial tg_material() {', '    tg_p = tg_shadedPosition();'];
   const ranges: BlockRange[] = [];
-  const mainPorts = [...channels].flatMap((ch) => CHANNEL_PORTS[ch]).filter((p) => p !== 'height');
+  const mainPorts = [...channels]
+    .flatMap((ch) => CHANNEL_PORTS[ch])
+    .filter((p) => p !== 'height' || channels.has('height'));
   emitCalls(c, ctx, feeding(mainPorts), entry, ranges);
   const set = (line: string) => entry.push(`    ${line}`);
   set('TgMaterial m;');
@@ -179,7 +193,8 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
   set(`m.occlusion = ${channels.has('occlusion') ? `clamp(${expr('occlusion')}, 0.0, 1.0)` : '1.0'};`);
   set(`m.emission = ${channels.has('emission') ? `max(${expr('emission')}, vec3(0.0))` : 'vec3(0.0)'};`);
   set(`m.opacity = ${channels.has('opacity') ? `clamp(${expr('opacity')}, 0.0, 1.0)` : '1.0'};`);
-  set(`m.height = ${channels.has('height') ? 'tg_height()' : '0.0'};`);
+  set(`m.height = ${channels.has('height') ? expr('height') : '0.0'};`);
+  set(`m.bumpStrength = ${options.bumpByCaller && channels.has('normal') ? expr('bump_strength') : '0.0'};`);
   if (channels.has('normal')) {
     set('mat3 frame = tg_tangentFrame(n);');
     set("// The normal input as a surface gradient: n' ~ x t + y b + z n = z (n - sg).");

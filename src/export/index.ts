@@ -5,6 +5,7 @@ export {
   mapChannels,
   mapMain,
   encodeMap,
+  encodeMapFrom,
   HEIGHT_IN_NORMAL,
   type Component,
   type ColorSpace,
@@ -17,4 +18,20 @@ export { materialGlb, type GlbMaps, type GlbOptions } from './glb';
 export { materialxDocument } from './materialx';
 export { encodeMapPng, crc32, pngChunk, pngFile, type MapImage } from './mapPng';
 export { renderFloats, type FloatDevice, type FloatOptions, type MaterialProgram } from './renderFloats';
-export { textureSet, MAX_SET_SIZE, type SetFile, type SetRenderer, type TextureSetOptions } from './textureSet';
+export { setLayout, decodeSet, type SetLayout, type SetImages } from './setLayout';
+export {
+  renderSetMaps,
+  sliceGeometry,
+  type SetGeometry,
+  type SetLayer,
+  type SetProgram,
+  type SetRenderOptions,
+} from './renderSet';
+export {
+  textureSet,
+  MAX_SET_SIZE,
+  type MapSamples,
+  type SetFile,
+  type SetRenderer,
+  type TextureSetOptions,
+} from './textureSet';

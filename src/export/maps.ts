@@ -123,6 +123,26 @@ export function mapMain(map: MapSpec): string {
 /** The channel of a normal map's float render that holds the height. */
 export const HEIGHT_IN_NORMAL = 3;
 
+/** The GLSL of component `c` over `m` (a TgMaterial): normal components raw, in [-1, 1]. */
+export function componentGlsl(c: Component): string {
+  return COMPONENTS[c].glsl;
+}
+
+/** The material channel component `c` needs compiled. */
+export function componentChannel(c: Component): MaterialChannel {
+  return COMPONENTS[c].channel;
+}
+
+/**
+ * Where one component of a map is read: RGBA pixels (rows top to bottom), the value at
+ * `channel`. Floats are raw values (encodeMap scales them); bytes are the sample already
+ * (an RGBA8 render target converted it), copied as they are.
+ */
+export interface Plane {
+  readonly data: Float32Array | Uint8Array;
+  readonly channel: number;
+}
+
 /**
  * Raw RGBA floats of a map (as mapMain writes them, rows top to bottom) -> its samples: 8 or
  * 16 bits, components per pixel. `channel` is the float channel of the first component (the
@@ -135,6 +155,25 @@ export function encodeMap(
   height: number,
   channel = 0,
 ): Uint8Array | Uint16Array {
+  return encodeMapFrom(
+    map,
+    map.components.map((_, k) => ({ data: floats, channel: channel + k })),
+    width,
+    height,
+  );
+}
+
+/**
+ * A map's samples from one plane per component (encodeMap's scaling for floats, bytes as
+ * they are). A normal map reads x, y, z from three consecutive float channels, the first
+ * given, and stores each pixel's unit vector (a tileable cross-fade averages unit vectors).
+ */
+export function encodeMapFrom(
+  map: MapSpec,
+  planes: readonly Plane[],
+  width: number,
+  height: number,
+): Uint8Array | Uint16Array {
   const n = map.components.length;
   const max = map.bitDepth === 16 ? 65535 : 255;
   const pixels = width * height;
@@ -143,19 +182,52 @@ export function encodeMap(
     const spec = COMPONENTS[c];
     return [(spec.signed ? (spec.flip ? -0.5 : 0.5) : 1) * max, (spec.signed ? 0.5 : 0) * max];
   };
-  // A normal: the unit vector's components (a tileable cross-fade averages unit vectors).
-  if (map.normal) unitNormals(floats, out, n, pixels, map.components.map(scale).flat(), max);
-  else
-    for (let k = 0; k < n; k++) {
-      // v -> v * a + b in [0, max], clamped (NaN and infinities to 0) and rounded.
-      const [a, b] = scale(map.components[k]);
-      if (out instanceof Uint8Array) scaled8(floats, out, channel + k, k, n, pixels, a, b);
-      else scaled16(floats, out, channel + k, k, n, pixels, a, b);
+  if (map.normal) {
+    const { data, channel } = planes[0];
+    if (!(data instanceof Float32Array)) throw new TypeError(`the ${map.id} map needs its normals as floats`);
+    const ab = map.components.map(scale).flat();
+    if (out instanceof Uint8Array && n === 3) unitNormals8(data, channel, out, pixels, ab);
+    else unitNormals(data, channel, out, n, pixels, ab, max);
+    return out;
+  }
+  // Every component from one RGBA8 image: four in order are the image itself, else one gather.
+  const whole = planes[0].data;
+  if (whole instanceof Uint8Array && out instanceof Uint8Array && planes.every((p) => p.data === whole)) {
+    const c = planes.map((p) => p.channel);
+    if (n === 4 && c.every((ch, k) => ch === k)) out.set(whole.subarray(0, pixels * 4));
+    else if (n === 3) gathered3(whole, out, c[0], c[1], c[2], pixels);
+    else for (let k = 0; k < n; k++) copied8(whole, out, c[k], k, n, pixels);
+    return out;
+  }
+  for (let k = 0; k < n; k++) {
+    const { data, channel } = planes[k];
+    if (data instanceof Uint8Array) {
+      if (!(out instanceof Uint8Array)) throw new TypeError(`the ${map.id} map's 16-bit samples need floats`);
+      copied8(data, out, channel, k, n, pixels);
+      continue;
     }
+    // v -> v * a + b in [0, max], clamped (NaN and infinities to 0) and rounded.
+    const [a, b] = scale(map.components[k]);
+    if (out instanceof Uint8Array) scaled8(data, out, channel, k, n, pixels, a, b);
+    else scaled16(data, out, channel, k, n, pixels, a, b);
+  }
   return out;
 }
 
-// The loops of encodeMap, one per output type so each stays monomorphic (a map is 4M samples a component at 2048²).
+// The loops of encodeMapFrom, one per input and output type so each stays monomorphic (a
+// map is 4M samples a component at 2048²). Math.round(v) = (v + 0.5) | 0 for 0 < v < max.
+function copied8(f: Uint8Array, out: Uint8Array, i: number, o: number, n: number, pixels: number) {
+  for (let p = 0; p < pixels; p++, i += 4, o += n) out[o] = f[i];
+}
+
+function gathered3(f: Uint8Array, out: Uint8Array, c0: number, c1: number, c2: number, pixels: number) {
+  for (let p = 0, i = 0, o = 0; p < pixels; p++, i += 4, o += 3) {
+    out[o] = f[i + c0];
+    out[o + 1] = f[i + c1];
+    out[o + 2] = f[i + c2];
+  }
+}
+
 function scaled8(
   f: Float32Array,
   out: Uint8Array,
@@ -168,7 +240,7 @@ function scaled8(
 ) {
   for (let p = 0; p < pixels; p++, i += 4, o += n) {
     const v = f[i] * a + b;
-    out[o] = v - v === 0 && v > 0 ? (v < 255 ? Math.round(v) : 255) : 0;
+    out[o] = v - v === 0 && v > 0 ? (v < 255 ? (v + 0.5) | 0 : 255) : 0;
   }
 }
 
@@ -184,13 +256,32 @@ function scaled16(
 ) {
   for (let p = 0; p < pixels; p++, i += 4, o += n) {
     const v = f[i] * a + b;
-    out[o] = v - v === 0 && v > 0 ? (v < 65535 ? Math.round(v) : 65535) : 0;
+    out[o] = v - v === 0 && v > 0 ? (v < 65535 ? (v + 0.5) | 0 : 65535) : 0;
   }
 }
 
-/** A normal map's samples: x, y, z of each pixel's unit vector, scaled by ab = [a0, b0, a1, b1, a2, b2]. */
+/** unitNormals for the usual 8-bit RGB normal map, the clamp written out (a closure over `max` is several times slower). */
+function unitNormals8(f: Float32Array, c: number, out: Uint8Array, pixels: number, ab: readonly number[]) {
+  const [a0, b0, a1, b1, a2, b2] = ab;
+  for (let p = 0, q = c, o = 0; p < pixels; p++, q += 4, o += 3) {
+    const x = f[q],
+      y = f[q + 1],
+      z = f[q + 2];
+    const l = Math.sqrt(x * x + y * y + z * z);
+    const s = l > 0 ? 1 / l : 1;
+    const u = x * s * a0 + b0;
+    const v = y * s * a1 + b1;
+    const w = z * s * a2 + b2;
+    out[o] = u - u === 0 && u > 0 ? (u < 255 ? (u + 0.5) | 0 : 255) : 0;
+    out[o + 1] = v - v === 0 && v > 0 ? (v < 255 ? (v + 0.5) | 0 : 255) : 0;
+    out[o + 2] = w - w === 0 && w > 0 ? (w < 255 ? (w + 0.5) | 0 : 255) : 0;
+  }
+}
+
+/** A normal map's samples: x, y, z of each pixel's unit vector (from channel `c`), scaled by ab = [a0, b0, a1, b1, a2, b2]. */
 function unitNormals(
   f: Float32Array,
+  c: number,
   out: Uint8Array | Uint16Array,
   n: number,
   pixels: number,
@@ -198,8 +289,8 @@ function unitNormals(
   max: number,
 ) {
   const [a0, b0, a1, b1, a2, b2] = ab;
-  const clamp = (v: number) => (v - v === 0 && v > 0 ? (v < max ? Math.round(v) : max) : 0);
-  for (let p = 0, q = 0, o = 0; p < pixels; p++, q += 4, o += n) {
+  const clamp = (v: number) => (v - v === 0 && v > 0 ? (v < max ? (v + 0.5) | 0 : max) : 0);
+  for (let p = 0, q = c, o = 0; p < pixels; p++, q += 4, o += n) {
     const x = f[q],
       y = f[q + 1],
       z = f[q + 2];

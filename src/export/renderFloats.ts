@@ -4,7 +4,7 @@
  * as RGBA floats, rows top to bottom, so 16-bit maps and exact normals come back unrounded.
  * The export command and the editor's export dialog both render their maps through this.
  */
-import type { Device, ProgramHandle, TargetHandle, UniformInput } from '../render/Device';
+import type { Device, ProgramHandle, TargetFormat, TargetHandle, UniformInput } from '../render/Device';
 import { shapeMesh } from '../render/shapes/shapeMesh';
 import { viewUniforms, type SurfaceView } from '../render/surfaceView';
 
@@ -16,12 +16,18 @@ export interface MaterialProgram {
 
 /** A Device, with the Mesa device's extras when it has them: targets without depth, reads into a strided buffer. */
 export type FloatDevice = Device & {
-  createTarget(width: number, height: number, format: 'rgba8' | 'rgba32f', depth?: boolean): TargetHandle;
+  createTarget(
+    width: number,
+    height: number,
+    format: TargetFormat | readonly TargetFormat[],
+    depth?: boolean,
+  ): TargetHandle;
   readPixelsInto?(
     target: TargetHandle,
     rect: readonly [number, number, number, number],
-    dest: Float32Array,
+    dest: Float32Array | Uint8Array,
     rowLength: number,
+    attachment?: number,
   ): void;
 };
 

@@ -1,14 +1,14 @@
 /**
- * A texture set's files for a preset, on any renderer: the preset's maps rendered as floats
- * (by the caller: the Mesa device headless, WebGL2 in the browser), encoded here (packing,
- * bit depth, colour space, PNG), plus the MaterialX document, the preset's extras (the
+ * A texture set's files for a preset, on any renderer: the preset's maps rendered as samples
+ * in one draw (by the caller, through renderSetMaps: the Mesa device headless, WebGL2 in the
+ * browser), encoded here as PNGs (bit depth, colour space), plus the MaterialX document, the preset's extras (the
  * Blender script) and optionally a GLB. `texgraph export` and the editor's export dialog
  * both build their sets with this, so their file names and bytes agree.
  */
 import type { GraphDocument } from '../graph/types';
 import { blenderScript } from './blenderScript';
 import { materialGlb } from './glb';
-import { encodeMap, HEIGHT_IN_NORMAL, mapSpec, type MapId, type MapSpec } from './maps';
+import { mapSpec, type MapId, type MapSpec } from './maps';
 import type { MapImage } from './mapPng';
 import { materialxDocument } from './materialx';
 import { fileName, PRESETS, type PresetName } from './presets';
@@ -27,10 +27,16 @@ export interface TextureSetOptions {
   readonly maps?: readonly MapId[];
 }
 
+/** Each map's samples: 8 or 16 bits, its components per pixel, rows top to bottom. */
+export type MapSamples = ReadonlyMap<MapId, Uint8Array | Uint16Array>;
+
 /** How a set gets its pixels and PNGs. */
 export interface SetRenderer {
-  /** The raw RGBA floats of `map` (as mapMain writes them), size x size, rows top to bottom. */
-  renderMap(map: MapSpec, size: number, tileable: boolean): Float32Array | Promise<Float32Array>;
+  /**
+   * The samples of all of `maps`, size x size (encodeMap's form): renderSetMaps (renderSet.ts)
+   * on a device and a geometry, the slice or a mesh's UV atlas, evaluates the material once.
+   */
+  renderMaps(maps: readonly MapSpec[], size: number, tileable: boolean): MapSamples | Promise<MapSamples>;
   encodePng(image: MapImage): Uint8Array | Promise<Uint8Array>;
 }
 
@@ -42,6 +48,9 @@ export interface SetFile {
 }
 
 export const MAX_SET_SIZE = 8192;
+
+/** The maps a GLB embeds. */
+const GLB_MAPS: readonly MapId[] = ['baseColor', 'orm', 'normalOpenGL', 'emission'];
 
 /** The files of `options.preset` for `doc`, in the preset's order (then the MaterialX document, the Blender script and the GLB). */
 export async function textureSet(
@@ -56,36 +65,30 @@ export async function textureSet(
   if (!preset)
     throw new RangeError(`no export preset "${options.preset}"; use one of ${Object.keys(PRESETS).join(', ')}`);
   const chosen = preset.files.filter((f) => !options.maps || options.maps.includes(f.map));
-  // Each map rendered once: the GLB reuses the preset's maps where they are the same, and the
-  // height comes from a normal map's pass (HEIGHT_IN_NORMAL) when the set has one.
-  const normalId = [...chosen.map((f) => f.map), ...(options.glb ? (['normalOpenGL'] as const) : [])].find(
-    (id) => mapSpec(id).normal,
+  // Every map in one render: the preset's, and those the GLB needs.
+  const ids = new Set<MapId>(chosen.map((f) => f.map));
+  if (options.glb) for (const id of GLB_MAPS) ids.add(id);
+  const samples = await renderer.renderMaps(
+    [...ids].map((id) => mapSpec(id)),
+    size,
+    options.tileable ?? false,
   );
-  const renders = new Map<MapId, Promise<Float32Array>>();
-  const render = (id: MapId) => {
-    let hit = renders.get(id);
-    if (!hit)
-      renders.set(id, (hit = Promise.resolve(renderer.renderMap(mapSpec(id), size, options.tileable ?? false))));
-    return hit;
-  };
   const encoded = new Map<MapId, Promise<{ readonly samples: Uint8Array | Uint16Array; readonly png: Uint8Array }>>();
   const map = (id: MapId) => {
     let hit = encoded.get(id);
     if (!hit) {
       hit = (async () => {
         const spec = mapSpec(id);
-        const fromNormal = id === 'height' && normalId !== undefined;
-        const floats = await render(fromNormal ? normalId : id);
-        const samples = encodeMap(spec, floats, size, size, fromNormal ? HEIGHT_IN_NORMAL : 0);
-        const channels = spec.components.length as 1 | 3 | 4;
+        const s = samples.get(id);
+        if (!s) throw new Error(`the renderer returned no ${id} map`);
         const png = await renderer.encodePng({
           width: size,
           height: size,
-          channels,
-          samples,
+          channels: spec.components.length as 1 | 3 | 4,
+          samples: s,
           srgb: spec.colorSpace === 'srgb',
         });
-        return { samples, png };
+        return { samples: s, png };
       })();
       encoded.set(id, hit);
     }

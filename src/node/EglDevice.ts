@@ -17,6 +17,7 @@ import type {
   UniformInput,
   UniformKind,
 } from '../render/Device';
+import { attachmentFormats, targetAttachments } from '../render/Device';
 import { loadAddon, type NativeContext, type NativeInfo } from './addon';
 
 interface ProgramRecord {
@@ -115,8 +116,14 @@ export class EglDevice implements Device {
   }
 
   /** `depth` (an EGL-only extra): attach a depth buffer; default true, as 3D shapes need one. */
-  createTarget(width: number, height: number, format: TargetFormat, depth = true): TargetHandle {
+  createTarget(
+    width: number,
+    height: number,
+    format: TargetFormat | readonly TargetFormat[],
+    depth = true,
+  ): TargetHandle {
     this.alive();
+    const formats = attachmentFormats(format);
     const max = this.info.maxRenderbufferSize;
     if (
       !Number.isInteger(width) ||
@@ -130,8 +137,15 @@ export class EglDevice implements Device {
         `texgraph: a ${width}x${height} target is not possible: sizes must be whole numbers from 1 to GL_MAX_RENDERBUFFER_SIZE (${max}); render larger images in tiles.`,
       );
     }
-    const id = this.gl.createTarget(width, height, format === 'rgba32f' ? 1 : 0, depth);
-    const handle: TargetHandle = { id, width, height, format };
+    const codes = formats.map((f) => (f === 'rgba32f' ? 1 : 0));
+    const id = this.gl.createTarget(width, height, codes.length === 1 ? codes[0] : codes, depth);
+    const handle: TargetHandle = {
+      id,
+      width,
+      height,
+      format: formats[0],
+      ...(formats.length > 1 ? { attachments: formats } : {}),
+    };
     this.targets.set(id, handle);
     return handle;
   }
@@ -164,27 +178,37 @@ export class EglDevice implements Device {
     this.drawCount++;
   }
 
-  readPixels(target: TargetHandle, rect?: readonly [number, number, number, number]): Uint8Array | Float32Array {
+  readPixels(
+    target: TargetHandle,
+    rect?: readonly [number, number, number, number],
+    attachment = 0,
+  ): Uint8Array | Float32Array {
     const [x, y, w, h] = rect ?? [0, 0, target.width, target.height];
-    const out = target.format === 'rgba32f' ? new Float32Array(w * h * 4) : new Uint8Array(w * h * 4);
-    this.readPixelsInto(target, [x, y, w, h], out, w);
+    const format = targetAttachments(target)[attachment];
+    const out = format === 'rgba32f' ? new Float32Array(w * h * 4) : new Uint8Array(w * h * 4);
+    this.readPixelsInto(target, [x, y, w, h], out, w, attachment);
     return out;
   }
 
   /**
    * Reads a rectangle into `dest` with `rowLength` pixels per destination row, so tiles
-   * land side by side in one strip without a copy. Rows bottom-to-top.
+   * land side by side in one strip without a copy. Rows bottom-to-top; `attachment` picks
+   * the colour attachment (0 when absent): a Uint8Array for RGBA8, a Float32Array for RGBA32F.
    */
   readPixelsInto(
     target: TargetHandle,
     rect: readonly [number, number, number, number],
     dest: Uint8Array | Float32Array,
     rowLength: number,
+    attachment = 0,
   ): void {
     this.alive();
     if (!this.targets.has(target.id)) throw new Error(`readPixels: target ${target.id} does not exist (deleted?).`);
+    const count = targetAttachments(target).length;
+    if (!Number.isInteger(attachment) || attachment < 0 || attachment >= count)
+      throw new RangeError(`readPixels: target ${target.id} has attachments 0 to ${count - 1}, not ${attachment}`);
     const [x, y, w, h] = rect;
-    this.gl.readPixels(target.id, x, y, w, h, dest, rowLength);
+    this.gl.readPixels(target.id, x, y, w, h, dest, rowLength, attachment);
   }
 
   /** Waits for queued GL work (benchmarks time complete frames). */

@@ -36,8 +36,8 @@ export interface NativeContext {
   deleteMesh(mesh: number): void;
   /** mode 0 triangles, 1 points. */
   drawMesh(mesh: number, mode: number, count: number, indexed: boolean): void;
-  /** format 0 RGBA8, 1 RGBA32F. */
-  createTarget(width: number, height: number, format: number, depth: boolean): number;
+  /** format 0 RGBA8, 1 RGBA32F; an array of them gives one colour attachment each. */
+  createTarget(width: number, height: number, format: number | readonly number[], depth: boolean): number;
   deleteTarget(target: number): void;
   bindTarget(target: number): void;
   viewport(x: number, y: number, width: number, height: number): void;
@@ -52,6 +52,7 @@ export interface NativeContext {
     height: number,
     dest: Uint8Array | Float32Array,
     rowLength: number,
+    attachment?: number,
   ): void;
   dispose(): void;
 }

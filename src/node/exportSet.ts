@@ -1,14 +1,25 @@
 /**
  * Texture-set export through the Mesa device: the export module's set (src/export/textureSet.ts:
- * packing, file names, MaterialX, Blender script, GLB) with each map rendered headless as
- * floats (its material channels only) and PNGs deflated by Node's zlib.
+ * packing, file names, MaterialX, Blender script, GLB) with all maps rendered headless in one
+ * draw per tile on the slice (src/export/renderSet.ts) and PNGs deflated by Node's zlib.
  */
 import type { GraphDocument } from '../graph/types';
-import { mapChannels, mapMain, mapSpec, type MapId, type PresetName } from '../export/index';
+import {
+  mapChannels,
+  mapMain,
+  mapSpec,
+  renderSetMaps,
+  sliceGeometry,
+  type MapId,
+  type MapSamples,
+  type MapSpec,
+  type PresetName,
+} from '../export/index';
 import { textureSet } from '../export/textureSet';
 import type { SurfaceView } from '../render/surfaceView';
 import { encodeMapPng } from './encodeMapPng';
 import { materialProgram, renderFloats } from './renderMaterial';
+import { sharedDevice } from './sharedDevice';
 import { TexgraphError } from './TexgraphError';
 
 export interface ExportOptions {
@@ -34,10 +45,26 @@ export interface ExportedFile {
 
 const VIEW: SurfaceView = { shape: 'slice', time: 0 };
 
-/** The raw floats of one map (RGBA per pixel, rows top to bottom). */
+/** The raw floats of one map alone (RGBA per pixel, as mapMain writes them, rows top to bottom), for inspecting a map. */
 export function renderMap(doc: GraphDocument, map: MapId, size: number, tileable = false): Float32Array {
   const spec = mapSpec(map);
   return renderFloats(materialProgram(doc, VIEW, mapChannels(spec), mapMain(spec)), VIEW, size, size, { tileable });
+}
+
+/** The samples of `maps` for `doc` (encodeMap's form), from one draw per tile on the slice. */
+export function renderMaps(
+  doc: GraphDocument,
+  maps: readonly MapSpec[],
+  size: number,
+  tileable = false,
+): Promise<MapSamples> {
+  return renderSetMaps(
+    sharedDevice(),
+    (channels, main, bumpByCaller) => materialProgram(doc, VIEW, channels, main, bumpByCaller),
+    sliceGeometry(VIEW, size, size, tileable),
+    maps,
+    size,
+  );
 }
 
 /** The files of `options.preset` for `doc`, in the preset's order (then the MaterialX document, the Blender script and the GLB). */
@@ -45,7 +72,7 @@ export async function exportSet(doc: GraphDocument, options: ExportOptions): Pro
   let files;
   try {
     files = await textureSet(doc, options, {
-      renderMap: (spec, size, tileable) => renderMap(doc, spec.id, size, tileable),
+      renderMaps: (maps, size, tileable) => renderMaps(doc, maps, size, tileable),
       encodePng: (image) => encodeMapPng(image, options.level),
     });
   } catch (e) {

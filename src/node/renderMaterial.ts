@@ -17,14 +17,18 @@ import { describeDiagnostics, TexgraphError } from './TexgraphError';
 
 export type { MaterialProgram };
 
-/** Compiles the graph's material for `channels` and links it with `main` (GLSL defining void main()) for `view`. */
+/**
+ * Compiles the graph's material for `channels` and links it with `main` (GLSL defining void
+ * main()) for `view`; `bumpByCaller`: the bump is left to the caller (see MaterialOptions).
+ */
 export function materialProgram(
   doc: GraphDocument,
   view: SurfaceView,
   channels: readonly MaterialChannel[],
   main: string,
+  bumpByCaller = false,
 ): MaterialProgram {
-  const material = compileMaterial(doc, { channels, planar: view.shape === 'slice' });
+  const material = compileMaterial(doc, { channels, planar: view.shape === 'slice', bumpByCaller });
   if (!material.source)
     throw new TexgraphError(
       describeDiagnostics(material.diagnostics) || 'the graph did not compile',

@@ -34,11 +34,35 @@ export interface TargetHandle {
   readonly id: number;
   readonly width: number;
   readonly height: number;
+  /** The format of colour attachment 0. */
   readonly format: TargetFormat;
+  /** Every colour attachment's format, when the target has more than one (multiple render targets). */
+  readonly attachments?: readonly TargetFormat[];
 }
 
 /** RGBA8 for images, RGBA32F for sampling values. */
 export type TargetFormat = 'rgba8' | 'rgba32f';
+
+/** Colour attachments a target may have: GL_MAX_DRAW_BUFFERS is at least 4 in OpenGL ES 3.0 and WebGL2. */
+export const MAX_ATTACHMENTS = 4;
+
+/** The formats of each colour attachment of `target`. */
+export function targetAttachments(target: TargetHandle): readonly TargetFormat[] {
+  return target.attachments ?? [target.format];
+}
+
+/** The formats of a createTarget call as a list, checked: 1 to MAX_ATTACHMENTS of them. */
+export function attachmentFormats(format: TargetFormat | readonly TargetFormat[]): readonly TargetFormat[] {
+  const formats = typeof format === 'string' ? [format] : format;
+  if (formats.length < 1 || formats.length > MAX_ATTACHMENTS)
+    throw new RangeError(
+      `createTarget: a target has 1 to ${MAX_ATTACHMENTS} colour attachments, got ${formats.length}`,
+    );
+  for (const f of formats)
+    if (f !== 'rgba8' && f !== 'rgba32f')
+      throw new RangeError(`createTarget: unknown format "${String(f)}"; use 'rgba8' or 'rgba32f'`);
+  return formats;
+}
 
 /** A shader stage's failure, with the driver's info log (lines refer to that stage's source). */
 export interface ProgramError {
@@ -92,11 +116,20 @@ export interface Device {
   deleteProgram(program: ProgramHandle): void;
   createMesh(mesh: MeshData): MeshHandle;
   deleteMesh(mesh: MeshHandle): void;
-  createTarget(width: number, height: number, format: TargetFormat): TargetHandle;
+  /**
+   * A render target; several formats give one colour attachment each (multiple render
+   * targets: fragment output location i writes attachment i, so one draw fills them all).
+   * At most 4 attachments, the minimum GL_MAX_DRAW_BUFFERS of OpenGL ES 3.0 and WebGL2.
+   */
+  createTarget(width: number, height: number, format: TargetFormat | readonly TargetFormat[]): TargetHandle;
   deleteTarget(target: TargetHandle): void;
   draw(params: DrawParams): void;
-  /** Reads a rectangle (whole target when absent), rows bottom-to-top as GL returns them. */
-  readPixels(target: TargetHandle, rect?: readonly [number, number, number, number]): Uint8Array | Float32Array;
+  /** Reads a rectangle (whole target when absent) of colour attachment `attachment` (0 when absent), rows bottom-to-top as GL returns them. */
+  readPixels(
+    target: TargetHandle,
+    rect?: readonly [number, number, number, number],
+    attachment?: number,
+  ): Uint8Array | Float32Array;
   /** Frees everything; the device is unusable afterwards. */
   dispose(): void;
 }

@@ -46,7 +46,8 @@ describe('compileMaterial', () => {
     for (const channel of MATERIAL_CHANNELS) {
       const result = compileMaterial(doc, { channels: [channel] });
       expect(validateGlsl(result.source + MAIN).errors, channel).toEqual([]);
-      expect(result.source.includes('tg_height()'), channel).toBe(channel === 'normal' || channel === 'height');
+      // The height at the shaded point is computed with the other channels; tg_height() only serves the bump.
+      expect(result.source.includes('tg_height()'), channel).toBe(channel === 'normal');
       expect(result.source.includes('hx1'), channel).toBe(channel === 'normal');
       expect(
         result.uniforms.some((u) => u.param === 'roughness'),

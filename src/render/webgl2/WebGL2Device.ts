@@ -21,6 +21,7 @@ import type {
   TargetHandle,
   UniformInput,
 } from '../Device';
+import { attachmentFormats, targetAttachments } from '../Device';
 import { clearViewport } from './clearViewport';
 import { uploadUniform } from './uploadUniform';
 
@@ -62,7 +63,8 @@ interface MeshRecord {
 
 interface TargetRecord {
   readonly handle: TargetHandle;
-  texture: WebGLTexture | null;
+  /** One texture per colour attachment. */
+  textures: WebGLTexture[];
   depth: WebGLRenderbuffer | null;
   framebuffer: WebGLFramebuffer | null;
 }
@@ -210,16 +212,23 @@ export class WebGL2Device implements Device {
     this.meshes.delete(mesh.id);
   }
 
-  createTarget(width: number, height: number, format: TargetFormat): TargetHandle {
-    if (format === 'rgba32f' && !this.floatOk) {
+  createTarget(width: number, height: number, format: TargetFormat | readonly TargetFormat[]): TargetHandle {
+    const formats = attachmentFormats(format);
+    if (formats.includes('rgba32f') && !this.floatOk) {
       throw new Error(
         'RGBA32F render targets need the WebGL extension EXT_color_buffer_float, which this browser does not offer; use an rgba8 target (values are then clamped to [0, 1]).',
       );
     }
     const w = Math.max(1, Math.floor(width));
     const h = Math.max(1, Math.floor(height));
-    const handle: TargetHandle = { id: this.nextId++, width: w, height: h, format };
-    const record: TargetRecord = { handle, texture: null, depth: null, framebuffer: null };
+    const handle: TargetHandle = {
+      id: this.nextId++,
+      width: w,
+      height: h,
+      format: formats[0],
+      ...(formats.length > 1 ? { attachments: formats } : {}),
+    };
+    const record: TargetRecord = { handle, textures: [], depth: null, framebuffer: null };
     this.targets.set(handle.id, record);
     if (!this.lost) this.buildTarget(record);
     return handle;
@@ -275,16 +284,26 @@ export class WebGL2Device implements Device {
     this.drawCount++;
   }
 
-  readPixels(target: TargetHandle, rect?: readonly [number, number, number, number]): Uint8Array | Float32Array {
+  readPixels(
+    target: TargetHandle,
+    rect?: readonly [number, number, number, number],
+    attachment = 0,
+  ): Uint8Array | Float32Array {
     const record = this.targets.get(target.id);
     if (!record) throw new Error(`readPixels: target ${target.id} does not exist (deleted?).`);
+    const formats = targetAttachments(target);
+    if (!Number.isInteger(attachment) || attachment < 0 || attachment >= formats.length)
+      throw new RangeError(
+        `readPixels: target ${target.id} has attachments 0 to ${formats.length - 1}, not ${attachment}`,
+      );
     const [x, y, w, h] = rect ?? [0, 0, target.width, target.height];
-    const float = target.format === 'rgba32f';
+    const float = formats[attachment] === 'rgba32f';
     const out = float ? new Float32Array(w * h * 4) : new Uint8Array(w * h * 4);
     if (this.lost) return out;
     const gl = this.gl;
     if (!record.framebuffer) this.buildTarget(record);
     gl.bindFramebuffer(gl.FRAMEBUFFER, record.framebuffer);
+    gl.readBuffer(gl.COLOR_ATTACHMENT0 + attachment);
     gl.readPixels(x, y, w, h, gl.RGBA, float ? gl.FLOAT : gl.UNSIGNED_BYTE, out);
     return out;
   }
@@ -537,47 +556,51 @@ export class WebGL2Device implements Device {
 
   private buildTarget(record: TargetRecord): void {
     const gl = this.gl;
-    const { width, height, format } = record.handle;
-    const texture = gl.createTexture();
+    const { width, height } = record.handle;
+    const formats = targetAttachments(record.handle);
+    const textures = formats.map(() => gl.createTexture());
     const depth = gl.createRenderbuffer();
     const framebuffer = gl.createFramebuffer();
-    if (!texture || !depth || !framebuffer) return;
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    // Float32 textures are not filterable without OES_texture_float_linear: sample NEAREST.
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    if (format === 'rgba32f') gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
-    else gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, width, height);
+    if (textures.some((t) => !t) || !depth || !framebuffer) return;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+    formats.forEach((format, i) => {
+      gl.bindTexture(gl.TEXTURE_2D, textures[i]);
+      // Float32 textures are not filterable without OES_texture_float_linear: sample NEAREST.
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, format === 'rgba32f' ? gl.RGBA32F : gl.RGBA8, width, height);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, textures[i], 0);
+    });
+    // Output location i writes attachment i.
+    if (formats.length > 1) gl.drawBuffers(formats.map((_, i) => gl.COLOR_ATTACHMENT0 + i));
     gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
     gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
     const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.bindTexture(gl.TEXTURE_2D, null);
     gl.bindRenderbuffer(gl.RENDERBUFFER, null);
     if (status !== gl.FRAMEBUFFER_COMPLETE && !gl.isContextLost()) {
-      gl.deleteTexture(texture);
+      for (const t of textures) gl.deleteTexture(t);
       gl.deleteRenderbuffer(depth);
       gl.deleteFramebuffer(framebuffer);
       throw new Error(
-        `createTarget: a ${width}x${height} ${format} framebuffer is incomplete (status 0x${status.toString(16)}); try a smaller size or an rgba8 target.`,
+        `createTarget: a ${width}x${height} ${formats.join(' + ')} framebuffer is incomplete (status 0x${status.toString(16)}); try a smaller size or an rgba8 target.`,
       );
     }
-    record.texture = texture;
+    record.textures = textures as WebGLTexture[];
     record.depth = depth;
     record.framebuffer = framebuffer;
   }
 
   private releaseTarget(record: TargetRecord): void {
     const gl = this.gl;
-    if (record.texture) gl.deleteTexture(record.texture);
+    for (const t of record.textures) gl.deleteTexture(t);
     if (record.depth) gl.deleteRenderbuffer(record.depth);
     if (record.framebuffer) gl.deleteFramebuffer(record.framebuffer);
-    record.texture = null;
+    record.textures = [];
     record.depth = null;
     record.framebuffer = null;
   }
@@ -598,7 +621,7 @@ export class WebGL2Device implements Device {
       record.buffers = [];
     }
     for (const record of this.targets.values()) {
-      record.texture = null;
+      record.textures = [];
       record.depth = null;
       record.framebuffer = null;
     }
