@@ -115,6 +115,60 @@ describe('EglDevice', () => {
     device.deleteMesh(mesh);
   });
 
+  it('writes and reads back every attachment of a multiple-render-target draw: RGBA8 and RGBA32F, each its own values', () => {
+    const width = 5;
+    const height = 3;
+    const target = device.createTarget(width, height, ['rgba8', 'rgba32f', 'rgba8', 'rgba32f'], false);
+    expect(target.attachments).toEqual(['rgba8', 'rgba32f', 'rgba8', 'rgba32f']);
+    const mesh = device.createMesh(sliceMesh());
+    const header = FRAG_HEADER.replace('out vec4 tg_fragColor;', 'layout(location = 0) out vec4 tg_fragColor;');
+    const made = device.createProgram(
+      sliceVertexShader(),
+      `${header}layout(location = 1) out vec4 tg_out1;
+layout(location = 2) out vec4 tg_out2;
+layout(location = 3) out vec4 tg_out3;
+void main() {
+  vec2 p = floor(gl_FragCoord.xy);
+  tg_fragColor = vec4(p.x / 255.0, p.y / 255.0, 0.2, 1.0);
+  tg_out1 = vec4(p.x * 1000.5, -p.y, 1e-7, 3.0e38);
+  tg_out2 = vec4(1.0 - p.x / 255.0, 0.0, p.y / 255.0, 0.5);
+  tg_out3 = vec4(p.x + p.y * 0.25, 0.0, -1.0, 7.0);
+}`,
+    );
+    if (!made.ok) throw new Error(made.error.log);
+    device.draw({ program: made.program, mesh, target, uniforms: viewUniforms({ shape: 'slice' }, width, height) });
+    const a0 = device.readPixels(target, undefined, 0);
+    const a1 = device.readPixels(target, undefined, 1);
+    const a2 = device.readPixels(target, undefined, 2);
+    const a3 = device.readPixels(target, undefined, 3);
+    expect(a0).toBeInstanceOf(Uint8Array);
+    expect(a1).toBeInstanceOf(Float32Array);
+    expect(a2).toBeInstanceOf(Uint8Array);
+    expect(a3).toBeInstanceOf(Float32Array);
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const i = (y * width + x) * 4;
+        expect(Array.from(a0.subarray(i, i + 4))).toEqual([x, y, 51, 255]);
+        expect(Array.from(a1.subarray(i, i + 4))).toEqual([x * 1000.5, -y, Math.fround(1e-7), Math.fround(3e38)]);
+        expect(Array.from(a2.subarray(i, i + 4))).toEqual([255 - x, 0, y, 128]);
+        expect(Array.from(a3.subarray(i, i + 4))).toEqual([x + y * 0.25, 0, -1, 7]);
+      }
+    }
+    // A rectangle of one attachment into a strided buffer, as tiles are read.
+    const strip = new Float32Array(2 * 2 * 4 * 2);
+    device.readPixelsInto(target, [1, 1, 2, 2], strip, 4, 3);
+    expect(Array.from(strip.subarray(0, 4))).toEqual([1.25, 0, -1, 7]);
+    expect(Array.from(strip.subarray(16, 20))).toEqual([1.5, 0, -1, 7]);
+    expect(() => device.readPixels(target, undefined, 4)).toThrow(/attachments 0 to 3, not 4/);
+    expect(() => device.createTarget(4, 4, ['rgba8', 'rgba8', 'rgba8', 'rgba8', 'rgba8'])).toThrow(
+      /1 to 4 colour attachments/,
+    );
+    expect(() => device.createTarget(4, 4, [])).toThrow(/1 to 4 colour attachments, got 0/);
+    device.deleteProgram(made.program);
+    device.deleteTarget(target);
+    device.deleteMesh(mesh);
+  });
+
   it('uploads every uniform kind', () => {
     const body = `uniform float u_f; uniform vec2 u_v2; uniform vec3 u_v3; uniform vec4 u_v4; uniform int u_i; uniform bool u_b;
 uniform mat4 u_m; uniform float u_fa[16]; uniform vec4 u_va[16];
