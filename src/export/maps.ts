@@ -175,43 +175,76 @@ export function encodeMapFrom(
   height: number,
 ): Uint8Array | Uint16Array {
   const n = map.components.length;
+  const out = map.bitDepth === 16 ? new Uint16Array(width * height * n) : new Uint8Array(width * height * n);
+  encodeRegion(map, planes, out, { cols: width, rows: height, from: 0, fromRow: width, to: 0, toRow: width });
+  return out;
+}
+
+/**
+ * A rectangle of `cols` x `rows` pixels: read from pixel `from` of the planes, `fromRow`
+ * pixels a row; written to pixel `to` of the samples, `toRow` pixels a row (negative: rows
+ * reversed, as GL's bottom-up rows land in an image's top-down ones).
+ */
+export interface Region {
+  readonly cols: number;
+  readonly rows: number;
+  readonly from: number;
+  readonly fromRow: number;
+  readonly to: number;
+  readonly toRow: number;
+}
+
+/** encodeMapFrom over a region of the planes into a region of `out` (a tile into the whole map). */
+export function encodeRegion(
+  map: MapSpec,
+  planes: readonly Plane[],
+  out: Uint8Array | Uint16Array,
+  region: Region,
+): void {
+  const n = map.components.length;
   const max = map.bitDepth === 16 ? 65535 : 255;
-  const pixels = width * height;
-  const out = map.bitDepth === 16 ? new Uint16Array(pixels * n) : new Uint8Array(pixels * n);
+  const { cols, rows } = region;
   const scale = (c: Component) => {
     const spec = COMPONENTS[c];
     return [(spec.signed ? (spec.flip ? -0.5 : 0.5) : 1) * max, (spec.signed ? 0.5 : 0) * max];
   };
+  const src = (r: number) => (region.from + r * region.fromRow) * 4;
+  const dst = (r: number) => (region.to + r * region.toRow) * n;
   if (map.normal) {
     const { data, channel } = planes[0];
     if (!(data instanceof Float32Array)) throw new TypeError(`the ${map.id} map needs its normals as floats`);
     const ab = map.components.map(scale).flat();
-    if (out instanceof Uint8Array && n === 3) unitNormals8(data, channel, out, pixels, ab);
-    else unitNormals(data, channel, out, n, pixels, ab, max);
-    return out;
+    for (let r = 0; r < rows; r++)
+      if (out instanceof Uint8Array && n === 3) unitNormals8(data, src(r) + channel, out, dst(r), cols, ab);
+      else unitNormals(data, src(r) + channel, out, dst(r), n, cols, ab, max);
+    return;
   }
-  // Every component from one RGBA8 image: four in order are the image itself, else one gather.
+  // Every component from one RGBA8 image: four in order are rows of the image itself, else one gather.
   const whole = planes[0].data;
   if (whole instanceof Uint8Array && out instanceof Uint8Array && planes.every((p) => p.data === whole)) {
     const c = planes.map((p) => p.channel);
-    if (n === 4 && c.every((ch, k) => ch === k)) out.set(whole.subarray(0, pixels * 4));
-    else if (n === 3) gathered3(whole, out, c[0], c[1], c[2], pixels);
-    else for (let k = 0; k < n; k++) copied8(whole, out, c[k], k, n, pixels);
-    return out;
+    const inOrder = n === 4 && c.every((ch, k) => ch === k);
+    for (let r = 0; r < rows; r++) {
+      if (inOrder) out.set(whole.subarray(src(r), src(r) + cols * 4), dst(r));
+      else if (n === 3) gathered3(whole, src(r), out, dst(r), c[0], c[1], c[2], cols);
+      else for (let k = 0; k < n; k++) copied8(whole, out, src(r) + c[k], dst(r) + k, n, cols);
+    }
+    return;
   }
   for (let k = 0; k < n; k++) {
     const { data, channel } = planes[k];
-    if (data instanceof Uint8Array) {
-      if (!(out instanceof Uint8Array)) throw new TypeError(`the ${map.id} map's 16-bit samples need floats`);
-      copied8(data, out, channel, k, n, pixels);
-      continue;
-    }
     // v -> v * a + b in [0, max], clamped (NaN and infinities to 0) and rounded.
     const [a, b] = scale(map.components[k]);
-    if (out instanceof Uint8Array) scaled8(data, out, channel, k, n, pixels, a, b);
-    else scaled16(data, out, channel, k, n, pixels, a, b);
+    for (let r = 0; r < rows; r++) {
+      const i = src(r) + channel;
+      const o = dst(r) + k;
+      if (data instanceof Uint8Array) {
+        if (!(out instanceof Uint8Array)) throw new TypeError(`the ${map.id} map's 16-bit samples need floats`);
+        copied8(data, out, i, o, n, cols);
+      } else if (out instanceof Uint8Array) scaled8(data, out, i, o, n, cols, a, b);
+      else scaled16(data, out, i, o, n, cols, a, b);
+    }
   }
-  return out;
 }
 
 // The loops of encodeMapFrom, one per input and output type so each stays monomorphic (a
@@ -220,8 +253,17 @@ function copied8(f: Uint8Array, out: Uint8Array, i: number, o: number, n: number
   for (let p = 0; p < pixels; p++, i += 4, o += n) out[o] = f[i];
 }
 
-function gathered3(f: Uint8Array, out: Uint8Array, c0: number, c1: number, c2: number, pixels: number) {
-  for (let p = 0, i = 0, o = 0; p < pixels; p++, i += 4, o += 3) {
+function gathered3(
+  f: Uint8Array,
+  i: number,
+  out: Uint8Array,
+  o: number,
+  c0: number,
+  c1: number,
+  c2: number,
+  pixels: number,
+) {
+  for (let p = 0; p < pixels; p++, i += 4, o += 3) {
     out[o] = f[i + c0];
     out[o + 1] = f[i + c1];
     out[o + 2] = f[i + c2];
@@ -261,9 +303,9 @@ function scaled16(
 }
 
 /** unitNormals for the usual 8-bit RGB normal map, the clamp written out (a closure over `max` is several times slower). */
-function unitNormals8(f: Float32Array, c: number, out: Uint8Array, pixels: number, ab: readonly number[]) {
+function unitNormals8(f: Float32Array, q: number, out: Uint8Array, o: number, pixels: number, ab: readonly number[]) {
   const [a0, b0, a1, b1, a2, b2] = ab;
-  for (let p = 0, q = c, o = 0; p < pixels; p++, q += 4, o += 3) {
+  for (let p = 0; p < pixels; p++, q += 4, o += 3) {
     const x = f[q],
       y = f[q + 1],
       z = f[q + 2];
@@ -278,11 +320,12 @@ function unitNormals8(f: Float32Array, c: number, out: Uint8Array, pixels: numbe
   }
 }
 
-/** A normal map's samples: x, y, z of each pixel's unit vector (from channel `c`), scaled by ab = [a0, b0, a1, b1, a2, b2]. */
+/** A normal map's samples: x, y, z of each pixel's unit vector (from float q on), scaled by ab = [a0, b0, a1, b1, a2, b2]. */
 function unitNormals(
   f: Float32Array,
-  c: number,
+  q: number,
   out: Uint8Array | Uint16Array,
+  o: number,
   n: number,
   pixels: number,
   ab: readonly number[],
@@ -290,7 +333,7 @@ function unitNormals(
 ) {
   const [a0, b0, a1, b1, a2, b2] = ab;
   const clamp = (v: number) => (v - v === 0 && v > 0 ? (v < max ? (v + 0.5) | 0 : max) : 0);
-  for (let p = 0, q = c, o = 0; p < pixels; p++, q += 4, o += n) {
+  for (let p = 0; p < pixels; p++, q += 4, o += n) {
     const x = f[q],
       y = f[q + 1],
       z = f[q + 2];

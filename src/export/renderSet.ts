@@ -10,7 +10,7 @@ import { sliceMesh } from '../render/shapes/sliceMesh';
 import { viewUniforms, type PixelRect, type SurfaceView } from '../render/surfaceView';
 import type { MapId, MapSpec } from './maps';
 import type { FloatDevice, MaterialProgram } from './renderFloats';
-import { decodeSet, setLayout, type SetLayout } from './setLayout';
+import { encodeSet, setLayout, setSamples, type SetLayout } from './setLayout';
 
 /** What a set is drawn on. */
 export interface SetGeometry {
@@ -60,8 +60,9 @@ export async function renderSetMaps(
   const single = geometry.layers.length === 1 && !geometry.layers[0].weight;
   const layout = setLayout(maps, { texelNormals: geometry.texel !== undefined, floatsOnly: !single });
   const material = await program(layout.channels, layout.main, layout.texelNormals);
-  const images = drawSet(device, material, geometry, layout, size, size, options.tile ?? 1024);
-  return decodeSet(layout, images, size, size);
+  const samples = setSamples(layout, size, size);
+  drawSet(device, material, geometry, layout, size, size, options.tile ?? 1024, samples);
+  return samples;
 }
 
 /** The 2D slice of `view` as a set's geometry, `tileable`: cross-faded with copies shifted by one slice. */
@@ -101,7 +102,11 @@ function fadeWeights(n: number, shift: number): Float32Array {
   return w;
 }
 
-/** Draws the layout over a width x height image and returns each attachment's image, rows top to bottom (see SetImages). */
+/**
+ * Draws the layout over a width x height image into `samples`. One layer: each tile encoded
+ * into the maps as soon as it is read (floats never held whole). Several: every attachment
+ * summed as floats over the whole image, weighted, then encoded once.
+ */
 function drawSet(
   device: FloatDevice,
   material: MaterialProgram,
@@ -110,7 +115,8 @@ function drawSet(
   width: number,
   height: number,
   edge: number,
-): (Uint8Array | Float32Array)[] {
+  samples: ReadonlyMap<MapId, Uint8Array | Uint16Array>,
+): void {
   const border = geometry.texel ? 1 : 0;
   const max = device.info.maxRenderbufferSize - 2 * border;
   const tileW = Math.min(width, edge, max);
@@ -119,44 +125,46 @@ function drawSet(
   const mesh = device.createMesh(geometry.mesh);
   const solid = geometry.background !== undefined;
   const target = device.createTarget(tw, th, layout.formats, solid);
-  const images = layout.formats.map((f) =>
-    f === 'rgba8' ? new Uint8Array(width * height * 4) : new Float32Array(width * height * 4),
-  );
   const single = geometry.layers.length === 1 && !geometry.layers[0].weight;
-  // The bordered tile of floats (the surface, or every attachment of a cross-fade) before it lands in the image.
-  const tiles = layout.formats.map((f) => (f === 'rgba32f' ? new Float32Array(tw * th * 4) : null));
+  // Each attachment's bordered tile as read back.
+  const tiles = layout.formats.map((f) =>
+    f === 'rgba8' ? new Uint8Array(tw * th * 4) : new Float32Array(tw * th * 4),
+  );
+  const sums = single ? [] : layout.formats.map(() => new Float32Array(width * height * 4));
   try {
     for (let glY = 0; glY < height; glY += tileH) {
       for (let x = 0; x < width; x += tileW) {
         const cols = Math.min(tileW, width - x);
         const rows = Math.min(tileH, height - glY);
+        const [rw, rh] = [cols + 2 * border, rows + 2 * border];
         for (const layer of geometry.layers) {
           device.draw({
             program: material.program,
             mesh,
             target,
-            uniforms: {
-              ...material.uniforms,
-              ...layer.uniforms(width, height, [x - border, glY - border, cols + 2 * border, rows + 2 * border]),
-            },
-            viewport: [0, 0, cols + 2 * border, rows + 2 * border],
+            uniforms: { ...material.uniforms, ...layer.uniforms(width, height, [x - border, glY - border, rw, rh]) },
+            viewport: [0, 0, rw, rh],
             clear: geometry.background,
             depthTest: solid,
           });
-          layout.formats.forEach((format, a) => {
-            const image = images[a];
-            const surface = a === layout.surface && layout.texelNormals;
-            if (single && !surface) {
-              // Straight into the image, GL's rows bottom to top; flipped once at the end.
-              read(device, target, [border, border, cols, rows], image.subarray((glY * width + x) * 4), width, a);
-              return;
-            }
-            const tile = tiles[a]!;
-            const rw = cols + 2 * border;
-            read(device, target, [0, 0, rw, rows + 2 * border], tile, rw, a);
-            if (surface) texelNormals(tile, rw, rows + 2 * border, geometry.texel!);
-            land(tile, rw, border, image as Float32Array, width, height, x, glY, cols, rows, layer.weight, single);
+          layout.formats.forEach((_, a) => {
+            const tile = tiles[a];
+            read(device, target, [0, 0, rw, rh], tile, rw, a);
+            if (a === layout.surface && layout.texelNormals)
+              texelNormals(tile as Float32Array, rw, rh, geometry.texel!);
+            if (!single)
+              add(tile as Float32Array, rw, border, sums[a], width, height, x, glY, cols, rows, layer.weight);
           });
+          if (single)
+            // The tile inside its border; GL's rows bottom up into the maps' rows top down.
+            encodeSet(layout, tiles, samples, {
+              cols,
+              rows,
+              from: border * rw + border,
+              fromRow: rw,
+              to: (height - 1 - glY) * width + x,
+              toRow: -width,
+            });
         }
       }
     }
@@ -164,10 +172,8 @@ function drawSet(
     device.deleteTarget(target);
     device.deleteMesh(mesh);
   }
-  layout.formats.forEach((_, a) => {
-    if (single && !(a === layout.surface && layout.texelNormals)) flipRows(images[a], width, height);
-  });
-  return images;
+  if (!single)
+    encodeSet(layout, sums, samples, { cols: width, rows: height, from: 0, fromRow: width, to: 0, toRow: width });
 }
 
 function read(
@@ -207,8 +213,8 @@ function texelNormals(tile: Float32Array, w: number, h: number, texel: readonly 
   }
 }
 
-/** A bordered float tile's inner pixels into the image (rows top to bottom), weighted and summed, or copied when `single`. */
-function land(
+/** A float tile's inner pixels (inside `border`), weighted, added to the image (rows top to bottom). */
+function add(
   tile: Float32Array,
   tw: number,
   border: number,
@@ -220,20 +226,14 @@ function land(
   cols: number,
   rows: number,
   weight: SetLayer['weight'],
-  single: boolean,
 ): void {
   for (let r = 0; r < rows; r++) {
     const gy = glY + r;
     const out = ((height - 1 - gy) * width + x) * 4;
     const from = ((r + border) * tw + border) * 4;
-    if (single || !weight) {
-      if (single) image.set(tile.subarray(from, from + cols * 4), out);
-      else for (let i = 0; i < cols * 4; i++) image[out + i] += tile[from + i];
-      continue;
-    }
-    const wy = weight.y[gy];
+    const wy = weight ? weight.y[gy] : 1;
     for (let c = 0; c < cols; c++) {
-      const w = weight.x[x + c] * wy;
+      const w = weight ? weight.x[x + c] * wy : 1;
       const s = from + c * 4;
       const d = out + c * 4;
       image[d] += w * tile[s];
@@ -241,16 +241,5 @@ function land(
       image[d + 2] += w * tile[s + 2];
       image[d + 3] += w * tile[s + 3];
     }
-  }
-}
-
-/** Reverses the order of an RGBA image's rows in place. */
-function flipRows(image: Uint8Array | Float32Array, width: number, height: number): void {
-  const row = width * 4;
-  const temp = image instanceof Uint8Array ? new Uint8Array(row) : new Float32Array(row);
-  for (let top = 0, bottom = height - 1; top < bottom; top++, bottom--) {
-    temp.set(image.subarray(top * row, (top + 1) * row));
-    image.copyWithin(top * row, bottom * row, (bottom + 1) * row);
-    image.set(temp, bottom * row);
   }
 }

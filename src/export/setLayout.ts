@@ -17,7 +17,8 @@ import { MAX_ATTACHMENTS, type TargetFormat } from '../render/Device';
 import {
   componentChannel,
   componentGlsl,
-  encodeMapFrom,
+  encodeRegion,
+  type Region,
   type Component,
   type MapId,
   type MapSpec,
@@ -105,14 +106,35 @@ export function setLayout(maps: readonly MapSpec[], options: LayoutOptions): Set
 /** What a set renderer reads back: one RGBA image per attachment, rows top to bottom; the surface attachment already holds (height, normal x, y, z). */
 export type SetImages = readonly (Uint8Array | Float32Array)[];
 
-/** Each map's samples (8 or 16 bits, its components per pixel) from the attachments' images. */
+/** Each map's samples (8 or 16 bits, its components per pixel) from the attachments' whole images. */
 export function decodeSet(
   layout: SetLayout,
   images: SetImages,
   width: number,
   height: number,
 ): Map<MapId, Uint8Array | Uint16Array> {
-  const out = new Map<MapId, Uint8Array | Uint16Array>();
+  const samples = setSamples(layout, width, height);
+  encodeSet(layout, images, samples, { cols: width, rows: height, from: 0, fromRow: width, to: 0, toRow: width });
+  return samples;
+}
+
+/** Zeroed samples of every map of the layout, width x height. */
+export function setSamples(layout: SetLayout, width: number, height: number): Map<MapId, Uint8Array | Uint16Array> {
+  return new Map(
+    layout.maps.map((m) => {
+      const n = width * height * m.components.length;
+      return [m.id, m.bitDepth === 16 ? new Uint16Array(n) : new Uint8Array(n)];
+    }),
+  );
+}
+
+/** A region of the attachments' images (a tile) encoded into every map's samples (see encodeRegion). */
+export function encodeSet(
+  layout: SetLayout,
+  images: SetImages,
+  samples: ReadonlyMap<MapId, Uint8Array | Uint16Array>,
+  region: Region,
+): void {
   for (const map of layout.maps) {
     const planes: Plane[] = map.components.map((c) => {
       // The DirectX normal's -Y is the normal's y, flipped by its encoding.
@@ -120,7 +142,8 @@ export function decodeSet(
       if (!slot) throw new Error(`the layout holds no ${c} for the ${map.id} map`);
       return { data: images[slot[0]], channel: slot[1] };
     });
-    out.set(map.id, encodeMapFrom(map, planes, width, height));
+    const out = samples.get(map.id);
+    if (!out) throw new Error(`no samples for the ${map.id} map`);
+    encodeRegion(map, planes, out, region);
   }
-  return out;
 }
