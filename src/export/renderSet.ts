@@ -5,7 +5,7 @@
  * read back (bytes straight into the image), and the maps' samples decoded from them.
  */
 import type { MaterialChannel } from '../compiler/material';
-import type { MeshData, TargetHandle, UniformInput } from '../render/Device';
+import type { MeshData, TargetFormat, TargetHandle, UniformInput } from '../render/Device';
 import { sliceMesh } from '../render/shapes/sliceMesh';
 import { viewUniforms, type PixelRect, type SurfaceView } from '../render/surfaceView';
 import type { MapId, MapSpec } from './maps';
@@ -45,6 +45,29 @@ export type SetProgram = (
 export interface SetRenderOptions {
   /** Largest tile edge; 1024 by default. */
   readonly tile?: number;
+  /** Keep the tile target for the device's next set (a process exporting many: the CLI, tests); freed otherwise. */
+  readonly keepTarget?: boolean;
+}
+
+/** The tile target kept per device (keepTarget): reused while sizes and formats stay the same. */
+const kept = new WeakMap<FloatDevice, { readonly key: string; readonly target: TargetHandle }>();
+
+function tileTarget(
+  device: FloatDevice,
+  width: number,
+  height: number,
+  formats: readonly TargetFormat[],
+  depth: boolean,
+  keep: boolean,
+): TargetHandle {
+  const key = `${width}x${height}:${formats.join(',')}:${depth}`;
+  const old = kept.get(device);
+  if (old?.key === key) return old.target;
+  if (old) device.deleteTarget(old.target);
+  kept.delete(device);
+  const target = device.createTarget(width, height, formats, depth);
+  if (keep) kept.set(device, { key, target });
+  return target;
 }
 
 /** The samples of every map in `maps` (encodeMap's form), size x size, from one draw per tile. */
@@ -61,7 +84,7 @@ export async function renderSetMaps(
   const layout = setLayout(maps, { texelNormals: geometry.texel !== undefined, floatsOnly: !single });
   const material = await program(layout.channels, layout.main, layout.texelNormals);
   const samples = setSamples(layout, size, size);
-  drawSet(device, material, geometry, layout, size, size, options.tile ?? 1024, samples);
+  drawSet(device, material, geometry, layout, size, size, options.tile ?? 1024, samples, options.keepTarget ?? false);
   return samples;
 }
 
@@ -116,6 +139,7 @@ function drawSet(
   height: number,
   edge: number,
   samples: ReadonlyMap<MapId, Uint8Array | Uint16Array>,
+  keep: boolean,
 ): void {
   const border = geometry.texel ? 1 : 0;
   const max = device.info.maxRenderbufferSize - 2 * border;
@@ -124,7 +148,7 @@ function drawSet(
   const [tw, th] = [tileW + 2 * border, tileH + 2 * border];
   const mesh = device.createMesh(geometry.mesh);
   const solid = geometry.background !== undefined;
-  const target = device.createTarget(tw, th, layout.formats, solid);
+  const target = tileTarget(device, tw, th, layout.formats, solid, keep);
   const single = geometry.layers.length === 1 && !geometry.layers[0].weight;
   // Each attachment's bordered tile as read back.
   const tiles = layout.formats.map((f) =>
@@ -151,7 +175,7 @@ function drawSet(
             const tile = tiles[a];
             read(device, target, [0, 0, rw, rh], tile, rw, a);
             if (a === layout.surface && layout.texelNormals)
-              texelNormals(tile as Float32Array, rw, rh, geometry.texel!);
+              texelNormals(tile as Float32Array, rw, rh, geometry.texel!, !single);
             if (!single)
               add(tile as Float32Array, rw, border, sums[a], width, height, x, glY, cols, rows, layer.weight);
           });
@@ -169,7 +193,7 @@ function drawSet(
       }
     }
   } finally {
-    device.deleteTarget(target);
+    if (!keep) device.deleteTarget(target);
     device.deleteMesh(mesh);
   }
   if (!single)
@@ -191,11 +215,12 @@ function read(
 }
 
 /**
- * (height, slope x, slope y, strength) -> (height, unit normal) in place, for the tile's inner
+ * (height, slope x, slope y, strength) -> (height, normal) in place, for the tile's inner
  * pixels: the bump n = normalize(slope - strength * grad h, 1) of compiler/material.ts on a
- * flat surface, the gradient from the neighbours one pixel away on each side.
+ * flat surface, the gradient from the neighbours one pixel away on each side. `unit`: normalised
+ * here (a cross-fade averages unit vectors); else left to the encoding, which normalises anyway.
  */
-function texelNormals(tile: Float32Array, w: number, h: number, texel: readonly [number, number]): void {
+function texelNormals(tile: Float32Array, w: number, h: number, texel: readonly [number, number], unit: boolean): void {
   const sx = 1 / (2 * texel[0]);
   const sy = 1 / (2 * texel[1]);
   const row = w * 4;
@@ -205,7 +230,7 @@ function texelNormals(tile: Float32Array, w: number, h: number, texel: readonly 
       const s = tile[i + 3];
       const nx = tile[i + 1] - s * (tile[i + 4] - tile[i - 4]) * sx;
       const ny = tile[i + 2] - s * (tile[i + row] - tile[i - row]) * sy;
-      const l = 1 / Math.sqrt(nx * nx + ny * ny + 1);
+      const l = unit ? 1 / Math.sqrt(nx * nx + ny * ny + 1) : 1;
       tile[i + 1] = nx * l;
       tile[i + 2] = ny * l;
       tile[i + 3] = l;

@@ -64,6 +64,7 @@ export function renderMaps(
     sliceGeometry(VIEW, size, size, tileable),
     maps,
     size,
+    { keepTarget: true },
   );
 }
 
