@@ -93,6 +93,54 @@ void main() {
   expect(r.draws).toBe(13);
 });
 
+test('writes and reads back every attachment of a multiple-render-target draw: RGBA8 and RGBA32F, each its own values', async ({
+  page,
+}) => {
+  const r = await page.evaluate(() => {
+    const device = new window.renderModules.WebGL2Device(new OffscreenCanvas(4, 4));
+    const vs = '#version 300 es\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }';
+    const fs = `#version 300 es
+precision highp float;
+layout(location = 0) out vec4 c0;
+layout(location = 1) out vec4 c1;
+layout(location = 2) out vec4 c2;
+void main() {
+  vec2 p = floor(gl_FragCoord.xy);
+  c0 = vec4(p.x / 255.0, p.y / 255.0, 0.2, 1.0);
+  c1 = vec4(p.x * 1000.5, -p.y, 1e-7, 3.0e38);
+  c2 = vec4(1.0 - p.x / 255.0, 0.0, p.y / 255.0, 0.5);
+}`;
+    const result = device.createProgram(vs, fs);
+    if (!result.ok) throw new Error(result.error.log);
+    const mesh = device.createMesh({
+      positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
+      normals: new Float32Array(12),
+      uvs: new Float32Array(8),
+      indices: new Uint32Array([0, 1, 2, 0, 2, 3]),
+    });
+    const target = device.createTarget(3, 2, ['rgba8', 'rgba32f', 'rgba8']);
+    device.draw({ program: result.program, mesh, target, uniforms: {}, clear: [0, 0, 0, 0] });
+    const read = (a: number) => Array.from(device.readPixels(target, undefined, a));
+    let refused = '';
+    try {
+      device.readPixels(target, undefined, 3);
+    } catch (e) {
+      refused = (e as Error).message;
+    }
+    return { attachments: target.attachments, a0: read(0), a1: read(1), a2: read(2), refused };
+  });
+  expect(r.attachments).toEqual(['rgba8', 'rgba32f', 'rgba8']);
+  for (let y = 0; y < 2; y++) {
+    for (let x = 0; x < 3; x++) {
+      const i = (y * 3 + x) * 4;
+      expect(r.a0.slice(i, i + 4)).toEqual([x, y, 51, 255]);
+      expect(r.a1.slice(i, i + 4)).toEqual([x * 1000.5, -y, Math.fround(1e-7), Math.fround(3e38)]);
+      expect(r.a2.slice(i, i + 4)).toEqual([255 - x, 0, y, 128]);
+    }
+  }
+  expect(r.refused).toMatch(/attachments 0 to 2, not 3/);
+});
+
 test('draws points and non-indexed triangles, and reads RGBA8 rows bottom to top', async ({ page }) => {
   const r = await page.evaluate(() => {
     const device = new window.renderModules.WebGL2Device(new OffscreenCanvas(4, 4));
