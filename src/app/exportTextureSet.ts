@@ -5,7 +5,7 @@
  * PNGs are compressed already).
  */
 import { zipSync, zlibSync, type Zippable } from 'fflate';
-import { compileMaterial } from '../compiler/material';
+import { compileMaterial, heightReadsUv } from '../compiler/material';
 import { encodeMapPng, renderSetMaps, sliceGeometry, textureSet, type SetFile } from '../export/index';
 import type { TextureSetOptions } from '../export/textureSet';
 import type { GraphDocument } from '../graph/types';
@@ -46,7 +46,7 @@ export async function exportTextureSet(
               made.push(linked.program);
               return { program: linked.program, uniforms: uniformInputs(material.uniforms) };
             },
-            sliceGeometry(VIEW, size, size, tileable),
+            sliceGeometry(VIEW, size, size, tileable, !heightReadsUv(doc)),
             maps,
             size,
           );

@@ -229,6 +229,19 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
   return { source: text, uniforms: c.uniforms, nodeLines, diagnostics: c.diagnostics };
 }
 
+const UV_READ = /\btg_uv\b/g;
+const HEADER_UV_READS = MATERIAL_HEADER.join('\n').match(UV_READ)?.length ?? 0;
+
+/**
+ * Whether the height reads uv (a UV node, or an unconnected uv input, upstream of it). The
+ * exact bump ignores it (uv does not change at the offset points); a gradient taken between
+ * neighbouring texels would not, so such a graph's export keeps the exact bump.
+ */
+export function heightReadsUv(doc: GraphDocument): boolean {
+  const { source } = compileMaterial(doc, { channels: ['height'] });
+  return (source.match(UV_READ)?.length ?? 0) > HEADER_UV_READS;
+}
+
 /** Whether the graph's Output node uses any material input (connected, or set away from its default). */
 export function usesMaterialInputs(doc: GraphDocument): boolean {
   const output = doc.nodes.find((n) => n.type === 'output/surface');

@@ -88,8 +88,18 @@ export async function renderSetMaps(
   return samples;
 }
 
-/** The 2D slice of `view` as a set's geometry, `tileable`: cross-faded with copies shifted by one slice. */
-export function sliceGeometry(view: SurfaceView, width: number, height: number, tileable: boolean): SetGeometry {
+/**
+ * The 2D slice of `view` as a set's geometry, `tileable`: cross-faded with copies shifted by
+ * one slice; `texelNormals` false keeps the shader's exact bump (a height that reads uv, see
+ * heightReadsUv, bumps nothing there and must not here either).
+ */
+export function sliceGeometry(
+  view: SurfaceView,
+  width: number,
+  height: number,
+  tileable: boolean,
+  texelNormals = true,
+): SetGeometry {
   if (view.shape !== 'slice') throw new Error(`sliceGeometry needs the slice, got ${view.shape}`);
   const [rx, ry, rw, rh] = view.sliceRect ?? [0, 0, 1, 1];
   const layer = (i: number, j: number): SetLayer => {
@@ -100,8 +110,8 @@ export function sliceGeometry(view: SurfaceView, width: number, height: number, 
     };
   };
   return {
-    // The border pixel lies one pixel past the image: a margin of 1 / min(width, height) in uv.
-    mesh: sliceMesh(2 / Math.min(width, height)),
+    // The border pixel lies one pixel past the image: a margin over 1 / min(width, height) in uv.
+    mesh: sliceMesh(texelNormals ? 2 / Math.min(width, height) : 0),
     layers: tileable
       ? [
           [0, 0],
@@ -110,7 +120,7 @@ export function sliceGeometry(view: SurfaceView, width: number, height: number, 
           [1, 1],
         ].map(([i, j]) => layer(i, j))
       : [layer(0, 0)],
-    texel: [rw / width, rh / height],
+    ...(texelNormals ? { texel: [rw / width, rh / height] as const } : {}),
   };
 }
 

@@ -3,6 +3,7 @@
  * packing, file names, MaterialX, Blender script, GLB) with all maps rendered headless in one
  * draw per tile on the slice (src/export/renderSet.ts) and PNGs deflated by Node's zlib.
  */
+import { heightReadsUv } from '../compiler/material';
 import type { GraphDocument } from '../graph/types';
 import {
   mapChannels,
@@ -61,7 +62,7 @@ export function renderMaps(
   return renderSetMaps(
     sharedDevice(),
     (channels, main, bumpByCaller) => materialProgram(doc, VIEW, channels, main, bumpByCaller),
-    sliceGeometry(VIEW, size, size, tileable),
+    sliceGeometry(VIEW, size, size, tileable, !heightReadsUv(doc)),
     maps,
     size,
     { keepTarget: true },

@@ -14,7 +14,8 @@ import {
   type SetGeometry,
 } from '../../src/export/index';
 import type { SurfaceView } from '../../src/render/surfaceView';
-import { renderMap } from '../../src/node/exportSet';
+import { renderMap, renderMaps } from '../../src/node/exportSet';
+import { heightReadsUv } from '../../src/compiler/material';
 import { materialProgram } from '../../src/node/renderMaterial';
 import { closeSharedDevice, sharedDevice } from '../../src/node/sharedDevice';
 import { graph } from './graphs';
@@ -119,6 +120,24 @@ describe('a texture set in one draw', () => {
       const alone = encodeMap(mapSpec(id), renderMap(rich, id, SIZE), SIZE, SIZE);
       expect(compare(id, maps.get(id)!, alone).diff, id).toBeLessThanOrEqual(1);
     }
+  });
+
+  it('keeps the exact bump for a height that reads uv: its normal map is as flat as the preview shades it', async () => {
+    const uvHeight = graph(
+      [
+        ['uv', 'input/uv'],
+        ['out', 'output/surface', { bump_strength: 1 }],
+      ],
+      ['uv.u->out.height'],
+    );
+    expect(heightReadsUv(uvHeight)).toBe(true);
+    expect(heightReadsUv(rich)).toBe(false);
+    const maps = await renderMaps(uvHeight, [mapSpec('normalOpenGL'), mapSpec('height')], SIZE);
+    const normal = maps.get('normalOpenGL')!;
+    for (let p = 0; p < SIZE * SIZE; p++) expect(angle(decoded(normal, p), [0, 0, 1])).toBeLessThan(0.5);
+    // The height itself is the ramp of u.
+    const height = maps.get('height')!;
+    expect(height[SIZE - 1] - height[0]).toBeGreaterThan(60000);
   });
 
   it("turns a sine height into the analytic normal within 1 degree on every pixel, the image's edges included", async () => {
