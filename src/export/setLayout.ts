@@ -93,7 +93,7 @@ export function setLayout(maps: readonly MapSpec[], options: LayoutOptions): Set
       );
   }
   const channels = new Set<MaterialChannel>();
-  for (const c of slots.keys()) if (c !== 'height' || surfaceNeeded) channels.add(componentChannel(c));
+  for (const c of slots.keys()) channels.add(componentChannel(c));
   if (bytes.includes('alpha')) channels.add('baseColor');
   if (!normal) channels.delete('normal');
   if (surfaceNeeded) channels.add('height');
