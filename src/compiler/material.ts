@@ -9,7 +9,8 @@
  * their defaults and cost nothing.
  *
  * Exact bump normals: the nodes feeding `height` are emitted a second time as
- * `float tg_height()`, a function of the point tg_p. Every graph function reads the
+ * `float tg_height()`, a function of the point tg_p (only when the bump needs it: the height
+ * channel itself is computed with the others). Every graph function reads the
  * texture position through tg_position, which this header redirects (#define) to the
  * mutable tg_p, so tg_material() can evaluate the height at p0 +- e along each axis:
  * the 3D gradient g by central differences, e half the pixel footprint (floored). The
@@ -85,6 +86,12 @@ export interface MaterialOptions {
    * the mesh's UVs reads back in any engine as it was drawn.
    */
   readonly tangents?: boolean;
+  /**
+   * The caller applies the bump (an export reading the height of neighbouring texels of a
+   * height image drawn once): tg_material() skips the offset heights, leaves the bump out of
+   * the normals and stores the strength in m.bumpStrength.
+   */
+  readonly bumpByCaller?: boolean;
 }
 
 /** The fields of TgMaterial; colours are sRGB-encoded as the 2D view shows them, the rest linear. */
@@ -99,12 +106,16 @@ const MATERIAL_STRUCT = [
   '    float occlusion;     // [0, 1]',
   '    vec3 emission;       // sRGB-encoded',
   '    float opacity;       // [0, 1]',
+  '    float bumpStrength;  // the bump strength input (bumpByCaller programs only; else 0)',
   '};',
 ];
 
 /** The material program's interface: the fragment interface with tg_position redirected to tg_p. */
 const MATERIAL_INTERFACE = [
-  ...FRAGMENT_INTERFACE,
+  // Location 0 declared: an export's main() may add outputs at 1, 2, ... (multiple render targets).
+  ...FRAGMENT_INTERFACE.map((line) =>
+    line === 'out vec4 tg_fragColor;' ? 'layout(location = 0) out vec4 tg_fragColor;' : line,
+  ),
   '// The shaded point; graph functions read tg_p instead, the point tg_material() evaluates at.',
   'vec3 tg_shadedPosition() { return tg_position; }',
   'vec3 tg_p;',
@@ -176,9 +187,10 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
     return order.filter((id) => set.has(id) && id !== output.id);
   };
 
-  const wantsHeight = channels.has('height') || channels.has('normal');
-  const bumped = channels.has('normal') && edgeOnPort(incoming, 'height') !== undefined;
-  if (wantsHeight) {
+  const bumped = channels.has('normal') && edgeOnPort(incoming, 'height') !== undefined && !options.bumpByCaller;
+  // tg_height() only for the bump's offset points; at the shaded point the height is computed
+  // with the other channels, so nodes they share (a noise feeding colour and height) run once.
+  if (bumped) {
     const lines = ['float tg_height() {'];
     const ranges: BlockRange[] = [];
     emitCalls(c, ctx, feeding(['height']), lines, ranges);
@@ -188,7 +200,9 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
 
   const entry = ['TgMaterial tg_material() {', '    tg_p = tg_shadedPosition();'];
   const ranges: BlockRange[] = [];
-  const mainPorts = [...channels].flatMap((ch) => CHANNEL_PORTS[ch]).filter((p) => p !== 'height');
+  const mainPorts = [...channels]
+    .flatMap((ch) => CHANNEL_PORTS[ch])
+    .filter((p) => p !== 'height' || channels.has('height'));
   emitCalls(c, ctx, feeding(mainPorts), entry, ranges);
   const set = (line: string) => entry.push(`    ${line}`);
   set('TgMaterial m;');
@@ -203,7 +217,8 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
   set(`m.occlusion = ${channels.has('occlusion') ? `clamp(${expr('occlusion')}, 0.0, 1.0)` : '1.0'};`);
   set(`m.emission = ${channels.has('emission') ? `max(${expr('emission')}, vec3(0.0))` : 'vec3(0.0)'};`);
   set(`m.opacity = ${channels.has('opacity') ? `clamp(${expr('opacity')}, 0.0, 1.0)` : '1.0'};`);
-  set(`m.height = ${channels.has('height') ? 'tg_height()' : '0.0'};`);
+  set(`m.height = ${channels.has('height') ? expr('height') : '0.0'};`);
+  set(`m.bumpStrength = ${options.bumpByCaller && channels.has('normal') ? expr('bump_strength') : '0.0'};`);
   if (channels.has('normal')) {
     set('mat3 frame = tg_tangentFrame(n);');
     set("// The normal input as a surface gradient: n' ~ x t + y b + z n = z (n - sg).");
@@ -252,6 +267,19 @@ export function compileMaterial(doc: GraphDocument, options: MaterialOptions = {
     [],
   );
   return { source: text, uniforms: c.uniforms, nodeLines, diagnostics: c.diagnostics };
+}
+
+const UV_READ = /\btg_uv\b/g;
+const HEADER_UV_READS = MATERIAL_HEADER.join('\n').match(UV_READ)?.length ?? 0;
+
+/**
+ * Whether the height reads uv (a UV node, or an unconnected uv input, upstream of it). The
+ * exact bump ignores it (uv does not change at the offset points); a gradient taken between
+ * neighbouring texels would not, so such a graph's export keeps the exact bump.
+ */
+export function heightReadsUv(doc: GraphDocument): boolean {
+  const { source } = compileMaterial(doc, { channels: ['height'] });
+  return (source.match(UV_READ)?.length ?? 0) > HEADER_UV_READS;
 }
 
 /** Whether the graph's Output node uses any material input (connected, or set away from its default). */
