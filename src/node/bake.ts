@@ -16,6 +16,8 @@ import { MAX_MESH_TRIANGLES, textureSpaceMatrix, triangleCount, type SurfaceMesh
 import type { Shape } from '../render/shapes/shapeMesh';
 import { encodeMapPng } from './encodeMapPng';
 import type { ExportedFile } from './exportSet';
+
+export type { ExportedFile };
 import { linkMaterial } from './renderMaterial';
 import { sharedDevice, sharedProgram } from './sharedDevice';
 import { TexgraphError } from './TexgraphError';
@@ -23,6 +25,7 @@ import { TexgraphError } from './TexgraphError';
 /** What to bake onto: a user's mesh (its UVs) or a built-in solid (its own UVs, texture space = object space). */
 export type BakeTarget = { readonly mesh: SurfaceMesh } | { readonly shape: Exclude<Shape, 'slice'> };
 
+/** How to bake: the atlas's size, the names, what to write. */
 export interface BakeOptions {
   /** Width and height of every map. */
   readonly size: number;
@@ -38,6 +41,7 @@ export interface BakeOptions {
   readonly level?: number;
 }
 
+/** A bake's files and the warnings about the mesh's UVs. */
 export interface BakeResult {
   /** The GLB alone without a preset; the preset's files (and the GLB when asked) with one. */
   readonly files: ExportedFile[];

@@ -27,8 +27,10 @@ export interface ExportOptions {
 
 /** One file of a set. */
 export interface ExportedFile {
+  /** The file's name (no folder). */
   readonly file: string;
   readonly bytes: Buffer;
+  /** The map the file holds, for a map's PNG. */
   readonly map?: MapId;
 }
 

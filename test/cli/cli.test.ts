@@ -48,7 +48,7 @@ describe('texgraph (spawned)', { timeout: 120_000 }, () => {
     expect(unknown.stderr).toContain('unknown command "paint"');
   });
 
-  it.each(['validate', 'compile', 'render', 'export', 'sample', 'golden'])(
+  it.each(['validate', 'compile', 'render', 'export', 'bake', 'sample', 'golden'])(
     '%s --help documents usage and exit codes',
     (name) => {
       const run = spawnCli([name, '--help']);
