@@ -13,14 +13,7 @@ export { sampleGraph, sampleGraph as sample, type SampleOptions, type SampleValu
 export { DEFAULT_CAMERA, type OrbitCamera } from './render/OrbitCamera';
 export { readMeshFile } from './node/readMeshFile';
 export { MIN_DISPLACEMENT_DENSITY, meshDensity } from './render/meshDisplacement';
-export {
-  bake,
-  bakeMap,
-  type BakeOptions,
-  type BakeResult,
-  type BakeTarget,
-  type ExportedFile,
-} from './node/bake';
+export { bake, bakeMap, type BakeOptions, type BakeResult, type BakeTarget, type ExportedFile } from './node/bake';
 export { MAPS, PRESET_NAMES, type MapId, type PresetName } from './export/index';
 export type { DeviceInfo } from './render/Device';
 export { closeSharedDevice } from './node/sharedDevice';
