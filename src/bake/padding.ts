@@ -37,21 +37,33 @@ export function paddingSources(covered: Uint8Array, width: number, height: numbe
     )
       queue[tail++] = i;
   }
-  // Ring by ring: the texels reached in ring r are queue[ringStart, ringEnd).
+  // Ring by ring: the texels reached in ring r are queue[ringStart, ringEnd). Each ring steps
+  // to the 4 neighbours first and to the diagonals after, so a straight edge extends
+  // straight out instead of in diagonal streaks.
+  const steps = [
+    [1, 0],
+    [-1, 0],
+    [0, 1],
+    [0, -1],
+    [1, 1],
+    [-1, 1],
+    [1, -1],
+    [-1, -1],
+  ];
   let head = 0;
   for (let ring = 1; ring <= radius && head < tail; ring++) {
+    const ringStart = head;
     const ringEnd = tail;
-    for (; head < ringEnd; head++) {
-      const i = queue[head];
-      const x = i % width;
-      const y = (i - x) / width;
-      const s = source[i];
-      for (let dy = -1; dy <= 1; dy++) {
-        const yy = y + dy;
-        if (yy < 0 || yy >= height) continue;
-        for (let dx = -1; dx <= 1; dx++) {
-          const xx = x + dx;
-          if (xx < 0 || xx >= width) continue;
+    for (let pass = 0; pass < 2; pass++) {
+      for (let q = ringStart; q < ringEnd; q++) {
+        const i = queue[q];
+        const x = i % width;
+        const y = (i - x) / width;
+        const s = source[i];
+        for (let k = pass * 4; k < pass * 4 + 4; k++) {
+          const xx = x + steps[k][0];
+          const yy = y + steps[k][1];
+          if (xx < 0 || xx >= width || yy < 0 || yy >= height) continue;
           const j = yy * width + xx;
           if (source[j] !== -1) continue;
           source[j] = s;
@@ -59,6 +71,7 @@ export function paddingSources(covered: Uint8Array, width: number, height: numbe
         }
       }
     }
+    head = ringEnd;
   }
   return source;
 }
