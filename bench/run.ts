@@ -12,6 +12,7 @@ const BENCHES: readonly (() => Promise<{ default: Bench }>)[] = [
   () => import('./bake'),
   () => import('./fractalFilter'),
   () => import('./codeNodes'),
+  () => import('./meshes'),
 ];
 
 const args = process.argv.slice(2);
