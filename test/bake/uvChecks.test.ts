@@ -42,6 +42,16 @@ describe('checks of the UVs', () => {
     expect(share).toBeCloseTo(1 / 3, 6);
   });
 
+  it('warns of UV triangles outside [0, 1] with their share', () => {
+    const a = square(0, 0, 1, 1);
+    const b = square(1.2, 0, 1.8, 0.5, 4);
+    const uvs = new Float32Array([...a.uvs, ...b.uvs]);
+    const warnings = uvWarnings({ name: 'tiled.glb', uvs, indices: new Uint32Array([...a.indices, ...b.indices]) }, 64);
+    expect(warnings).toEqual([
+      expect.stringMatching(/^50\.0% of the UV triangles of tiled\.glb reach outside \[0, 1\]/),
+    ]);
+  });
+
   it('warns of nothing for the bake atlases of the built-in shapes', () => {
     for (const shape of ['sphere', 'cube', 'cylinder'] as const)
       expect(uvWarnings(shapeSurface(shape), 512)).toEqual([]);

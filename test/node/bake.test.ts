@@ -9,6 +9,8 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { validateBytes } from 'gltf-validator';
 import { shapeSurface } from '../../src/bake/bakeShapes';
 import { bake, bakeMap, type BakeTarget } from '../../src/node/bake';
+import { MAX_MESH_TRIANGLES } from '../../src/mesh/index';
+import { TexgraphError } from '../../src/node/TexgraphError';
 import { sampleGraph } from '../../src/node/sample';
 import { closeSharedDevice } from '../../src/node/sharedDevice';
 import type { SurfaceMesh } from '../../src/mesh/index';
@@ -144,6 +146,17 @@ describe('bake', () => {
       expect(floats[i * 4 + 3]).toBe(1);
     }
     expect(padded).toBeGreaterThan(500);
+  });
+
+  it('refuses a mesh of more triangles than MAX_MESH_TRIANGLES in words, before drawing anything', async () => {
+    const mesh: SurfaceMesh = {
+      ...islandSphere(),
+      name: 'huge.glb',
+      indices: new Uint32Array((MAX_MESH_TRIANGLES + 1) * 3),
+    };
+    const baking = bake(smooth, { mesh }, { size: 16, name: 'huge' });
+    await expect(baking).rejects.toThrow(TexgraphError);
+    await expect(baking).rejects.toThrow(/huge\.glb has 3,000,001 triangles; a bake takes at most 3,000,000/);
   });
 
   it.each(targets)('the GLB baked onto %s validates with 0 errors and 0 warnings', async (_name, target) => {
