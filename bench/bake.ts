@@ -7,7 +7,8 @@
 import { textureSet, type MapId } from '../src/export/index';
 import type { SurfaceMesh } from '../src/mesh/index';
 import { prepareBake } from '../src/node/bake';
-import { renderMap } from '../src/node/exportSet';
+import { renderMaps } from '../src/node/exportSet';
+import { mapSpec } from '../src/export/maps';
 import { closeSharedDevice } from '../src/node/sharedDevice';
 import { sphereMesh } from '../src/render/shapes/sphereMesh';
 import type { Bench, Figure } from './bench';
@@ -42,7 +43,7 @@ const bench: Bench = {
     const prepares: number[] = [];
     const noPng = () => new Uint8Array(0);
     // Warm-up: programs linked once, as a second export or bake of the same graph finds them.
-    for (const id of MAPS) renderMap(doc, id, 64);
+    await renderMaps(doc, MAPS.map(mapSpec), 64);
     const warm = prepareBake(doc, { mesh }, { size: 64, name: 'bench' });
     await textureSet(doc, { preset: 'godot4', size: 64, name: 'bench', maps: MAPS }, warm.renderer);
     warm.renderer.dispose();
@@ -51,7 +52,7 @@ const bench: Bench = {
       await textureSet(
         doc,
         { preset: 'godot4', size: SIZE, name: 'bench', maps: MAPS },
-        { renderMap: (spec, size) => renderMap(doc, spec.id, size), encodePng: noPng },
+        { renderMaps: (maps, size) => renderMaps(doc, maps, size), encodePng: noPng },
       );
       exports.push(performance.now() - start);
       start = performance.now();
@@ -60,7 +61,7 @@ const bench: Bench = {
       await textureSet(
         doc,
         { preset: 'godot4', size: SIZE, name: 'bench', maps: MAPS },
-        { renderMap: renderer.renderMap, encodePng: noPng },
+        { renderMaps: renderer.renderMaps, encodePng: noPng },
       );
       renderer.dispose();
       bakes.push(performance.now() - start);

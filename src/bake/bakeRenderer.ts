@@ -4,7 +4,7 @@
  * coverage mask (the texels beyond the padding get the mean), so the set's packing, file names, MaterialX document and GLB are the
  * export's. The mesh goes to the device once and the coverage is drawn once per size.
  */
-import type { MapSpec } from '../export/maps';
+import { encodeMap, type MapSpec } from '../export/maps';
 import type { FloatDevice, MaterialProgram } from '../export/renderFloats';
 import type { SetRenderer } from '../export/textureSet';
 import type { MeshHandle, ProgramHandle } from '../render/Device';
@@ -28,8 +28,18 @@ export interface BakeRendererOptions {
   readonly time?: number;
 }
 
-/** The renderer, and dispose() to free the mesh on the device. */
-export function bakeRenderer(options: BakeRendererOptions): SetRenderer & { dispose(): void } {
+/** A bake's set renderer, one map's padded floats, and dispose() to free the mesh on the device. */
+export interface BakeRenderer extends SetRenderer {
+  /** The raw RGBA floats of `map` (as mapMain writes them), padded, size x size, rows top to bottom. */
+  bakeFloats(map: MapSpec, size: number): Float32Array;
+  dispose(): void;
+}
+
+/**
+ * The renderer. Each map is its own pass here (the export's one-draw renderSetMaps, with the
+ * exact bump a UV atlas needs, is the faster way still to take), encoded as the export encodes.
+ */
+export function bakeRenderer(options: BakeRendererOptions): BakeRenderer {
   const { device } = options;
   let handle: MeshHandle | null = null;
   const geometry = (): BakeGeometry => {
@@ -47,12 +57,16 @@ export function bakeRenderer(options: BakeRendererOptions): SetRenderer & { disp
     }
     return hit;
   };
+  const baked = (map: MapSpec, size: number) => {
+    const floats = bakeFloats(device, options.link(map), geometry(), size, options.time ?? 0);
+    applyPadding(floats, padding(size));
+    return floats;
+  };
   return {
-    renderMap(map, size, tileable) {
+    bakeFloats: baked,
+    renderMaps(maps, size, tileable) {
       if (tileable) throw new RangeError('a bake cannot be tileable: its maps follow the mesh, not a repeating plane');
-      const floats = bakeFloats(device, options.link(map), geometry(), size, options.time ?? 0);
-      applyPadding(floats, padding(size));
-      return floats;
+      return new Map(maps.map((map) => [map.id, encodeMap(map, baked(map, size), size, size)]));
     },
     encodePng: options.encodePng,
     dispose() {

@@ -87,7 +87,7 @@ export function bakeMap(
 ): Float32Array {
   const { renderer } = prepareBake(doc, target, { ...options, name: 'map' });
   try {
-    return renderer.renderMap(mapSpec(map), options.size, false) as Float32Array;
+    return renderer.bakeFloats(mapSpec(map), options.size);
   } finally {
     renderer.dispose();
   }
