@@ -149,3 +149,40 @@ describe('text size', () => {
     }
   });
 });
+
+describe('card titles', () => {
+  it('draws each card title once and whole at every zoom: above the card (wrapped) or in its header, never both', () => {
+    const problems: string[] = [];
+    let checked = 0;
+    for (const doc of docs) {
+      for (const zoom of ZOOMS) {
+        const layouts = layoutGraph(doc, doc.nodes, doc.edges);
+        for (const l of layouts.values()) {
+          if (l.rect.w * zoom < 56) continue; // a plain card: its label fades with its size
+          const texts: DrawnText[] = [];
+          const ctx = recordingContext(texts);
+          ctx.setTransform(zoom, 0, 0, zoom, 0, 0);
+          drawNode(ctx, l, zoom, {
+            selected: false,
+            active: false,
+            preview: null,
+            errors: [],
+            codeMounted: false,
+            hotWidget: null,
+          });
+          // titles are the semi-bold text; the lines of a wrapped label join back into it
+          const title = texts
+            .filter((t) => t.alpha > 0.01 && t.font.startsWith('600'))
+            .map((t) => t.text)
+            .join(' ');
+          checked++;
+          const bare = (s: string) => s.replace(/\s+/g, '');
+          if (bare(title) !== bare(l.title))
+            problems.push(`${doc.name} at zoom ${zoom}: "${l.title}" drawn as "${title}"`);
+        }
+      }
+    }
+    expect(checked).toBeGreaterThan(500);
+    expect(problems.slice(0, 20)).toEqual([]);
+  });
+});

@@ -22,7 +22,12 @@ describe('wrapText', () => {
     expect(lines[1].length).toBeLessThanOrEqual(12);
   });
 
-  it('cuts a single word wider than the line', () => {
+  it('breaks a name too long for a line where it breaks naturally', () => {
+    expect(wrapText('turbulence(position)', 12, 2, measure)).toEqual(['turbulence(', 'position)']);
+    expect(wrapText('n_sum(position)', 10, 2, measure)).toEqual(['n_sum(', 'position)']);
+  });
+
+  it('cuts a single word wider than the line that has no place to break', () => {
     expect(wrapText('Turbulenceturbulence', 8, 2, measure)).toEqual(['Turbule…']);
     expect(wrapText('a Turbulenceturbulence', 8, 2, measure)).toEqual(['a', 'Turbule…']);
   });
