@@ -8,7 +8,7 @@ import { nodeDefinition } from '../nodes/library';
 import type { Editor } from './Editor';
 import type { WidgetLayout } from './layout';
 import { isRamp } from './draw/drawWidgets';
-import { linearToCss } from './draw/canvasUtil';
+import { colorToCss } from './draw/canvasUtil';
 import { categoryColor, nodeCategory, typeTitle } from './nodeStyle';
 import { ColorPicker } from './widgets/ColorPicker';
 import { RampEditor } from './widgets/RampEditor';
@@ -245,7 +245,7 @@ export class Inspector {
         const wrap = el('div', 'tg-insp-colorwrap');
         const swatch = el('button', 'tg-swatch');
         const value = Array.isArray(w.value) ? (w.value as number[]) : [0, 0, 0, 1];
-        swatch.style.background = linearToCss(value);
+        swatch.style.background = colorToCss(value);
         swatch.setAttribute('aria-label', `${w.label} colour`);
         const key = `${node}:${w.param}`;
         swatch.addEventListener('click', () => {

@@ -1,14 +1,8 @@
+import { colorToCss } from '../../src/editor/draw/canvasUtil';
 import { describe, expect, it } from 'vitest';
 import { copyNodes, instantiate, parseClipboard } from '../../src/editor/clipboard';
 import { parseNumberEntry } from '../../src/editor/widgets/WidgetPopups';
-import {
-  hexToRgb,
-  hsvToRgb,
-  linearToSrgb,
-  rgbToHex,
-  rgbToHsv,
-  srgbToLinear,
-} from '../../src/editor/widgets/colorSpace';
+import { hexToRgb, hsvToRgb, rgbToHex, rgbToHsv } from '../../src/editor/widgets/colorSpace';
 import { evalRamp } from '../../src/editor/widgets/RampEditor';
 import { codeTextAlpha, detailAlpha, HEADER_TITLE_ZOOM, titleInHeader } from '../../src/editor/semanticZoom';
 import { codeNode, NOISE_CODE, TINT_CODE } from './harness';
@@ -26,10 +20,10 @@ describe('typed entry', () => {
 });
 
 describe('colour conversions', () => {
-  it('sRGB and linear transfer invert each other and hit the standard points', () => {
-    expect(linearToSrgb(0.5)).toBeCloseTo(0.7354, 3); // IEC 61966-2-1
-    expect(srgbToLinear(0.5)).toBeCloseTo(0.214, 3);
-    for (let x = 0; x <= 1; x += 0.05) expect(srgbToLinear(linearToSrgb(x))).toBeCloseTo(x, 6);
+  it('shows a graph colour as stored: sRGB-encoded, so a swatch matches the preview (#808080 is 0.5)', () => {
+    expect(colorToCss([0.5, 0.5, 0.5, 1])).toBe('rgba(128, 128, 128, 1)');
+    expect(colorToCss([1, 0, 0.25, 0.5])).toBe('rgba(255, 0, 64, 0.5)');
+    expect(colorToCss([2, -1, 0])).toBe('rgba(255, 0, 0, 1)');
   });
   it('HSV round-trips and hex parses', () => {
     expect(hsvToRgb(0, 1, 1)).toEqual([1, 0, 0]);

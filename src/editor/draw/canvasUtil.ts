@@ -37,9 +37,9 @@ export function shade(hex: string, t: number): string {
   return `rgb(${f(r)}, ${f(g)}, ${f(b)})`;
 }
 
-/** A linear RGBA colour (0..1) as a CSS colour, gamma-encoded for display (sRGB approximation). */
-export function linearToCss(c: readonly number[]): string {
-  const enc = (x: number) => Math.round(255 * Math.pow(Math.min(1, Math.max(0, x)), 1 / 2.2));
+/** A graph colour as CSS: graph colours are sRGB-encoded already (docs/materials.md), so a swatch shows what the preview shows. */
+export function colorToCss(c: readonly number[]): string {
+  const enc = (x: number) => Math.round(255 * Math.min(1, Math.max(0, x)));
   return `rgba(${enc(c[0] ?? 0)}, ${enc(c[1] ?? 0)}, ${enc(c[2] ?? 0)}, ${Math.min(1, Math.max(0, c[3] ?? 1))})`;
 }
 

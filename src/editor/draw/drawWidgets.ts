@@ -3,7 +3,7 @@ import type { RampValue } from '../../graph/types';
 import { ROW_H, type WidgetLayout } from '../layout';
 import { COLORS, FONT_SANS } from '../theme';
 import { componentOf, formatNumber, implicitName, isInteger, sliderRange } from '../widgetValues';
-import { fitText, linearToCss, roundRect } from './canvasUtil';
+import { fitText, colorToCss, roundRect } from './canvasUtil';
 import { textAlpha, WIDGET_FONT } from '../semanticZoom';
 
 const FONT = WIDGET_FONT;
@@ -77,10 +77,10 @@ export function fillRamp(
   if (stops.length === 0) g.addColorStop(0, '#000');
   stops.forEach((s, i) => {
     const pos = Math.min(1, Math.max(0, s.pos));
-    g.addColorStop(pos, linearToCss(s.color));
+    g.addColorStop(pos, colorToCss(s.color));
     // constant interpolation: hold each colour until the next stop
     if (ramp.interpolation === 'constant' && i + 1 < stops.length)
-      g.addColorStop(Math.min(1, Math.max(pos, stops[i + 1].pos - 1e-4)), linearToCss(s.color));
+      g.addColorStop(Math.min(1, Math.max(pos, stops[i + 1].pos - 1e-4)), colorToCss(s.color));
   });
   ctx.fillStyle = g;
   ctx.fillRect(x, y, w, h);
@@ -154,7 +154,7 @@ export function drawWidget(ctx: CanvasRenderingContext2D, w: WidgetLayout, zoom:
       drawChecker(ctx, sx, y, sw, h);
       ctx.beginPath();
       roundRect(ctx, sx, y, sw, h, 3);
-      ctx.fillStyle = Array.isArray(w.value) ? linearToCss(w.value as readonly number[]) : '#000';
+      ctx.fillStyle = Array.isArray(w.value) ? colorToCss(w.value as readonly number[]) : '#000';
       ctx.fill();
       ctx.lineWidth = 1 / zoom;
       ctx.strokeStyle = hot ? '#888' : '#111';
@@ -174,7 +174,7 @@ export function drawWidget(ctx: CanvasRenderingContext2D, w: WidgetLayout, zoom:
           ctx.lineTo(sx + 3.5, y + h);
           ctx.lineTo(sx - 3.5, y + h);
           ctx.closePath();
-          ctx.fillStyle = linearToCss([...s.color.slice(0, 3), 1]);
+          ctx.fillStyle = colorToCss([...s.color.slice(0, 3), 1]);
           ctx.fill();
           ctx.lineWidth = 1 / zoom;
           ctx.strokeStyle = '#ddd';

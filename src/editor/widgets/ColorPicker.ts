@@ -1,5 +1,9 @@
-/** An HSV colour picker (saturation/value square, hue strip, alpha, hex) editing a linear RGBA colour. */
-import { hexToRgb, hsvToRgb, linearToSrgb, rgbToHex, rgbToHsv, srgbToLinear } from './colorSpace';
+/**
+ * An HSV colour picker (saturation/value square, hue strip, alpha, hex) editing an RGBA colour
+ * as the graph stores it: sRGB-encoded, the values the 2D view shows (docs/materials.md), so
+ * #808080 picked here is #808080 in the preview and in an exported base colour.
+ */
+import { hexToRgb, hsvToRgb, rgbToHex, rgbToHsv } from './colorSpace';
 
 export class ColorPicker {
   readonly element: HTMLDivElement;
@@ -14,7 +18,7 @@ export class ColorPicker {
 
   constructor(
     initial: readonly number[],
-    private readonly onChange: (linearRgba: [number, number, number, number]) => void,
+    private readonly onChange: (rgba: [number, number, number, number]) => void,
     withAlpha = true,
   ) {
     this.element = document.createElement('div');
@@ -48,11 +52,11 @@ export class ColorPicker {
     this.hex.addEventListener('keydown', (e) => e.stopPropagation());
   }
 
-  /** Shows a linear RGBA colour. */
-  set(linear: readonly number[]): void {
-    const srgb = [0, 1, 2].map((i) => linearToSrgb(linear[i] ?? 0)) as [number, number, number];
-    [this.h, this.s, this.v] = rgbToHsv(...srgb);
-    this.a = linear[3] ?? 1;
+  /** Shows an RGBA colour (sRGB-encoded, as the graph stores it). */
+  set(rgba: readonly number[]): void {
+    const rgb = [0, 1, 2].map((i) => Math.min(1, Math.max(0, rgba[i] ?? 0))) as [number, number, number];
+    [this.h, this.s, this.v] = rgbToHsv(...rgb);
+    this.a = rgba[3] ?? 1;
     this.paint();
   }
 
@@ -62,7 +66,7 @@ export class ColorPicker {
 
   private changed(): void {
     this.paint();
-    const [r, g, b] = this.srgb().map(srgbToLinear);
+    const [r, g, b] = this.srgb();
     this.onChange([round(r), round(g), round(b), round(this.a)]);
   }
 

@@ -5,7 +5,7 @@
  */
 import type { RampInterpolation, RampStop, RampValue } from '../../graph/types';
 import { fillRamp } from '../draw/drawWidgets';
-import { linearToCss } from '../draw/canvasUtil';
+import { colorToCss } from '../draw/canvasUtil';
 import { ColorPicker } from './ColorPicker';
 
 /** The colour of a ramp at t, interpolated as the shader does (for new stops). */
@@ -112,7 +112,7 @@ export class RampEditor {
         const el = document.createElement('div');
         el.className = 'tg-ramp-stop' + (i === this.selected ? ' selected' : '');
         el.style.left = `${s.pos * 100}%`;
-        el.style.setProperty('--stop', linearToCss([...s.color.slice(0, 3), 1]));
+        el.style.setProperty('--stop', colorToCss([...s.color.slice(0, 3), 1]));
         el.title = `Stop at ${s.pos.toFixed(2)}: drag to move, drag down off the bar to delete`;
         el.addEventListener('pointerdown', (e) => this.dragStop(e, i));
         return el;

@@ -1,16 +1,4 @@
-/** Colour conversions for the pickers: parameters hold linear RGB; people pick in sRGB and HSV. */
-
-/** Linear -> sRGB transfer (IEC 61966-2-1). */
-export function linearToSrgb(x: number): number {
-  const c = Math.min(1, Math.max(0, x));
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * Math.pow(c, 1 / 2.4) - 0.055;
-}
-
-/** sRGB -> linear transfer. */
-export function srgbToLinear(x: number): number {
-  const c = Math.min(1, Math.max(0, x));
-  return c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4);
-}
+/** Colour conversions for the pickers: graph colours are sRGB-encoded RGB; people pick in HSV or hex. */
 
 /** sRGB [0,1]^3 -> "#rrggbb". */
 export function rgbToHex(rgb: readonly number[]): string {
