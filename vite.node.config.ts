@@ -11,6 +11,8 @@ export default defineConfig({
     target: 'node20',
     sourcemap: true,
     minify: false,
+    // mikktspace's WebAssembly (the bake's tangents) is an asset the bundle loads beside it
+    ssrEmitAssets: true,
     rollupOptions: {
       input: { texgraph: 'src/cli/texgraph.ts', node: 'src/node.ts' },
       output: { format: 'es', entryFileNames: '[name].js', chunkFileNames: 'lib/[name].js' },
