@@ -69,3 +69,18 @@ export function size(text: string, max: number, command: string): [number, numbe
     );
   return [w, h];
 }
+
+/** A square --size (N or NxN, `fallback` when absent) as its edge. */
+export function squareSize(args: ParsedArgs, fallback: string, max: number, command: string): number {
+  const [width, height] = size(str(args, 'size') ?? fallback, max, command);
+  if (width !== height) throw usageError(`--size must be square (N or NxN), got ${width}x${height}`, command);
+  return width;
+}
+
+/** --level: a PNG compression level, a whole number from 0 to 9 (`fallback` when absent). */
+export function pngLevel(args: ParsedArgs, fallback: number, command: string): number {
+  const level = num(args, 'level', fallback, command);
+  if (!Number.isInteger(level) || level < 0 || level > 9)
+    throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, command);
+  return level;
+}

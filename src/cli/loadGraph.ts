@@ -1,5 +1,6 @@
 /** Reads a graph file for a command: text -> parseGraph, with problems as file-named messages. */
 import { readFile } from 'node:fs/promises';
+import { basename } from 'node:path';
 import { parseGraph } from '../compiler/parseGraph';
 import type { Diagnostic } from '../graph/diagnostic';
 import type { GraphDocument } from '../graph/types';
@@ -28,4 +29,11 @@ export async function loadGraph(file: string): Promise<LoadedGraph> {
   if (!parsed.ok)
     throw new CliError(parsed.diagnostics.map((d) => formatDiagnostic(file, d)).join('\n'), EXIT.input, true);
   return { file, doc: parsed.doc, warnings: parsed.diagnostics.filter((d) => d.severity === 'warning') };
+}
+
+/** A graph file's name without its folder and its .json or .texgraph extension (output names derive from it). */
+export function graphName(path: string): string {
+  return basename(path)
+    .replace(/\.json$/i, '')
+    .replace(/\.texgraph$/i, '');
 }

@@ -1,16 +1,16 @@
 /** texgraph bake: a graph's material baked into a mesh's UV atlas, as one GLB of the mesh or a preset's maps. */
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { basename, dirname, join } from 'node:path';
+import { dirname, join } from 'node:path';
 import { PRESET_NAMES, setName, type PresetName } from '../../export/index';
 import { MeshError } from '../../mesh/index';
 import { bake, type BakeTarget } from '../../node/bake';
 import { readMeshFile } from '../../node/readMeshFile';
-import { choice, num, parse, size, str } from '../args';
+import { choice, parse, pngLevel, squareSize, str } from '../args';
 import type { Command } from '../command';
 import { CliError, EXIT, usageError } from '../exitCodes';
 import { formatDiagnostic } from '../formatDiagnostic';
 import { write } from '../io';
-import { loadGraph } from '../loadGraph';
+import { graphName, loadGraph } from '../loadGraph';
 import { openDevice } from '../openDevice';
 import { printable } from '../printable';
 import { reportError } from '../reportError';
@@ -75,11 +75,8 @@ export const bakeCommand: Command = {
       str(args, 'preset') === undefined ? undefined : choice<PresetName>(args, 'preset', PRESET_NAMES, 'gltf', 'bake');
     if (!preset && !/\.glb$/i.test(output))
       throw usageError(`without --preset, -o names the .glb to write, got ${JSON.stringify(output)}`, 'bake');
-    const [width, height] = size(str(args, 'size') ?? '2048', MAX, 'bake');
-    if (width !== height) throw usageError(`--size must be square (N or NxN), got ${width}x${height}`, 'bake');
-    const level = num(args, 'level', 6, 'bake');
-    if (!Number.isInteger(level) || level < 0 || level > 9)
-      throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'bake');
+    const width = squareSize(args, '2048', MAX, 'bake');
+    const level = pngLevel(args, 6, 'bake');
     const paddingText = str(args, 'padding');
     const padding = paddingText === 'all' ? Infinity : paddingText === undefined ? undefined : Number(paddingText);
     if (padding !== undefined && !(padding === Infinity || (Number.isInteger(padding) && padding >= 0)))
@@ -88,12 +85,7 @@ export const bakeCommand: Command = {
         'bake',
       );
     const graph = args.positionals[0];
-    const name = setName(
-      str(args, 'name') ??
-        basename(graph)
-          .replace(/\.json$/i, '')
-          .replace(/\.texgraph$/i, ''),
-    );
+    const name = setName(str(args, 'name') ?? graphName(graph));
     const { file, doc, warnings } = await loadGraph(graph);
     for (const w of warnings) await write(io.stderr, formatDiagnostic(file, w) + '\n');
     let target: BakeTarget;

@@ -1,14 +1,14 @@
 /** texgraph export: a graph's material as a texture set for one engine (PNG maps, extras, optionally a GLB). */
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { basename, join } from 'node:path';
+import { join } from 'node:path';
 import { PRESET_NAMES, PRESETS, setName, type PresetName } from '../../export/index';
 import { exportSet } from '../../node/exportSet';
-import { choice, num, parse, size, str } from '../args';
+import { choice, parse, pngLevel, squareSize, str } from '../args';
 import type { Command } from '../command';
 import { CliError, EXIT, usageError } from '../exitCodes';
 import { formatDiagnostic } from '../formatDiagnostic';
 import { write } from '../io';
-import { loadGraph } from '../loadGraph';
+import { graphName, loadGraph } from '../loadGraph';
 import { openDevice } from '../openDevice';
 import { reportError } from '../reportError';
 
@@ -59,18 +59,10 @@ export const exportCommand: Command = {
     const output = str(args, 'output');
     if (!output) throw usageError('export needs -o DIR', 'export');
     const preset = choice<PresetName>(args, 'preset', PRESET_NAMES, 'gltf', 'export');
-    const [width, height] = size(str(args, 'size') ?? '1024', MAX, 'export');
-    if (width !== height) throw usageError(`--size must be square (N or NxN), got ${width}x${height}`, 'export');
-    const level = num(args, 'level', 6, 'export');
-    if (!Number.isInteger(level) || level < 0 || level > 9)
-      throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'export');
+    const width = squareSize(args, '1024', MAX, 'export');
+    const level = pngLevel(args, 6, 'export');
     const graph = args.positionals[0];
-    const name = setName(
-      str(args, 'name') ??
-        basename(graph)
-          .replace(/\.json$/i, '')
-          .replace(/\.texgraph$/i, ''),
-    );
+    const name = setName(str(args, 'name') ?? graphName(graph));
     const { file, doc, warnings } = await loadGraph(graph);
     for (const w of warnings) await write(io.stderr, formatDiagnostic(file, w) + '\n');
     openDevice();

@@ -7,12 +7,12 @@ import { MeshError } from '../../mesh/meshError';
 import { readMeshFile } from '../../node/readMeshFile';
 import { renderToPng, shapeProblem, SHAPES, type RenderOptions, type Shape } from '../../node/render';
 import { isWriteError, writeErrorMessage } from '../../node/writeErrors';
-import { choice, num, parse, size, str } from '../args';
+import { choice, num, parse, pngLevel, size, str } from '../args';
 import type { Command } from '../command';
 import { CliError, EXIT, usageError } from '../exitCodes';
 import { formatDiagnostic } from '../formatDiagnostic';
 import { write, type CliIo } from '../io';
-import { loadGraph } from '../loadGraph';
+import { graphName, loadGraph } from '../loadGraph';
 import { openDevice } from '../openDevice';
 import { parseTarget } from '../parseTarget';
 import { progressBar } from '../progressBar';
@@ -92,9 +92,7 @@ function outputsFor(
   if (graphs.length === 1 && !shard && !/[\\/]$/.test(output)) return { batch: false, list: [[graphs[0], output]] };
   const byName = new Map<string, string>();
   const list = graphs.map((graph): [string, string] => {
-    const name = basename(graph)
-      .replace(/\.json$/i, '')
-      .replace(/\.texgraph$/i, '');
+    const name = graphName(graph);
     const other = byName.get(name);
     if (other !== undefined)
       throw usageError(
@@ -201,9 +199,7 @@ export const renderCommand: Command = {
       throw usageError('--tileable needs --shape slice: a mesh cannot repeat', 'render');
     if (tileable && shape !== 'slice')
       throw usageError(`--tileable needs --shape slice (got ${shape}): only the 2D slice can repeat`, 'render');
-    const level = num(args, 'level', DEFAULT_PNG_LEVEL, 'render');
-    if (!Number.isInteger(level) || level < 0 || level > 9)
-      throw usageError(`--level must be a whole number from 0 to 9, got ${level}`, 'render');
+    const level = pngLevel(args, DEFAULT_PNG_LEVEL, 'render');
     const mesh = meshPath === undefined ? undefined : await loadMesh(meshPath, io);
     const options: RenderSettings = {
       width,
