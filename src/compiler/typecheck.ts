@@ -48,6 +48,16 @@ export interface TypeState {
 const WIDTH: Readonly<Record<string, number>> = { float: 1, int: 1, bool: 1, vec2: 2, vec3: 3, vec4: 4 };
 const BY_WIDTH: readonly PortType[] = ['float', 'float', 'vec2', 'vec3', 'vec4'];
 
+/** The width a type wired into a genType input counts as (1 for scalars and unknowns). */
+export function genTypeWidth(type: string): number {
+  return WIDTH[type] ?? 1;
+}
+
+/** What genType stands for given the widest width wired into a node's genType inputs (0: none, float). */
+export function genTypeOfWidth(widest: number): PortType {
+  return BY_WIDTH[widest];
+}
+
 /**
  * Types the nodes of `order` (topological) into `state`; `path` is the group instance path
  * diagnostics name. A node whose ports cannot be resolved, or that is fed by such a node,
@@ -151,10 +161,10 @@ function typeNode(
       }
       const type = source.outputTypes[output];
       sources[index] = { node: from, output, type };
-      if (input.type === 'genType') widest = Math.max(widest, WIDTH[type] ?? 1);
+      if (input.type === 'genType') widest = Math.max(widest, genTypeWidth(type));
     }
   }
-  const genType: PortType | null = isGeneric(ports) ? BY_WIDTH[widest] : null;
+  const genType: PortType | null = isGeneric(ports) ? genTypeOfWidth(widest) : null;
   const inputs: TypedInput[] = new Array<TypedInput>(declared.length);
   for (let i = 0; i < declared.length; i++) {
     const port = declared[i];

@@ -1,16 +1,14 @@
 /**
  * What genType stands for on each generic node of a graph, so a port label says "vec3"
  * where the compiler will use a vec3, not the GLSL term "genType". The rule is the
- * compiler's (compiler/typecheck.ts): the widest type wired into the node's genType
- * inputs, float when none is wired.
+ * compiler's, and so is its code (compiler/typecheck.ts): the widest type wired into the
+ * node's genType inputs, float when none is wired.
  */
+import { genTypeOfWidth, genTypeWidth } from '../compiler/typecheck';
 import type { Edge } from '../graph/types';
 import type { NodeLayout, ShownType } from './layout';
 
 type Concrete = Exclude<ShownType, 'genType'>;
-
-const WIDTH: Readonly<Record<string, number>> = { float: 1, int: 1, bool: 1, vec2: 2, vec3: 3, vec4: 4 };
-const BY_WIDTH: readonly Concrete[] = ['float', 'float', 'vec2', 'vec3', 'vec4'];
 
 const cache = new WeakMap<readonly Edge[], WeakMap<ReadonlyMap<string, NodeLayout>, Map<string, Concrete>>>();
 
@@ -46,10 +44,10 @@ function resolve(
     const from = layouts.get(e.from.node)?.outputs.find((p) => p.name === e.from.port);
     if (!from) continue;
     const type = from.type === 'genType' ? resolve(e.from.node, layouts, edges, known, visiting) : from.type;
-    widest = Math.max(widest, WIDTH[type ?? 'float'] ?? 1);
+    widest = Math.max(widest, genTypeWidth(type ?? 'float'));
   }
   visiting.delete(id);
-  const type = BY_WIDTH[widest];
+  const type = genTypeOfWidth(widest);
   known.set(id, type);
   return type;
 }
